@@ -1,0 +1,24 @@
+/* raytrace: a portable, single-threaded Whitted-style CPU ray tracer in C99.
+ *
+ * One header per concept under raytrace/; this one includes them all. See
+ * README.md for a tour of the API and the exact shading model. */
+#ifndef RAYTRACE_H
+#define RAYTRACE_H
+
+#define RT_VERSION "0.1.0"
+
+#include "raytrace/real.h"
+#include "raytrace/vec3.h"
+#include "raytrace/status.h"
+#include "raytrace/alloc.h"
+#include "raytrace/ray.h"
+#include "raytrace/material.h"
+#include "raytrace/shape.h"
+#include "raytrace/light.h"
+#include "raytrace/camera.h"
+#include "raytrace/scene.h"
+#include "raytrace/image.h"
+#include "raytrace/trace.h"
+#include "raytrace/scene_file.h"
+
+#endif

@@ -1,0 +1,82 @@
+/* rt_image: a linear-RGB float picture, and PPM/PFM files.
+ *
+ * Pixels are stored row-major from the top row, three floats (R, G, B) each.
+ * PPM output is binary P6, 8 bits per channel, clamped to [0, 1] and encoded
+ * as sRGB or linear; PFM output ("PF", little-endian, scale -1) keeps the
+ * linear floats bit for bit. The readers take P6 and P3 with any maxval up to
+ * 65535 (values become code / maxval) and PFM of either byte order.
+ *
+ * Path writers write a temporary file beside the target ("<path>.tmp") and
+ * rename it into place, so a failed write never leaves a partial image. */
+#ifndef RAYTRACE_IMAGE_H
+#define RAYTRACE_IMAGE_H
+
+#include <stdint.h>
+#include <stdio.h>
+#include "alloc.h"
+#include "status.h"
+
+/* Limits: each side at most RT_IMAGE_MAX_SIDE, the area at most
+ * RT_IMAGE_MAX_PIXELS (about 1.5 GiB of floats). */
+#define RT_IMAGE_MAX_SIDE 65536
+#define RT_IMAGE_MAX_PIXELS (1L << 27)
+
+typedef enum rt_encoding {
+    RT_ENCODING_SRGB,  /* the sRGB transfer curve */
+    RT_ENCODING_LINEAR /* code = round(255 v) */
+} rt_encoding;
+
+typedef struct rt_image {
+    int width, height;
+    float *pixels; /* width * height * 3 */
+    rt_allocator alloc;
+} rt_image;
+
+/* Allocates a black width x height image. Returns RT_ERR_INVALID_ARGUMENT for
+ * a size below 1, RT_ERR_TOO_LARGE beyond the limits, RT_ERR_NO_MEMORY; on
+ * failure img->pixels is NULL. alloc may be NULL (the default). */
+rt_status rt_image_create(rt_image *img, int width, int height, const rt_allocator *alloc);
+
+/* Frees the pixels (safe on a zeroed or already freed image). */
+void rt_image_free(rt_image *img);
+
+/* Pointer to the RGB triple of pixel (x, y), row 0 at the top. */
+static inline float *rt_image_at(const rt_image *img, int x, int y)
+{
+    return img->pixels + 3 * ((size_t)y * (size_t)img->width + (size_t)x);
+}
+
+/* The 8-bit code of linear value v: clamped to [0, 1], encoded, rounded to
+ * nearest. NaN maps to 0. */
+unsigned char rt_encode_8bit(float v, rt_encoding enc);
+
+/* The linear value of 8-bit code c (the inverse of rt_encode_8bit at codes). */
+float rt_decode_8bit(unsigned char c, rt_encoding enc);
+
+rt_status rt_image_write_ppm(const rt_image *img, const char *path, rt_encoding enc);
+rt_status rt_image_write_pfm(const rt_image *img, const char *path);
+
+/* The same to an open binary stream; RT_ERR_IO if a write fails. */
+rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding enc);
+rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f);
+
+/* Reads a PPM (P6/P3) or PFM file into *out (which it creates). Returns
+ * RT_ERR_IO if the file cannot be read, RT_ERR_FORMAT if it is malformed. */
+rt_status rt_image_read(const char *path, rt_image *out, const rt_allocator *alloc);
+
+/* Decodes a PPM or PFM file held in memory. Never reads outside data[0..size). */
+rt_status rt_image_decode(const void *data, size_t size, rt_image *out, const rt_allocator *alloc);
+
+/* How far two images of the same size are apart, over all channels. */
+typedef struct rt_image_diff {
+    double rmse;           /* root mean square difference */
+    double psnr;           /* 10 log10(1 / mse) dB, peak 1; INFINITY if equal */
+    double max_abs;        /* largest per-channel difference */
+    long differing;        /* pixels with any channel different */
+    long differing_8bit;   /* pixels whose 8-bit codes differ under `enc` */
+} rt_image_diff;
+
+/* RT_ERR_INVALID_ARGUMENT if the sizes differ. */
+rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc, rt_image_diff *out);
+
+#endif

@@ -1,0 +1,71 @@
+/* Materials and Fresnel reflectance.
+ *
+ * Three kinds, as in the seed program:
+ *   rough:      ambient + Lambert + Blinn-Phong: ka, kd, ks, shininess;
+ *   reflective: a metal given by its complex index of refraction n + i kappa
+ *               per RGB channel; reflects with Fresnel factor F;
+ *   refractive: a dielectric of index n (glass); reflects F and transmits 1-F.
+ * Fresnel comes as pure functions: Schlick's approximation (the default) and
+ * the exact unpolarised dielectric and conductor formulas. */
+#ifndef RAYTRACE_MATERIAL_H
+#define RAYTRACE_MATERIAL_H
+
+#include "status.h"
+#include "vec3.h"
+
+typedef enum rt_material_kind {
+    RT_MATERIAL_ROUGH,
+    RT_MATERIAL_REFLECTIVE,
+    RT_MATERIAL_REFRACTIVE
+} rt_material_kind;
+
+typedef struct rt_material {
+    rt_material_kind kind;
+    /* rough */
+    rt_vec3 ka, kd, ks;
+    rt_real shininess;
+    /* reflective: n and kappa per channel; refractive: n.x is the index */
+    rt_vec3 n, kappa;
+    /* reflectance at normal incidence, derived by the constructors */
+    rt_vec3 f0;
+} rt_material;
+
+/* A rough material with ka = pi * kd (the seed's convention). */
+rt_material rt_material_rough(rt_vec3 kd, rt_vec3 ks, rt_real shininess);
+
+/* A rough material with an explicit ambient reflectance. */
+rt_material rt_material_rough_ka(rt_vec3 ka, rt_vec3 kd, rt_vec3 ks, rt_real shininess);
+
+/* A metal; f0 = ((n-1)^2 + kappa^2) / ((n+1)^2 + kappa^2) per channel. */
+rt_material rt_material_reflective(rt_vec3 n, rt_vec3 kappa);
+
+/* Glass of index n > 0; f0 = ((n-1)/(n+1))^2 in every channel. */
+rt_material rt_material_refractive(rt_real n);
+
+/* Schlick's approximation F0 + (1 - F0)(1 - cos_theta)^5, cos_theta in [0, 1]. */
+rt_real rt_fresnel_schlick(rt_real f0, rt_real cos_theta);
+
+/* Schlick per channel. */
+rt_vec3 rt_fresnel_schlick_rgb(rt_vec3 f0, rt_real cos_theta);
+
+/* Exact reflectances of a dielectric interface for s- and p-polarised light.
+ * cos_i in [0, 1] is the cosine of the angle of incidence and
+ * eta = n_incident / n_transmitted. Both are 1 under total internal reflection. */
+void rt_fresnel_dielectric_sp(rt_real cos_i, rt_real eta, rt_real *rs, rt_real *rp);
+
+/* Exact unpolarised reflectance (rs + rp) / 2 of a dielectric interface;
+ * 1 under total internal reflection. */
+rt_real rt_fresnel_dielectric(rt_real cos_i, rt_real eta);
+
+/* Exact unpolarised reflectance of a conductor of complex index n + i kappa
+ * seen from a medium of index 1, at incidence cosine cos_i in [0, 1]. */
+rt_real rt_fresnel_conductor(rt_real cos_i, rt_real n, rt_real kappa);
+
+/* The conductor formula per channel. */
+rt_vec3 rt_fresnel_conductor_rgb(rt_real cos_i, rt_vec3 n, rt_vec3 kappa);
+
+/* RT_OK if every parameter is finite and in range (kd, ks, ka >= 0,
+ * shininess >= 0, n > 0, kappa >= 0), else RT_ERR_INVALID_ARGUMENT. */
+rt_status rt_material_check(const rt_material *m);
+
+#endif

@@ -1,0 +1,59 @@
+/* rt_ray and rt_hit: a half-line and what it struck.
+ *
+ * A ray is origin + t * direction; the direction need not be unit length
+ * (t is then measured in units of it). Queries take an open interval
+ * (t_min, t_max) and each closer hit shrinks t_max, so the nearest one wins.
+ * rt_ray_spawn starts a secondary ray on a surface without hitting that
+ * surface again, at any scene scale. */
+#ifndef RAYTRACE_RAY_H
+#define RAYTRACE_RAY_H
+
+#include <stdint.h>
+#include "vec3.h"
+
+typedef struct rt_ray {
+    rt_vec3 origin;
+    rt_vec3 direction;
+} rt_ray;
+
+/* The kinds of shape a hit can come from. */
+typedef enum rt_shape_kind {
+    RT_SHAPE_SPHERE = 0,
+    RT_SHAPE_PLANE = 1,
+    RT_SHAPE_CYLINDER = 2,
+    RT_SHAPE_KIND_COUNT = 3
+} rt_shape_kind;
+
+typedef struct rt_hit {
+    rt_real t;          /* ray parameter of the hit */
+    rt_vec3 point;      /* the hit point, moved onto the surface */
+    rt_vec3 normal;     /* unit outward geometric normal */
+    rt_real error;      /* bound on each coordinate's distance from the true
+                           surface point (see rt_ray_spawn) */
+    uint32_t material;  /* material index, as given to the shape */
+    uint32_t shape;     /* index of the shape within its kind, in a scene */
+    rt_shape_kind kind; /* what was hit */
+    bool outside;       /* the ray arrived from the outward side */
+} rt_hit;
+
+static inline rt_ray rt_ray_make(rt_vec3 origin, rt_vec3 direction)
+{
+    rt_ray r;
+    r.origin = origin;
+    r.direction = direction;
+    return r;
+}
+
+/* origin + t * direction */
+static inline rt_vec3 rt_ray_at(rt_ray r, rt_real t)
+{
+    return rt_vec3_add_scaled(r.origin, r.direction, t);
+}
+
+/* A ray leaving hit->point in direction dir. The origin is pushed off the
+ * surface, to the side dir points to, by more than hit->error along the
+ * normal, and each moved coordinate is rounded away from the surface, so a
+ * query with t_min = 0 cannot find the surface it left. */
+rt_ray rt_ray_spawn(const rt_hit *hit, rt_vec3 dir);
+
+#endif

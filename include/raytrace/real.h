@@ -1,0 +1,56 @@
+/* rt_real: the one floating-point type of the library.
+ *
+ * double by default; float when the library and its users are compiled with
+ * -DRT_REAL_FLOAT (make REAL=float, and the raytrace.pc of such a build says so).
+ * The rt_r* macros pick the libm function of the matching precision, and
+ * RT_REAL_EPSILON is the type's machine epsilon, from which every tolerance in
+ * the library and its tests is derived. */
+#ifndef RAYTRACE_REAL_H
+#define RAYTRACE_REAL_H
+
+#include <float.h>
+#include <math.h>
+
+#ifdef RT_REAL_FLOAT
+typedef float rt_real;
+#define RT_REAL_EPSILON FLT_EPSILON
+#define RT_REAL_MAX FLT_MAX
+#define RT_REAL_MIN FLT_MIN
+#define RT_REAL_NAME "float"
+#define rt_rsqrt(x) sqrtf(x)
+#define rt_rfabs(x) fabsf(x)
+#define rt_rpow(x, y) powf(x, y)
+#define rt_rsin(x) sinf(x)
+#define rt_rcos(x) cosf(x)
+#define rt_rtan(x) tanf(x)
+#define rt_rfloor(x) floorf(x)
+#define rt_rcopysign(x, y) copysignf(x, y)
+#define rt_rnextafter(x, y) nextafterf(x, y)
+#else
+typedef double rt_real;
+#define RT_REAL_EPSILON DBL_EPSILON
+#define RT_REAL_MAX DBL_MAX
+#define RT_REAL_MIN DBL_MIN
+#define RT_REAL_NAME "double"
+#define rt_rsqrt(x) sqrt(x)
+#define rt_rfabs(x) fabs(x)
+#define rt_rpow(x, y) pow(x, y)
+#define rt_rsin(x) sin(x)
+#define rt_rcos(x) cos(x)
+#define rt_rtan(x) tan(x)
+#define rt_rfloor(x) floor(x)
+#define rt_rcopysign(x, y) copysign(x, y)
+#define rt_rnextafter(x, y) nextafter(x, y)
+#endif
+
+#define RT_PI ((rt_real)3.14159265358979323846)
+#define RT_INFINITY ((rt_real)HUGE_VAL)
+
+/* True when x is neither NaN nor infinite (without relying on isfinite's
+ * handling of excess precision). */
+static inline int rt_real_is_finite(rt_real x)
+{
+    return x == x && x - x == 0;
+}
+
+#endif

@@ -1,0 +1,87 @@
+/* rt_scene: shapes, materials, lights, camera and the scene's render settings.
+ *
+ * Build a scene with the rt_scene_add_* calls (each copies its argument),
+ * then rt_scene_commit() it: commit checks the scene and prepares it for
+ * tracing. Every change after that needs another commit before tracing
+ * (rt_render says RT_ERR_NOT_COMMITTED; the queries below hit nothing).
+ * Shapes are kept per kind, so a query only visits the kinds a scene has.
+ * A committed scene is never modified by tracing: several renders may read it. */
+#ifndef RAYTRACE_SCENE_H
+#define RAYTRACE_SCENE_H
+
+#include <stddef.h>
+#include "alloc.h"
+#include "camera.h"
+#include "light.h"
+#include "material.h"
+#include "shape.h"
+
+typedef struct rt_scene rt_scene;
+struct rt_render_options;
+
+/* Creates an empty scene: ambient and background black, the default render
+ * options, and a camera at (0, 0, 1) looking at the origin with up (0, 1, 0)
+ * and a 45 degree field of view. alloc may be NULL (realloc/free); the scene
+ * keeps a copy and uses it for all its memory. */
+rt_status rt_scene_create(rt_scene **out, const rt_allocator *alloc);
+
+/* Frees the scene and everything it owns; NULL is allowed. */
+void rt_scene_destroy(rt_scene *scene);
+
+/* Copies the material in; its index (0, 1, 2, ... in order) goes to *id if id
+ * is not NULL. RT_ERR_INVALID_ARGUMENT if rt_material_check fails. */
+rt_status rt_scene_add_material(rt_scene *scene, const rt_material *m, uint32_t *id);
+
+/* Copies the shape in. Directions are normalised; RT_ERR_INVALID_ARGUMENT for
+ * a non-finite value, radius or height <= 0, a zero-length normal or axis, or
+ * an undefined material index; RT_ERR_NO_MEMORY if the scene cannot grow.
+ * On error the scene is unchanged. */
+rt_status rt_scene_add_sphere(rt_scene *scene, rt_sphere s);
+rt_status rt_scene_add_plane(rt_scene *scene, rt_plane p);
+rt_status rt_scene_add_cylinder(rt_scene *scene, rt_cylinder c);
+
+/* Copies the light in (a directional light's direction is normalised). */
+rt_status rt_scene_add_light(rt_scene *scene, rt_light light);
+
+/* Ambient radiance La (>= 0, finite). */
+rt_status rt_scene_set_ambient(rt_scene *scene, rt_vec3 la);
+
+/* Radiance of rays that hit nothing (>= 0, finite). Until set, it follows
+ * the ambient radiance, as in the seed program. */
+rt_status rt_scene_set_background(rt_scene *scene, rt_vec3 bg);
+
+/* Replaces the scene's camera with a copy of *cam (set with rt_camera_set). */
+void rt_scene_set_camera(rt_scene *scene, const rt_camera *cam);
+
+/* Replaces the scene's render options (rt_render_options_check must pass;
+ * the camera and progress pointers are not kept). */
+rt_status rt_scene_set_options(rt_scene *scene, const struct rt_render_options *opts);
+
+rt_vec3 rt_scene_ambient(const rt_scene *scene);
+rt_vec3 rt_scene_background(const rt_scene *scene);
+const rt_camera *rt_scene_camera(const rt_scene *scene);
+const struct rt_render_options *rt_scene_options(const rt_scene *scene);
+
+/* Read access to what the scene holds; *count receives the number. */
+const rt_material *rt_scene_materials(const rt_scene *scene, size_t *count);
+const rt_sphere *rt_scene_spheres(const rt_scene *scene, size_t *count);
+const rt_plane *rt_scene_planes(const rt_scene *scene, size_t *count);
+const rt_cylinder *rt_scene_cylinders(const rt_scene *scene, size_t *count);
+const rt_light *rt_scene_lights(const rt_scene *scene, size_t *count);
+
+/* Prepares the scene for tracing. RT_ERR_NO_MEMORY leaves it uncommitted
+ * and otherwise intact. */
+rt_status rt_scene_commit(rt_scene *scene);
+
+/* True if the scene is committed and unchanged since. */
+bool rt_scene_is_committed(const rt_scene *scene);
+
+/* Nearest hit with t_min < t < t_max over every shape of a committed scene;
+ * fills *hit (with the shape's kind and index) and returns true. */
+bool rt_scene_intersect(const rt_scene *scene, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
+
+/* True if any shape lies on the ray with t_min < t < t_max (shadow rays);
+ * stops at the first one found. */
+bool rt_scene_occluded(const rt_scene *scene, rt_ray r, rt_real t_min, rt_real t_max);
+
+#endif

@@ -1,0 +1,30 @@
+/* Scene files: the library's line-based text format (see README, "Scene files").
+ *
+ * Each function builds, checks and commits a new scene and hands it to the
+ * caller only on success; on failure *out is NULL and *err (which may be NULL)
+ * says where and what, as FILE:LINE:COLUMN and a message naming what was
+ * expected and what was found. */
+#ifndef RAYTRACE_SCENE_FILE_H
+#define RAYTRACE_SCENE_FILE_H
+
+#include <stddef.h>
+#include "scene.h"
+
+/* Parses NUL-terminated text; name is used in error messages. */
+rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_error *err);
+
+/* Parses size bytes (which may hold anything, NUL included), allocating
+ * through alloc (NULL: the default). */
+rt_status rt_scene_parse_buffer(const char *data, size_t size, const char *name,
+                                const rt_allocator *alloc, rt_scene **out, rt_error *err);
+
+/* Reads and parses the file at path. RT_ERR_IO if it cannot be read. */
+rt_status rt_scene_load(const char *path, rt_scene **out, rt_error *err);
+rt_status rt_scene_load_with(const char *path, const rt_allocator *alloc, rt_scene **out,
+                             rt_error *err);
+
+/* Writes "FILE:LINE:COLUMN: message" (or "FILE: message" without a line)
+ * into buf of size n, always NUL-terminated. */
+void rt_error_format(const rt_error *err, char *buf, size_t n);
+
+#endif

@@ -1,0 +1,84 @@
+/* Tracing and rendering: the seed's recursive Whitted trace and the image loop.
+ *
+ * rt_trace(scene, ray, depth) returns the linear RGB radiance along a ray:
+ *   depth > max_depth                  -> La (the ambient radiance)
+ *   no hit with t > 0                  -> the background
+ *   rough      ka La + sum over lights with n.l > 0 and nothing in between of
+ *              Le (kd (n.l) + ks max(0, n.h)^shininess), h = unit(l - d)
+ *   reflective F trace(reflected, depth + 1)
+ *   refractive F trace(reflected) + (1 - F) trace(refracted), eta = 1/n
+ *              entering and n leaving; F = 1 and no refracted ray under total
+ *              internal reflection
+ * with n the unit normal turned against the unit ray direction d and F from
+ * Schlick (cosine on the less dense side) or the exact formulas. A ray whose
+ * weight (the product of the factors F or 1 - F on its way from the camera)
+ * is below the cutoff is not traced and counts as La, like the depth limit.
+ * Radiance is never NaN or infinite. */
+#ifndef RAYTRACE_TRACE_H
+#define RAYTRACE_TRACE_H
+
+#include <stdint.h>
+#include "image.h"
+#include "scene.h"
+
+typedef enum rt_fresnel_mode {
+    RT_FRESNEL_SCHLICK, /* F0 + (1 - F0)(1 - cos)^5: the seed's model */
+    RT_FRESNEL_EXACT    /* rt_fresnel_conductor / rt_fresnel_dielectric */
+} rt_fresnel_mode;
+
+/* Called after each finished row; a non-zero return cancels the render. */
+typedef int (*rt_progress_fn)(void *ud, int rows_done, int rows_total);
+
+#define RT_MAX_DEPTH_LIMIT 64
+#define RT_MAX_SPP 65536
+
+typedef struct rt_render_options {
+    int width, height;       /* 1 .. RT_IMAGE_MAX_SIDE; default 640 x 480 */
+    int spp;                 /* samples per pixel, 1 .. RT_MAX_SPP; default 1:
+                                the pixel centre; more: stratified jitter */
+    int max_depth;           /* 0 .. RT_MAX_DEPTH_LIMIT; default 5 */
+    rt_fresnel_mode fresnel; /* default RT_FRESNEL_SCHLICK */
+    rt_encoding encoding;    /* the 8-bit encoding the scene asks for; used by
+                                writers, not by rt_render; default sRGB */
+    uint32_t seed;           /* of the per-pixel sample sequence; default 0 */
+    rt_real cutoff;          /* ray weight below which a secondary ray is not
+                                traced; 0 traces every branch; default 0 */
+    const rt_camera *camera; /* NULL: the scene's camera */
+    rt_progress_fn progress; /* may be NULL */
+    void *progress_ud;
+} rt_render_options;
+
+/* What a render did; every field counts for one rt_render call. */
+typedef struct rt_render_stats {
+    uint64_t primary_rays, shadow_rays, reflected_rays, refracted_rays;
+    uint64_t tests[RT_SHAPE_KIND_COUNT]; /* ray-shape tests, per kind */
+    uint64_t hits[RT_SHAPE_KIND_COUNT];  /* tests that found a hit in range */
+    uint64_t cutoff_branches;            /* secondary rays not traced */
+    int deepest;                         /* deepest recursion level traced */
+} rt_render_stats;
+
+/* Fills *opts with the defaults above. */
+void rt_render_options_default(rt_render_options *opts);
+
+/* RT_OK if every field is in range; RT_ERR_TOO_LARGE for an image beyond
+ * RT_IMAGE_MAX_PIXELS; else RT_ERR_INVALID_ARGUMENT. */
+rt_status rt_render_options_check(const rt_render_options *opts);
+
+/* Radiance along r at recursion depth `depth` (0 for a primary ray), with the
+ * scene's own options. The direction need not be unit; a zero or non-finite
+ * ray returns the background. */
+rt_vec3 rt_trace(const rt_scene *scene, rt_ray r, int depth);
+
+/* The same with explicit options, adding its counts to *stats (may be NULL). */
+rt_vec3 rt_trace_with(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,
+                      rt_render_stats *stats);
+
+/* Renders a committed scene into *out, which it creates (opts->width x
+ * opts->height, through the scene's allocator; free it with rt_image_free).
+ * opts NULL means the scene's options. stats (may be NULL) is reset and
+ * filled. On failure *out holds no pixels. The same scene and options give
+ * the same pixels, bit for bit. */
+rt_status rt_render(const rt_scene *scene, const rt_render_options *opts, rt_image *out,
+                    rt_render_stats *stats);
+
+#endif

@@ -1,0 +1,402 @@
+/* Float images, 8-bit encodings, PPM/PFM writing and reading, comparison. */
+#include <limits.h>
+#include <math.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
+#include "alloc_internal.h"
+#include "raytrace/image.h"
+
+static rt_status rt_image_size_check(long width, long height)
+{
+    if (width < 1 || height < 1)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (width > RT_IMAGE_MAX_SIDE || height > RT_IMAGE_MAX_SIDE || width * height > RT_IMAGE_MAX_PIXELS)
+        return RT_ERR_TOO_LARGE;
+    return RT_OK;
+}
+
+rt_status rt_image_create(rt_image *img, int width, int height, const rt_allocator *alloc)
+{
+    rt_status st = rt_image_size_check(width, height);
+    size_t n;
+    memset(img, 0, sizeof *img);
+    if (st != RT_OK)
+        return st;
+    n = (size_t)width * (size_t)height * 3;
+    if (n > (size_t)-1 / sizeof(float))
+        return RT_ERR_TOO_LARGE;
+    img->alloc = rt_allocator_resolve(alloc);
+    img->pixels = rt_mem_alloc(&img->alloc, n * sizeof(float));
+    if (!img->pixels)
+        return RT_ERR_NO_MEMORY;
+    memset(img->pixels, 0, n * sizeof(float));
+    img->width = width;
+    img->height = height;
+    return RT_OK;
+}
+
+void rt_image_free(rt_image *img)
+{
+    if (img->pixels)
+        rt_mem_free(&img->alloc, img->pixels, (size_t)img->width * (size_t)img->height * 3 * sizeof(float));
+    img->pixels = NULL;
+    img->width = img->height = 0;
+}
+
+/* ---- 8-bit encodings ---- */
+
+unsigned char rt_encode_8bit(float v, rt_encoding enc)
+{
+    double x = v;
+    if (!(x > 0))
+        return 0;
+    if (x >= 1)
+        return 255;
+    if (enc == RT_ENCODING_SRGB)
+        x = x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1 / 2.4) - 0.055;
+    return (unsigned char)(x * 255 + 0.5);
+}
+
+float rt_decode_8bit(unsigned char c, rt_encoding enc)
+{
+    double x = c / 255.0;
+    if (enc == RT_ENCODING_SRGB)
+        x = x <= 0.04045 ? x / 12.92 : pow((x + 0.055) / 1.055, 2.4);
+    return (float)x;
+}
+
+/* ---- writing ---- */
+
+static rt_status rt_put(FILE *f, const void *data, size_t n)
+{
+    return fwrite(data, 1, n, f) == n ? RT_OK : RT_ERR_IO;
+}
+
+rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding enc)
+{
+    unsigned char row[3 * 1024];
+    int y, x0, x, c;
+    if (fprintf(f, "P6\n%d %d\n255\n", img->width, img->height) < 0)
+        return RT_ERR_IO;
+    for (y = 0; y < img->height; y++)
+        for (x0 = 0; x0 < img->width; x0 += 1024) {
+            int n = img->width - x0 < 1024 ? img->width - x0 : 1024;
+            const float *p = rt_image_at(img, x0, y);
+            for (x = 0; x < n; x++)
+                for (c = 0; c < 3; c++)
+                    row[3 * x + c] = rt_encode_8bit(p[3 * x + c], enc);
+            if (rt_put(f, row, (size_t)n * 3) != RT_OK)
+                return RT_ERR_IO;
+        }
+    return RT_OK;
+}
+
+/* IEEE single floats as little-endian bytes, whatever the host's order. */
+static void rt_float_to_le(float v, unsigned char *out)
+{
+    uint32_t u;
+    memcpy(&u, &v, sizeof u);
+    out[0] = (unsigned char)(u & 0xff);
+    out[1] = (unsigned char)((u >> 8) & 0xff);
+    out[2] = (unsigned char)((u >> 16) & 0xff);
+    out[3] = (unsigned char)((u >> 24) & 0xff);
+}
+
+rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f)
+{
+    unsigned char buf[4 * 3 * 256];
+    int y, x0, i;
+    if (fprintf(f, "PF\n%d %d\n-1.0\n", img->width, img->height) < 0)
+        return RT_ERR_IO;
+    for (y = img->height - 1; y >= 0; y--) /* PFM stores the bottom row first */
+        for (x0 = 0; x0 < img->width; x0 += 256) {
+            int n = img->width - x0 < 256 ? img->width - x0 : 256;
+            const float *p = rt_image_at(img, x0, y);
+            for (i = 0; i < 3 * n; i++)
+                rt_float_to_le(p[i], buf + 4 * i);
+            if (rt_put(f, buf, (size_t)n * 12) != RT_OK)
+                return RT_ERR_IO;
+        }
+    return RT_OK;
+}
+
+typedef rt_status (*rt_stream_writer)(const rt_image *img, FILE *f, rt_encoding enc);
+
+/* Writes through "<path>.tmp" and renames it over path; removes the
+ * temporary file on any failure. */
+static rt_status rt_write_file(const rt_image *img, const char *path, rt_encoding enc,
+                               rt_stream_writer write)
+{
+    rt_allocator a = rt_allocator_default();
+    size_t len = strlen(path);
+    char *tmp = rt_mem_alloc(&a, len + 5);
+    FILE *f;
+    rt_status st;
+    if (!img->pixels)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (!tmp)
+        return RT_ERR_NO_MEMORY;
+    memcpy(tmp, path, len);
+    memcpy(tmp + len, ".tmp", 5);
+    f = fopen(tmp, "wb");
+    if (!f) {
+        rt_mem_free(&a, tmp, len + 5);
+        return RT_ERR_IO;
+    }
+    st = write(img, f, enc);
+    if (fclose(f) != 0)
+        st = RT_ERR_IO;
+    if (st == RT_OK && rename(tmp, path) != 0) {
+        /* some systems do not rename over an existing file */
+        (void)remove(path);
+        if (rename(tmp, path) != 0)
+            st = RT_ERR_IO;
+    }
+    if (st != RT_OK)
+        (void)remove(tmp);
+    rt_mem_free(&a, tmp, len + 5);
+    return st;
+}
+
+static rt_status rt_pfm_writer(const rt_image *img, FILE *f, rt_encoding enc)
+{
+    (void)enc;
+    return rt_image_write_pfm_stream(img, f);
+}
+
+rt_status rt_image_write_ppm(const rt_image *img, const char *path, rt_encoding enc)
+{
+    return rt_write_file(img, path, enc, rt_image_write_ppm_stream);
+}
+
+rt_status rt_image_write_pfm(const rt_image *img, const char *path)
+{
+    return rt_write_file(img, path, RT_ENCODING_LINEAR, rt_pfm_writer);
+}
+
+/* ---- reading ---- */
+
+typedef struct rt_reader {
+    const unsigned char *p, *end;
+} rt_reader;
+
+static bool rt_is_space(int c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
+
+/* Skips white space and, for PPM, '#' comments running to the end of a line. */
+static void rt_skip_space(rt_reader *r, bool comments)
+{
+    while (r->p < r->end) {
+        if (rt_is_space(*r->p))
+            r->p++;
+        else if (comments && *r->p == '#')
+            while (r->p < r->end && *r->p != '\n' && *r->p != '\r')
+                r->p++;
+        else
+            break;
+    }
+}
+
+/* A decimal integer of at most 9 digits (enough for every limit here). */
+static bool rt_read_uint(rt_reader *r, bool comments, long *out)
+{
+    long v = 0;
+    int digits = 0;
+    rt_skip_space(r, comments);
+    while (r->p < r->end && *r->p >= '0' && *r->p <= '9') {
+        if (++digits > 9)
+            return false;
+        v = v * 10 + (*r->p++ - '0');
+    }
+    *out = v;
+    return digits > 0;
+}
+
+/* A PFM scale: an optional sign and a decimal number; only its sign matters. */
+static bool rt_read_scale(rt_reader *r, int *sign)
+{
+    const unsigned char *start;
+    bool nonzero = false;
+    rt_skip_space(r, false);
+    *sign = 1;
+    if (r->p < r->end && (*r->p == '-' || *r->p == '+'))
+        *sign = *r->p++ == '-' ? -1 : 1;
+    start = r->p;
+    while (r->p < r->end && ((*r->p >= '0' && *r->p <= '9') || *r->p == '.' || *r->p == 'e' ||
+                             *r->p == 'E' || *r->p == '-' || *r->p == '+')) {
+        if (*r->p >= '1' && *r->p <= '9')
+            nonzero = true;
+        if (*r->p == 'e' || *r->p == 'E')
+            break;
+        r->p++;
+    }
+    /* skip an exponent, which cannot change the sign */
+    while (r->p < r->end && !rt_is_space(*r->p))
+        r->p++;
+    return r->p > start && nonzero;
+}
+
+/* Header end: exactly one white-space byte before the binary samples. */
+static bool rt_read_single_space(rt_reader *r)
+{
+    if (r->p >= r->end || !rt_is_space(*r->p))
+        return false;
+    r->p++;
+    return true;
+}
+
+static rt_status rt_decode_ppm(rt_reader *r, bool ascii, rt_image *out, const rt_allocator *alloc)
+{
+    long w, h, maxval, i, n, v;
+    size_t bytes;
+    rt_status st;
+    if (!rt_read_uint(r, true, &w) || !rt_read_uint(r, true, &h) || !rt_read_uint(r, true, &maxval) ||
+        maxval < 1 || maxval > 65535)
+        return RT_ERR_FORMAT;
+    if ((st = rt_image_size_check(w, h)) != RT_OK)
+        return st == RT_ERR_INVALID_ARGUMENT ? RT_ERR_FORMAT : st;
+    n = w * h * 3;
+    bytes = maxval > 255 ? 2 : 1;
+    if (!ascii && (!rt_read_single_space(r) || (size_t)(r->end - r->p) / bytes < (size_t)n))
+        return RT_ERR_FORMAT;
+    if ((st = rt_image_create(out, (int)w, (int)h, alloc)) != RT_OK)
+        return st;
+    for (i = 0; i < n; i++) {
+        if (ascii) {
+            if (!rt_read_uint(r, true, &v))
+                break;
+        } else if (bytes == 2) {
+            v = ((long)r->p[0] << 8) | r->p[1];
+            r->p += 2;
+        } else {
+            v = *r->p++;
+        }
+        if (v > maxval)
+            break;
+        out->pixels[i] = (float)((double)v / (double)maxval);
+    }
+    if (i < n) {
+        rt_image_free(out);
+        return RT_ERR_FORMAT;
+    }
+    return RT_OK;
+}
+
+static rt_status rt_decode_pfm(rt_reader *r, int channels, rt_image *out, const rt_allocator *alloc)
+{
+    long w, h, x, y;
+    int sign, c;
+    rt_status st;
+    if (!rt_read_uint(r, false, &w) || !rt_read_uint(r, false, &h) || !rt_read_scale(r, &sign) ||
+        !rt_read_single_space(r))
+        return RT_ERR_FORMAT;
+    if ((st = rt_image_size_check(w, h)) != RT_OK)
+        return st == RT_ERR_INVALID_ARGUMENT ? RT_ERR_FORMAT : st;
+    if ((size_t)(r->end - r->p) / 4 / (size_t)channels / (size_t)w < (size_t)h)
+        return RT_ERR_FORMAT;
+    if ((st = rt_image_create(out, (int)w, (int)h, alloc)) != RT_OK)
+        return st;
+    for (y = h - 1; y >= 0; y--)
+        for (x = 0; x < w; x++) {
+            float *px = rt_image_at(out, (int)x, (int)y);
+            for (c = 0; c < channels; c++) {
+                const unsigned char *b = r->p;
+                uint32_t u = sign < 0 ? ((uint32_t)b[3] << 24 | (uint32_t)b[2] << 16 | (uint32_t)b[1] << 8 | b[0])
+                                      : ((uint32_t)b[0] << 24 | (uint32_t)b[1] << 16 | (uint32_t)b[2] << 8 | b[3]);
+                memcpy(&px[c], &u, sizeof u);
+                r->p += 4;
+            }
+            if (channels == 1)
+                px[1] = px[2] = px[0];
+        }
+    return RT_OK;
+}
+
+rt_status rt_image_decode(const void *data, size_t size, rt_image *out, const rt_allocator *alloc)
+{
+    rt_reader r;
+    memset(out, 0, sizeof *out);
+    r.p = data;
+    r.end = r.p + size;
+    if (size < 2 || r.p[0] != 'P')
+        return RT_ERR_FORMAT;
+    r.p += 2;
+    switch (r.p[-1]) {
+    case '6': return rt_decode_ppm(&r, false, out, alloc);
+    case '3': return rt_decode_ppm(&r, true, out, alloc);
+    case 'F': return rt_decode_pfm(&r, 3, out, alloc);
+    case 'f': return rt_decode_pfm(&r, 1, out, alloc);
+    default: return RT_ERR_FORMAT;
+    }
+}
+
+rt_status rt_image_read(const char *path, rt_image *out, const rt_allocator *alloc)
+{
+    rt_allocator a = rt_allocator_resolve(alloc);
+    FILE *f = fopen(path, "rb");
+    unsigned char *buf = NULL;
+    size_t len = 0, cap = 0;
+    rt_status st = RT_OK;
+    memset(out, 0, sizeof *out);
+    if (!f)
+        return RT_ERR_IO;
+    for (;;) {
+        size_t got;
+        if (len == cap) {
+            size_t ncap = cap ? cap * 2 : 65536;
+            unsigned char *nb = ncap > cap ? a.fn(a.ud, buf, cap, ncap) : NULL;
+            if (!nb) {
+                st = RT_ERR_NO_MEMORY;
+                break;
+            }
+            buf = nb;
+            cap = ncap;
+        }
+        got = fread(buf + len, 1, cap - len, f);
+        len += got;
+        if (got == 0) {
+            if (ferror(f))
+                st = RT_ERR_IO;
+            break;
+        }
+    }
+    fclose(f);
+    if (st == RT_OK)
+        st = rt_image_decode(buf, len, out, &a);
+    rt_mem_free(&a, buf, cap);
+    return st;
+}
+
+/* ---- comparison ---- */
+
+rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc, rt_image_diff *out)
+{
+    size_t i, n;
+    double sum = 0, mse;
+    memset(out, 0, sizeof *out);
+    if (a->width != b->width || a->height != b->height || !a->pixels || !b->pixels)
+        return RT_ERR_INVALID_ARGUMENT;
+    n = (size_t)a->width * (size_t)a->height;
+    for (i = 0; i < n; i++) {
+        bool differs = false, differs8 = false;
+        int c;
+        for (c = 0; c < 3; c++) {
+            float va = a->pixels[3 * i + c], vb = b->pixels[3 * i + c];
+            double d = fabs((double)va - (double)vb);
+            if (!(d <= out->max_abs))
+                out->max_abs = d;
+            sum += d * d;
+            differs = differs || memcmp(&va, &vb, sizeof va) != 0;
+            differs8 = differs8 || rt_encode_8bit(va, enc) != rt_encode_8bit(vb, enc);
+        }
+        out->differing += differs;
+        out->differing_8bit += differs8;
+    }
+    mse = sum / (double)(3 * n);
+    out->rmse = sqrt(mse);
+    out->psnr = mse > 0 ? 10 * log10(1 / mse) : HUGE_VAL;
+    return RT_OK;
+}

@@ -1,0 +1,58 @@
+/* Directional and point lights. */
+#include "raytrace/light.h"
+
+rt_light rt_light_directional(rt_vec3 direction, rt_vec3 radiance)
+{
+    rt_light l;
+    l.kind = RT_LIGHT_DIRECTIONAL;
+    l.direction = rt_vec3_normalize(direction);
+    l.position = rt_vec3_splat(0);
+    l.radiance = radiance;
+    return l;
+}
+
+rt_light rt_light_point(rt_vec3 position, rt_vec3 intensity)
+{
+    rt_light l;
+    l.kind = RT_LIGHT_POINT;
+    l.direction = rt_vec3_splat(0);
+    l.position = position;
+    l.radiance = intensity;
+    return l;
+}
+
+bool rt_light_sample(const rt_light *light, rt_vec3 p, rt_vec3 *to_light, rt_real *distance,
+                     rt_vec3 *radiance)
+{
+    rt_vec3 v;
+    rt_real d2, d;
+    if (light->kind == RT_LIGHT_DIRECTIONAL) {
+        *to_light = light->direction;
+        *distance = RT_INFINITY;
+        *radiance = light->radiance;
+        return true;
+    }
+    v = rt_vec3_sub(light->position, p);
+    d2 = rt_vec3_length2(v);
+    d = rt_rsqrt(d2);
+    if (!(d > 0) || !rt_real_is_finite(d2))
+        return false;
+    *to_light = rt_vec3_scale(v, 1 / d);
+    *distance = d;
+    *radiance = rt_vec3_scale(light->radiance, 1 / d2);
+    return rt_vec3_is_finite(*radiance);
+}
+
+rt_status rt_light_check(const rt_light *light)
+{
+    rt_vec3 r = light->radiance;
+    bool ok = rt_vec3_is_finite(r) && r.x >= 0 && r.y >= 0 && r.z >= 0;
+    if (light->kind == RT_LIGHT_DIRECTIONAL) {
+        rt_real len = rt_vec3_length(light->direction);
+        ok = ok && rt_vec3_is_finite(light->direction) &&
+             rt_rfabs(len - 1) <= 8 * RT_REAL_EPSILON;
+    } else {
+        ok = ok && light->kind == RT_LIGHT_POINT && rt_vec3_is_finite(light->position);
+    }
+    return ok ? RT_OK : RT_ERR_INVALID_ARGUMENT;
+}

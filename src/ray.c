@@ -1,0 +1,34 @@
+/* Spawning secondary rays without self-intersection.
+ *
+ * Each shape moves its hit point back onto the surface and bounds the
+ * remaining error of every coordinate by hit->error (a few ulps of the
+ * magnitudes involved, see shape.c). The spawned origin is the point moved
+ * along the normal by that bound projected on the normal, |n|_1 * error, with
+ * each coordinate then stepped one more ulp away from the surface so that
+ * rounding in the addition cannot pull it back (pbrt's offset idea). Because
+ * the bound scales with the coordinates, it holds at any scene scale. */
+#include "raytrace/ray.h"
+
+static rt_real rt_step_away(rt_real v, rt_real direction)
+{
+    if (direction > 0)
+        return rt_rnextafter(v, RT_INFINITY);
+    if (direction < 0)
+        return rt_rnextafter(v, -RT_INFINITY);
+    return v;
+}
+
+rt_ray rt_ray_spawn(const rt_hit *hit, rt_vec3 dir)
+{
+    rt_vec3 n = hit->normal;
+    rt_real d = (rt_rfabs(n.x) + rt_rfabs(n.y) + rt_rfabs(n.z)) * hit->error;
+    rt_vec3 off, o;
+    if (rt_vec3_dot(dir, n) < 0)
+        n = rt_vec3_neg(n);
+    off = rt_vec3_scale(n, d);
+    o = rt_vec3_add(hit->point, off);
+    o.x = rt_step_away(o.x, off.x);
+    o.y = rt_step_away(o.y, off.y);
+    o.z = rt_step_away(o.z, off.z);
+    return rt_ray_make(o, dir);
+}

@@ -1,0 +1,264 @@
+/* The recursive trace and the render loop (the shading model is documented in
+ * trace.h and README.md). */
+#include <string.h>
+#include "scene_internal.h"
+
+typedef struct rt_tracer {
+    const rt_scene *scene;
+    const rt_render_options *opts;
+    rt_render_stats *stats;
+} rt_tracer;
+
+void rt_render_options_default(rt_render_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->width = 640;
+    o->height = 480;
+    o->spp = 1;
+    o->max_depth = 5;
+    o->fresnel = RT_FRESNEL_SCHLICK;
+    o->encoding = RT_ENCODING_SRGB;
+    o->seed = 0;
+    o->cutoff = 0;
+    o->camera = NULL;
+    o->progress = NULL;
+    o->progress_ud = NULL;
+}
+
+rt_status rt_render_options_check(const rt_render_options *o)
+{
+    if (o->width < 1 || o->height < 1 || o->spp < 1 || o->spp > RT_MAX_SPP || o->max_depth < 0 ||
+        o->max_depth > RT_MAX_DEPTH_LIMIT ||
+        (o->fresnel != RT_FRESNEL_SCHLICK && o->fresnel != RT_FRESNEL_EXACT) ||
+        (o->encoding != RT_ENCODING_SRGB && o->encoding != RT_ENCODING_LINEAR) ||
+        !rt_real_is_finite(o->cutoff) || o->cutoff < 0 || o->cutoff > 1)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (o->width > RT_IMAGE_MAX_SIDE || o->height > RT_IMAGE_MAX_SIDE ||
+        (long)o->width * (long)o->height > RT_IMAGE_MAX_PIXELS)
+        return RT_ERR_TOO_LARGE;
+    return RT_OK;
+}
+
+static rt_vec3 rt_trace_ray(const rt_tracer *tr, rt_ray r, int depth, rt_real weight);
+
+/* ka La + the lights that see the point: the seed's rough material. */
+static rt_vec3 rt_shade_rough(const rt_tracer *tr, const rt_material *m, const rt_hit *hit,
+                              rt_vec3 n, rt_vec3 d)
+{
+    const rt_scene *s = tr->scene;
+    rt_vec3 c = rt_vec3_mul(m->ka, s->ambient);
+    size_t i;
+    for (i = 0; i < s->n_lights; i++) {
+        rt_vec3 l, le, h;
+        rt_real dist, ndl, nh;
+        if (!rt_light_sample(&s->lights[i], hit->point, &l, &dist, &le))
+            continue;
+        ndl = rt_vec3_dot(n, l);
+        if (!(ndl > 0))
+            continue;
+        if (tr->stats)
+            tr->stats->shadow_rays++;
+        if (rt_scene_occluded_counted(s, rt_ray_spawn(hit, l), 0, dist, tr->stats))
+            continue;
+        h = rt_vec3_normalize(rt_vec3_sub(l, d));
+        nh = rt_vec3_dot(n, h);
+        nh = nh > 0 ? rt_rpow(nh, m->shininess) : 0;
+        c = rt_vec3_add(c, rt_vec3_mul(le, rt_vec3_add(rt_vec3_scale(m->kd, ndl), rt_vec3_scale(m->ks, nh))));
+    }
+    return c;
+}
+
+static rt_real rt_vec3_max_component(rt_vec3 v)
+{
+    rt_real m = v.x > v.y ? v.x : v.y;
+    return m > v.z ? m : v.z;
+}
+
+/* Traces a reflected or refracted ray of the given weight, or counts it as
+ * cut off and returns what the depth limit returns. */
+static rt_vec3 rt_trace_branch(const rt_tracer *tr, rt_ray r, int depth, rt_real weight, bool refracted)
+{
+    if (weight < tr->opts->cutoff) {
+        if (tr->stats)
+            tr->stats->cutoff_branches++;
+        return tr->scene->ambient;
+    }
+    if (tr->stats) {
+        if (refracted)
+            tr->stats->refracted_rays++;
+        else
+            tr->stats->reflected_rays++;
+    }
+    return rt_trace_ray(tr, r, depth, weight);
+}
+
+static rt_vec3 rt_shade_reflective(const rt_tracer *tr, const rt_material *m, const rt_hit *hit,
+                                   rt_vec3 n, rt_vec3 d, int depth, rt_real weight)
+{
+    rt_real cos_i = -rt_vec3_dot(d, n);
+    rt_vec3 f = tr->opts->fresnel == RT_FRESNEL_EXACT ? rt_fresnel_conductor_rgb(cos_i, m->n, m->kappa)
+                                                      : rt_fresnel_schlick_rgb(m->f0, cos_i);
+    rt_ray refl = rt_ray_spawn(hit, rt_vec3_reflect(d, n));
+    return rt_vec3_mul(f, rt_trace_branch(tr, refl, depth + 1, weight * rt_vec3_max_component(f), false));
+}
+
+static rt_vec3 rt_shade_refractive(const rt_tracer *tr, const rt_material *m, const rt_hit *hit,
+                                   rt_vec3 n, rt_vec3 d, int depth, rt_real weight)
+{
+    rt_real ior = m->n.x;
+    rt_real eta = hit->outside ? 1 / ior : ior;
+    rt_real cos_i = -rt_vec3_dot(d, n);
+    rt_vec3 t, c;
+    rt_real f;
+    bool refracts = rt_vec3_refract(d, n, eta, &t);
+    if (!refracts)
+        f = 1;
+    else if (tr->opts->fresnel == RT_FRESNEL_EXACT)
+        f = rt_fresnel_dielectric(cos_i, eta);
+    else /* Schlick's cosine is the one on the less dense (outer) side */
+        f = rt_fresnel_schlick(m->f0.x, hit->outside ? cos_i : -rt_vec3_dot(t, n));
+    c = rt_vec3_scale(rt_trace_branch(tr, rt_ray_spawn(hit, rt_vec3_reflect(d, n)), depth + 1, weight * f,
+                                      false), f);
+    if (refracts)
+        c = rt_vec3_add_scaled(c, rt_trace_branch(tr, rt_ray_spawn(hit, t), depth + 1, weight * (1 - f), true),
+                               1 - f);
+    return c;
+}
+
+/* r has a unit direction. */
+static rt_vec3 rt_trace_ray(const rt_tracer *tr, rt_ray r, int depth, rt_real weight)
+{
+    const rt_scene *s = tr->scene;
+    const rt_material *m;
+    rt_hit hit;
+    rt_vec3 n;
+    if (depth > tr->opts->max_depth)
+        return s->ambient;
+    if (tr->stats && depth > tr->stats->deepest)
+        tr->stats->deepest = depth;
+    if (!rt_scene_intersect_counted(s, r, 0, RT_INFINITY, &hit, tr->stats))
+        return s->background;
+    n = hit.outside ? hit.normal : rt_vec3_neg(hit.normal);
+    m = &s->materials[hit.material];
+    switch (m->kind) {
+    case RT_MATERIAL_ROUGH:
+        return rt_shade_rough(tr, m, &hit, n, r.direction);
+    case RT_MATERIAL_REFLECTIVE:
+        return rt_shade_reflective(tr, m, &hit, n, r.direction, depth, weight);
+    case RT_MATERIAL_REFRACTIVE:
+        return rt_shade_refractive(tr, m, &hit, n, r.direction, depth, weight);
+    }
+    return s->background;
+}
+
+rt_vec3 rt_trace_with(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,
+                      rt_render_stats *stats)
+{
+    rt_tracer tr;
+    rt_real len = rt_vec3_length(r.direction);
+    tr.scene = scene;
+    tr.opts = opts ? opts : &scene->options;
+    tr.stats = stats;
+    if (!rt_vec3_is_finite(r.origin) || !rt_real_is_finite(len) || !(len > 0))
+        return scene->background;
+    r.direction = rt_vec3_scale(r.direction, 1 / len);
+    if (stats && depth == 0)
+        stats->primary_rays++;
+    return rt_trace_ray(&tr, r, depth, 1);
+}
+
+rt_vec3 rt_trace(const rt_scene *scene, rt_ray r, int depth)
+{
+    return rt_trace_with(scene, NULL, r, depth, NULL);
+}
+
+/* A stateless integer hash (xorshift-multiply rounds), for sample jitter. */
+static uint32_t rt_hash32(uint32_t x)
+{
+    x ^= x >> 16;
+    x *= 0x21f0aaadU;
+    x ^= x >> 15;
+    x *= 0x735a2d97U;
+    x ^= x >> 15;
+    return x & 0xffffffffU;
+}
+
+/* A number in [0, 1) from 24 bits of the hash of (a, b, c). */
+static rt_real rt_random01(uint32_t a, uint32_t b, uint32_t c)
+{
+    uint32_t h = rt_hash32(a ^ rt_hash32(b ^ rt_hash32(c)));
+    return (rt_real)(h >> 8) * (rt_real)(1.0 / 16777216.0);
+}
+
+/* Offset of sample k of spp within its pixel: an m x n grid of strata
+ * (m = floor(sqrt(spp)), n = ceil(spp / m)) filled row by row, jittered
+ * uniformly inside each stratum by a hash of pixel, sample and seed. */
+static void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_real *ox, rt_real *oy)
+{
+    int m = 1, n;
+    uint32_t key = pixel * 0x9e3779b9U + (uint32_t)k;
+    if (spp == 1) {
+        *ox = *oy = (rt_real)0.5;
+        return;
+    }
+    while ((m + 1) * (m + 1) <= spp)
+        m++;
+    n = (spp + m - 1) / m;
+    *ox = ((rt_real)(k % m) + rt_random01(key, seed, 0x51ed2701U)) / (rt_real)m;
+    *oy = ((rt_real)(k / m) + rt_random01(key, seed, 0x2545f491U)) / (rt_real)n;
+}
+
+/* A radiance as a stored float; values beyond float's range saturate. */
+static float rt_to_float(rt_real v)
+{
+    return v < (rt_real)FLT_MAX ? (float)v : FLT_MAX;
+}
+
+rt_status rt_render(const rt_scene *scene, const rt_render_options *opts, rt_image *out,
+                    rt_render_stats *stats)
+{
+    rt_tracer tr;
+    const rt_camera *cam;
+    rt_status st;
+    int x, y, k;
+    memset(out, 0, sizeof *out);
+    if (!opts)
+        opts = &scene->options;
+    if (stats)
+        memset(stats, 0, sizeof *stats);
+    if ((st = rt_render_options_check(opts)) != RT_OK)
+        return st;
+    if (!scene->committed)
+        return RT_ERR_NOT_COMMITTED;
+    cam = opts->camera ? opts->camera : &scene->camera;
+    if ((st = rt_image_create(out, opts->width, opts->height, &scene->alloc)) != RT_OK)
+        return st;
+    tr.scene = scene;
+    tr.opts = opts;
+    tr.stats = stats;
+    for (y = 0; y < opts->height; y++) {
+        for (x = 0; x < opts->width; x++) {
+            uint32_t pixel = (uint32_t)y * (uint32_t)opts->width + (uint32_t)x;
+            rt_vec3 sum = rt_vec3_splat(0);
+            float *px = rt_image_at(out, x, y);
+            for (k = 0; k < opts->spp; k++) {
+                rt_real ox, oy;
+                rt_sample_offset(k, opts->spp, pixel, opts->seed, &ox, &oy);
+                sum = rt_vec3_add(sum, rt_trace_ray(&tr, rt_camera_ray(cam, (rt_real)x + ox, (rt_real)y + oy,
+                                                                       opts->width, opts->height),
+                                                    0, 1));
+            }
+            if (stats)
+                stats->primary_rays += (uint64_t)opts->spp;
+            sum = rt_vec3_scale(sum, 1 / (rt_real)opts->spp);
+            px[0] = rt_to_float(sum.x);
+            px[1] = rt_to_float(sum.y);
+            px[2] = rt_to_float(sum.z);
+        }
+        if (opts->progress && opts->progress(opts->progress_ud, y + 1, opts->height)) {
+            rt_image_free(out);
+            return RT_ERR_CANCELLED;
+        }
+    }
+    return RT_OK;
+}
