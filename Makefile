@@ -96,7 +96,7 @@ test: $(TESTS) $(EXAMPLES) $(CLI)
 	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS)
 
 REAL_PC_CFLAGS = $(REAL_CFLAGS)
-install: $(LIB)
+install: all
 	mkdir -p $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/include/raytrace $(DESTDIR)$(PREFIX)/bin
 	cp $(LIB) $(DESTDIR)$(PREFIX)/lib/
 	cp include/raytrace.h $(DESTDIR)$(PREFIX)/include/

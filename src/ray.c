@@ -7,15 +7,40 @@
  * each coordinate then stepped one more ulp away from the surface so that
  * rounding in the addition cannot pull it back (pbrt's offset idea). Because
  * the bound scales with the coordinates, it holds at any scene scale. */
+#include <string.h>
 #include "raytrace/ray.h"
+
+#ifdef RT_REAL_FLOAT
+typedef uint32_t rt_real_bits;
+#else
+typedef uint64_t rt_real_bits;
+#endif
+
+/* The neighbour of v one ulp towards +infinity (up) or -infinity, by stepping
+ * its bit pattern: IEEE values of one sign are ordered like their patterns.
+ * Infinities and NaN stay as they are. */
+static rt_real rt_next(rt_real v, bool up)
+{
+    rt_real_bits b;
+    if (!rt_real_is_finite(v))
+        return v;
+    if (v == 0) {
+        b = 1; /* the smallest subnormal */
+        memcpy(&v, &b, sizeof v);
+        return up ? v : -v;
+    }
+    memcpy(&b, &v, sizeof b);
+    if ((v > 0) == up)
+        b++;
+    else
+        b--;
+    memcpy(&v, &b, sizeof v);
+    return v;
+}
 
 static rt_real rt_step_away(rt_real v, rt_real direction)
 {
-    if (direction > 0)
-        return rt_rnextafter(v, RT_INFINITY);
-    if (direction < 0)
-        return rt_rnextafter(v, -RT_INFINITY);
-    return v;
+    return direction == 0 ? v : rt_next(v, direction > 0);
 }
 
 rt_ray rt_ray_spawn(const rt_hit *hit, rt_vec3 dir)

@@ -3,6 +3,7 @@
 #include "alloc_internal.h"
 #include "scene_internal.h"
 #include "shape_internal.h"
+#include "bvh_internal.h"
 
 rt_status rt_scene_create(rt_scene **out, const rt_allocator *alloc)
 {
@@ -20,6 +21,18 @@ rt_status rt_scene_create(rt_scene **out, const rt_allocator *alloc)
     return RT_OK;
 }
 
+/* Frees what rt_scene_commit built. */
+static void rt_scene_release_accel(rt_scene *s)
+{
+    rt_mem_free(&s->alloc, s->sphere_data, s->sphere_bvh.n_prims * sizeof *s->sphere_data);
+    rt_mem_free(&s->alloc, s->cylinder_data, s->cylinder_bvh.n_prims * sizeof *s->cylinder_data);
+    s->sphere_data = NULL;
+    s->cylinder_data = NULL;
+    rt_bvh_free(&s->sphere_bvh, &s->alloc);
+    rt_bvh_free(&s->cylinder_bvh, &s->alloc);
+    s->committed = false;
+}
+
 void rt_scene_destroy(rt_scene *s)
 {
     rt_allocator a;
@@ -31,6 +44,7 @@ void rt_scene_destroy(rt_scene *s)
     rt_mem_free(&a, s->planes, s->cap_planes * sizeof *s->planes);
     rt_mem_free(&a, s->cylinders, s->cap_cylinders * sizeof *s->cylinders);
     rt_mem_free(&a, s->lights, s->cap_lights * sizeof *s->lights);
+    rt_scene_release_accel(s);
     rt_mem_free(&a, s, sizeof *s);
 }
 
@@ -172,8 +186,110 @@ const rt_light *rt_scene_lights(const rt_scene *s, size_t *count)
     return s->lights;
 }
 
+void rt_scene_set_accel(rt_scene *s, rt_accel accel)
+{
+    s->accel = accel;
+    s->committed = false;
+}
+
+/* The box of a shape, widened by a few ulps so rounding in its computation
+ * cannot cut the shape off. */
+static rt_box rt_box_around(rt_vec3 lo, rt_vec3 hi)
+{
+    rt_box b;
+    rt_real pad = 4 * RT_REAL_EPSILON * (rt_vec3_max_abs(lo) > rt_vec3_max_abs(hi) ? rt_vec3_max_abs(lo)
+                                                                                    : rt_vec3_max_abs(hi));
+    b.lo = rt_vec3_sub(lo, rt_vec3_splat(pad));
+    b.hi = rt_vec3_add(hi, rt_vec3_splat(pad));
+    return b;
+}
+
+static rt_box rt_sphere_box(const rt_sphere *sp)
+{
+    rt_vec3 r = rt_vec3_splat(sp->radius);
+    return rt_box_around(rt_vec3_sub(sp->center, r), rt_vec3_add(sp->center, r));
+}
+
+/* The end discs of radius r across unit axis a reach r sqrt(1 - a_i^2)
+ * along each coordinate i. */
+static rt_box rt_cylinder_box(const rt_cylinder *c)
+{
+    rt_vec3 top = rt_vec3_add_scaled(c->base, c->axis, c->height);
+    rt_vec3 a2 = rt_vec3_mul(c->axis, c->axis);
+    rt_vec3 e = rt_vec3_make(c->radius * rt_rsqrt(a2.x < 1 ? 1 - a2.x : 0),
+                             c->radius * rt_rsqrt(a2.y < 1 ? 1 - a2.y : 0),
+                             c->radius * rt_rsqrt(a2.z < 1 ? 1 - a2.z : 0));
+    return rt_box_around(rt_vec3_sub(rt_vec3_min(c->base, top), e), rt_vec3_add(rt_vec3_max(c->base, top), e));
+}
+
+static bool rt_scene_wants_bvh(const rt_scene *s, size_t n)
+{
+    return s->accel == RT_ACCEL_BVH || (s->accel == RT_ACCEL_AUTO && n >= RT_ACCEL_BVH_MIN);
+}
+
+/* Builds the hierarchy of one bounded kind from its boxes (temporary). */
+static rt_status rt_scene_build_kind(rt_scene *s, rt_bvh *bvh, size_t n, rt_box (*box_of)(const void *),
+                                     const void *items, size_t elem)
+{
+    rt_box *boxes;
+    rt_status st;
+    size_t i;
+    if (n == 0)
+        return RT_OK;
+    boxes = rt_mem_alloc(&s->alloc, n * sizeof *boxes);
+    if (!boxes)
+        return RT_ERR_NO_MEMORY;
+    for (i = 0; i < n; i++)
+        boxes[i] = box_of((const char *)items + i * elem);
+    st = rt_bvh_build(bvh, &s->alloc, boxes, n, !rt_scene_wants_bvh(s, n));
+    rt_mem_free(&s->alloc, boxes, n * sizeof *boxes);
+    return st;
+}
+
+static rt_box rt_sphere_box_of(const void *p) { return rt_sphere_box(p); }
+static rt_box rt_cylinder_box_of(const void *p) { return rt_cylinder_box(p); }
+
+static rt_status rt_scene_build(rt_scene *s)
+{
+    rt_status st;
+    size_t i;
+    st = rt_scene_build_kind(s, &s->sphere_bvh, s->n_spheres, rt_sphere_box_of, s->spheres, sizeof *s->spheres);
+    if (st == RT_OK)
+        st = rt_scene_build_kind(s, &s->cylinder_bvh, s->n_cylinders, rt_cylinder_box_of, s->cylinders,
+                                 sizeof *s->cylinders);
+    if (st != RT_OK)
+        return st;
+    if (s->n_spheres) {
+        s->sphere_data = rt_mem_alloc(&s->alloc, s->n_spheres * sizeof *s->sphere_data);
+        if (!s->sphere_data)
+            return RT_ERR_NO_MEMORY;
+        for (i = 0; i < s->n_spheres; i++) {
+            const rt_sphere *sp = &s->spheres[s->sphere_bvh.order[i]];
+            s->sphere_data[i].cx = sp->center.x;
+            s->sphere_data[i].cy = sp->center.y;
+            s->sphere_data[i].cz = sp->center.z;
+            s->sphere_data[i].r2 = sp->radius * sp->radius;
+        }
+    }
+    if (s->n_cylinders) {
+        s->cylinder_data = rt_mem_alloc(&s->alloc, s->n_cylinders * sizeof *s->cylinder_data);
+        if (!s->cylinder_data)
+            return RT_ERR_NO_MEMORY;
+        for (i = 0; i < s->n_cylinders; i++)
+            s->cylinder_data[i] = s->cylinders[s->cylinder_bvh.order[i]];
+    }
+    return RT_OK;
+}
+
 rt_status rt_scene_commit(rt_scene *s)
 {
+    rt_status st;
+    rt_scene_release_accel(s);
+    st = rt_scene_build(s);
+    if (st != RT_OK) {
+        rt_scene_release_accel(s);
+        return st;
+    }
     s->committed = true;
     return RT_OK;
 }
@@ -183,89 +299,192 @@ bool rt_scene_is_committed(const rt_scene *s)
     return s->committed;
 }
 
-/* The nearest hit over each kind in turn; every closer hit shrinks t_max. */
+/* ---- queries ----
+ * Each bounded kind is searched through its hierarchy (a flat scene's is one
+ * leaf behind one box). A leaf function tests the leaf's shapes in order,
+ * shrinking *t_max with every closer hit, and returns how many it found
+ * (stopping at the first if `any`). */
+
+typedef struct rt_found {
+    rt_real t_max;
+    uint32_t index; /* leaf position of the nearest hit so far */
+    int part;       /* cylinder part */
+} rt_found;
+
+typedef int (*rt_leaf_fn)(const rt_scene *s, const rt_ray_query *q, uint32_t first, uint32_t count,
+                          rt_real t_min, rt_found *f, bool any);
+
+static int rt_sphere_leaf(const rt_scene *s, const rt_ray_query *q, uint32_t first, uint32_t count,
+                          rt_real t_min, rt_found *f, bool any)
+{
+    uint32_t i;
+    int hits = 0;
+    for (i = first; i < first + count; i++) {
+        const rt_sphere_packed *p = &s->sphere_data[i];
+        rt_vec3 d = rt_vec3_make(q->o.x - p->cx, q->o.y - p->cy, q->o.z - p->cz);
+        rt_real root[2], t;
+        int n = rt_quadric_roots(d, q->d, q->a, q->inv_a, p->r2, root);
+        if (rt_roots_nearest(n, root, t_min, f->t_max, &t)) {
+            f->t_max = t;
+            f->index = i;
+            hits++;
+            if (any)
+                break;
+        }
+    }
+    return hits;
+}
+
+static int rt_cylinder_leaf(const rt_scene *s, const rt_ray_query *q, uint32_t first, uint32_t count,
+                            rt_real t_min, rt_found *f, bool any)
+{
+    rt_ray r = rt_ray_make(q->o, q->d);
+    uint32_t i;
+    int hits = 0, part;
+    rt_real t;
+    for (i = first; i < first + count; i++)
+        if (rt_cylinder_nearest(&s->cylinder_data[i], r, t_min, f->t_max, &t, &part)) {
+            f->t_max = t;
+            f->index = i;
+            f->part = part;
+            hits++;
+            if (any)
+                break;
+        }
+    return hits;
+}
+
+/* Ordered traversal: of two children hit, the nearer is visited first and
+ * the farther pushed with its entry distance, to be skipped if a hit found
+ * meanwhile is closer. Returns the number of hits found. */
+static int rt_bvh_query(const rt_scene *s, const rt_bvh *bvh, rt_leaf_fn leaf, const rt_ray_query *q,
+                        rt_real t_min, rt_found *f, bool any, rt_shape_kind kind, rt_render_stats *stats)
+{
+    uint32_t stack[RT_BVH_MAX_DEPTH + 2];
+    rt_real entry[RT_BVH_MAX_DEPTH + 2];
+    uint64_t visited = 1, tested = 0;
+    int sp = 0, hits = 0;
+    uint32_t node = 0;
+    rt_real te;
+    if (bvh->n_nodes == 0)
+        return 0;
+    if (rt_bvh_node_hit(&bvh->nodes[0], q, t_min, f->t_max, &te)) {
+        for (;;) {
+            const rt_bvh_node *n = &bvh->nodes[node];
+            if (n->count) {
+                tested += n->count;
+                hits += leaf(s, q, n->index, n->count, t_min, f, any);
+                if (hits && any)
+                    break;
+            } else {
+                rt_real tl, tr;
+                uint32_t l = node + 1, r = n->index;
+                bool hl = rt_bvh_node_hit(&bvh->nodes[l], q, t_min, f->t_max, &tl);
+                bool hr = rt_bvh_node_hit(&bvh->nodes[r], q, t_min, f->t_max, &tr);
+                visited += 2;
+                if (hl && hr) {
+                    bool left_first = tl <= tr;
+                    stack[sp] = left_first ? r : l;
+                    entry[sp++] = left_first ? tr : tl;
+                    node = left_first ? l : r;
+                    continue;
+                }
+                if (hl || hr) {
+                    node = hl ? l : r;
+                    continue;
+                }
+            }
+            while (sp > 0 && entry[sp - 1] > f->t_max)
+                sp--;
+            if (sp == 0)
+                break;
+            node = stack[--sp];
+        }
+    }
+    if (stats) {
+        stats->nodes_visited += visited;
+        stats->tests[kind] += tested;
+        stats->hits[kind] += (uint64_t)hits;
+    }
+    return hits;
+}
+
+static int rt_plane_loop(const rt_scene *s, rt_ray r, rt_real t_min, rt_found *f, bool any,
+                         rt_render_stats *stats)
+{
+    size_t i;
+    int hits = 0;
+    rt_real t;
+    for (i = 0; i < s->n_planes; i++)
+        if (rt_plane_nearest(&s->planes[i], r, t_min, f->t_max, &t)) {
+            f->t_max = t;
+            f->index = (uint32_t)i;
+            hits++;
+            if (any) {
+                i++;
+                break;
+            }
+        }
+    if (stats) {
+        stats->tests[RT_SHAPE_PLANE] += i;
+        stats->hits[RT_SHAPE_PLANE] += (uint64_t)hits;
+    }
+    return hits;
+}
+
 bool rt_scene_intersect_counted(const rt_scene *s, rt_ray r, rt_real t_min, rt_real t_max,
                                 rt_hit *hit, rt_render_stats *stats)
 {
-    size_t i, best = 0;
-    int kind = -1, part = RT_CYLINDER_SIDE, best_part = RT_CYLINDER_SIDE;
-    uint64_t found[RT_SHAPE_KIND_COUNT] = {0, 0, 0};
-    rt_real t;
+    rt_ray_query q;
+    rt_found f;
+    rt_shape_kind kind = RT_SHAPE_KIND_COUNT;
+    uint32_t index;
     if (!s->committed)
         return false;
-    for (i = 0; i < s->n_spheres; i++)
-        if (rt_sphere_nearest(&s->spheres[i], r, t_min, t_max, &t)) {
-            t_max = t;
-            best = i;
-            kind = RT_SHAPE_SPHERE;
-            found[RT_SHAPE_SPHERE]++;
-        }
-    for (i = 0; i < s->n_cylinders; i++)
-        if (rt_cylinder_nearest(&s->cylinders[i], r, t_min, t_max, &t, &part)) {
-            t_max = t;
-            best = i;
-            best_part = part;
-            kind = RT_SHAPE_CYLINDER;
-            found[RT_SHAPE_CYLINDER]++;
-        }
-    for (i = 0; i < s->n_planes; i++)
-        if (rt_plane_nearest(&s->planes[i], r, t_min, t_max, &t)) {
-            t_max = t;
-            best = i;
-            kind = RT_SHAPE_PLANE;
-            found[RT_SHAPE_PLANE]++;
-        }
-    if (stats) {
-        stats->tests[RT_SHAPE_SPHERE] += s->n_spheres;
-        stats->tests[RT_SHAPE_CYLINDER] += s->n_cylinders;
-        stats->tests[RT_SHAPE_PLANE] += s->n_planes;
-        for (i = 0; i < RT_SHAPE_KIND_COUNT; i++)
-            stats->hits[i] += found[i];
-    }
+    rt_ray_query_init(&q, r);
+    f.t_max = t_max;
+    f.index = 0;
+    f.part = 0;
+    if (rt_bvh_query(s, &s->sphere_bvh, rt_sphere_leaf, &q, t_min, &f, false, RT_SHAPE_SPHERE, stats))
+        kind = RT_SHAPE_SPHERE;
+    if (rt_bvh_query(s, &s->cylinder_bvh, rt_cylinder_leaf, &q, t_min, &f, false, RT_SHAPE_CYLINDER, stats))
+        kind = RT_SHAPE_CYLINDER;
+    if (rt_plane_loop(s, r, t_min, &f, false, stats))
+        kind = RT_SHAPE_PLANE;
     switch (kind) {
     case RT_SHAPE_SPHERE:
-        rt_sphere_finish(&s->spheres[best], r, t_max, hit);
+        index = s->sphere_bvh.order[f.index];
+        rt_sphere_finish(&s->spheres[index], r, f.t_max, hit);
         break;
     case RT_SHAPE_CYLINDER:
-        rt_cylinder_finish(&s->cylinders[best], r, t_max, best_part, hit);
+        index = s->cylinder_bvh.order[f.index];
+        rt_cylinder_finish(&s->cylinders[index], r, f.t_max, f.part, hit);
         break;
     case RT_SHAPE_PLANE:
-        rt_plane_finish(&s->planes[best], r, t_max, hit);
+        index = f.index;
+        rt_plane_finish(&s->planes[index], r, f.t_max, hit);
         break;
     default:
         return false;
     }
-    hit->shape = (uint32_t)best;
+    hit->shape = index;
     return true;
 }
 
 bool rt_scene_occluded_counted(const rt_scene *s, rt_ray r, rt_real t_min, rt_real t_max,
                                rt_render_stats *stats)
 {
-    size_t i, tested[RT_SHAPE_KIND_COUNT] = {0, 0, 0};
-    int kind = -1, part;
-    rt_real t;
+    rt_ray_query q;
+    rt_found f;
     if (!s->committed)
         return false;
-    for (i = 0; kind < 0 && i < s->n_spheres; i++)
-        if (rt_sphere_nearest(&s->spheres[i], r, t_min, t_max, &t))
-            kind = RT_SHAPE_SPHERE;
-    tested[RT_SHAPE_SPHERE] = i;
-    for (i = 0; kind < 0 && i < s->n_cylinders; i++)
-        if (rt_cylinder_nearest(&s->cylinders[i], r, t_min, t_max, &t, &part))
-            kind = RT_SHAPE_CYLINDER;
-    tested[RT_SHAPE_CYLINDER] = i;
-    for (i = 0; kind < 0 && i < s->n_planes; i++)
-        if (rt_plane_nearest(&s->planes[i], r, t_min, t_max, &t))
-            kind = RT_SHAPE_PLANE;
-    tested[RT_SHAPE_PLANE] = i;
-    if (stats) {
-        for (i = 0; i < RT_SHAPE_KIND_COUNT; i++)
-            stats->tests[i] += tested[i];
-        if (kind >= 0)
-            stats->hits[kind]++;
-    }
-    return kind >= 0;
+    rt_ray_query_init(&q, r);
+    f.t_max = t_max;
+    f.index = 0;
+    f.part = 0;
+    return rt_bvh_query(s, &s->sphere_bvh, rt_sphere_leaf, &q, t_min, &f, true, RT_SHAPE_SPHERE, stats) ||
+           rt_bvh_query(s, &s->cylinder_bvh, rt_cylinder_leaf, &q, t_min, &f, true, RT_SHAPE_CYLINDER, stats) ||
+           rt_plane_loop(s, r, t_min, &f, true, stats);
 }
 
 bool rt_scene_intersect(const rt_scene *s, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)

@@ -4,6 +4,12 @@
 
 #include "raytrace/scene.h"
 #include "raytrace/trace.h"
+#include "bvh_internal.h"
+
+/* A sphere as the hot loop reads it. */
+typedef struct rt_sphere_packed {
+    rt_real cx, cy, cz, r2;
+} rt_sphere_packed;
 
 struct rt_scene {
     rt_allocator alloc;
@@ -21,7 +27,13 @@ struct rt_scene {
     rt_vec3 ambient, background;
     bool background_set;
     rt_render_options options;
+    rt_accel accel;
     bool committed;
+    /* built by rt_scene_commit: per bounded kind, a hierarchy (or a single
+     * leaf) and the shapes in its leaf order */
+    rt_bvh sphere_bvh, cylinder_bvh;
+    rt_sphere_packed *sphere_data;
+    rt_cylinder *cylinder_data;
 };
 
 /* rt_scene_intersect / rt_scene_occluded adding their work to *stats

@@ -17,30 +17,11 @@
  * that with RT_HIT_ERROR_ULPS epsilons, for rt_ray_spawn. */
 #include "shape_internal.h"
 
-/* Roots of |f + t d|^2 = r2 for the vectors f, d: returns 2 (ascending) or 0. */
-static int rt_quadric_roots(rt_vec3 f, rt_vec3 d, rt_real r2, rt_real t[2])
+/* Roots for a direction d of any length. */
+static int rt_quadric_roots_any(rt_vec3 f, rt_vec3 d, rt_real r2, rt_real t[2])
 {
     rt_real a = rt_vec3_dot(d, d);
-    rt_real b = -rt_vec3_dot(f, d);
-    rt_vec3 l = rt_vec3_add_scaled(f, d, b / a);
-    rt_real disc = r2 - rt_vec3_dot(l, l);
-    rt_real c, q;
-    if (!(disc >= 0) || !(a > 0))
-        return 0;
-    c = rt_vec3_dot(f, f) - r2;
-    q = b + rt_rcopysign(rt_rsqrt(a * disc), b);
-    if (q == 0) { /* b = 0 and disc = 0: touching at t = 0 */
-        t[0] = t[1] = 0;
-        return 2;
-    }
-    t[0] = c / q;
-    t[1] = q / a;
-    if (t[0] > t[1]) {
-        rt_real tmp = t[0];
-        t[0] = t[1];
-        t[1] = tmp;
-    }
-    return 2;
+    return rt_quadric_roots(f, d, a, 1 / a, r2, t);
 }
 
 static rt_real rt_hit_error(rt_real magnitude)
@@ -65,23 +46,13 @@ static void rt_hit_set(rt_hit *hit, rt_real t, rt_vec3 point, rt_vec3 normal, rt
 
 int rt_sphere_roots(const rt_sphere *s, rt_ray r, rt_real t[2])
 {
-    return rt_quadric_roots(rt_vec3_sub(r.origin, s->center), r.direction, s->radius * s->radius, t);
+    return rt_quadric_roots_any(rt_vec3_sub(r.origin, s->center), r.direction, s->radius * s->radius, t);
 }
 
 bool rt_sphere_nearest(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, rt_real *t)
 {
     rt_real root[2];
-    if (!rt_sphere_roots(s, r, root))
-        return false;
-    if (root[0] > t_min && root[0] < t_max) {
-        *t = root[0];
-        return true;
-    }
-    if (root[1] > t_min && root[1] < t_max) {
-        *t = root[1];
-        return true;
-    }
-    return false;
+    return rt_roots_nearest(rt_sphere_roots(s, r, root), root, t_min, t_max, t);
 }
 
 void rt_sphere_finish(const rt_sphere *s, rt_ray r, rt_real t, rt_hit *hit)
@@ -147,7 +118,7 @@ int rt_cylinder_roots(const rt_cylinder *c, rt_ray r, rt_real t[2])
 {
     rt_vec3 f = rt_across(rt_vec3_sub(r.origin, c->base), c->axis);
     rt_vec3 d = rt_across(r.direction, c->axis);
-    return rt_quadric_roots(f, d, c->radius * c->radius, t);
+    return rt_quadric_roots_any(f, d, c->radius * c->radius, t);
 }
 
 bool rt_cylinder_nearest(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real t_max, rt_real *t,
@@ -162,7 +133,7 @@ bool rt_cylinder_nearest(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real 
     rt_real slack = 8 * RT_REAL_EPSILON * (c->height + rt_rfabs(fa));
     rt_real root[2], best = t_max;
     int i, found = 0;
-    if (rt_quadric_roots(fp, dp, r2, root)) {
+    if (rt_quadric_roots_any(fp, dp, r2, root)) {
         for (i = 0; i < 2; i++) {
             rt_real h = fa + root[i] * da;
             if (root[i] > t_min && root[i] < best && h >= -slack && h <= c->height + slack) {

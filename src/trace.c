@@ -1,6 +1,7 @@
 /* The recursive trace and the render loop (the shading model is documented in
  * trace.h and README.md). */
 #include <string.h>
+#include "alloc_internal.h"
 #include "scene_internal.h"
 
 typedef struct rt_tracer {
@@ -19,7 +20,10 @@ void rt_render_options_default(rt_render_options *o)
     o->fresnel = RT_FRESNEL_SCHLICK;
     o->encoding = RT_ENCODING_SRGB;
     o->seed = 0;
-    o->cutoff = 0;
+    o->cutoff = RT_DEFAULT_CUTOFF;
+    o->aa = RT_AA_STRATIFIED;
+    o->aa_threshold = (rt_real)0.1;
+    o->aa_depth = 2;
     o->camera = NULL;
     o->progress = NULL;
     o->progress_ud = NULL;
@@ -31,7 +35,9 @@ rt_status rt_render_options_check(const rt_render_options *o)
         o->max_depth > RT_MAX_DEPTH_LIMIT ||
         (o->fresnel != RT_FRESNEL_SCHLICK && o->fresnel != RT_FRESNEL_EXACT) ||
         (o->encoding != RT_ENCODING_SRGB && o->encoding != RT_ENCODING_LINEAR) ||
-        !rt_real_is_finite(o->cutoff) || o->cutoff < 0 || o->cutoff > 1)
+        !rt_real_is_finite(o->cutoff) || o->cutoff < 0 || o->cutoff > 1 ||
+        (o->aa != RT_AA_STRATIFIED && o->aa != RT_AA_ADAPTIVE) || !rt_real_is_finite(o->aa_threshold) ||
+        o->aa_threshold < 0 || o->aa_depth < 0 || o->aa_depth > RT_MAX_AA_DEPTH)
         return RT_ERR_INVALID_ARGUMENT;
     if (o->width > RT_IMAGE_MAX_SIDE || o->height > RT_IMAGE_MAX_SIDE ||
         (long)o->width * (long)o->height > RT_IMAGE_MAX_PIXELS)
@@ -41,29 +47,54 @@ rt_status rt_render_options_check(const rt_render_options *o)
 
 static rt_vec3 rt_trace_ray(const rt_tracer *tr, rt_ray r, int depth, rt_real weight);
 
-/* ka La + the lights that see the point: the seed's rough material. */
+static bool rt_vec3_is_zero(rt_vec3 v)
+{
+    return v.x == 0 && v.y == 0 && v.z == 0;
+}
+
+/* ka La + the lights that see the point: the seed's rough material. Work
+ * that cannot change the result is skipped and counted: shadow rays towards
+ * lights behind the surface or delivering nothing, every light for a
+ * material with kd = ks = 0, and the specular power when ks = 0. */
 static rt_vec3 rt_shade_rough(const rt_tracer *tr, const rt_material *m, const rt_hit *hit,
                               rt_vec3 n, rt_vec3 d)
 {
     const rt_scene *s = tr->scene;
+    rt_render_stats *stats = tr->stats;
     rt_vec3 c = rt_vec3_mul(m->ka, s->ambient);
+    bool specular = !rt_vec3_is_zero(m->ks);
     size_t i;
+    if (!specular && rt_vec3_is_zero(m->kd)) {
+        if (stats)
+            stats->shadow_skipped_material += s->n_lights;
+        return c;
+    }
     for (i = 0; i < s->n_lights; i++) {
-        rt_vec3 l, le, h;
+        rt_vec3 l, le, h, spec;
         rt_real dist, ndl, nh;
-        if (!rt_light_sample(&s->lights[i], hit->point, &l, &dist, &le))
+        if (!rt_light_sample(&s->lights[i], hit->point, &l, &dist, &le) || rt_vec3_is_zero(le)) {
+            if (stats)
+                stats->shadow_skipped_dark++;
             continue;
+        }
         ndl = rt_vec3_dot(n, l);
-        if (!(ndl > 0))
+        if (!(ndl > 0)) {
+            if (stats)
+                stats->shadow_skipped_facing++;
             continue;
-        if (tr->stats)
-            tr->stats->shadow_rays++;
-        if (rt_scene_occluded_counted(s, rt_ray_spawn(hit, l), 0, dist, tr->stats))
+        }
+        if (stats)
+            stats->shadow_rays++;
+        if (rt_scene_occluded_counted(s, rt_ray_spawn(hit, l), 0, dist, stats))
             continue;
-        h = rt_vec3_normalize(rt_vec3_sub(l, d));
-        nh = rt_vec3_dot(n, h);
-        nh = nh > 0 ? rt_rpow(nh, m->shininess) : 0;
-        c = rt_vec3_add(c, rt_vec3_mul(le, rt_vec3_add(rt_vec3_scale(m->kd, ndl), rt_vec3_scale(m->ks, nh))));
+        spec = rt_vec3_splat(0);
+        if (specular) {
+            h = rt_vec3_normalize(rt_vec3_sub(l, d));
+            nh = rt_vec3_dot(n, h);
+            if (nh > 0)
+                spec = rt_vec3_scale(m->ks, rt_rpow(nh, m->shininess));
+        }
+        c = rt_vec3_add(c, rt_vec3_mul(le, rt_vec3_add(rt_vec3_scale(m->kd, ndl), spec)));
     }
     return c;
 }
@@ -214,13 +245,147 @@ static float rt_to_float(rt_real v)
     return v < (rt_real)FLT_MAX ? (float)v : FLT_MAX;
 }
 
+/* What one render needs besides the tracer. */
+typedef struct rt_renderer {
+    rt_tracer tr;
+    const rt_camera *cam;
+    int width, height;
+} rt_renderer;
+
+/* Radiance of the primary ray through image position (px, py). */
+static rt_vec3 rt_render_sample(const rt_renderer *rr, rt_real px, rt_real py)
+{
+    if (rr->tr.stats)
+        rr->tr.stats->primary_rays++;
+    return rt_trace_ray(&rr->tr, rt_camera_ray(rr->cam, px, py, rr->width, rr->height), 0, 1);
+}
+
+static void rt_pixel_store(float *px, rt_vec3 c)
+{
+    px[0] = rt_to_float(c.x);
+    px[1] = rt_to_float(c.y);
+    px[2] = rt_to_float(c.z);
+}
+
+static void rt_render_row_stratified(const rt_renderer *rr, rt_image *out, int y)
+{
+    const rt_render_options *o = rr->tr.opts;
+    int x, k;
+    for (x = 0; x < rr->width; x++) {
+        uint32_t pixel = (uint32_t)y * (uint32_t)rr->width + (uint32_t)x;
+        rt_vec3 sum = rt_vec3_splat(0);
+        for (k = 0; k < o->spp; k++) {
+            rt_real ox, oy;
+            rt_sample_offset(k, o->spp, pixel, o->seed, &ox, &oy);
+            sum = rt_vec3_add(sum, rt_render_sample(rr, (rt_real)x + ox, (rt_real)y + oy));
+        }
+        rt_pixel_store(rt_image_at(out, x, y), rt_vec3_scale(sum, 1 / (rt_real)o->spp));
+    }
+}
+
+static rt_real rt_clamp01(rt_real v)
+{
+    return v > 1 ? 1 : v > 0 ? v : 0;
+}
+
+/* True if two corner colours differ by more than the threshold in a channel
+ * once clamped to the displayable range. */
+static bool rt_corners_differ(rt_vec3 a, rt_vec3 b, rt_real threshold)
+{
+    return rt_rfabs(rt_clamp01(a.x) - rt_clamp01(b.x)) > threshold ||
+           rt_rfabs(rt_clamp01(a.y) - rt_clamp01(b.y)) > threshold ||
+           rt_rfabs(rt_clamp01(a.z) - rt_clamp01(b.z)) > threshold;
+}
+
+/* The average over the square [x, x+size] x [y, y+size] with corner colours
+ * c[0..3] (top-left, top-right, bottom-left, bottom-right): the mean of the
+ * corners if they agree or `levels` is exhausted, else the mean of its four
+ * quarters, which share the five new samples between them. */
+static rt_vec3 rt_adaptive_square(const rt_renderer *rr, rt_real x, rt_real y, rt_real size,
+                                  const rt_vec3 c[4], int levels)
+{
+    rt_real t = rr->tr.opts->aa_threshold, h = size / 2;
+    rt_vec3 top, left, mid, right, bottom, q[4], sum;
+    int i;
+    bool differ = false;
+    for (i = 1; i < 4; i++)
+        differ = differ || rt_corners_differ(c[0], c[i], t);
+    differ = differ || rt_corners_differ(c[1], c[2], t) || rt_corners_differ(c[1], c[3], t) ||
+             rt_corners_differ(c[2], c[3], t);
+    if (!differ || levels == 0)
+        return rt_vec3_scale(rt_vec3_add(rt_vec3_add(c[0], c[1]), rt_vec3_add(c[2], c[3])), (rt_real)0.25);
+    top = rt_render_sample(rr, x + h, y);
+    left = rt_render_sample(rr, x, y + h);
+    mid = rt_render_sample(rr, x + h, y + h);
+    right = rt_render_sample(rr, x + size, y + h);
+    bottom = rt_render_sample(rr, x + h, y + size);
+    q[0] = c[0], q[1] = top, q[2] = left, q[3] = mid;
+    sum = rt_adaptive_square(rr, x, y, h, q, levels - 1);
+    q[0] = top, q[1] = c[1], q[2] = mid, q[3] = right;
+    sum = rt_vec3_add(sum, rt_adaptive_square(rr, x + h, y, h, q, levels - 1));
+    q[0] = left, q[1] = mid, q[2] = c[2], q[3] = bottom;
+    sum = rt_vec3_add(sum, rt_adaptive_square(rr, x, y + h, h, q, levels - 1));
+    q[0] = mid, q[1] = right, q[2] = bottom, q[3] = c[3];
+    sum = rt_vec3_add(sum, rt_adaptive_square(rr, x + h, y + h, h, q, levels - 1));
+    return rt_vec3_scale(sum, (rt_real)0.25);
+}
+
+/* Samples the corner row at height y (width + 1 corners). */
+static void rt_corner_row(const rt_renderer *rr, rt_vec3 *row, int y)
+{
+    int x;
+    for (x = 0; x <= rr->width; x++)
+        row[x] = rt_render_sample(rr, (rt_real)x, (rt_real)y);
+}
+
+/* Adaptive sampling keeps two rows of pixel corners, so every corner is
+ * traced once and shared by the (up to) four pixels that meet there. */
+static rt_status rt_render_adaptive(const rt_renderer *rr, const rt_scene *scene, rt_image *out)
+{
+    const rt_render_options *o = rr->tr.opts;
+    size_t row_bytes = (size_t)(rr->width + 1) * sizeof(rt_vec3);
+    rt_vec3 *rows = rt_mem_alloc(&scene->alloc, 2 * row_bytes), *above, *below, *swap;
+    int x, y;
+    if (!rows)
+        return RT_ERR_NO_MEMORY;
+    above = rows;
+    below = rows + rr->width + 1;
+    rt_corner_row(rr, above, 0);
+    for (y = 0; y < rr->height; y++) {
+        rt_corner_row(rr, below, y + 1);
+        for (x = 0; x < rr->width; x++) {
+            rt_vec3 c[4];
+            c[0] = above[x], c[1] = above[x + 1], c[2] = below[x], c[3] = below[x + 1];
+            rt_pixel_store(rt_image_at(out, x, y),
+                           rt_adaptive_square(rr, (rt_real)x, (rt_real)y, 1, c, o->aa_depth));
+        }
+        swap = above, above = below, below = swap;
+        if (o->progress && o->progress(o->progress_ud, y + 1, rr->height)) {
+            rt_mem_free(&scene->alloc, rows, 2 * row_bytes);
+            return RT_ERR_CANCELLED;
+        }
+    }
+    rt_mem_free(&scene->alloc, rows, 2 * row_bytes);
+    return RT_OK;
+}
+
+static rt_status rt_render_stratified(const rt_renderer *rr, rt_image *out)
+{
+    const rt_render_options *o = rr->tr.opts;
+    int y;
+    for (y = 0; y < rr->height; y++) {
+        rt_render_row_stratified(rr, out, y);
+        if (o->progress && o->progress(o->progress_ud, y + 1, rr->height))
+            return RT_ERR_CANCELLED;
+    }
+    return RT_OK;
+}
+
 rt_status rt_render(const rt_scene *scene, const rt_render_options *opts, rt_image *out,
                     rt_render_stats *stats)
 {
-    rt_tracer tr;
-    const rt_camera *cam;
+    rt_renderer rr;
     rt_status st;
-    int x, y, k;
     memset(out, 0, sizeof *out);
     if (!opts)
         opts = &scene->options;
@@ -230,35 +395,16 @@ rt_status rt_render(const rt_scene *scene, const rt_render_options *opts, rt_ima
         return st;
     if (!scene->committed)
         return RT_ERR_NOT_COMMITTED;
-    cam = opts->camera ? opts->camera : &scene->camera;
     if ((st = rt_image_create(out, opts->width, opts->height, &scene->alloc)) != RT_OK)
         return st;
-    tr.scene = scene;
-    tr.opts = opts;
-    tr.stats = stats;
-    for (y = 0; y < opts->height; y++) {
-        for (x = 0; x < opts->width; x++) {
-            uint32_t pixel = (uint32_t)y * (uint32_t)opts->width + (uint32_t)x;
-            rt_vec3 sum = rt_vec3_splat(0);
-            float *px = rt_image_at(out, x, y);
-            for (k = 0; k < opts->spp; k++) {
-                rt_real ox, oy;
-                rt_sample_offset(k, opts->spp, pixel, opts->seed, &ox, &oy);
-                sum = rt_vec3_add(sum, rt_trace_ray(&tr, rt_camera_ray(cam, (rt_real)x + ox, (rt_real)y + oy,
-                                                                       opts->width, opts->height),
-                                                    0, 1));
-            }
-            if (stats)
-                stats->primary_rays += (uint64_t)opts->spp;
-            sum = rt_vec3_scale(sum, 1 / (rt_real)opts->spp);
-            px[0] = rt_to_float(sum.x);
-            px[1] = rt_to_float(sum.y);
-            px[2] = rt_to_float(sum.z);
-        }
-        if (opts->progress && opts->progress(opts->progress_ud, y + 1, opts->height)) {
-            rt_image_free(out);
-            return RT_ERR_CANCELLED;
-        }
-    }
-    return RT_OK;
+    rr.tr.scene = scene;
+    rr.tr.opts = opts;
+    rr.tr.stats = stats;
+    rr.cam = opts->camera ? opts->camera : &scene->camera;
+    rr.width = opts->width;
+    rr.height = opts->height;
+    st = opts->aa == RT_AA_ADAPTIVE ? rt_render_adaptive(&rr, scene, out) : rt_render_stratified(&rr, out);
+    if (st != RT_OK)
+        rt_image_free(out);
+    return st;
 }

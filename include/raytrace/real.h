@@ -25,7 +25,6 @@ typedef float rt_real;
 #define rt_rtan(x) tanf(x)
 #define rt_rfloor(x) floorf(x)
 #define rt_rcopysign(x, y) copysignf(x, y)
-#define rt_rnextafter(x, y) nextafterf(x, y)
 #else
 typedef double rt_real;
 #define RT_REAL_EPSILON DBL_EPSILON
@@ -40,7 +39,6 @@ typedef double rt_real;
 #define rt_rtan(x) tan(x)
 #define rt_rfloor(x) floor(x)
 #define rt_rcopysign(x, y) copysign(x, y)
-#define rt_rnextafter(x, y) nextafter(x, y)
 #endif
 
 #define RT_PI ((rt_real)3.14159265358979323846)

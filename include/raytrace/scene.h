@@ -19,6 +19,18 @@
 typedef struct rt_scene rt_scene;
 struct rt_render_options;
 
+/* How rt_scene_commit organises the bounded shapes (spheres, cylinders) of
+ * each kind: a bounding volume hierarchy, or one box around a plain loop.
+ * AUTO uses the hierarchy for a kind with at least RT_ACCEL_BVH_MIN shapes
+ * (the break-even point measured by `make bench`). Planes are always a loop. */
+typedef enum rt_accel {
+    RT_ACCEL_AUTO,
+    RT_ACCEL_FLAT,
+    RT_ACCEL_BVH
+} rt_accel;
+
+#define RT_ACCEL_BVH_MIN 32
+
 /* Creates an empty scene: ambient and background black, the default render
  * options, and a camera at (0, 0, 1) looking at the origin with up (0, 1, 0)
  * and a 45 degree field of view. alloc may be NULL (realloc/free); the scene
@@ -69,7 +81,10 @@ const rt_plane *rt_scene_planes(const rt_scene *scene, size_t *count);
 const rt_cylinder *rt_scene_cylinders(const rt_scene *scene, size_t *count);
 const rt_light *rt_scene_lights(const rt_scene *scene, size_t *count);
 
-/* Prepares the scene for tracing. RT_ERR_NO_MEMORY leaves it uncommitted
+/* Chooses the organisation the next commit builds (default RT_ACCEL_AUTO). */
+void rt_scene_set_accel(rt_scene *scene, rt_accel accel);
+
+/* Prepares the scene for tracing: builds the per-kind structures. RT_ERR_NO_MEMORY leaves it uncommitted
  * and otherwise intact. */
 rt_status rt_scene_commit(rt_scene *scene);
 

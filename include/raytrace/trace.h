@@ -29,7 +29,18 @@ typedef enum rt_fresnel_mode {
 /* Called after each finished row; a non-zero return cancels the render. */
 typedef int (*rt_progress_fn)(void *ud, int rows_done, int rows_total);
 
+/* How pixels are sampled. */
+typedef enum rt_aa_mode {
+    RT_AA_STRATIFIED, /* spp samples per pixel, jittered in strata */
+    RT_AA_ADAPTIVE    /* pixel corners, shared between neighbours, and
+                         subdivision where they differ (POV-Ray's method 2) */
+} rt_aa_mode;
+
+/* The default weight cutoff (see rt_render_options.cutoff and README). */
+#define RT_DEFAULT_CUTOFF 0
+
 #define RT_MAX_DEPTH_LIMIT 64
+#define RT_MAX_AA_DEPTH 8
 #define RT_MAX_SPP 65536
 
 typedef struct rt_render_options {
@@ -42,7 +53,14 @@ typedef struct rt_render_options {
                                 writers, not by rt_render; default sRGB */
     uint32_t seed;           /* of the per-pixel sample sequence; default 0 */
     rt_real cutoff;          /* ray weight below which a secondary ray is not
-                                traced; 0 traces every branch; default 0 */
+                                traced; 0 traces every branch; default
+                                RT_DEFAULT_CUTOFF */
+    rt_aa_mode aa;           /* default RT_AA_STRATIFIED */
+    rt_real aa_threshold;    /* adaptive: subdivide a square whose corners
+                                differ by more than this in a channel, after
+                                clamping to [0, 1]; default 0.1 */
+    int aa_depth;            /* adaptive: at most this many halvings of a
+                                pixel, 0 .. RT_MAX_AA_DEPTH; default 2 */
     const rt_camera *camera; /* NULL: the scene's camera */
     rt_progress_fn progress; /* may be NULL */
     void *progress_ud;
@@ -53,7 +71,11 @@ typedef struct rt_render_stats {
     uint64_t primary_rays, shadow_rays, reflected_rays, refracted_rays;
     uint64_t tests[RT_SHAPE_KIND_COUNT]; /* ray-shape tests, per kind */
     uint64_t hits[RT_SHAPE_KIND_COUNT];  /* tests that found a hit in range */
-    uint64_t cutoff_branches;            /* secondary rays not traced */
+    uint64_t nodes_visited;              /* bounding boxes tested */
+    uint64_t shadow_skipped_facing;      /* not cast: light behind the surface (n.l <= 0) */
+    uint64_t shadow_skipped_dark;        /* not cast: the light delivers no radiance */
+    uint64_t shadow_skipped_material;    /* not cast: the material has kd = ks = 0 */
+    uint64_t cutoff_branches;            /* secondary rays not traced: weight < cutoff */
     int deepest;                         /* deepest recursion level traced */
 } rt_render_stats;
 

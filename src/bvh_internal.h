@@ -1,0 +1,70 @@
+/* A bounding volume hierarchy over the boxes of one kind of shape, and the
+ * per-ray data its traversal needs. Built by rt_scene_commit (bvh.c). */
+#ifndef RT_BVH_INTERNAL_H
+#define RT_BVH_INTERNAL_H
+
+#include "raytrace/alloc.h"
+#include "raytrace/ray.h"
+#include "raytrace/status.h"
+
+/* Nodes are stored depth first: an inner node's left child follows it and
+ * `index` names its right child; a leaf holds `count` > 0 primitives from
+ * `index` on in the hierarchy's primitive order. */
+typedef struct rt_bvh_node {
+    rt_real lo[3], hi[3];
+    uint32_t index;
+    uint32_t count;
+} rt_bvh_node;
+
+typedef struct rt_bvh {
+    rt_bvh_node *nodes;
+    size_t n_nodes, cap_nodes;
+    uint32_t *order; /* primitive at each leaf position */
+    size_t n_prims;
+    int depth;       /* of the deepest leaf */
+} rt_bvh;
+
+typedef struct rt_box {
+    rt_vec3 lo, hi;
+} rt_box;
+
+/* Deepest tree the builder makes: traversal stacks hold this many nodes. */
+#define RT_BVH_MAX_DEPTH 64
+
+/* Builds the hierarchy over n boxes (n >= 1) with binned SAH, or, with
+ * single_leaf, one leaf holding them all in their given order. */
+rt_status rt_bvh_build(rt_bvh *bvh, const rt_allocator *a, const rt_box *boxes, size_t n,
+                       bool single_leaf);
+void rt_bvh_free(rt_bvh *bvh, const rt_allocator *a);
+
+/* A ray prepared for box tests. */
+typedef struct rt_ray_query {
+    rt_vec3 o, d;
+    rt_real a, inv_a;   /* d.d and its inverse */
+    rt_real inv[3];     /* 1 / d per axis (may be infinite) */
+    int neg[3];         /* 1 where d is negative: the slab is entered at hi */
+} rt_ray_query;
+
+void rt_ray_query_init(rt_ray_query *q, rt_ray r);
+
+/* Entry distance of the ray into the node's box if it meets the box within
+ * (t_min, t_max); conservative under rounding. */
+static inline bool rt_bvh_node_hit(const rt_bvh_node *n, const rt_ray_query *q, rt_real t_min,
+                                   rt_real t_max, rt_real *t_entry)
+{
+    static const rt_real widen = 1 + 4 * RT_REAL_EPSILON;
+    const rt_real *o = &q->o.x;
+    rt_real t_near = t_min, t_far = t_max;
+    int i;
+    for (i = 0; i < 3; i++) {
+        rt_real t0 = ((q->neg[i] ? n->hi[i] : n->lo[i]) - o[i]) * q->inv[i];
+        rt_real t1 = ((q->neg[i] ? n->lo[i] : n->hi[i]) - o[i]) * q->inv[i] * widen;
+        /* written so a NaN (0 * inf on a slab plane) leaves the interval alone */
+        t_near = t0 > t_near ? t0 : t_near;
+        t_far = t1 < t_far ? t1 : t_far;
+    }
+    *t_entry = t_near;
+    return t_near <= t_far;
+}
+
+#endif

@@ -1,0 +1,147 @@
+/* The acceleration structures built by rt_scene_commit: a hierarchy and the
+ * flat loop must find exactly the same hits, for any distribution of shapes. */
+#include <stdint.h>
+#include <stdlib.h>
+#include "check.h"
+#include "raytrace.h"
+
+static uint32_t rng_state;
+
+static double rng01(void) /* xorshift32, [0, 1) */
+{
+    rng_state ^= rng_state << 13;
+    rng_state ^= rng_state >> 17;
+    rng_state ^= rng_state << 5;
+    return (double)(rng_state >> 8) / 16777216.0;
+}
+
+static rt_vec3 rng_vec(double lo, double hi)
+{
+    double x = lo + (hi - lo) * rng01(), y = lo + (hi - lo) * rng01(), z = lo + (hi - lo) * rng01();
+    return rt_vec3_make((rt_real)x, (rt_real)y, (rt_real)z);
+}
+
+/* layout 0: a uniform cloud; 1: all on one line; 2: all at one centre;
+ * 3: clustered at two far-apart spots */
+static rt_scene *make_scene(uint32_t seed, int n_spheres, int n_cylinders, int layout, rt_accel accel)
+{
+    rt_scene *s;
+    rt_material m = rt_material_rough(rt_vec3_splat((rt_real)0.5), rt_vec3_splat(0), 1);
+    uint32_t id;
+    int i;
+    rng_state = seed;
+    if (rt_scene_create(&s, NULL) != RT_OK)
+        return NULL;
+    rt_scene_add_material(s, &m, &id);
+    for (i = 0; i < n_spheres; i++) {
+        rt_sphere sp;
+        sp.center = layout == 0 ? rng_vec(-10, 10)
+                  : layout == 1 ? rt_vec3_make((rt_real)(i * 0.5), 0, 0)
+                  : layout == 2 ? rt_vec3_splat(1)
+                                : rt_vec3_add(rng_vec(-1, 1), rt_vec3_splat((rt_real)(i % 2 ? 1000 : -1000)));
+        sp.radius = (rt_real)(0.05 + 0.5 * rng01());
+        sp.material = id;
+        CHECK(rt_scene_add_sphere(s, sp) == RT_OK);
+    }
+    for (i = 0; i < n_cylinders; i++) {
+        rt_cylinder c;
+        c.base = rng_vec(-10, 10);
+        c.axis = rng_vec(-1, 1);
+        if (rt_vec3_length(c.axis) < (rt_real)0.1)
+            c.axis = rt_vec3_make(0, 1, 0);
+        c.radius = (rt_real)(0.05 + 0.3 * rng01());
+        c.height = (rt_real)(0.1 + 2 * rng01());
+        c.material = id;
+        CHECK(rt_scene_add_cylinder(s, c) == RT_OK);
+    }
+    rt_scene_set_accel(s, accel);
+    CHECK(rt_scene_commit(s) == RT_OK);
+    return s;
+}
+
+/* A point near a random shape of the scene (or in the cloud's box). */
+static rt_vec3 random_target(const rt_scene *s)
+{
+    size_t ns, nc;
+    const rt_sphere *sp = rt_scene_spheres(s, &ns);
+    const rt_cylinder *cy = rt_scene_cylinders(s, &nc);
+    size_t k = (size_t)(rng01() * (double)(ns + nc));
+    if (k < ns)
+        return rt_vec3_add(sp[k].center, rng_vec(-sp[k].radius, sp[k].radius));
+    if (k < ns + nc)
+        return rt_vec3_add(cy[k - ns].base, rng_vec(-cy[k - ns].height, cy[k - ns].height));
+    return rng_vec(-10, 10);
+}
+
+/* Fires rays from random origins around the cloud at points near its shapes. */
+static void compare_paths(uint32_t seed, int n_spheres, int n_cylinders, int layout, int rays)
+{
+    rt_scene *flat = make_scene(seed, n_spheres, n_cylinders, layout, RT_ACCEL_FLAT);
+    rt_scene *bvh = make_scene(seed, n_spheres, n_cylinders, layout, RT_ACCEL_BVH);
+    int i, mismatches = 0, hits = 0;
+    if (!flat || !bvh)
+        return;
+    rng_state = seed * 7 + 1;
+    for (i = 0; i < rays; i++) {
+        rt_vec3 target = random_target(flat), o = rt_vec3_add(target, rng_vec(-30, 30));
+        rt_ray r = rt_ray_make(o, rt_vec3_normalize(rt_vec3_sub(target, o)));
+        rt_hit a, b;
+        bool ha = rt_scene_intersect(flat, r, 0, RT_INFINITY, &a);
+        bool hb = rt_scene_intersect(bvh, r, 0, RT_INFINITY, &b);
+        rt_real limit = (rt_real)(20 * rng01());
+        if (ha != hb || (ha && (a.t != b.t || a.kind != b.kind || a.shape != b.shape)))
+            mismatches++;
+        if (rt_scene_occluded(flat, r, 0, limit) != rt_scene_occluded(bvh, r, 0, limit))
+            mismatches++;
+        hits += ha;
+    }
+    if (mismatches)
+        printf("  seed %u layout %d: %d mismatches in %d rays\n", (unsigned)seed, layout, mismatches, rays);
+    CHECK(mismatches == 0);
+    CHECK(hits > 0);
+    rt_scene_destroy(flat);
+    rt_scene_destroy(bvh);
+}
+
+static void test_bvh_and_flat_loop_find_identical_hits_in_a_cloud(void)
+{
+    compare_paths(12345, 500, 0, 0, 20000);
+    compare_paths(777, 0, 300, 0, 20000);
+    compare_paths(4242, 200, 200, 0, 20000);
+}
+
+static void test_bvh_and_flat_loop_agree_on_degenerate_layouts(void)
+{
+    compare_paths(1, 2000, 0, 1, 5000); /* a line: deep splits */
+    compare_paths(2, 300, 0, 2, 5000);  /* one centre: no split possible */
+    compare_paths(3, 400, 0, 3, 5000);  /* two far clusters */
+    compare_paths(4, 1, 1, 0, 5000);    /* a single shape of each kind */
+}
+
+static void test_bvh_visits_fewer_boxes_than_shapes_per_ray(void)
+{
+    rt_scene *s = make_scene(99, 10000, 0, 0, RT_ACCEL_AUTO);
+    rt_render_options o;
+    rt_camera cam;
+    rt_image img;
+    rt_render_stats st;
+    rt_render_options_default(&o);
+    o.width = 32;
+    o.height = 24;
+    rt_camera_set(&cam, rt_vec3_make(0, 0, 30), rt_vec3_splat(0), rt_vec3_make(0, 1, 0), 40);
+    o.camera = &cam;
+    CHECK(rt_render(s, &o, &img, &st) == RT_OK);
+    /* a flat loop would test all 10000 spheres for every camera ray */
+    CHECK(st.tests[RT_SHAPE_SPHERE] < st.primary_rays * 200);
+    CHECK(st.nodes_visited > 0);
+    rt_image_free(&img);
+    rt_scene_destroy(s);
+}
+
+int main(void)
+{
+    RUN(test_bvh_and_flat_loop_find_identical_hits_in_a_cloud);
+    RUN(test_bvh_and_flat_loop_agree_on_degenerate_layouts);
+    RUN(test_bvh_visits_fewer_boxes_than_shapes_per_ray);
+    return check_summary("test_accel");
+}
