@@ -3,6 +3,8 @@
 #   make test            build and run every test (output ends "N passed, M failed")
 #   make examples        build the example programs
 #   make install         PREFIX=/usr/local DESTDIR=
+#   make bench           run time against error: tables, CSV and SVG (tests/bench.c)
+#   make stress          numerical stability, full size (tests/stress.c)
 #   make clean
 # Variables: CC, BUILD (output directory, default build), REAL=double|float,
 #            OPT (optimisation flags, default -O2), SAN=1 (sanitizers).
@@ -58,7 +60,7 @@ EXAMPLE_SRCS = $(wildcard examples/*.c)
 EXAMPLES = $(EXAMPLE_SRCS:examples/%.c=$(BUILD)/examples/%)
 CLI_SRCS = $(wildcard cli/*.c)
 
-.PHONY: all lib cli test examples install clean
+.PHONY: all lib cli test examples install clean bench stress tools
 all: $(LIB) $(CLI)
 lib: $(LIB)
 cli: $(CLI)
@@ -90,10 +92,28 @@ $(BUILD)/examples/%: examples/%.c $(LIB) $(HDRS)
 
 examples: $(EXAMPLES)
 
-# Each test program prints "N passed, M failed"; tests/run.sh adds them up and
+# Programs that are not unit tests: the benchmark and the stress test.
+$(BUILD)/tools/%: tests/%.c tests/check.h $(LIB) $(HDRS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) -o $@ $< $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
+
+tools: $(BUILD)/tools/stress $(BUILD)/tools/bench
+
+# Both precisions: the float library is built beside the double one.
+stress: $(BUILD)/tools/stress
+	$(MAKE) --no-print-directory REAL=float BUILD=$(BUILD)/float $(BUILD)/float/tools/stress
+	$(RUN) $(BUILD)/tools/stress --full
+	$(RUN) $(BUILD)/float/tools/stress --full
+
+bench: $(BUILD)/tools/bench $(CLI)
+	$(MAKE) --no-print-directory REAL=float BUILD=$(BUILD)/float $(BUILD)/float/tools/bench
+	BUILD="$(BUILD)" sh tests/bench.sh
+
+# Each test program (and the end-to-end script tests/test_cli.sh) prints
+# "N passed, M failed"; tests/run.sh adds them up and
 # fails if any program failed or crashed.
-test: $(TESTS) $(EXAMPLES) $(CLI)
-	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS)
+test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress
+	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS) $(BUILD)/tools/stress tests/test_cli.sh
 
 REAL_PC_CFLAGS = $(REAL_CFLAGS)
 install: all

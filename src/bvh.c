@@ -217,6 +217,21 @@ static void rt_bvh_build_node(rt_bvh_builder *b, size_t node, size_t begin, size
     rt_bvh_build_node(b, bvh->nodes[node].index, split, end, depth + 1);
 }
 
+/* The guard sphere: centred on the union box, through its corners, widened
+ * by a few ulps of its size and position. */
+static void rt_bvh_set_guard(rt_bvh *bvh, const rt_box *boxes, size_t n)
+{
+    rt_box u = rt_box_empty();
+    rt_real r;
+    size_t i;
+    for (i = 0; i < n; i++)
+        u = rt_box_union(u, boxes[i]);
+    bvh->guard_center = rt_vec3_scale(rt_vec3_add(u.lo, u.hi), (rt_real)0.5);
+    r = rt_vec3_length(rt_vec3_sub(u.hi, u.lo)) / 2;
+    r = r * (1 + 16 * RT_REAL_EPSILON) + 16 * RT_REAL_EPSILON * rt_vec3_max_abs(bvh->guard_center);
+    bvh->guard_r2 = r * r;
+}
+
 rt_status rt_bvh_build(rt_bvh *bvh, const rt_allocator *a, const rt_box *boxes, size_t n,
                        bool single_leaf)
 {
@@ -242,6 +257,7 @@ rt_status rt_bvh_build(rt_bvh *bvh, const rt_allocator *a, const rt_box *boxes, 
         b.centroids[i] = rt_vec3_scale(rt_vec3_add(boxes[i].lo, boxes[i].hi), (rt_real)0.5);
     }
     bvh->n_nodes = 1;
+    rt_bvh_set_guard(bvh, boxes, n);
     if (single_leaf)
         rt_bvh_build_leaf(&b, 0, 0, n);
     else
@@ -259,14 +275,20 @@ void rt_bvh_free(rt_bvh *bvh, const rt_allocator *a)
 
 void rt_ray_query_init(rt_ray_query *q, rt_ray r)
 {
-    const rt_real *d = &r.direction.x;
-    int i;
     q->o = r.origin;
     q->d = r.direction;
     q->a = rt_vec3_dot(r.direction, r.direction);
     q->inv_a = 1 / q->a;
+    q->has_inv = false;
+}
+
+void rt_ray_query_init_inv(rt_ray_query *q)
+{
+    const rt_real *d = &q->d.x;
+    int i;
     for (i = 0; i < 3; i++) {
-        q->inv[i] = 1 / d[i];
-        q->neg[i] = d[i] < 0 || (d[i] == 0 && q->inv[i] < 0);
+        rt_real v = 1 / d[i];
+        q->inv[i] = rt_real_is_finite(v) ? v : rt_rcopysign(RT_REAL_MAX, d[i]);
     }
+    q->has_inv = true;
 }

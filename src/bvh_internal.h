@@ -22,6 +22,10 @@ typedef struct rt_bvh {
     uint32_t *order; /* primitive at each leaf position */
     size_t n_prims;
     int depth;       /* of the deepest leaf */
+    /* a sphere around the root box (centre, squared radius): a tree that is a
+     * single leaf is guarded by it, which needs no division to test */
+    rt_vec3 guard_center;
+    rt_real guard_r2;
 } rt_bvh;
 
 typedef struct rt_box {
@@ -37,18 +41,23 @@ rt_status rt_bvh_build(rt_bvh *bvh, const rt_allocator *a, const rt_box *boxes, 
                        bool single_leaf);
 void rt_bvh_free(rt_bvh *bvh, const rt_allocator *a);
 
-/* A ray prepared for box tests. */
+/* A ray prepared for shape and box tests. */
 typedef struct rt_ray_query {
     rt_vec3 o, d;
     rt_real a, inv_a;   /* d.d and its inverse */
-    rt_real inv[3];     /* 1 / d per axis (may be infinite) */
-    int neg[3];         /* 1 where d is negative: the slab is entered at hi */
+    bool has_inv;       /* inv is computed on the first box test */
+    rt_real inv[3];     /* 1 / d per axis; +-RT_REAL_MAX where that overflows */
 } rt_ray_query;
 
 void rt_ray_query_init(rt_ray_query *q, rt_ray r);
 
+/* Fills q->inv. */
+void rt_ray_query_init_inv(rt_ray_query *q);
+
 /* Entry distance of the ray into the node's box if it meets the box within
- * (t_min, t_max); conservative under rounding. */
+ * (t_min, t_max). The far distances are widened by a few ulps so rounding
+ * cannot cut a shape off; with finite inverses no slab gives NaN, and a ray
+ * lying in a slab's plane counts as inside it. */
 static inline bool rt_bvh_node_hit(const rt_bvh_node *n, const rt_ray_query *q, rt_real t_min,
                                    rt_real t_max, rt_real *t_entry)
 {
@@ -57,11 +66,11 @@ static inline bool rt_bvh_node_hit(const rt_bvh_node *n, const rt_ray_query *q, 
     rt_real t_near = t_min, t_far = t_max;
     int i;
     for (i = 0; i < 3; i++) {
-        rt_real t0 = ((q->neg[i] ? n->hi[i] : n->lo[i]) - o[i]) * q->inv[i];
-        rt_real t1 = ((q->neg[i] ? n->lo[i] : n->hi[i]) - o[i]) * q->inv[i] * widen;
-        /* written so a NaN (0 * inf on a slab plane) leaves the interval alone */
-        t_near = t0 > t_near ? t0 : t_near;
-        t_far = t1 < t_far ? t1 : t_far;
+        rt_real t0 = (n->lo[i] - o[i]) * q->inv[i];
+        rt_real t1 = (n->hi[i] - o[i]) * q->inv[i];
+        rt_real lo = t0 < t1 ? t0 : t1, hi = (t0 < t1 ? t1 : t0) * widen;
+        t_near = lo > t_near ? lo : t_near;
+        t_far = hi < t_far ? hi : t_far;
     }
     *t_entry = t_near;
     return t_near <= t_far;

@@ -357,7 +357,17 @@ static int rt_cylinder_leaf(const rt_scene *s, const rt_ray_query *q, uint32_t f
 /* Ordered traversal: of two children hit, the nearer is visited first and
  * the farther pushed with its entry distance, to be skipped if a hit found
  * meanwhile is closer. Returns the number of hits found. */
-static int rt_bvh_query(const rt_scene *s, const rt_bvh *bvh, rt_leaf_fn leaf, const rt_ray_query *q,
+/* True if the ray meets the guard sphere of a single-leaf tree within
+ * (t_min, t_max). */
+static bool rt_bvh_guard_hit(const rt_bvh *bvh, const rt_ray_query *q, rt_real t_min, rt_real t_max)
+{
+    rt_real root[2];
+    if (!rt_quadric_roots(rt_vec3_sub(q->o, bvh->guard_center), q->d, q->a, q->inv_a, bvh->guard_r2, root))
+        return false;
+    return root[1] >= t_min && root[0] <= t_max;
+}
+
+static int rt_bvh_query(const rt_scene *s, const rt_bvh *bvh, rt_leaf_fn leaf, rt_ray_query *q,
                         rt_real t_min, rt_found *f, bool any, rt_shape_kind kind, rt_render_stats *stats)
 {
     uint32_t stack[RT_BVH_MAX_DEPTH + 2];
@@ -368,7 +378,10 @@ static int rt_bvh_query(const rt_scene *s, const rt_bvh *bvh, rt_leaf_fn leaf, c
     rt_real te;
     if (bvh->n_nodes == 0)
         return 0;
-    if (rt_bvh_node_hit(&bvh->nodes[0], q, t_min, f->t_max, &te)) {
+    if (bvh->nodes[0].count == 0 && !q->has_inv)
+        rt_ray_query_init_inv(q);
+    if (bvh->nodes[0].count ? rt_bvh_guard_hit(bvh, q, t_min, f->t_max)
+                            : rt_bvh_node_hit(&bvh->nodes[0], q, t_min, f->t_max, &te)) {
         for (;;) {
             const rt_bvh_node *n = &bvh->nodes[node];
             if (n->count) {

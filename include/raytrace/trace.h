@@ -36,8 +36,11 @@ typedef enum rt_aa_mode {
                          subdivision where they differ (POV-Ray's method 2) */
 } rt_aa_mode;
 
-/* The default weight cutoff (see rt_render_options.cutoff and README). */
-#define RT_DEFAULT_CUTOFF 0
+/* The default weight cutoff. The seed scene's 8-bit render stays
+ * byte-identical to the uncut one up to 5e-5 and first changes at 7e-5
+ * (measured; `make bench` repeats it); README, "Skipping work", gives the
+ * error bound. */
+#define RT_DEFAULT_CUTOFF ((rt_real)1e-5)
 
 #define RT_MAX_DEPTH_LIMIT 64
 #define RT_MAX_AA_DEPTH 8

@@ -1,0 +1,340 @@
+/* rt_render: sampling, the weight cutoff, skipped work and the accel paths. */
+#include <stdlib.h>
+#include <string.h>
+#include "check.h"
+#include "raytrace.h"
+
+static rt_scene *load_seed(void)
+{
+    rt_scene *s = NULL;
+    rt_error err;
+    CHECK(rt_scene_load("examples/scenes/seed.scene", &s, &err) == RT_OK);
+    return s;
+}
+
+static rt_render_options seed_options(const rt_scene *s, int w, int h)
+{
+    rt_render_options o = *rt_scene_options(s);
+    o.width = w;
+    o.height = h;
+    return o;
+}
+
+static bool images_identical(const rt_image *a, const rt_image *b)
+{
+    return a->width == b->width && a->height == b->height &&
+           memcmp(a->pixels, b->pixels, (size_t)a->width * (size_t)a->height * 3 * sizeof(float)) == 0;
+}
+
+static long differing_8bit(const rt_image *a, const rt_image *b, rt_encoding enc)
+{
+    rt_image_diff d;
+    return rt_image_compare(a, b, enc, &d) == RT_OK ? d.differing_8bit : -1;
+}
+
+static void test_default_cutoff_keeps_the_seed_render_byte_identical(void)
+{
+    rt_scene *s = load_seed();
+    rt_render_options o;
+    rt_image cut, uncut;
+    rt_render_stats st_cut, st_uncut;
+    if (!s)
+        return;
+    o = seed_options(s, 640, 480);
+    CHECK(o.cutoff == RT_DEFAULT_CUTOFF);
+    CHECK(rt_render(s, &o, &cut, &st_cut) == RT_OK);
+    o.cutoff = 0;
+    CHECK(rt_render(s, &o, &uncut, &st_uncut) == RT_OK);
+    CHECK(differing_8bit(&cut, &uncut, RT_ENCODING_LINEAR) == 0);
+    CHECK(differing_8bit(&cut, &uncut, RT_ENCODING_SRGB) == 0);
+    CHECK(st_uncut.cutoff_branches == 0);
+    CHECK(st_cut.cutoff_branches > 0);
+    CHECK(st_cut.reflected_rays + st_cut.refracted_rays < st_uncut.reflected_rays + st_uncut.refracted_rays);
+    rt_image_free(&cut);
+    rt_image_free(&uncut);
+    rt_scene_destroy(s);
+}
+
+static void test_a_cut_branch_changes_radiance_by_at_most_its_weight_times_the_range(void)
+{
+    /* A glass sphere seen head-on (F = 0.04 at normal incidence): with
+     * cutoff 0.5 both reflection branches, of weights F at the front and
+     * (1 - F) F at the back, are cut and return La. The change is at most
+     * their total weight times max|L - La|, here 1 (background 1, La 0). */
+    rt_scene *s;
+    rt_material glass = rt_material_refractive((rt_real)1.5);
+    rt_sphere sp;
+    rt_render_options o;
+    rt_ray r = rt_ray_make(rt_vec3_make(0, 0, 5), rt_vec3_make(0, 0, -1));
+    rt_vec3 a, b;
+    uint32_t id;
+    rt_scene_create(&s, NULL);
+    rt_scene_add_material(s, &glass, &id);
+    sp.center = rt_vec3_splat(0);
+    sp.radius = 1;
+    sp.material = id;
+    rt_scene_add_sphere(s, sp);
+    rt_scene_set_background(s, rt_vec3_splat(1));
+    rt_scene_commit(s);
+    rt_render_options_default(&o);
+    o.cutoff = 0;
+    a = rt_trace_with(s, &o, r, 0, NULL);
+    o.cutoff = (rt_real)0.5;
+    b = rt_trace_with(s, &o, r, 0, NULL);
+    CHECK(rt_rfabs(a.x - b.x) <= (rt_real)(0.04 + 0.96 * 0.04) + 16 * RT_REAL_EPSILON);
+    CHECK(a.x != b.x);
+    /* the cut render: only the two refractions survive, (1 - F)^2 with F = 0.04 */
+    CHECK_NEAR(b.x, (1 - 0.04) * (1 - 0.04), 64 * RT_REAL_EPSILON);
+    rt_scene_destroy(s);
+}
+
+static void test_renders_are_deterministic_in_every_sampling_mode(void)
+{
+    rt_scene *s = load_seed();
+    rt_render_options o;
+    rt_image a, b;
+    int mode;
+    if (!s)
+        return;
+    for (mode = 0; mode < 3; mode++) {
+        o = seed_options(s, 48, 36);
+        o.spp = mode == 1 ? 4 : 1;
+        o.aa = mode == 2 ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
+        CHECK(rt_render(s, &o, &a, NULL) == RT_OK);
+        CHECK(rt_render(s, &o, &b, NULL) == RT_OK);
+        CHECK(images_identical(&a, &b));
+        rt_image_free(&a);
+        rt_image_free(&b);
+    }
+    rt_scene_destroy(s);
+}
+
+static void test_the_sample_seed_changes_the_jitter_but_not_the_picture_much(void)
+{
+    rt_scene *s = load_seed();
+    rt_render_options o;
+    rt_image a, b;
+    rt_image_diff d;
+    if (!s)
+        return;
+    o = seed_options(s, 48, 36);
+    o.spp = 16;
+    CHECK(rt_render(s, &o, &a, NULL) == RT_OK);
+    o.seed = 7;
+    CHECK(rt_render(s, &o, &b, NULL) == RT_OK);
+    CHECK(!images_identical(&a, &b));
+    CHECK(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d) == RT_OK);
+    CHECK(d.rmse < 0.05);
+    rt_image_free(&a);
+    rt_image_free(&b);
+    rt_scene_destroy(s);
+}
+
+static void test_stratified_render_traces_spp_primary_rays_per_pixel(void)
+{
+    rt_scene *s = load_seed();
+    rt_render_options o;
+    rt_image img;
+    rt_render_stats st;
+    int spp[3] = {1, 5, 16}, i;
+    if (!s)
+        return;
+    for (i = 0; i < 3; i++) {
+        o = seed_options(s, 20, 10);
+        o.spp = spp[i];
+        CHECK(rt_render(s, &o, &img, &st) == RT_OK);
+        CHECK(st.primary_rays == (uint64_t)(20 * 10 * spp[i]));
+        rt_image_free(&img);
+    }
+    rt_scene_destroy(s);
+}
+
+static void test_adaptive_pixel_without_subdivision_is_the_mean_of_its_corners(void)
+{
+    rt_scene *s = load_seed();
+    rt_render_options o;
+    rt_image img;
+    rt_render_stats st;
+    const rt_camera *cam;
+    int x = 13, y = 7, c;
+    if (!s)
+        return;
+    o = seed_options(s, 32, 24);
+    o.aa = RT_AA_ADAPTIVE;
+    o.aa_threshold = 2; /* clamped colours never differ by more than 1 */
+    CHECK(rt_render(s, &o, &img, &st) == RT_OK);
+    CHECK(st.primary_rays == 33 * 25); /* every corner once, shared */
+    cam = rt_scene_camera(s);
+    for (c = 0; c < 3; c++) {
+        rt_vec3 sum = rt_vec3_splat(0);
+        int k;
+        for (k = 0; k < 4; k++) {
+            rt_ray r = rt_camera_ray(cam, (rt_real)(x + k % 2), (rt_real)(y + k / 2), 32, 24);
+            sum = rt_vec3_add(sum, rt_trace(s, r, 0));
+        }
+        CHECK_REL(rt_image_at(&img, x, y)[c], (c == 0 ? sum.x : c == 1 ? sum.y : sum.z) / 4, 8 * FLT_EPSILON);
+    }
+    rt_image_free(&img);
+    rt_scene_destroy(s);
+}
+
+static void test_adaptive_threshold_zero_subdivides_every_pixel_to_full_depth(void)
+{
+    rt_scene *s = load_seed();
+    rt_render_options o;
+    rt_image img;
+    rt_render_stats st;
+    int depth;
+    if (!s)
+        return;
+    for (depth = 1; depth <= 2; depth++) {
+        uint64_t per_pixel = depth == 1 ? 5 : 5 + 4 * 5; /* new samples per square, summed over levels */
+        o = seed_options(s, 16, 12);
+        o.aa = RT_AA_ADAPTIVE;
+        o.aa_threshold = 0;
+        o.aa_depth = depth;
+        CHECK(rt_render(s, &o, &img, &st) == RT_OK);
+        /* a uniform-background pixel does not differ even at threshold 0 */
+        CHECK(st.primary_rays <= 17 * 13 + 16 * 12 * per_pixel);
+        CHECK(st.primary_rays > 17 * 13);
+        rt_image_free(&img);
+    }
+    rt_scene_destroy(s);
+}
+
+static void test_adaptive_sampling_is_closer_to_the_reference_than_one_sample(void)
+{
+    rt_scene *s = load_seed();
+    rt_render_options o;
+    rt_image ref, one, adaptive;
+    rt_image_diff d1, da;
+    if (!s)
+        return;
+    o = seed_options(s, 64, 48);
+    o.spp = 64;
+    CHECK(rt_render(s, &o, &ref, NULL) == RT_OK);
+    o.spp = 1;
+    CHECK(rt_render(s, &o, &one, NULL) == RT_OK);
+    o.aa = RT_AA_ADAPTIVE;
+    o.aa_threshold = (rt_real)0.05;
+    o.aa_depth = 3;
+    CHECK(rt_render(s, &o, &adaptive, NULL) == RT_OK);
+    CHECK(rt_image_compare(&ref, &one, RT_ENCODING_LINEAR, &d1) == RT_OK);
+    CHECK(rt_image_compare(&ref, &adaptive, RT_ENCODING_LINEAR, &da) == RT_OK);
+    CHECK(da.rmse < d1.rmse);
+    rt_image_free(&ref);
+    rt_image_free(&one);
+    rt_image_free(&adaptive);
+    rt_scene_destroy(s);
+}
+
+static int cancel_after_three_rows(void *ud, int rows_done, int rows_total)
+{
+    (void)rows_total;
+    *(int *)ud = rows_done;
+    return rows_done >= 3;
+}
+
+static void test_a_progress_callback_can_cancel_and_no_image_is_returned(void)
+{
+    rt_scene *s = load_seed();
+    rt_render_options o;
+    rt_image img;
+    int rows = 0, mode;
+    if (!s)
+        return;
+    for (mode = 0; mode < 2; mode++) {
+        o = seed_options(s, 16, 12);
+        o.aa = mode ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
+        o.progress = cancel_after_three_rows;
+        o.progress_ud = &rows;
+        CHECK(rt_render(s, &o, &img, NULL) == RT_ERR_CANCELLED);
+        CHECK(img.pixels == NULL);
+        CHECK(rows == 3);
+    }
+    rt_scene_destroy(s);
+}
+
+static void test_bvh_and_flat_loop_render_identical_seed_images(void)
+{
+    rt_scene *s = load_seed();
+    rt_render_options o;
+    rt_image flat, bvh;
+    if (!s)
+        return;
+    o = seed_options(s, 80, 60);
+    rt_scene_set_accel(s, RT_ACCEL_FLAT);
+    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK(rt_render(s, &o, &flat, NULL) == RT_OK);
+    rt_scene_set_accel(s, RT_ACCEL_BVH);
+    CHECK(rt_render(s, &o, &bvh, NULL) == RT_ERR_NOT_COMMITTED);
+    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK(rt_render(s, &o, &bvh, NULL) == RT_OK);
+    CHECK(images_identical(&flat, &bvh));
+    rt_image_free(&flat);
+    rt_image_free(&bvh);
+    rt_scene_destroy(s);
+}
+
+/* A rough floor under one light, counted for each way a shadow ray is spared. */
+static rt_render_stats render_floor(rt_vec3 light_dir, rt_vec3 radiance, rt_vec3 kd, rt_vec3 ks)
+{
+    rt_scene *s;
+    rt_material m = rt_material_rough(kd, ks, 10);
+    rt_plane p;
+    rt_camera cam;
+    rt_render_options o;
+    rt_render_stats st;
+    rt_image img;
+    uint32_t id;
+    rt_scene_create(&s, NULL);
+    rt_scene_add_material(s, &m, &id);
+    p.point = rt_vec3_splat(0);
+    p.normal = rt_vec3_make(0, 1, 0);
+    p.material = id;
+    rt_scene_add_plane(s, p);
+    rt_scene_add_light(s, rt_light_directional(light_dir, radiance));
+    rt_camera_set(&cam, rt_vec3_make(0, 1, 3), rt_vec3_splat(0), rt_vec3_make(0, 1, 0), 40);
+    rt_scene_set_camera(s, &cam);
+    rt_scene_commit(s);
+    rt_render_options_default(&o);
+    o.width = 8;
+    o.height = 8;
+    memset(&st, 0, sizeof st);
+    CHECK(rt_render(s, &o, &img, &st) == RT_OK);
+    rt_image_free(&img);
+    rt_scene_destroy(s);
+    return st;
+}
+
+static void test_shadow_rays_that_cannot_matter_are_not_cast(void)
+{
+    rt_vec3 up = rt_vec3_make(0, 1, 0), down = rt_vec3_make(0, -1, 0), grey = rt_vec3_splat((rt_real)0.5);
+    rt_vec3 zero = rt_vec3_splat(0);
+    rt_render_stats lit = render_floor(up, grey, grey, grey);
+    rt_render_stats behind = render_floor(down, grey, grey, grey);
+    rt_render_stats dark = render_floor(up, zero, grey, grey);
+    rt_render_stats black = render_floor(up, grey, zero, zero);
+    uint64_t floor_hits = lit.hits[RT_SHAPE_PLANE];
+    CHECK(floor_hits > 0);
+    CHECK(lit.shadow_rays == floor_hits);
+    CHECK(behind.shadow_rays == 0 && behind.shadow_skipped_facing == floor_hits);
+    CHECK(dark.shadow_rays == 0 && dark.shadow_skipped_dark == floor_hits);
+    CHECK(black.shadow_rays == 0 && black.shadow_skipped_material == floor_hits);
+}
+
+int main(void)
+{
+    RUN(test_default_cutoff_keeps_the_seed_render_byte_identical);
+    RUN(test_a_cut_branch_changes_radiance_by_at_most_its_weight_times_the_range);
+    RUN(test_renders_are_deterministic_in_every_sampling_mode);
+    RUN(test_the_sample_seed_changes_the_jitter_but_not_the_picture_much);
+    RUN(test_stratified_render_traces_spp_primary_rays_per_pixel);
+    RUN(test_adaptive_pixel_without_subdivision_is_the_mean_of_its_corners);
+    RUN(test_adaptive_threshold_zero_subdivides_every_pixel_to_full_depth);
+    RUN(test_adaptive_sampling_is_closer_to_the_reference_than_one_sample);
+    RUN(test_a_progress_callback_can_cancel_and_no_image_is_returned);
+    RUN(test_bvh_and_flat_loop_render_identical_seed_images);
+    RUN(test_shadow_rays_that_cannot_matter_are_not_cast);
+    return check_summary("test_render");
+}
