@@ -241,6 +241,7 @@ rt_status rt_bvh_build(rt_bvh *bvh, const rt_allocator *a, const rt_box *boxes, 
     if (n == 0 || n > UINT32_MAX / 2)
         return RT_ERR_INVALID_ARGUMENT;
     bvh->cap_nodes = single_leaf ? 1 : 2 * n - 1;
+    bvh->n_prims = n;
     bvh->nodes = rt_mem_alloc(a, bvh->cap_nodes * sizeof *bvh->nodes);
     bvh->order = rt_mem_alloc(a, n * sizeof *bvh->order);
     b.centroids = rt_mem_alloc(a, n * sizeof *b.centroids);
@@ -251,7 +252,6 @@ rt_status rt_bvh_build(rt_bvh *bvh, const rt_allocator *a, const rt_box *boxes, 
     }
     b.bvh = bvh;
     b.boxes = boxes;
-    bvh->n_prims = n;
     for (i = 0; i < n; i++) {
         bvh->order[i] = (uint32_t)i;
         b.centroids[i] = rt_vec3_scale(rt_vec3_add(boxes[i].lo, boxes[i].hi), (rt_real)0.5);

@@ -11,7 +11,8 @@ static rt_status rt_image_size_check(long width, long height)
 {
     if (width < 1 || height < 1)
         return RT_ERR_INVALID_ARGUMENT;
-    if (width > RT_IMAGE_MAX_SIDE || height > RT_IMAGE_MAX_SIDE || width * height > RT_IMAGE_MAX_PIXELS)
+    /* a quotient, not width * height, which overflows a 32-bit long */
+    if (width > RT_IMAGE_MAX_SIDE || height > RT_IMAGE_MAX_SIDE || width > RT_IMAGE_MAX_PIXELS / height)
         return RT_ERR_TOO_LARGE;
     return RT_OK;
 }
@@ -128,7 +129,7 @@ typedef rt_status (*rt_stream_writer)(const rt_image *img, FILE *f, rt_encoding 
 static rt_status rt_write_file(const rt_image *img, const char *path, rt_encoding enc,
                                rt_stream_writer write)
 {
-    rt_allocator a = rt_allocator_default();
+    rt_allocator a = rt_allocator_resolve(&img->alloc);
     size_t len = strlen(path);
     char *tmp = rt_mem_alloc(&a, len + 5);
     FILE *f;
@@ -261,6 +262,10 @@ static rt_status rt_decode_ppm(rt_reader *r, bool ascii, rt_image *out, const rt
     n = w * h * 3;
     bytes = maxval > 255 ? 2 : 1;
     if (!ascii && (!rt_read_single_space(r) || (size_t)(r->end - r->p) / bytes < (size_t)n))
+        return RT_ERR_FORMAT;
+    /* n ASCII values take a digit each and a separator between: refuse a
+     * short file before allocating the pixels its header promises */
+    if (ascii && (size_t)(r->end - r->p) < 2 * (size_t)n - 1)
         return RT_ERR_FORMAT;
     if ((st = rt_image_create(out, (int)w, (int)h, alloc)) != RT_OK)
         return st;

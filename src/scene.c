@@ -354,9 +354,6 @@ static int rt_cylinder_leaf(const rt_scene *s, const rt_ray_query *q, uint32_t f
     return hits;
 }
 
-/* Ordered traversal: of two children hit, the nearer is visited first and
- * the farther pushed with its entry distance, to be skipped if a hit found
- * meanwhile is closer. Returns the number of hits found. */
 /* True if the ray meets the guard sphere of a single-leaf tree within
  * (t_min, t_max). */
 static bool rt_bvh_guard_hit(const rt_bvh *bvh, const rt_ray_query *q, rt_real t_min, rt_real t_max)
@@ -367,56 +364,78 @@ static bool rt_bvh_guard_hit(const rt_bvh *bvh, const rt_ray_query *q, rt_real t
     return root[1] >= t_min && root[0] <= t_max;
 }
 
-static int rt_bvh_query(const rt_scene *s, const rt_bvh *bvh, rt_leaf_fn leaf, rt_ray_query *q,
-                        rt_real t_min, rt_found *f, bool any, rt_shape_kind kind, rt_render_stats *stats)
+/* Ordered traversal: of two children hit, the nearer is visited first and
+ * the farther pushed with its entry distance, to be skipped if a hit found
+ * meanwhile is closer. Returns the number of hits found; counts visited
+ * nodes and tested shapes into visited[0] and visited[1]. */
+static int rt_bvh_traverse(const rt_scene *s, const rt_bvh *bvh, rt_leaf_fn leaf, rt_ray_query *q,
+                           rt_real t_min, rt_found *f, bool any, uint64_t visited[2])
 {
     uint32_t stack[RT_BVH_MAX_DEPTH + 2];
     rt_real entry[RT_BVH_MAX_DEPTH + 2];
-    uint64_t visited = 1, tested = 0;
     int sp = 0, hits = 0;
     uint32_t node = 0;
     rt_real te;
+    if (!q->has_inv)
+        rt_ray_query_init_inv(q);
+    visited[0]++;
+    if (!rt_bvh_node_hit(&bvh->nodes[0], q, t_min, f->t_max, &te))
+        return 0;
+    for (;;) {
+        const rt_bvh_node *n = &bvh->nodes[node];
+        if (n->count) {
+            visited[1] += n->count;
+            hits += leaf(s, q, n->index, n->count, t_min, f, any);
+            if (hits && any)
+                break;
+        } else {
+            rt_real tl, tr;
+            uint32_t l = node + 1, r = n->index;
+            bool hl = rt_bvh_node_hit(&bvh->nodes[l], q, t_min, f->t_max, &tl);
+            bool hr = rt_bvh_node_hit(&bvh->nodes[r], q, t_min, f->t_max, &tr);
+            visited[0] += 2;
+            if (hl && hr) {
+                bool left_first = tl <= tr;
+                stack[sp] = left_first ? r : l;
+                entry[sp++] = left_first ? tr : tl;
+                node = left_first ? l : r;
+                continue;
+            }
+            if (hl || hr) {
+                node = hl ? l : r;
+                continue;
+            }
+        }
+        while (sp > 0 && entry[sp - 1] > f->t_max)
+            sp--;
+        if (sp == 0)
+            break;
+        node = stack[--sp];
+    }
+    return hits;
+}
+
+/* The shapes of one bounded kind: a single leaf behind its guard sphere, or
+ * the hierarchy. */
+static int rt_kind_query(const rt_scene *s, const rt_bvh *bvh, rt_leaf_fn leaf, rt_ray_query *q,
+                         rt_real t_min, rt_found *f, bool any, rt_shape_kind kind, rt_render_stats *stats)
+{
+    uint64_t visited[2] = {0, 0};
+    int hits = 0;
     if (bvh->n_nodes == 0)
         return 0;
-    if (bvh->nodes[0].count == 0 && !q->has_inv)
-        rt_ray_query_init_inv(q);
-    if (bvh->nodes[0].count ? rt_bvh_guard_hit(bvh, q, t_min, f->t_max)
-                            : rt_bvh_node_hit(&bvh->nodes[0], q, t_min, f->t_max, &te)) {
-        for (;;) {
-            const rt_bvh_node *n = &bvh->nodes[node];
-            if (n->count) {
-                tested += n->count;
-                hits += leaf(s, q, n->index, n->count, t_min, f, any);
-                if (hits && any)
-                    break;
-            } else {
-                rt_real tl, tr;
-                uint32_t l = node + 1, r = n->index;
-                bool hl = rt_bvh_node_hit(&bvh->nodes[l], q, t_min, f->t_max, &tl);
-                bool hr = rt_bvh_node_hit(&bvh->nodes[r], q, t_min, f->t_max, &tr);
-                visited += 2;
-                if (hl && hr) {
-                    bool left_first = tl <= tr;
-                    stack[sp] = left_first ? r : l;
-                    entry[sp++] = left_first ? tr : tl;
-                    node = left_first ? l : r;
-                    continue;
-                }
-                if (hl || hr) {
-                    node = hl ? l : r;
-                    continue;
-                }
-            }
-            while (sp > 0 && entry[sp - 1] > f->t_max)
-                sp--;
-            if (sp == 0)
-                break;
-            node = stack[--sp];
+    if (bvh->nodes[0].count) {
+        visited[0] = 1;
+        if (rt_bvh_guard_hit(bvh, q, t_min, f->t_max)) {
+            visited[1] = bvh->nodes[0].count;
+            hits = leaf(s, q, 0, bvh->nodes[0].count, t_min, f, any);
         }
+    } else {
+        hits = rt_bvh_traverse(s, bvh, leaf, q, t_min, f, any, visited);
     }
     if (stats) {
-        stats->nodes_visited += visited;
-        stats->tests[kind] += tested;
+        stats->nodes_visited += visited[0];
+        stats->tests[kind] += visited[1];
         stats->hits[kind] += (uint64_t)hits;
     }
     return hits;
@@ -458,9 +477,9 @@ bool rt_scene_intersect_counted(const rt_scene *s, rt_ray r, rt_real t_min, rt_r
     f.t_max = t_max;
     f.index = 0;
     f.part = 0;
-    if (rt_bvh_query(s, &s->sphere_bvh, rt_sphere_leaf, &q, t_min, &f, false, RT_SHAPE_SPHERE, stats))
+    if (rt_kind_query(s, &s->sphere_bvh, rt_sphere_leaf, &q, t_min, &f, false, RT_SHAPE_SPHERE, stats))
         kind = RT_SHAPE_SPHERE;
-    if (rt_bvh_query(s, &s->cylinder_bvh, rt_cylinder_leaf, &q, t_min, &f, false, RT_SHAPE_CYLINDER, stats))
+    if (rt_kind_query(s, &s->cylinder_bvh, rt_cylinder_leaf, &q, t_min, &f, false, RT_SHAPE_CYLINDER, stats))
         kind = RT_SHAPE_CYLINDER;
     if (rt_plane_loop(s, r, t_min, &f, false, stats))
         kind = RT_SHAPE_PLANE;
@@ -495,8 +514,8 @@ bool rt_scene_occluded_counted(const rt_scene *s, rt_ray r, rt_real t_min, rt_re
     f.t_max = t_max;
     f.index = 0;
     f.part = 0;
-    return rt_bvh_query(s, &s->sphere_bvh, rt_sphere_leaf, &q, t_min, &f, true, RT_SHAPE_SPHERE, stats) ||
-           rt_bvh_query(s, &s->cylinder_bvh, rt_cylinder_leaf, &q, t_min, &f, true, RT_SHAPE_CYLINDER, stats) ||
+    return rt_kind_query(s, &s->sphere_bvh, rt_sphere_leaf, &q, t_min, &f, true, RT_SHAPE_SPHERE, stats) ||
+           rt_kind_query(s, &s->cylinder_bvh, rt_cylinder_leaf, &q, t_min, &f, true, RT_SHAPE_CYLINDER, stats) ||
            rt_plane_loop(s, r, t_min, &f, true, stats);
 }
 
