@@ -354,12 +354,19 @@ static int rt_cylinder_leaf(const rt_scene *s, const rt_ray_query *q, uint32_t f
     return hits;
 }
 
-/* True if the ray meets the guard sphere of a single-leaf tree within
- * (t_min, t_max). */
+/* True if the ray may meet the guard sphere of a single-leaf tree within
+ * (t_min, t_max). For t_min >= 0 a miss needs no root: the line passes the
+ * sphere by, or it starts outside moving away; otherwise the roots decide. */
 static bool rt_bvh_guard_hit(const rt_bvh *bvh, const rt_ray_query *q, rt_real t_min, rt_real t_max)
 {
-    rt_real root[2];
-    if (!rt_quadric_roots(rt_vec3_sub(q->o, bvh->guard_center), q->d, q->a, q->inv_a, bvh->guard_r2, root))
+    rt_vec3 f = rt_vec3_sub(q->o, bvh->guard_center);
+    rt_real b = -rt_vec3_dot(f, q->d), root[2];
+    rt_vec3 l = rt_vec3_add_scaled(f, q->d, b * q->inv_a);
+    if (!(bvh->guard_r2 - rt_vec3_dot(l, l) >= 0))
+        return false;
+    if (t_min >= 0)
+        return b > 0 || rt_vec3_dot(f, f) <= bvh->guard_r2;
+    if (!rt_quadric_roots(f, q->d, q->a, q->inv_a, bvh->guard_r2, root))
         return false;
     return root[1] >= t_min && root[0] <= t_max;
 }
