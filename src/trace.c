@@ -40,7 +40,7 @@ rt_status rt_render_options_check(const rt_render_options *o)
         o->aa_threshold < 0 || o->aa_depth < 0 || o->aa_depth > RT_MAX_AA_DEPTH)
         return RT_ERR_INVALID_ARGUMENT;
     if (o->width > RT_IMAGE_MAX_SIDE || o->height > RT_IMAGE_MAX_SIDE ||
-        (long)o->width * (long)o->height > RT_IMAGE_MAX_PIXELS)
+        o->width > RT_IMAGE_MAX_PIXELS / o->height)
         return RT_ERR_TOO_LARGE;
     return RT_OK;
 }
