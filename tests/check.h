@@ -36,9 +36,9 @@ static const char *check_current = "";
 /* |a - b| <= tol * max(|a|, |b|) */
 #define CHECK_REL(a, b, tol)                                                         \
     do {                                                                             \
-        double check_a_ = (double)(a), check_b_ = (double)(b);                       \
-        double check_m_ = fabs(check_a_) > fabs(check_b_) ? fabs(check_a_) : fabs(check_b_); \
-        CHECK_NEAR(check_a_, check_b_, (double)(tol) * check_m_);                    \
+        double check_ra_ = (double)(a), check_rb_ = (double)(b);                     \
+        double check_m_ = fabs(check_ra_) > fabs(check_rb_) ? fabs(check_ra_) : fabs(check_rb_); \
+        CHECK_NEAR(check_ra_, check_rb_, (double)(tol) * check_m_);                  \
     } while (0)
 
 #define RUN(fn)                                                                      \

@@ -3,7 +3,10 @@
  * Each function builds, checks and commits a new scene and hands it to the
  * caller only on success; on failure *out is NULL and *err (which may be NULL)
  * says where and what, as FILE:LINE:COLUMN and a message naming what was
- * expected and what was found. */
+ * expected and what was found. Problems of the whole file ("no objects",
+ * "no camera") have line 0. RT_ERR_PARSE: the text is wrong; RT_ERR_IO: the
+ * file cannot be read; RT_ERR_NO_MEMORY; RT_ERR_INVALID_ARGUMENT: a NULL out,
+ * text or path. */
 #ifndef RAYTRACE_SCENE_FILE_H
 #define RAYTRACE_SCENE_FILE_H
 

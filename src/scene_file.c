@@ -1,0 +1,1291 @@
+/* Scene files: a hand-written, line-at-a-time parser over a byte buffer.
+ *
+ * The format, as implemented here (the README's "Scene files" section is
+ * copied from this comment):
+ *
+ * Lines and tokens
+ *   - A file is a sequence of bytes split into lines at '\n'; the last line
+ *     needs no final newline. '\r' is whitespace, so CRLF files work (a lone
+ *     '\r' does not end a line). A UTF-8 byte order mark at the very start is
+ *     skipped.
+ *   - '#' starts a comment that runs to the end of the line, anywhere on a
+ *     line, even straight after a token ("radius 1#big" is "radius 1").
+ *   - Tokens are separated by spaces, tabs, '\r', '\v' or '\f'. Outside
+ *     comments any other control byte (NUL included) is an error; inside
+ *     comments anything goes. Lines and tokens may be of any length.
+ *   - Each non-empty line is one statement: a keyword, then its arguments.
+ *     Keywords, keys and words (srgb, schlick, ...) are lowercase and
+ *     case-sensitive.
+ *   - Positions: line 1 is the first line; a column is the 1-based byte
+ *     offset of a token in its line (a tab counts as one column).
+ *
+ * Values
+ *   - Numbers use C syntax: decimal (1, -2.5, .5, 1e-3) or hexadecimal
+ *     (0x1.8p1), read with strtod in the "C" locale's notation whatever the
+ *     current locale is. NaN and infinity are rejected ("non-finite number"),
+ *     so is a number too large for rt_real ("out of range", e.g. 1e999, or
+ *     1e39 in a float build); one too small becomes 0 or a denormal. A token
+ *     starting with a digit, '+', '-' or '.' that is not a whole number, or
+ *     a number longer than 256 characters, is "malformed".
+ *   - Vectors and colours are three numbers. Integers (image width and
+ *     height, render depth and spp) are decimal digits with an optional
+ *     sign: 1.5, 1e3 and 0x10 are rejected there.
+ *   - Material names are [A-Za-z_][A-Za-z0-9_-]*, case-sensitive, of any
+ *     length; they may equal a keyword.
+ *
+ * Statements
+ *   - Keys may come in any order; each at most once ("duplicate key").
+ *     Keys in [brackets] below are optional, all others required
+ *     ("missing key").
+ *       camera     eye X Y Z  lookat X Y Z  up X Y Z  fov DEGREES
+ *       image      width W  height H  [encoding srgb|linear]
+ *       render     [depth D]  [spp S]  [fresnel schlick|exact]  (at least one)
+ *       ambient    R G B
+ *       background R G B
+ *       light      directional  direction X Y Z  radiance R G B
+ *       light      point        position X Y Z  intensity R G B
+ *       material   NAME rough       kd R G B  ks R G B  shininess S  [ka R G B]
+ *       material   NAME reflective  n R G B  kappa R G B
+ *       material   NAME refractive  n N      (or n R G B: R is the index, G
+ *                                             and B are read and ignored)
+ *       sphere     center X Y Z  radius R  material NAME
+ *       plane      point X Y Z  normal X Y Z  material NAME
+ *       cylinder   base X Y Z  axis X Y Z  radius R  height H  material NAME
+ *   - camera is required, and at least one sphere, plane or cylinder. Every
+ *     other statement is optional; lights are optional too (the scene is
+ *     then lit by the ambient term alone).
+ *   - camera, image, render, ambient and background may each appear at most
+ *     once ("duplicate statement"); light, material and the shapes any
+ *     number of times. Statements may come in any order, except that a
+ *     material must be defined on an earlier line than its first use
+ *     ("undefined material"), and a name may be defined once only.
+ *   - Defaults: image 640 x 480, encoding srgb; render depth 5, spp 1,
+ *     fresnel schlick (the library's rt_render_options_default); ambient
+ *     0 0 0; background = ambient; ka = pi kd.
+ *   - Ranges: fov in (0, 180) degrees; eye != lookat; up non-zero and not
+ *     parallel to lookat - eye; width and height >= 1, each at most
+ *     RT_IMAGE_MAX_SIDE and width * height at most RT_IMAGE_MAX_PIXELS;
+ *     depth 0..RT_MAX_DEPTH_LIMIT; spp 1..RT_MAX_SPP; radius, height > 0
+ *     (and radius^2 neither overflowing nor underflowing rt_real);
+ *     normal, axis, direction non-zero (they are normalised); ambient,
+ *     background, radiance, intensity, ka, kd, ks, kappa >= 0 and
+ *     shininess >= 0 in every component; a metal's n > 0 in every
+ *     component; a glass's index n > 0.
+ *
+ * Errors
+ *   - The first problem stops the parse. It is reported as
+ *     FILE:LINE:COLUMN: message, the column being that of the offending
+ *     token: the bad value (for a vector, the bad component), or the key
+ *     when its values are missing or too few, or the statement's keyword for
+ *     a missing key or a duplicate statement.
+ *   - "no objects" and "no camera" concern the whole file: line 0, printed
+ *     as FILE: message. "no objects" is checked first.
+ *   - rt_status: RT_ERR_PARSE for every problem in the text, RT_ERR_IO for
+ *     a file that cannot be opened or read ("cannot open: <strerror>",
+ *     line 0), RT_ERR_NO_MEMORY when an allocation fails ("out of memory",
+ *     line 0), RT_ERR_INVALID_ARGUMENT for a NULL out, text or path.
+ *   - Tokens are quoted in messages with non-printable bytes written as
+ *     \xHH and long tokens cut to 40 bytes followed by "...". */
+#include <errno.h>
+#include <limits.h>
+#include <locale.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "alloc_internal.h"
+#include "raytrace/image.h"
+#include "raytrace/scene_file.h"
+#include "raytrace/trace.h"
+
+#define RT_NUMBER_MAX 256 /* longest number token accepted */
+#define RT_QUOTE_MAX 40   /* token bytes shown in a message */
+#define RT_QUOTE_SIZE (4 * RT_QUOTE_MAX + 8)
+#define RT_INT_SATURATE 1000000000L /* integers beyond this are kept at it */
+#define RT_READ_CHUNK 4096
+
+typedef struct rt_token {
+    const char *s;
+    size_t len;
+    int column;
+} rt_token;
+
+/* A defined material name: its bytes live in the caller's buffer. */
+typedef struct rt_name {
+    const char *s;
+    size_t len;
+    uint32_t material;
+    int line;
+} rt_name;
+
+/* Statements allowed once, indexing rt_parser.first_line. */
+enum { RT_ONCE_CAMERA, RT_ONCE_IMAGE, RT_ONCE_RENDER, RT_ONCE_AMBIENT, RT_ONCE_BACKGROUND, RT_ONCE_COUNT };
+
+typedef struct rt_parser {
+    const char *line_start, *cur, *end; /* the current line, [line_start, end) */
+    int line;
+    rt_allocator alloc;
+    rt_scene *scene;
+    rt_error *err;
+    rt_render_options opts;
+    int first_line[RT_ONCE_COUNT]; /* 0: not seen yet */
+    rt_name *names;                /* open-addressing hash table */
+    size_t names_cap, names_count;
+    size_t objects;
+} rt_parser;
+
+/* ---- bytes and tokens ---- */
+
+static bool rt_is_space(unsigned char c)
+{
+    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+static bool rt_is_digit(unsigned char c)
+{
+    return c >= '0' && c <= '9';
+}
+
+static bool rt_is_hex(unsigned char c)
+{
+    return rt_is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
+}
+
+static bool rt_is_alpha(unsigned char c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+}
+
+static int rt_column(const rt_parser *p, const char *c)
+{
+    size_t col = (size_t)(c - p->line_start) + 1;
+    return col > INT_MAX ? INT_MAX : (int)col;
+}
+
+/* The next token of the current line; false at the end of the line or at a
+ * comment. */
+static bool rt_next(rt_parser *p, rt_token *t)
+{
+    while (p->cur < p->end && rt_is_space((unsigned char)*p->cur))
+        p->cur++;
+    if (p->cur == p->end || *p->cur == '#') {
+        p->cur = p->end;
+        return false;
+    }
+    t->s = p->cur;
+    while (p->cur < p->end && !rt_is_space((unsigned char)*p->cur) && *p->cur != '#')
+        p->cur++;
+    t->len = (size_t)(p->cur - t->s);
+    t->column = rt_column(p, t->s);
+    return true;
+}
+
+static bool rt_peek(rt_parser *p, rt_token *t)
+{
+    const char *save = p->cur;
+    bool found = rt_next(p, t);
+    p->cur = save;
+    return found;
+}
+
+static bool rt_token_is(const rt_token *t, const char *word)
+{
+    size_t n = strlen(word);
+    return t->len == n && memcmp(t->s, word, n) == 0;
+}
+
+/* The token in single quotes, printable and at most RT_QUOTE_MAX bytes of it. */
+static const char *rt_quote(const rt_token *t, char *buf)
+{
+    static const char hex[] = "0123456789ABCDEF";
+    size_t i, o = 0;
+    buf[o++] = '\'';
+    for (i = 0; i < t->len && i < RT_QUOTE_MAX; i++) {
+        unsigned char c = (unsigned char)t->s[i];
+        if (c >= 0x20 && c < 0x7f) {
+            buf[o++] = (char)c;
+        } else {
+            buf[o++] = '\\';
+            buf[o++] = 'x';
+            buf[o++] = hex[c >> 4];
+            buf[o++] = hex[c & 15];
+        }
+    }
+    buf[o++] = '\'';
+    if (t->len > RT_QUOTE_MAX) {
+        memcpy(buf + o, "...", 3);
+        o += 3;
+    }
+    buf[o] = '\0';
+    return buf;
+}
+
+/* ---- errors ---- */
+
+static void rt_error_init(rt_error *err, const char *name)
+{
+    size_t i;
+    if (!name)
+        name = "<input>";
+    for (i = 0; i + 1 < sizeof err->file && name[i]; i++)
+        err->file[i] = name[i];
+    err->file[i] = '\0';
+    err->line = 0;
+    err->column = 0;
+    err->message[0] = '\0';
+}
+
+static void rt_error_vset(rt_error *err, int line, int column, const char *fmt, va_list ap)
+{
+    err->line = line;
+    err->column = column;
+    vsnprintf(err->message, sizeof err->message, fmt, ap);
+}
+
+/* Reports a problem at column of the current line; returns RT_ERR_PARSE. */
+static rt_status rt_fail(rt_parser *p, int column, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    rt_error_vset(p->err, p->line, column, fmt, ap);
+    va_end(ap);
+    return RT_ERR_PARSE;
+}
+
+/* Reports a problem of the whole file (line 0). */
+static rt_status rt_fail_file(rt_parser *p, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    rt_error_vset(p->err, 0, 0, fmt, ap);
+    va_end(ap);
+    return RT_ERR_PARSE;
+}
+
+static rt_status rt_out_of_memory(rt_error *err)
+{
+    err->line = 0;
+    err->column = 0;
+    snprintf(err->message, sizeof err->message, "out of memory");
+    return RT_ERR_NO_MEMORY;
+}
+
+/* A failure of rt_scene_add_* after the parser's own checks passed: only
+ * values at the edge of the floating-point range get here. */
+static rt_status rt_added(rt_parser *p, rt_status st, const rt_token *kw, const char *what)
+{
+    if (st == RT_OK)
+        return RT_OK;
+    if (st == RT_ERR_NO_MEMORY)
+        return rt_out_of_memory(p->err);
+    return rt_fail(p, kw->column, "invalid %s: a value is too large or too small to use", what);
+}
+
+/* ---- numbers ---- */
+
+typedef enum rt_number_kind {
+    RT_NUMBER_OK,
+    RT_NUMBER_NONE,      /* not a number at all: a word */
+    RT_NUMBER_MALFORMED,
+    RT_NUMBER_NONFINITE,
+    RT_NUMBER_RANGE
+} rt_number_kind;
+
+static bool rt_equal_nocase(const char *s, size_t n, const char *lit)
+{
+    size_t i;
+    if (strlen(lit) != n)
+        return false;
+    for (i = 0; i < n; i++) {
+        unsigned char c = (unsigned char)s[i];
+        if (c >= 'A' && c <= 'Z')
+            c = (unsigned char)(c - 'A' + 'a');
+        if (c != (unsigned char)lit[i])
+            return false;
+    }
+    return true;
+}
+
+/* [+-]? (inf | infinity | nan | nan(...)), any case: what strtod reads as
+ * non-finite. */
+static bool rt_is_nonfinite_word(const char *s, size_t n)
+{
+    if (n && (*s == '+' || *s == '-')) {
+        s++;
+        n--;
+    }
+    if (rt_equal_nocase(s, n, "inf") || rt_equal_nocase(s, n, "infinity") || rt_equal_nocase(s, n, "nan"))
+        return true;
+    return n >= 5 && rt_equal_nocase(s, 4, "nan(") && s[n - 1] == ')';
+}
+
+static size_t rt_skip_digits(const char *s, size_t i, size_t n, bool hex)
+{
+    while (i < n && (hex ? rt_is_hex((unsigned char)s[i]) : rt_is_digit((unsigned char)s[i])))
+        i++;
+    return i;
+}
+
+/* True if s[0..n) is exactly a C floating constant or integer, optionally
+ * signed: so strtod is only ever asked about text it reads to the end. */
+static bool rt_number_syntax(const char *s, size_t n)
+{
+    size_t i = 0, j, digits;
+    bool hex;
+    char exp;
+    if (i < n && (s[i] == '+' || s[i] == '-'))
+        i++;
+    hex = i + 1 < n && s[i] == '0' && (s[i + 1] == 'x' || s[i + 1] == 'X');
+    if (hex)
+        i += 2;
+    j = rt_skip_digits(s, i, n, hex);
+    digits = j - i;
+    i = j;
+    if (i < n && s[i] == '.') {
+        j = rt_skip_digits(s, i + 1, n, hex);
+        digits += j - i - 1;
+        i = j;
+    }
+    if (digits == 0)
+        return false;
+    exp = hex ? 'p' : 'e';
+    if (i < n && (s[i] == exp || s[i] == exp - 'a' + 'A')) {
+        i++;
+        if (i < n && (s[i] == '+' || s[i] == '-'))
+            i++;
+        j = rt_skip_digits(s, i, n, false);
+        if (j == i)
+            return false;
+        i = j;
+    }
+    return i == n;
+}
+
+/* Reads the token as a number into *out. strtod sees a NUL-terminated copy
+ * whose syntax was checked first, with '.' replaced by the locale's decimal
+ * point (strtod follows LC_NUMERIC; the format does not). */
+static rt_number_kind rt_number_scan(const rt_token *t, rt_real *out)
+{
+    char buf[RT_NUMBER_MAX + 1];
+    char *end, *dot;
+    const char *point;
+    unsigned char c0 = (unsigned char)t->s[0];
+    double d;
+    if (rt_is_nonfinite_word(t->s, t->len))
+        return RT_NUMBER_NONFINITE;
+    if (!rt_is_digit(c0) && c0 != '+' && c0 != '-' && c0 != '.')
+        return RT_NUMBER_NONE;
+    if (t->len > RT_NUMBER_MAX || !rt_number_syntax(t->s, t->len))
+        return RT_NUMBER_MALFORMED;
+    memcpy(buf, t->s, t->len);
+    buf[t->len] = '\0';
+    point = localeconv()->decimal_point;
+    if (point && point[0] && point[0] != '.' && !point[1] && (dot = strchr(buf, '.')) != NULL)
+        *dot = point[0];
+    d = strtod(buf, &end);
+    if (end != buf + t->len)
+        return RT_NUMBER_MALFORMED;
+    if (!(fabs(d) <= (double)RT_REAL_MAX))
+        return RT_NUMBER_RANGE;
+    *out = (rt_real)d;
+    return RT_NUMBER_OK;
+}
+
+static rt_status rt_number_error(rt_parser *p, const rt_token *t, rt_number_kind kind, const char *key)
+{
+    char q[RT_QUOTE_SIZE];
+    rt_quote(t, q);
+    switch (kind) {
+    case RT_NUMBER_NONFINITE:
+        return rt_fail(p, t->column, "non-finite number %s for '%s'", q, key);
+    case RT_NUMBER_RANGE:
+        return rt_fail(p, t->column, "number %s for '%s' is out of range", q, key);
+    default:
+        if (t->len > RT_NUMBER_MAX)
+            return rt_fail(p, t->column, "malformed number %s for '%s' (longer than %d characters)",
+                           q, key, RT_NUMBER_MAX);
+        return rt_fail(p, t->column, "malformed number %s for '%s'", q, key);
+    }
+}
+
+/* ---- keys and values ---- */
+
+typedef enum rt_value_kind {
+    RT_VALUE_VEC3, /* three numbers */
+    RT_VALUE_IOR,  /* one or three numbers */
+    RT_VALUE_REAL, /* one number */
+    RT_VALUE_INT,  /* a decimal integer */
+    RT_VALUE_NAME, /* a material name */
+    RT_VALUE_WORD  /* one of key->words */
+} rt_value_kind;
+
+typedef struct rt_key {
+    const char *name;
+    rt_value_kind kind;
+    bool required;
+    const char *const *words; /* RT_VALUE_WORD: the choices, NULL-terminated */
+} rt_key;
+
+typedef struct rt_value {
+    bool set;
+    rt_token key;    /* the key as written */
+    rt_token tok[3]; /* the value's tokens */
+    rt_vec3 v;       /* numbers; a single one is in v.x (and copied to y, z) */
+    long i;          /* RT_VALUE_INT: the integer, saturated; RT_VALUE_WORD: its index */
+} rt_value;
+
+#define RT_KEYS_MAX 5
+
+/* "a, b or c" from a NULL-terminated list. */
+static const char *rt_words_join(const char *const *words, const char *last_sep, char *buf, size_t n)
+{
+    size_t i;
+    buf[0] = '\0';
+    for (i = 0; words[i]; i++) {
+        size_t len = strlen(buf);
+        const char *sep = i == 0 ? "" : words[i + 1] ? ", " : last_sep;
+        snprintf(buf + len, n - len, "%s%s", sep, words[i]);
+    }
+    return buf;
+}
+
+/* Reads lo..hi numbers (1..1, 3..3 or 1..3) for key into v->v and v->tok. */
+static rt_status rt_numbers_parse(rt_parser *p, const char *key, int lo, int hi, rt_value *v)
+{
+    const char *what = hi == 1 ? "a number" : lo == 3 ? "3 numbers" : "1 or 3 numbers";
+    rt_real x[3] = {0, 0, 0};
+    rt_token t;
+    bool more = false;
+    int n;
+    for (n = 0; n < hi; n++) {
+        rt_number_kind kind = RT_NUMBER_NONE;
+        if (!(more = rt_peek(p, &t)) || (kind = rt_number_scan(&t, &x[n])) == RT_NUMBER_NONE)
+            break;
+        if (kind != RT_NUMBER_OK)
+            return rt_number_error(p, &t, kind, key);
+        rt_next(p, &v->tok[n]);
+    }
+    if (n == 0) {
+        char q[RT_QUOTE_SIZE];
+        if (!more)
+            return rt_fail(p, v->key.column, "expected %s for '%s', found end of line", what, key);
+        return rt_fail(p, t.column, "expected %s for '%s', found %s", what, key, rt_quote(&t, q));
+    }
+    if (n < lo || (n > 1 && n < hi))
+        return rt_fail(p, v->key.column, "expected %s for '%s', found %d", what, key, n);
+    for (; n < 3; n++) {
+        x[n] = x[0];
+        v->tok[n] = v->tok[0];
+    }
+    v->v = rt_vec3_make(x[0], x[1], x[2]);
+    return RT_OK;
+}
+
+static rt_status rt_int_parse(rt_parser *p, const char *key, rt_value *v)
+{
+    char q[RT_QUOTE_SIZE];
+    rt_token t;
+    size_t i = 0;
+    long x = 0;
+    rt_real r;
+    rt_number_kind kind;
+    if (!rt_next(p, &t))
+        return rt_fail(p, v->key.column, "expected an integer for '%s', found end of line", key);
+    v->tok[0] = v->tok[1] = v->tok[2] = t;
+    if (t.s[0] == '+' || t.s[0] == '-')
+        i++;
+    if (i < t.len && rt_skip_digits(t.s, i, t.len, false) == t.len) {
+        for (; i < t.len; i++)
+            x = x >= RT_INT_SATURATE ? RT_INT_SATURATE : x * 10 + (t.s[i] - '0');
+        v->i = t.s[0] == '-' ? -x : x;
+        return RT_OK;
+    }
+    kind = rt_number_scan(&t, &r);
+    if (kind != RT_NUMBER_OK && kind != RT_NUMBER_NONE)
+        return rt_number_error(p, &t, kind, key);
+    return rt_fail(p, t.column, "expected an integer for '%s', found %s", key, rt_quote(&t, q));
+}
+
+static bool rt_name_syntax(const rt_token *t)
+{
+    size_t i;
+    unsigned char c = (unsigned char)t->s[0];
+    if (!rt_is_alpha(c) && c != '_')
+        return false;
+    for (i = 1; i < t->len; i++) {
+        c = (unsigned char)t->s[i];
+        if (!rt_is_alpha(c) && !rt_is_digit(c) && c != '_' && c != '-')
+            return false;
+    }
+    return true;
+}
+
+static rt_status rt_name_check(rt_parser *p, const rt_token *t)
+{
+    char q[RT_QUOTE_SIZE];
+    if (rt_name_syntax(t))
+        return RT_OK;
+    return rt_fail(p, t->column,
+                   "invalid material name %s (a name is a letter or '_' followed by letters, digits, '_' or '-')",
+                   rt_quote(t, q));
+}
+
+static rt_status rt_value_parse(rt_parser *p, const rt_key *key, rt_value *v)
+{
+    char q[RT_QUOTE_SIZE], list[128];
+    rt_token t;
+    long i;
+    switch (key->kind) {
+    case RT_VALUE_VEC3:
+        return rt_numbers_parse(p, key->name, 3, 3, v);
+    case RT_VALUE_IOR:
+        return rt_numbers_parse(p, key->name, 1, 3, v);
+    case RT_VALUE_REAL:
+        return rt_numbers_parse(p, key->name, 1, 1, v);
+    case RT_VALUE_INT:
+        return rt_int_parse(p, key->name, v);
+    case RT_VALUE_NAME:
+        if (!rt_next(p, &t))
+            return rt_fail(p, v->key.column, "expected a material name for '%s', found end of line",
+                           key->name);
+        v->tok[0] = v->tok[1] = v->tok[2] = t;
+        return rt_name_check(p, &t);
+    case RT_VALUE_WORD:
+        rt_words_join(key->words, " or ", list, sizeof list);
+        if (!rt_next(p, &t))
+            return rt_fail(p, v->key.column, "expected %s for '%s', found end of line", list, key->name);
+        v->tok[0] = v->tok[1] = v->tok[2] = t;
+        for (i = 0; key->words[i]; i++)
+            if (rt_token_is(&t, key->words[i])) {
+                v->i = i;
+                return RT_OK;
+            }
+        return rt_fail(p, t.column, "expected %s for '%s', found %s", list, key->name, rt_quote(&t, q));
+    }
+    return RT_ERR_PARSE;
+}
+
+/* Reads `key value...` pairs to the end of the line into vals[k] (one per
+ * keys[k]) and checks that every required key was given. label names the
+ * statement in messages; kw is its keyword. */
+static rt_status rt_keys_parse(rt_parser *p, const char *label, const rt_token *kw, const rt_key *keys,
+                               size_t nkeys, rt_value *vals)
+{
+    const char *names[RT_KEYS_MAX + 1];
+    const rt_key *last = NULL;
+    rt_token t;
+    size_t k;
+    rt_status st;
+    for (k = 0; k < nkeys; k++) {
+        vals[k].set = false;
+        names[k] = keys[k].name;
+    }
+    names[nkeys] = NULL;
+    while (rt_next(p, &t)) {
+        char q[RT_QUOTE_SIZE], list[128];
+        rt_real x;
+        for (k = 0; k < nkeys && !rt_token_is(&t, keys[k].name); k++)
+            ;
+        if (k == nkeys) {
+            rt_quote(&t, q);
+            if (last && rt_number_scan(&t, &x) != RT_NUMBER_NONE)
+                return rt_fail(p, t.column, "unexpected number %s after the value of '%s'", q, last->name);
+            return rt_fail(p, t.column, "unknown key %s in %s (expected %s)", q, label,
+                           rt_words_join(names, ", ", list, sizeof list));
+        }
+        if (vals[k].set)
+            return rt_fail(p, t.column, "duplicate key '%s' in %s (first at column %d)", keys[k].name,
+                           label, vals[k].key.column);
+        vals[k].set = true;
+        vals[k].key = t;
+        if ((st = rt_value_parse(p, &keys[k], &vals[k])) != RT_OK)
+            return st;
+        last = &keys[k];
+    }
+    for (k = 0; k < nkeys; k++)
+        if (keys[k].required && !vals[k].set)
+            return rt_fail(p, kw->column, "missing key '%s' in %s", keys[k].name, label);
+    return RT_OK;
+}
+
+/* ---- checks on values ---- */
+
+static const char *rt_component_text(const rt_token *t, char *buf)
+{
+    size_t n = t->len < RT_QUOTE_MAX ? t->len : RT_QUOTE_MAX;
+    memcpy(buf, t->s, n); /* a number: printable by construction */
+    buf[n] = '\0';
+    return buf;
+}
+
+/* Every component >= 0 (or > 0 if strict); else an error at the first that
+ * is not. what names the value ("kd", "ambient"). */
+static rt_status rt_components_check(rt_parser *p, const rt_value *v, const char *what, bool strict)
+{
+    rt_real c[3];
+    int k;
+    c[0] = v->v.x;
+    c[1] = v->v.y;
+    c[2] = v->v.z;
+    for (k = 0; k < 3; k++)
+        if (strict ? !(c[k] > 0) : !(c[k] >= 0)) {
+            char b[RT_QUOTE_SIZE];
+            return rt_fail(p, v->tok[k].column, "%s must be %s in every component, found %s", what,
+                           strict ? "> 0" : ">= 0", rt_component_text(&v->tok[k], b));
+        }
+    return RT_OK;
+}
+
+static rt_status rt_positive_check(rt_parser *p, const rt_value *v, const char *what)
+{
+    char b[RT_QUOTE_SIZE];
+    if (v->v.x > 0)
+        return RT_OK;
+    return rt_fail(p, v->tok[0].column, "%s must be > 0, found %s", what, rt_component_text(&v->tok[0], b));
+}
+
+/* A radius > 0 whose square is a positive finite rt_real, as the shapes'
+ * quadratics need. */
+static rt_status rt_radius_check(rt_parser *p, const rt_value *v)
+{
+    char b[RT_QUOTE_SIZE];
+    rt_real r = v->v.x;
+    rt_status st = rt_positive_check(p, v, "radius");
+    if (st != RT_OK)
+        return st;
+    if (!rt_real_is_finite(r * r))
+        return rt_fail(p, v->tok[0].column, "radius %s is too large", rt_component_text(&v->tok[0], b));
+    if (!(r * r > 0))
+        return rt_fail(p, v->tok[0].column, "radius %s is too small", rt_component_text(&v->tok[0], b));
+    return RT_OK;
+}
+
+static rt_status rt_nonzero_check(rt_parser *p, const rt_value *v, const char *what)
+{
+    if (rt_vec3_max_abs(v->v) > 0)
+        return RT_OK;
+    return rt_fail(p, v->tok[0].column, "%s must not be zero-length", what);
+}
+
+/* v / |v| for any non-zero finite v: dividing by the largest component
+ * first keeps tiny and huge vectors from underflowing or overflowing. */
+static rt_vec3 rt_unit(rt_vec3 v)
+{
+    rt_real m = rt_vec3_max_abs(v);
+    return rt_vec3_normalize(rt_vec3_make(v.x / m, v.y / m, v.z / m));
+}
+
+/* ---- material names ---- */
+
+static uint32_t rt_hash(const char *s, size_t n)
+{
+    uint32_t h = 2166136261u; /* FNV-1a */
+    size_t i;
+    for (i = 0; i < n; i++)
+        h = (h ^ (unsigned char)s[i]) * 16777619u;
+    return h;
+}
+
+static rt_name *rt_names_slot(rt_name *table, size_t cap, const char *s, size_t n)
+{
+    size_t i = rt_hash(s, n) & (cap - 1);
+    while (table[i].s && !(table[i].len == n && memcmp(table[i].s, s, n) == 0))
+        i = (i + 1) & (cap - 1);
+    return &table[i];
+}
+
+static const rt_name *rt_names_find(const rt_parser *p, const rt_token *t)
+{
+    rt_name *slot;
+    if (!p->names_cap)
+        return NULL;
+    slot = rt_names_slot(p->names, p->names_cap, t->s, t->len);
+    return slot->s ? slot : NULL;
+}
+
+/* Keeps the table at most half full, so probes stay short. */
+static rt_status rt_names_add(rt_parser *p, const rt_token *t, uint32_t material)
+{
+    rt_name *slot;
+    if ((p->names_count + 1) * 2 > p->names_cap) {
+        size_t cap = p->names_cap ? p->names_cap * 2 : 16, i;
+        rt_name *table;
+        if (cap > SIZE_MAX / sizeof *table)
+            return RT_ERR_NO_MEMORY;
+        table = rt_mem_alloc(&p->alloc, cap * sizeof *table);
+        if (!table)
+            return RT_ERR_NO_MEMORY;
+        for (i = 0; i < cap; i++)
+            table[i].s = NULL;
+        for (i = 0; i < p->names_cap; i++)
+            if (p->names[i].s)
+                *rt_names_slot(table, cap, p->names[i].s, p->names[i].len) = p->names[i];
+        rt_mem_free(&p->alloc, p->names, p->names_cap * sizeof *p->names);
+        p->names = table;
+        p->names_cap = cap;
+    }
+    slot = rt_names_slot(p->names, p->names_cap, t->s, t->len);
+    slot->s = t->s;
+    slot->len = t->len;
+    slot->material = material;
+    slot->line = p->line;
+    p->names_count++;
+    return RT_OK;
+}
+
+static rt_status rt_material_lookup(rt_parser *p, const rt_value *v, uint32_t *id)
+{
+    char q[RT_QUOTE_SIZE];
+    const rt_name *name = rt_names_find(p, &v->tok[0]);
+    if (!name)
+        return rt_fail(p, v->tok[0].column, "undefined material %s", rt_quote(&v->tok[0], q));
+    *id = name->material;
+    return RT_OK;
+}
+
+/* ---- statements ---- */
+
+static const char *const rt_fresnel_words[] = {"schlick", "exact", NULL};
+static const char *const rt_encoding_words[] = {"srgb", "linear", NULL};
+
+enum { RT_CAMERA_EYE, RT_CAMERA_LOOKAT, RT_CAMERA_UP, RT_CAMERA_FOV };
+static const rt_key rt_camera_keys[] = {{"eye", RT_VALUE_VEC3, true, NULL},
+                                        {"lookat", RT_VALUE_VEC3, true, NULL},
+                                        {"up", RT_VALUE_VEC3, true, NULL},
+                                        {"fov", RT_VALUE_REAL, true, NULL}};
+
+static rt_status rt_statement_camera(rt_parser *p, const rt_token *kw)
+{
+    rt_value v[4];
+    rt_camera cam;
+    rt_vec3 eye, lookat, up, d;
+    rt_real fov;
+    char b[RT_QUOTE_SIZE];
+    rt_status st = rt_keys_parse(p, "camera", kw, rt_camera_keys, 4, v);
+    if (st != RT_OK)
+        return st;
+    eye = v[RT_CAMERA_EYE].v;
+    lookat = v[RT_CAMERA_LOOKAT].v;
+    up = v[RT_CAMERA_UP].v;
+    fov = v[RT_CAMERA_FOV].v.x;
+    if (!(fov > 0 && fov < 180))
+        return rt_fail(p, v[RT_CAMERA_FOV].tok[0].column, "fov must be in (0, 180), found %s",
+                       rt_component_text(&v[RT_CAMERA_FOV].tok[0], b));
+    if (eye.x == lookat.x && eye.y == lookat.y && eye.z == lookat.z)
+        return rt_fail(p, v[RT_CAMERA_LOOKAT].tok[0].column, "lookat must differ from eye");
+    if ((st = rt_nonzero_check(p, &v[RT_CAMERA_UP], "up")) != RT_OK)
+        return st;
+    d = rt_vec3_sub(eye, lookat);
+    if (!rt_real_is_finite(rt_vec3_length2(d)) || !(rt_vec3_length2(d) > 0))
+        return rt_fail(p, v[RT_CAMERA_LOOKAT].tok[0].column,
+                       "eye and lookat are too far apart or too close together");
+    if (!rt_real_is_finite(rt_vec3_length2(up)) || !(rt_vec3_length2(up) > 0))
+        up = rt_unit(up);
+    if (rt_camera_set(&cam, eye, lookat, up, fov) != RT_OK)
+        return rt_fail(p, v[RT_CAMERA_UP].tok[0].column, "up is parallel to the view direction");
+    rt_scene_set_camera(p->scene, &cam);
+    return RT_OK;
+}
+
+enum { RT_IMAGE_WIDTH, RT_IMAGE_HEIGHT, RT_IMAGE_ENCODING };
+static const rt_key rt_image_keys[] = {{"width", RT_VALUE_INT, true, NULL},
+                                       {"height", RT_VALUE_INT, true, NULL},
+                                       {"encoding", RT_VALUE_WORD, false, rt_encoding_words}};
+
+static rt_status rt_statement_image(rt_parser *p, const rt_token *kw)
+{
+    rt_value v[3];
+    long w, h;
+    int column;
+    char bw[RT_QUOTE_SIZE], bh[RT_QUOTE_SIZE];
+    rt_status st = rt_keys_parse(p, "image", kw, rt_image_keys, 3, v);
+    if (st != RT_OK)
+        return st;
+    w = v[RT_IMAGE_WIDTH].i;
+    h = v[RT_IMAGE_HEIGHT].i;
+    rt_component_text(&v[RT_IMAGE_WIDTH].tok[0], bw);
+    rt_component_text(&v[RT_IMAGE_HEIGHT].tok[0], bh);
+    if (w < 1)
+        return rt_fail(p, v[RT_IMAGE_WIDTH].tok[0].column, "image width must be >= 1, found %s", bw);
+    if (h < 1)
+        return rt_fail(p, v[RT_IMAGE_HEIGHT].tok[0].column, "image height must be >= 1, found %s", bh);
+    column = w > RT_IMAGE_MAX_SIDE ? v[RT_IMAGE_WIDTH].tok[0].column
+             : h > RT_IMAGE_MAX_SIDE ? v[RT_IMAGE_HEIGHT].tok[0].column
+                                     : kw->column;
+    if (w > RT_IMAGE_MAX_SIDE || h > RT_IMAGE_MAX_SIDE || (double)w * (double)h > (double)RT_IMAGE_MAX_PIXELS)
+        return rt_fail(p, column, "image %s x %s is too large (at most %d per side and %ld pixels in all)",
+                       bw, bh, RT_IMAGE_MAX_SIDE, (long)RT_IMAGE_MAX_PIXELS);
+    p->opts.width = (int)w;
+    p->opts.height = (int)h;
+    if (v[RT_IMAGE_ENCODING].set)
+        p->opts.encoding = v[RT_IMAGE_ENCODING].i == 0 ? RT_ENCODING_SRGB : RT_ENCODING_LINEAR;
+    return RT_OK;
+}
+
+enum { RT_RENDER_DEPTH, RT_RENDER_SPP, RT_RENDER_FRESNEL };
+static const rt_key rt_render_keys[] = {{"depth", RT_VALUE_INT, false, NULL},
+                                        {"spp", RT_VALUE_INT, false, NULL},
+                                        {"fresnel", RT_VALUE_WORD, false, rt_fresnel_words}};
+
+static rt_status rt_int_range_check(rt_parser *p, const rt_value *v, const char *what, long lo, long hi)
+{
+    char b[RT_QUOTE_SIZE];
+    if (v->i >= lo && v->i <= hi)
+        return RT_OK;
+    return rt_fail(p, v->tok[0].column, "%s must be in %ld..%ld, found %s", what, lo, hi,
+                   rt_component_text(&v->tok[0], b));
+}
+
+static rt_status rt_statement_render(rt_parser *p, const rt_token *kw)
+{
+    rt_value v[3];
+    rt_status st = rt_keys_parse(p, "render", kw, rt_render_keys, 3, v);
+    if (st != RT_OK)
+        return st;
+    if (!v[RT_RENDER_DEPTH].set && !v[RT_RENDER_SPP].set && !v[RT_RENDER_FRESNEL].set)
+        return rt_fail(p, kw->column, "render needs at least one of depth, spp, fresnel");
+    if (v[RT_RENDER_DEPTH].set) {
+        if ((st = rt_int_range_check(p, &v[RT_RENDER_DEPTH], "depth", 0, RT_MAX_DEPTH_LIMIT)) != RT_OK)
+            return st;
+        p->opts.max_depth = (int)v[RT_RENDER_DEPTH].i;
+    }
+    if (v[RT_RENDER_SPP].set) {
+        if ((st = rt_int_range_check(p, &v[RT_RENDER_SPP], "spp", 1, RT_MAX_SPP)) != RT_OK)
+            return st;
+        p->opts.spp = (int)v[RT_RENDER_SPP].i;
+    }
+    if (v[RT_RENDER_FRESNEL].set)
+        p->opts.fresnel = v[RT_RENDER_FRESNEL].i == 0 ? RT_FRESNEL_SCHLICK : RT_FRESNEL_EXACT;
+    return RT_OK;
+}
+
+/* ambient R G B / background R G B */
+static rt_status rt_statement_colour(rt_parser *p, const rt_token *kw, bool background)
+{
+    const char *what = background ? "background" : "ambient";
+    char q[RT_QUOTE_SIZE];
+    rt_value v;
+    rt_token t;
+    rt_status st;
+    v.key = *kw;
+    if ((st = rt_numbers_parse(p, what, 3, 3, &v)) != RT_OK)
+        return st;
+    if (rt_next(p, &t))
+        return rt_fail(p, t.column, "unexpected %s after the 3 numbers of '%s'", rt_quote(&t, q), what);
+    if ((st = rt_components_check(p, &v, what, false)) != RT_OK)
+        return st;
+    st = background ? rt_scene_set_background(p->scene, v.v) : rt_scene_set_ambient(p->scene, v.v);
+    return rt_added(p, st, kw, what);
+}
+
+enum { RT_LIGHT_DIR, RT_LIGHT_RADIANCE };
+static const rt_key rt_directional_keys[] = {{"direction", RT_VALUE_VEC3, true, NULL},
+                                             {"radiance", RT_VALUE_VEC3, true, NULL}};
+enum { RT_LIGHT_POSITION, RT_LIGHT_INTENSITY };
+static const rt_key rt_point_keys[] = {{"position", RT_VALUE_VEC3, true, NULL},
+                                       {"intensity", RT_VALUE_VEC3, true, NULL}};
+
+static rt_status rt_statement_light(rt_parser *p, const rt_token *kw)
+{
+    char q[RT_QUOTE_SIZE];
+    rt_value v[2];
+    rt_token type;
+    rt_light light;
+    rt_status st;
+    if (!rt_next(p, &type))
+        return rt_fail(p, kw->column, "expected a light type after 'light' (directional or point), found end of line");
+    if (rt_token_is(&type, "directional")) {
+        if ((st = rt_keys_parse(p, "directional light", kw, rt_directional_keys, 2, v)) != RT_OK ||
+            (st = rt_nonzero_check(p, &v[RT_LIGHT_DIR], "direction")) != RT_OK ||
+            (st = rt_components_check(p, &v[RT_LIGHT_RADIANCE], "radiance", false)) != RT_OK)
+            return st;
+        light = rt_light_directional(rt_unit(v[RT_LIGHT_DIR].v), v[RT_LIGHT_RADIANCE].v);
+    } else if (rt_token_is(&type, "point")) {
+        if ((st = rt_keys_parse(p, "point light", kw, rt_point_keys, 2, v)) != RT_OK ||
+            (st = rt_components_check(p, &v[RT_LIGHT_INTENSITY], "intensity", false)) != RT_OK)
+            return st;
+        light = rt_light_point(v[RT_LIGHT_POSITION].v, v[RT_LIGHT_INTENSITY].v);
+    } else {
+        return rt_fail(p, type.column, "unknown light type %s (expected directional or point)",
+                       rt_quote(&type, q));
+    }
+    return rt_added(p, rt_scene_add_light(p->scene, light), kw, "light");
+}
+
+enum { RT_ROUGH_KD, RT_ROUGH_KS, RT_ROUGH_SHININESS, RT_ROUGH_KA };
+static const rt_key rt_rough_keys[] = {{"kd", RT_VALUE_VEC3, true, NULL},
+                                       {"ks", RT_VALUE_VEC3, true, NULL},
+                                       {"shininess", RT_VALUE_REAL, true, NULL},
+                                       {"ka", RT_VALUE_VEC3, false, NULL}};
+enum { RT_METAL_N, RT_METAL_KAPPA };
+static const rt_key rt_reflective_keys[] = {{"n", RT_VALUE_VEC3, true, NULL},
+                                            {"kappa", RT_VALUE_VEC3, true, NULL}};
+static const rt_key rt_refractive_keys[] = {{"n", RT_VALUE_IOR, true, NULL}};
+
+static rt_status rt_material_rough_parse(rt_parser *p, const rt_token *kw, rt_material *m)
+{
+    rt_value v[4];
+    rt_status st;
+    if ((st = rt_keys_parse(p, "rough material", kw, rt_rough_keys, 4, v)) != RT_OK ||
+        (st = rt_components_check(p, &v[RT_ROUGH_KD], "kd", false)) != RT_OK ||
+        (st = rt_components_check(p, &v[RT_ROUGH_KS], "ks", false)) != RT_OK)
+        return st;
+    if (!(v[RT_ROUGH_SHININESS].v.x >= 0)) {
+        char b[RT_QUOTE_SIZE];
+        return rt_fail(p, v[RT_ROUGH_SHININESS].tok[0].column, "shininess must be >= 0, found %s",
+                       rt_component_text(&v[RT_ROUGH_SHININESS].tok[0], b));
+    }
+    if (v[RT_ROUGH_KA].set) {
+        if ((st = rt_components_check(p, &v[RT_ROUGH_KA], "ka", false)) != RT_OK)
+            return st;
+        *m = rt_material_rough_ka(v[RT_ROUGH_KA].v, v[RT_ROUGH_KD].v, v[RT_ROUGH_KS].v,
+                                  v[RT_ROUGH_SHININESS].v.x);
+    } else {
+        *m = rt_material_rough(v[RT_ROUGH_KD].v, v[RT_ROUGH_KS].v, v[RT_ROUGH_SHININESS].v.x);
+    }
+    return RT_OK;
+}
+
+static rt_status rt_material_kind_parse(rt_parser *p, const rt_token *kw, const rt_token *kind, rt_material *m)
+{
+    char q[RT_QUOTE_SIZE];
+    rt_value v[2];
+    rt_status st;
+    if (rt_token_is(kind, "rough"))
+        return rt_material_rough_parse(p, kw, m);
+    if (rt_token_is(kind, "reflective")) {
+        if ((st = rt_keys_parse(p, "reflective material", kw, rt_reflective_keys, 2, v)) != RT_OK ||
+            (st = rt_components_check(p, &v[RT_METAL_N], "n", true)) != RT_OK ||
+            (st = rt_components_check(p, &v[RT_METAL_KAPPA], "kappa", false)) != RT_OK)
+            return st;
+        *m = rt_material_reflective(v[RT_METAL_N].v, v[RT_METAL_KAPPA].v);
+        return RT_OK;
+    }
+    if (rt_token_is(kind, "refractive")) {
+        if ((st = rt_keys_parse(p, "refractive material", kw, rt_refractive_keys, 1, v)) != RT_OK ||
+            (st = rt_positive_check(p, &v[0], "n")) != RT_OK)
+            return st;
+        *m = rt_material_refractive(v[0].v.x);
+        return RT_OK;
+    }
+    return rt_fail(p, kind->column, "unknown material kind %s (expected rough, reflective or refractive)",
+                   rt_quote(kind, q));
+}
+
+static rt_status rt_statement_material(rt_parser *p, const rt_token *kw)
+{
+    char q[RT_QUOTE_SIZE];
+    rt_token name, kind;
+    const rt_name *old;
+    rt_material m;
+    uint32_t id;
+    rt_status st;
+    if (!rt_next(p, &name))
+        return rt_fail(p, kw->column, "expected a material name after 'material', found end of line");
+    if ((st = rt_name_check(p, &name)) != RT_OK)
+        return st;
+    if ((old = rt_names_find(p, &name)) != NULL)
+        return rt_fail(p, name.column, "material %s already defined (line %d)", rt_quote(&name, q), old->line);
+    if (!rt_next(p, &kind))
+        return rt_fail(p, name.column,
+                       "expected a material kind after %s (rough, reflective or refractive), found end of line",
+                       rt_quote(&name, q));
+    if ((st = rt_material_kind_parse(p, kw, &kind, &m)) != RT_OK)
+        return st;
+    if ((st = rt_added(p, rt_scene_add_material(p->scene, &m, &id), kw, "material")) != RT_OK)
+        return st;
+    return rt_names_add(p, &name, id) == RT_OK ? RT_OK : rt_out_of_memory(p->err);
+}
+
+enum { RT_SPHERE_CENTER, RT_SPHERE_RADIUS, RT_SPHERE_MATERIAL };
+static const rt_key rt_sphere_keys[] = {{"center", RT_VALUE_VEC3, true, NULL},
+                                        {"radius", RT_VALUE_REAL, true, NULL},
+                                        {"material", RT_VALUE_NAME, true, NULL}};
+
+static rt_status rt_statement_sphere(rt_parser *p, const rt_token *kw)
+{
+    rt_value v[3];
+    rt_sphere s;
+    rt_status st;
+    if ((st = rt_keys_parse(p, "sphere", kw, rt_sphere_keys, 3, v)) != RT_OK ||
+        (st = rt_radius_check(p, &v[RT_SPHERE_RADIUS])) != RT_OK ||
+        (st = rt_material_lookup(p, &v[RT_SPHERE_MATERIAL], &s.material)) != RT_OK)
+        return st;
+    s.center = v[RT_SPHERE_CENTER].v;
+    s.radius = v[RT_SPHERE_RADIUS].v.x;
+    p->objects++;
+    return rt_added(p, rt_scene_add_sphere(p->scene, s), kw, "sphere");
+}
+
+enum { RT_PLANE_POINT, RT_PLANE_NORMAL, RT_PLANE_MATERIAL };
+static const rt_key rt_plane_keys[] = {{"point", RT_VALUE_VEC3, true, NULL},
+                                       {"normal", RT_VALUE_VEC3, true, NULL},
+                                       {"material", RT_VALUE_NAME, true, NULL}};
+
+static rt_status rt_statement_plane(rt_parser *p, const rt_token *kw)
+{
+    rt_value v[3];
+    rt_plane pl;
+    rt_status st;
+    if ((st = rt_keys_parse(p, "plane", kw, rt_plane_keys, 3, v)) != RT_OK ||
+        (st = rt_nonzero_check(p, &v[RT_PLANE_NORMAL], "normal")) != RT_OK ||
+        (st = rt_material_lookup(p, &v[RT_PLANE_MATERIAL], &pl.material)) != RT_OK)
+        return st;
+    pl.point = v[RT_PLANE_POINT].v;
+    pl.normal = rt_unit(v[RT_PLANE_NORMAL].v);
+    p->objects++;
+    return rt_added(p, rt_scene_add_plane(p->scene, pl), kw, "plane");
+}
+
+enum { RT_CYL_BASE, RT_CYL_AXIS, RT_CYL_RADIUS, RT_CYL_HEIGHT, RT_CYL_MATERIAL };
+static const rt_key rt_cylinder_keys[] = {{"base", RT_VALUE_VEC3, true, NULL},
+                                          {"axis", RT_VALUE_VEC3, true, NULL},
+                                          {"radius", RT_VALUE_REAL, true, NULL},
+                                          {"height", RT_VALUE_REAL, true, NULL},
+                                          {"material", RT_VALUE_NAME, true, NULL}};
+
+static rt_status rt_statement_cylinder(rt_parser *p, const rt_token *kw)
+{
+    rt_value v[5];
+    rt_cylinder c;
+    rt_status st;
+    if ((st = rt_keys_parse(p, "cylinder", kw, rt_cylinder_keys, 5, v)) != RT_OK ||
+        (st = rt_nonzero_check(p, &v[RT_CYL_AXIS], "axis")) != RT_OK ||
+        (st = rt_radius_check(p, &v[RT_CYL_RADIUS])) != RT_OK ||
+        (st = rt_positive_check(p, &v[RT_CYL_HEIGHT], "height")) != RT_OK ||
+        (st = rt_material_lookup(p, &v[RT_CYL_MATERIAL], &c.material)) != RT_OK)
+        return st;
+    c.base = v[RT_CYL_BASE].v;
+    c.axis = rt_unit(v[RT_CYL_AXIS].v);
+    c.radius = v[RT_CYL_RADIUS].v.x;
+    c.height = v[RT_CYL_HEIGHT].v.x;
+    p->objects++;
+    return rt_added(p, rt_scene_add_cylinder(p->scene, c), kw, "cylinder");
+}
+
+/* Statements allowed once: the index into first_line, or -1. */
+static int rt_once_index(const rt_token *kw)
+{
+    static const char *const once[RT_ONCE_COUNT] = {"camera", "image", "render", "ambient", "background"};
+    int i;
+    for (i = 0; i < RT_ONCE_COUNT; i++)
+        if (rt_token_is(kw, once[i]))
+            return i;
+    return -1;
+}
+
+/* Checks the line's bytes (outside its comment), then parses its statement. */
+static rt_status rt_line_parse(rt_parser *p)
+{
+    char q[RT_QUOTE_SIZE];
+    const char *c;
+    rt_token kw;
+    int once;
+    for (c = p->cur; c < p->end && *c != '#'; c++) {
+        unsigned char b = (unsigned char)*c;
+        if ((b < 0x20 && !rt_is_space(b)) || b == 0x7f)
+            return rt_fail(p, rt_column(p, c), "unexpected control character \\x%02X (is this a text file?)", b);
+    }
+    if (!rt_next(p, &kw))
+        return RT_OK;
+    once = rt_once_index(&kw);
+    if (once >= 0) {
+        if (p->first_line[once])
+            return rt_fail(p, kw.column, "duplicate statement %s (first on line %d)", rt_quote(&kw, q),
+                           p->first_line[once]);
+        p->first_line[once] = p->line;
+    }
+    switch (once) {
+    case RT_ONCE_CAMERA: return rt_statement_camera(p, &kw);
+    case RT_ONCE_IMAGE: return rt_statement_image(p, &kw);
+    case RT_ONCE_RENDER: return rt_statement_render(p, &kw);
+    case RT_ONCE_AMBIENT: return rt_statement_colour(p, &kw, false);
+    case RT_ONCE_BACKGROUND: return rt_statement_colour(p, &kw, true);
+    default: break;
+    }
+    if (rt_token_is(&kw, "light"))
+        return rt_statement_light(p, &kw);
+    if (rt_token_is(&kw, "material"))
+        return rt_statement_material(p, &kw);
+    if (rt_token_is(&kw, "sphere"))
+        return rt_statement_sphere(p, &kw);
+    if (rt_token_is(&kw, "plane"))
+        return rt_statement_plane(p, &kw);
+    if (rt_token_is(&kw, "cylinder"))
+        return rt_statement_cylinder(p, &kw);
+    return rt_fail(p, kw.column,
+                   "unknown keyword %s (expected camera, image, render, ambient, background, light, "
+                   "material, sphere, plane or cylinder)",
+                   rt_quote(&kw, q));
+}
+
+static rt_status rt_lines_parse(rt_parser *p, const char *data, size_t size)
+{
+    size_t pos = 0;
+    rt_status st;
+    if (size >= 3 && memcmp(data, "\xEF\xBB\xBF", 3) == 0)
+        pos = 3;
+    while (pos < size) {
+        const char *nl = memchr(data + pos, '\n', size - pos);
+        size_t end = nl ? (size_t)(nl - data) : size;
+        if (p->line < INT_MAX)
+            p->line++;
+        p->line_start = p->cur = data + pos;
+        p->end = data + end;
+        if ((st = rt_line_parse(p)) != RT_OK)
+            return st;
+        pos = end + 1;
+    }
+    return RT_OK;
+}
+
+/* The whole-file checks, the render options and the commit. */
+static rt_status rt_parser_finish(rt_parser *p)
+{
+    rt_status st;
+    if (!p->objects)
+        return rt_fail_file(p, "no objects: the scene needs at least one sphere, plane or cylinder");
+    if (!p->first_line[RT_ONCE_CAMERA])
+        return rt_fail_file(p, "no camera: the scene needs a camera statement");
+    st = rt_scene_set_options(p->scene, &p->opts);
+    if (st != RT_OK)
+        return rt_fail_file(p, "invalid image or render settings (%s)", rt_status_string(st));
+    st = rt_scene_commit(p->scene);
+    if (st == RT_ERR_NO_MEMORY)
+        return rt_out_of_memory(p->err);
+    if (st != RT_OK)
+        return rt_fail_file(p, "the scene cannot be prepared for tracing (%s)", rt_status_string(st));
+    return RT_OK;
+}
+
+rt_status rt_scene_parse_buffer(const char *data, size_t size, const char *name, const rt_allocator *alloc,
+                                rt_scene **out, rt_error *err)
+{
+    rt_error scratch;
+    rt_parser p;
+    rt_status st;
+    int i;
+    if (!err)
+        err = &scratch;
+    rt_error_init(err, name);
+    if (!out)
+        return RT_ERR_INVALID_ARGUMENT;
+    *out = NULL;
+    if (!data && size)
+        return RT_ERR_INVALID_ARGUMENT;
+    p.line_start = p.cur = p.end = NULL;
+    p.line = 0;
+    p.alloc = rt_allocator_resolve(alloc);
+    p.err = err;
+    for (i = 0; i < RT_ONCE_COUNT; i++)
+        p.first_line[i] = 0;
+    p.names = NULL;
+    p.names_cap = p.names_count = 0;
+    p.objects = 0;
+    if (rt_scene_create(&p.scene, &p.alloc) != RT_OK)
+        return rt_out_of_memory(err);
+    p.opts = *rt_scene_options(p.scene);
+    st = rt_lines_parse(&p, data ? data : "", size);
+    if (st == RT_OK)
+        st = rt_parser_finish(&p);
+    rt_mem_free(&p.alloc, p.names, p.names_cap * sizeof *p.names);
+    if (st != RT_OK) {
+        rt_scene_destroy(p.scene);
+        return st;
+    }
+    *out = p.scene;
+    return RT_OK;
+}
+
+rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_error *err)
+{
+    if (!text) {
+        if (err)
+            rt_error_init(err, name);
+        if (out)
+            *out = NULL;
+        return RT_ERR_INVALID_ARGUMENT;
+    }
+    return rt_scene_parse_buffer(text, strlen(text), name, NULL, out, err);
+}
+
+/* Reads the whole stream into a buffer from the allocator, doubling it as
+ * needed; *cap receives its size (for freeing), *len the bytes read. */
+static rt_status rt_file_read_all(FILE *f, const rt_allocator *a, char **data, size_t *len, size_t *cap,
+                             rt_error *err)
+{
+    *data = NULL;
+    *len = *cap = 0;
+    for (;;) {
+        size_t n;
+        if (*len == *cap) {
+            size_t new_cap = *cap ? *cap * 2 : RT_READ_CHUNK;
+            char *p = new_cap > *cap ? a->fn(a->ud, *data, *cap, new_cap) : NULL;
+            if (!p)
+                return rt_out_of_memory(err);
+            *data = p;
+            *cap = new_cap;
+        }
+        errno = 0;
+        n = fread(*data + *len, 1, *cap - *len, f);
+        *len += n;
+        if (ferror(f)) {
+            snprintf(err->message, sizeof err->message, "cannot read: %s",
+                     errno ? strerror(errno) : "read error");
+            return RT_ERR_IO;
+        }
+        if (feof(f))
+            return RT_OK;
+    }
+}
+
+rt_status rt_scene_load_with(const char *path, const rt_allocator *alloc, rt_scene **out, rt_error *err)
+{
+    rt_allocator a = rt_allocator_resolve(alloc);
+    rt_error scratch;
+    char *data;
+    size_t len, cap;
+    rt_status st;
+    FILE *f;
+    if (!err)
+        err = &scratch;
+    rt_error_init(err, path);
+    if (!out)
+        return RT_ERR_INVALID_ARGUMENT;
+    *out = NULL;
+    if (!path)
+        return RT_ERR_INVALID_ARGUMENT;
+    errno = 0;
+    f = fopen(path, "rb");
+    if (!f) {
+        snprintf(err->message, sizeof err->message, "cannot open: %s", errno ? strerror(errno) : "unknown error");
+        return RT_ERR_IO;
+    }
+    st = rt_file_read_all(f, &a, &data, &len, &cap, err);
+    fclose(f); /* read-only: nothing to lose if closing fails */
+    if (st == RT_OK)
+        st = rt_scene_parse_buffer(data, len, path, &a, out, err);
+    rt_mem_free(&a, data, cap);
+    return st;
+}
+
+rt_status rt_scene_load(const char *path, rt_scene **out, rt_error *err)
+{
+    return rt_scene_load_with(path, NULL, out, err);
+}
+
+void rt_error_format(const rt_error *err, char *buf, size_t n)
+{
+    int file = (int)sizeof err->file, msg = (int)sizeof err->message;
+    if (!buf || n == 0)
+        return;
+    if (!err)
+        buf[0] = '\0';
+    else if (err->line > 0 && err->column > 0)
+        snprintf(buf, n, "%.*s:%d:%d: %.*s", file, err->file, err->line, err->column, msg, err->message);
+    else if (err->line > 0)
+        snprintf(buf, n, "%.*s:%d: %.*s", file, err->file, err->line, msg, err->message);
+    else
+        snprintf(buf, n, "%.*s: %.*s", file, err->file, msg, err->message);
+}
