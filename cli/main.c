@@ -1,9 +1,329 @@
-/* placeholder until the CLI lands */
+/* raytrace-cli: renders a scene file (or the embedded seed scene) to PPM/PFM
+ * frames of an orbiting camera, and compares images. See --help, and
+ * output.h for how frames are written and how signals stop a render.
+ *
+ * Exit status: 0 success, 1 runtime failure (I/O, memory), 2 usage error or
+ * scene error. Everything is checked (arguments, scene, output paths) before
+ * the first frame is rendered, so those errors never leave a file behind. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <inttypes.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include "raytrace.h"
 #include "seed_scene.h"
-int main(void)
+#include "compare.h"
+#include "options.h"
+#include "output.h"
+#include "progress.h"
+
+#define RT_CLI_SEED_NAME "seed.scene (embedded)"
+
+static int rt_cli_usage_error(const char *msg)
 {
-    fputs(rt_cli_seed_scene, stdout);
+    fprintf(stderr, "raytrace-cli: %s\nTry 'raytrace-cli --help' for more information.\n", msg);
+    return 2;
+}
+
+/* Everything a render run holds, so one function can release it. */
+typedef struct rt_cli_run {
+    const rt_cli_options *o;
+    rt_scene *scene;
+    char *path;      /* the current frame's output path */
+    size_t path_size;
+    struct stat scene_st;
+    int have_scene_st;
+    rt_render_stats total;
+    double seconds;
+} rt_cli_run;
+
+static void rt_cli_run_free(rt_cli_run *r)
+{
+    rt_scene_destroy(r->scene);
+    free(r->path);
+}
+
+/* The scene must be a readable file that is not a directory. */
+static int rt_cli_check_scene(rt_cli_run *r)
+{
+    const char *path = r->o->scene;
+    FILE *f;
+    if (!path)
+        return 0;
+    if (stat(path, &r->scene_st) != 0) {
+        fprintf(stderr, "raytrace-cli: %s: %s\n", path, strerror(errno));
+        return 2;
+    }
+    if (S_ISDIR(r->scene_st.st_mode)) {
+        fprintf(stderr, "raytrace-cli: %s: is a directory, not a scene file\n", path);
+        return 2;
+    }
+    if ((f = fopen(path, "rb")) == NULL) {
+        fprintf(stderr, "raytrace-cli: %s: %s\n", path, strerror(errno));
+        return 2;
+    }
+    fclose(f);
+    r->have_scene_st = 1;
     return 0;
+}
+
+/* Checks every frame's output path before anything is written. */
+static int rt_cli_check_outputs(rt_cli_run *r)
+{
+    char err[RT_CLI_PATH_MAX + 512];
+    int k;
+    /* the last frame number has the most digits */
+    r->path_size = rt_cli_pattern_length(r->o->output, r->o->frames - 1) + 1;
+    if (r->path_size > RT_CLI_PATH_MAX + 1)
+        return rt_cli_usage_error("output path too long");
+    if ((r->path = malloc(r->path_size)) == NULL) {
+        fprintf(stderr, "raytrace-cli: %s\n", rt_status_string(RT_ERR_NO_MEMORY));
+        return 1;
+    }
+    for (k = 0; k < r->o->frames; k++) {
+        rt_cli_pattern_format(r->o->output, k, r->path, r->path_size);
+        if (rt_cli_output_check(r->path, r->have_scene_st ? &r->scene_st : NULL, err, sizeof err) != 0)
+            return rt_cli_usage_error(err);
+    }
+    return 0;
+}
+
+static int rt_cli_load_scene(rt_cli_run *r)
+{
+    rt_error e;
+    rt_status st;
+    char msg[sizeof e.file + sizeof e.message + 64];
+    memset(&e, 0, sizeof e);
+    if (r->o->scene)
+        st = rt_scene_load(r->o->scene, &r->scene, &e);
+    else
+        st = rt_scene_parse(rt_cli_seed_scene, RT_CLI_SEED_NAME, &r->scene, &e);
+    if (st == RT_OK)
+        return 0;
+    r->scene = NULL;
+    if (st == RT_ERR_NO_MEMORY) {
+        fprintf(stderr, "raytrace-cli: %s: %s\n", r->o->scene ? r->o->scene : RT_CLI_SEED_NAME,
+                rt_status_string(st));
+        return 1;
+    }
+    rt_error_format(&e, msg, sizeof msg);
+    if (e.file[0] == '\0' && e.message[0] == '\0')
+        snprintf(msg, sizeof msg, "%s: %s", r->o->scene ? r->o->scene : RT_CLI_SEED_NAME,
+                 rt_status_string(st));
+    fprintf(stderr, "%s\n", msg);
+    return 2;
+}
+
+/* The scene's render settings with the command line's on top. */
+static int rt_cli_render_options(const rt_cli_run *r, rt_render_options *ro)
+{
+    const rt_cli_options *o = r->o;
+    rt_status st;
+    *ro = *rt_scene_options(r->scene);
+    if (o->width > 0)
+        ro->width = o->width;
+    if (o->height > 0)
+        ro->height = o->height;
+    if (o->spp > 0)
+        ro->spp = o->spp;
+    if (o->depth >= 0)
+        ro->max_depth = o->depth;
+    if (o->fresnel >= 0)
+        ro->fresnel = (rt_fresnel_mode)o->fresnel;
+    if (o->encoding >= 0)
+        ro->encoding = (rt_encoding)o->encoding;
+    if (o->aa >= 0)
+        ro->aa = (rt_aa_mode)o->aa;
+    if (o->aa_depth >= 0)
+        ro->aa_depth = o->aa_depth;
+    if (o->have_aa_threshold)
+        ro->aa_threshold = (rt_real)o->aa_threshold;
+    if (o->have_cutoff)
+        ro->cutoff = (rt_real)o->cutoff;
+    ro->camera = NULL;
+    ro->progress = NULL;
+    ro->progress_ud = NULL;
+    if ((st = rt_render_options_check(ro)) != RT_OK) {
+        char msg[160];
+        if (st == RT_ERR_TOO_LARGE)
+            snprintf(msg, sizeof msg, "a %d x %d image is too large (at most %ld pixels)",
+                     ro->width, ro->height, (long)RT_IMAGE_MAX_PIXELS);
+        else
+            snprintf(msg, sizeof msg, "invalid render settings: %s", rt_status_string(st));
+        return rt_cli_usage_error(msg);
+    }
+    return 0;
+}
+
+static void rt_cli_stats_add(rt_render_stats *sum, const rt_render_stats *s)
+{
+    int i;
+    sum->primary_rays += s->primary_rays;
+    sum->shadow_rays += s->shadow_rays;
+    sum->reflected_rays += s->reflected_rays;
+    sum->refracted_rays += s->refracted_rays;
+    for (i = 0; i < RT_SHAPE_KIND_COUNT; i++) {
+        sum->tests[i] += s->tests[i];
+        sum->hits[i] += s->hits[i];
+    }
+    sum->nodes_visited += s->nodes_visited;
+    sum->shadow_skipped_facing += s->shadow_skipped_facing;
+    sum->shadow_skipped_dark += s->shadow_skipped_dark;
+    sum->shadow_skipped_material += s->shadow_skipped_material;
+    sum->cutoff_branches += s->cutoff_branches;
+    if (s->deepest > sum->deepest)
+        sum->deepest = s->deepest;
+}
+
+/* --stats: the whole run (all frames) on stdout, one "name: value" a line. */
+static int rt_cli_stats_print(const rt_cli_run *r, const rt_render_options *ro)
+{
+    static const char *const kind[RT_SHAPE_KIND_COUNT] = { "sphere", "plane", "cylinder" };
+    const rt_render_stats *s = &r->total;
+    uint64_t rays = s->primary_rays + s->shadow_rays + s->reflected_rays + s->refracted_rays;
+    int i;
+    printf("frames: %d\nwidth: %d\nheight: %d\nspp: %d\nmax_depth: %d\n", r->o->frames, ro->width,
+           ro->height, ro->spp, ro->max_depth);
+    printf("aa: %s\ncutoff: %g\n", ro->aa == RT_AA_ADAPTIVE ? "adaptive" : "stratified",
+           (double)ro->cutoff);
+    printf("primary_rays: %" PRIu64 "\n", s->primary_rays);
+    printf("shadow_rays: %" PRIu64 "\n", s->shadow_rays);
+    printf("reflected_rays: %" PRIu64 "\n", s->reflected_rays);
+    printf("refracted_rays: %" PRIu64 "\n", s->refracted_rays);
+    printf("total_rays: %" PRIu64 "\n", rays);
+    for (i = 0; i < RT_SHAPE_KIND_COUNT; i++) {
+        printf("%s_tests: %" PRIu64 "\n", kind[i], s->tests[i]);
+        printf("%s_hits: %" PRIu64 "\n", kind[i], s->hits[i]);
+    }
+    printf("nodes_visited: %" PRIu64 "\n", s->nodes_visited);
+    printf("shadow_skipped_facing: %" PRIu64 "\n", s->shadow_skipped_facing);
+    printf("shadow_skipped_dark: %" PRIu64 "\n", s->shadow_skipped_dark);
+    printf("shadow_skipped_material: %" PRIu64 "\n", s->shadow_skipped_material);
+    printf("deepest_recursion: %d\n", s->deepest);
+    printf("cutoff_branches: %" PRIu64 "\n", s->cutoff_branches);
+    printf("render_seconds: %.6f\n", r->seconds);
+    printf("rays_per_second: %.0f\n", r->seconds > 0 ? (double)rays / r->seconds : 0.0);
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "raytrace-cli: writing to stdout: %s\n", strerror(errno));
+        return 1;
+    }
+    return 0;
+}
+
+/* Stops after a signal: nothing of the unfinished frame is left. */
+static int rt_cli_interrupted(rt_cli_run *r, int frame)
+{
+    if (!r->o->quiet)
+        fprintf(stderr, "raytrace-cli: interrupted by %s; frame %d and later not written\n",
+                rt_cli_signal_name(rt_cli_signal_pending()), frame);
+    rt_cli_run_free(r);
+    return rt_cli_signal_die();
+}
+
+/* Renders and writes frame k; 0 on success, else the exit status (-1 for a
+ * signal). */
+static int rt_cli_frame(rt_cli_run *r, rt_render_options *ro, const rt_camera *cam0, rt_real dt,
+                        int k)
+{
+    const rt_cli_options *o = r->o;
+    rt_camera cam = *cam0;
+    rt_cli_progress prog;
+    rt_render_stats fs;
+    rt_image img;
+    rt_status st;
+    rt_cli_write_result wr;
+    char err[RT_CLI_PATH_MAX + 512];
+    double t0;
+    /* from the initial camera each time, so frames do not accumulate
+     * rounding; frame 0 is the scene's camera exactly */
+    if (k > 0)
+        rt_camera_animate(&cam, (rt_real)k * dt);
+    ro->camera = &cam;
+    rt_cli_progress_begin(&prog, !o->quiet && isatty(2), k, o->frames, ro->width, ro->spp, &fs);
+    ro->progress = rt_cli_progress_update;
+    ro->progress_ud = &prog;
+    t0 = rt_cli_now();
+    st = rt_render(r->scene, ro, &img, &fs);
+    r->seconds += rt_cli_now() - t0;
+    rt_cli_progress_end(&prog);
+    ro->camera = NULL;
+    ro->progress = NULL;
+    ro->progress_ud = NULL;
+    if (st == RT_ERR_CANCELLED)
+        return -1;
+    if (st != RT_OK) {
+        fprintf(stderr, "raytrace-cli: rendering frame %d: %s\n", k, rt_status_string(st));
+        return 1;
+    }
+    rt_cli_stats_add(&r->total, &fs);
+    rt_cli_pattern_format(o->output, k, r->path, r->path_size);
+    wr = rt_cli_output_write(&img, r->path, o->format, ro->encoding, err, sizeof err);
+    rt_image_free(&img);
+    if (wr == RT_CLI_WRITE_INTERRUPTED)
+        return -1;
+    if (wr != RT_CLI_WRITE_OK) {
+        fprintf(stderr, "raytrace-cli: %s\n", err);
+        return 1;
+    }
+    return 0;
+}
+
+static int rt_cli_render(const rt_cli_options *o)
+{
+    rt_cli_run r;
+    rt_render_options ro;
+    rt_camera cam0;
+    rt_real dt;
+    int rc, k;
+    memset(&r, 0, sizeof r);
+    r.o = o;
+    /* from here on a signal stops the run cleanly */
+    rt_cli_signals_install();
+    if ((rc = rt_cli_check_scene(&r)) != 0 || (rc = rt_cli_check_outputs(&r)) != 0 ||
+        (rc = rt_cli_load_scene(&r)) != 0 || (rc = rt_cli_render_options(&r, &ro)) != 0) {
+        if (rt_cli_signal_pending())
+            return rt_cli_interrupted(&r, 0);
+        rt_cli_run_free(&r);
+        return rc;
+    }
+    cam0 = *rt_scene_camera(r.scene);
+    dt = o->have_dt ? (rt_real)o->dt : 2 * RT_PI / (rt_real)o->frames;
+    for (k = 0; k < o->frames; k++) {
+        if (rt_cli_signal_pending())
+            return rt_cli_interrupted(&r, k);
+        rc = rt_cli_frame(&r, &ro, &cam0, dt, k);
+        if (rc < 0)
+            return rt_cli_interrupted(&r, k);
+        if (rc > 0) {
+            rt_cli_run_free(&r);
+            return rc;
+        }
+    }
+    rc = o->stats ? rt_cli_stats_print(&r, &ro) : 0;
+    rt_cli_run_free(&r);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    rt_cli_options o;
+    char err[512];
+    if (rt_cli_parse_args(argc, argv, &o, err, sizeof err) != 0)
+        return rt_cli_usage_error(err);
+    switch (o.mode) {
+    case RT_CLI_HELP:
+        fputs(rt_cli_help_text(), stdout);
+        return fflush(stdout) != 0 || ferror(stdout) ? 1 : 0;
+    case RT_CLI_VERSION:
+        printf("raytrace-cli %s (rt_real = %s)\n", RT_VERSION, RT_REAL_NAME);
+        return fflush(stdout) != 0 || ferror(stdout) ? 1 : 0;
+    case RT_CLI_COMPARE:
+        return rt_cli_compare(&o);
+    case RT_CLI_RENDER:
+        break;
+    }
+    return rt_cli_render(&o);
 }

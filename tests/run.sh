@@ -1,13 +1,17 @@
 #!/bin/sh
 # run.sh TEST... : runs each test program (through $RUN, an emulator prefix for
-# cross builds), adds up their "N passed, M failed" lines and prints the total
+# cross builds; a TEST ending in .sh is a script, run with sh, which uses
+# $BUILD and $RUN itself), adds up their "N passed, M failed" lines and prints the total
 # last. Exits non-zero if any test failed, or a program crashed or printed no
 # summary.
 passed=0
 failed=0
 status=0
 for t in "$@"; do
-    out=$($RUN "$t" 2>&1)
+    case $t in
+    *.sh) out=$(sh "$t" 2>&1) ;;
+    *) out=$($RUN "$t" 2>&1) ;;
+    esac
     rc=$?
     printf '%s\n' "$out"
     line=$(printf '%s\n' "$out" | grep -E '^[0-9]+ passed, [0-9]+ failed$' | tail -n 1)

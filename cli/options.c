@@ -1,0 +1,504 @@
+/* The option parser: a small table-driven long/short option reader, so that
+ * it behaves the same everywhere and can be fuzzed (getopt_long keeps global
+ * state and prints its own messages). */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "raytrace.h"
+#include "options.h"
+
+#define RT_CLI_MAX_FRAMES 1000000000
+#define RT_CLI_MAX_PATTERN_WIDTH 64
+
+enum {
+    OPT_OUTPUT, OPT_WIDTH, OPT_HEIGHT, OPT_SPP, OPT_DEPTH, OPT_FRESNEL, OPT_FRAMES, OPT_DT,
+    OPT_FORMAT, OPT_LINEAR, OPT_SRGB, OPT_STATS, OPT_QUIET, OPT_HELP, OPT_VERSION, OPT_AA,
+    OPT_AA_THRESHOLD, OPT_AA_DEPTH, OPT_CUTOFF
+};
+
+typedef struct rt_cli_option {
+    const char *name; /* long form, without "--" */
+    char short_name;  /* 0: none */
+    int has_arg;
+    int id;
+    int in_compare;   /* also accepted after "compare" */
+} rt_cli_option;
+
+static const rt_cli_option rt_cli_table[] = {
+    { "output", 'o', 1, OPT_OUTPUT, 0 },
+    { "width", 'W', 1, OPT_WIDTH, 0 },
+    { "height", 'H', 1, OPT_HEIGHT, 0 },
+    { "spp", 0, 1, OPT_SPP, 0 },
+    { "depth", 0, 1, OPT_DEPTH, 0 },
+    { "fresnel", 0, 1, OPT_FRESNEL, 0 },
+    { "aa", 0, 1, OPT_AA, 0 },
+    { "aa-threshold", 0, 1, OPT_AA_THRESHOLD, 0 },
+    { "aa-depth", 0, 1, OPT_AA_DEPTH, 0 },
+    { "cutoff", 0, 1, OPT_CUTOFF, 0 },
+    { "frames", 0, 1, OPT_FRAMES, 0 },
+    { "dt", 0, 1, OPT_DT, 0 },
+    { "format", 0, 1, OPT_FORMAT, 0 },
+    { "linear", 0, 0, OPT_LINEAR, 1 },
+    { "srgb", 0, 0, OPT_SRGB, 1 },
+    { "stats", 0, 0, OPT_STATS, 0 },
+    { "quiet", 'q', 0, OPT_QUIET, 0 },
+    { "help", 'h', 0, OPT_HELP, 1 },
+    { "version", 0, 0, OPT_VERSION, 1 },
+};
+#define RT_CLI_TABLE_SIZE (sizeof rt_cli_table / sizeof rt_cli_table[0])
+
+static const char rt_cli_help[] =
+    "Usage: raytrace-cli [options] [SCENE]\n"
+    "       raytrace-cli compare [--linear|--srgb] A B\n"
+    "\n"
+    "Renders SCENE (a scene file; without one, the embedded seed scene) to PPM\n"
+    "or PFM images. Options override the scene's `image` and `render` lines.\n"
+    "\n"
+    "  -o, --output PATH    output file (default out.ppm); with --frames N > 1,\n"
+    "                       PATH must hold one %d, %Nd or %0Nd for the frame\n"
+    "                       number 0..N-1 (%% is a percent sign): f%04d.ppm\n"
+    "  -W, --width N        image width in pixels, 1..65536\n"
+    "                       (default: the scene's, else 640)\n"
+    "  -H, --height N       image height in pixels, 1..65536\n"
+    "                       (default: the scene's, else 480)\n"
+    "      --spp N          samples per pixel, 1..65536: 1 is the pixel centre,\n"
+    "                       more are stratified (default: the scene's, else 1)\n"
+    "      --depth N        maximum recursion depth, 0..64\n"
+    "                       (default: the scene's, else 5)\n"
+    "      --fresnel MODEL  schlick or exact (default: the scene's, else schlick)\n"
+    "      --aa MODE        stratified (--spp samples per pixel) or adaptive\n"
+    "                       (pixel corners, subdivided where they differ)\n"
+    "                       (default stratified)\n"
+    "      --aa-threshold T adaptive: split where corners differ by more than\n"
+    "                       T in a channel (default 0.1)\n"
+    "      --aa-depth N     adaptive: at most N halvings, 0..8 (default 2)\n"
+    "      --cutoff W       do not trace rays of weight below W, 0..1; 0 traces\n"
+    "                       every branch (default 1e-05)\n"
+    "      --frames N       frames of the orbiting camera (default 1)\n"
+    "      --dt RADIANS     frame k shows the scene's camera orbited by k*dt\n"
+    "                       about the up axis through lookat\n"
+    "                       (default 2*pi/N: one full turn over the frames)\n"
+    "      --format FORMAT  ppm (8-bit binary P6) or pfm (linear floats)\n"
+    "                       (default: pfm if PATH ends in .pfm, else ppm)\n"
+    "      --linear         8-bit PPM codes are round(255 v)\n"
+    "      --srgb           8-bit PPM codes use the sRGB curve\n"
+    "                       (default: the scene's encoding, else srgb;\n"
+    "                       the seed scene asks for linear)\n"
+    "      --stats          print render statistics to stdout when done,\n"
+    "                       one \"name: value\" per line\n"
+    "  -q, --quiet          no progress bar (it is shown only when stderr is\n"
+    "                       a terminal)\n"
+    "  -h, --help           print this help and exit\n"
+    "      --version        print the version and exit\n"
+    "Values may also be given as --name=VALUE or -W640; -- ends the options.\n"
+    "\n"
+    "compare A B reads two PPM or PFM images of the same size and prints rmse,\n"
+    "psnr, max_abs, differing, differing_8bit (pixels whose 8-bit codes differ\n"
+    "under --linear, the default, or --srgb) and pixels, one \"name: value\"\n"
+    "per line (a scene file named compare is given as ./compare).\n"
+    "\n"
+    "Each frame is written to a temporary file \".NAME.tmp.XXXXXX\" beside it\n"
+    "and renamed into place once complete. SIGINT, SIGTERM or SIGHUP stop the\n"
+    "render: the unfinished frame leaves no file, finished frames are kept, and\n"
+    "raytrace-cli then dies of that signal (shell status 130, 143, 129).\n"
+    "\n"
+    "Exit status: 0 success, 1 runtime failure (I/O, memory),\n"
+    "2 usage error or scene error (reported as FILE:LINE:COLUMN: message).\n";
+
+const char *rt_cli_help_text(void)
+{
+    return rt_cli_help;
+}
+
+static int rt_cli_fail(char *err, size_t n, const char *fmt, ...)
+{
+    va_list ap;
+    if (!err || n == 0)
+        return -1;
+    va_start(ap, fmt);
+    (void)vsnprintf(err, n, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+/* A decimal integer with an optional minus sign and nothing else around it;
+ * values beyond [lo, hi] (overflowing ones included) are out of range. */
+static int rt_cli_parse_int(const char *opt, const char *s, int lo, int hi, int *out, char *err,
+                            size_t n)
+{
+    const char *p = s;
+    long v = 0;
+    int neg = 0, big = 0;
+    if (*p == '-') {
+        neg = 1;
+        p++;
+    }
+    if (*p < '0' || *p > '9')
+        return rt_cli_fail(err, n, "%s: expected an integer, found '%.40s'", opt, s);
+    for (; *p >= '0' && *p <= '9'; p++) {
+        v = v * 10 + (*p - '0');
+        if (v > 1000000000L) {
+            big = 1;
+            v = 1000000000L;
+        }
+    }
+    if (*p != '\0')
+        return rt_cli_fail(err, n, "%s: expected an integer, found '%.40s'", opt, s);
+    if (neg)
+        v = -v;
+    if (big || v < lo || v > hi)
+        return rt_cli_fail(err, n, "%s: expected an integer from %d to %d, found '%.40s'", opt, lo,
+                           hi, s);
+    *out = (int)v;
+    return 0;
+}
+
+/* A finite number in C syntax (strtod's), with nothing around it. */
+static int rt_cli_parse_double(const char *opt, const char *s, double *out, char *err, size_t n)
+{
+    char *end;
+    double v;
+    /* strtod would skip leading white space; "nan" and "inf" are refused below */
+    if (*s == '\0' || !(*s == '-' || *s == '+' || *s == '.' || (*s >= '0' && *s <= '9')))
+        return rt_cli_fail(err, n, "%s: expected a number, found '%.40s'", opt, s);
+    v = strtod(s, &end);
+    if (*end != '\0')
+        return rt_cli_fail(err, n, "%s: expected a number, found '%.40s'", opt, s);
+    if (!isfinite(v))
+        return rt_cli_fail(err, n, "%s: expected a finite number, found '%.40s'", opt, s);
+    *out = v;
+    return 0;
+}
+
+int rt_cli_pattern_check(const char *pattern, char *err, size_t n)
+{
+    const char *p;
+    int conversions = 0;
+    for (p = pattern; *p; p++) {
+        int width = 0;
+        const char *start = p;
+        if (*p != '%')
+            continue;
+        p++;
+        if (*p == '%')
+            continue;
+        while (*p == '0')
+            p++;
+        for (; *p >= '0' && *p <= '9'; p++)
+            if ((width = width * 10 + (*p - '0')) > RT_CLI_MAX_PATTERN_WIDTH)
+                return rt_cli_fail(err, n, "output pattern '%.200s': width above %d in '%%...'",
+                                   pattern, RT_CLI_MAX_PATTERN_WIDTH);
+        if (*p != 'd') {
+            if (*p == '\0')
+                return rt_cli_fail(err, n,
+                                   "output pattern '%.200s': lone '%%' at the end (write %%%% for "
+                                   "a percent sign)", pattern);
+            return rt_cli_fail(err, n,
+                               "output pattern '%.200s': '%.*s' is not an integer conversion "
+                               "(allowed: %%d, %%Nd, %%0Nd, and %%%% for a percent sign)",
+                               pattern, (int)(p - start + 1), start);
+        }
+        if (++conversions > 1)
+            return rt_cli_fail(err, n,
+                               "output pattern '%.200s': more than one %% conversion (write %%%% for "
+                               "a percent sign)", pattern);
+    }
+    return conversions;
+}
+
+/* Walks a checked pattern, calling back with each literal run and with the
+ * text of the frame number; shared by the length and format functions. */
+typedef struct rt_cli_sink {
+    char *buf;
+    size_t n, len;
+} rt_cli_sink;
+
+static void rt_cli_sink_put(rt_cli_sink *s, const char *text, size_t len)
+{
+    size_t i;
+    for (i = 0; i < len; i++, s->len++)
+        if (s->buf && s->len + 1 < s->n)
+            s->buf[s->len] = text[i];
+}
+
+static void rt_cli_pattern_expand(const char *pattern, int frame, rt_cli_sink *s)
+{
+    const char *p;
+    for (p = pattern; *p; p++) {
+        char num[RT_CLI_MAX_PATTERN_WIDTH + 16];
+        int zero = 0, width = 0, len;
+        if (*p != '%') {
+            rt_cli_sink_put(s, p, 1);
+            continue;
+        }
+        p++;
+        if (*p == '%' || *p == '\0') {
+            rt_cli_sink_put(s, "%", 1);
+            if (*p == '\0')
+                break;
+            continue;
+        }
+        while (*p == '0') {
+            zero = 1;
+            p++;
+        }
+        for (; *p >= '0' && *p <= '9'; p++)
+            if (width <= RT_CLI_MAX_PATTERN_WIDTH)
+                width = width * 10 + (*p - '0');
+        if (width > RT_CLI_MAX_PATTERN_WIDTH)
+            width = RT_CLI_MAX_PATTERN_WIDTH;
+        len = zero ? snprintf(num, sizeof num, "%0*d", width, frame)
+                   : snprintf(num, sizeof num, "%*d", width, frame);
+        if (len > 0)
+            rt_cli_sink_put(s, num, (size_t)len < sizeof num ? (size_t)len : sizeof num - 1);
+        if (*p == '\0')
+            break;
+    }
+    if (s->buf && s->n > 0)
+        s->buf[s->len < s->n ? s->len : s->n - 1] = '\0';
+}
+
+size_t rt_cli_pattern_length(const char *pattern, int frame)
+{
+    rt_cli_sink s = { NULL, 0, 0 };
+    rt_cli_pattern_expand(pattern, frame, &s);
+    return s.len;
+}
+
+void rt_cli_pattern_format(const char *pattern, int frame, char *buf, size_t n)
+{
+    rt_cli_sink s;
+    s.buf = buf;
+    s.n = n;
+    s.len = 0;
+    rt_cli_pattern_expand(pattern, frame, &s);
+}
+
+static int rt_cli_ends_with_pfm(const char *s)
+{
+    size_t len = strlen(s);
+    const char *e;
+    if (len < 4)
+        return 0;
+    e = s + len - 4;
+    return e[0] == '.' && (e[1] == 'p' || e[1] == 'P') && (e[2] == 'f' || e[2] == 'F') &&
+           (e[3] == 'm' || e[3] == 'M');
+}
+
+/* Applies one option; value is NULL for those without an argument. */
+static int rt_cli_apply(rt_cli_options *o, const rt_cli_option *opt, const char *value, char *err,
+                        size_t n)
+{
+    char name[32];
+    snprintf(name, sizeof name, "--%s", opt->name);
+    switch (opt->id) {
+    case OPT_LINEAR: o->encoding = RT_ENCODING_LINEAR; return 0;
+    case OPT_SRGB: o->encoding = RT_ENCODING_SRGB; return 0;
+    case OPT_STATS: o->stats = 1; return 0;
+    case OPT_QUIET: o->quiet = 1; return 0;
+    case OPT_HELP: o->mode = RT_CLI_HELP; return 0;
+    case OPT_VERSION: o->mode = RT_CLI_VERSION; return 0;
+    default: break;
+    }
+    /* every other option takes a value */
+    if (!value)
+        return rt_cli_fail(err, n, "option '%s' needs an argument", name);
+    switch (opt->id) {
+    case OPT_OUTPUT:
+        o->output = value;
+        return 0;
+    case OPT_WIDTH: return rt_cli_parse_int(name, value, 1, RT_IMAGE_MAX_SIDE, &o->width, err, n);
+    case OPT_HEIGHT: return rt_cli_parse_int(name, value, 1, RT_IMAGE_MAX_SIDE, &o->height, err, n);
+    case OPT_SPP: return rt_cli_parse_int(name, value, 1, RT_MAX_SPP, &o->spp, err, n);
+    case OPT_DEPTH: return rt_cli_parse_int(name, value, 0, RT_MAX_DEPTH_LIMIT, &o->depth, err, n);
+    case OPT_FRAMES: return rt_cli_parse_int(name, value, 1, RT_CLI_MAX_FRAMES, &o->frames, err, n);
+    case OPT_DT:
+        o->have_dt = 1;
+        return rt_cli_parse_double(name, value, &o->dt, err, n);
+    case OPT_AA_DEPTH: return rt_cli_parse_int(name, value, 0, RT_MAX_AA_DEPTH, &o->aa_depth, err, n);
+    case OPT_AA_THRESHOLD:
+        o->have_aa_threshold = 1;
+        if (rt_cli_parse_double(name, value, &o->aa_threshold, err, n) != 0)
+            return -1;
+        if (!(o->aa_threshold >= 0))
+            return rt_cli_fail(err, n, "%s: expected a number >= 0, found '%.40s'", name, value);
+        return 0;
+    case OPT_CUTOFF:
+        o->have_cutoff = 1;
+        if (rt_cli_parse_double(name, value, &o->cutoff, err, n) != 0)
+            return -1;
+        if (!(o->cutoff >= 0 && o->cutoff <= 1))
+            return rt_cli_fail(err, n, "%s: expected a number from 0 to 1, found '%.40s'", name,
+                               value);
+        return 0;
+    case OPT_AA:
+        if (strcmp(value, "stratified") == 0)
+            o->aa = RT_AA_STRATIFIED;
+        else if (strcmp(value, "adaptive") == 0)
+            o->aa = RT_AA_ADAPTIVE;
+        else
+            return rt_cli_fail(err, n, "--aa: expected stratified or adaptive, found '%.40s'",
+                               value);
+        return 0;
+    case OPT_FRESNEL:
+        if (strcmp(value, "schlick") == 0)
+            o->fresnel = RT_FRESNEL_SCHLICK;
+        else if (strcmp(value, "exact") == 0)
+            o->fresnel = RT_FRESNEL_EXACT;
+        else
+            return rt_cli_fail(err, n, "--fresnel: expected schlick or exact, found '%.40s'", value);
+        return 0;
+    case OPT_FORMAT:
+        if (strcmp(value, "ppm") == 0)
+            o->format = RT_CLI_FORMAT_PPM;
+        else if (strcmp(value, "pfm") == 0)
+            o->format = RT_CLI_FORMAT_PFM;
+        else
+            return rt_cli_fail(err, n, "--format: expected ppm or pfm, found '%.40s'", value);
+        return 1; /* tells the caller the format was given */
+    }
+    return rt_cli_fail(err, n, "internal error: unhandled option");
+}
+
+static const rt_cli_option *rt_cli_find_long(const char *name, size_t len)
+{
+    size_t i;
+    for (i = 0; i < RT_CLI_TABLE_SIZE; i++)
+        if (strlen(rt_cli_table[i].name) == len && memcmp(rt_cli_table[i].name, name, len) == 0)
+            return &rt_cli_table[i];
+    return NULL;
+}
+
+static const rt_cli_option *rt_cli_find_short(char c)
+{
+    size_t i;
+    for (i = 0; i < RT_CLI_TABLE_SIZE; i++)
+        if (rt_cli_table[i].short_name == c)
+            return &rt_cli_table[i];
+    return NULL;
+}
+
+static void rt_cli_options_default(rt_cli_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->mode = RT_CLI_RENDER;
+    o->scene = NULL;
+    o->output = "out.ppm";
+    o->width = o->height = o->spp = o->depth = o->fresnel = o->encoding = -1;
+    o->aa = o->aa_depth = -1;
+    o->frames = 1;
+    o->have_dt = 0;
+    o->dt = 0;
+    o->format = RT_CLI_FORMAT_PPM;
+}
+
+/* Checks what only makes sense once every option is known. */
+static int rt_cli_finish(rt_cli_options *o, int format_given, char *err, size_t n)
+{
+    int conv;
+    if (o->mode == RT_CLI_COMPARE)
+        return 0;
+    if (o->output[0] == '\0')
+        return rt_cli_fail(err, n, "--output: empty path");
+    if ((conv = rt_cli_pattern_check(o->output, err, n)) < 0)
+        return -1;
+    if (o->frames > 1 && conv == 0)
+        return rt_cli_fail(err, n,
+                           "--frames %d needs a frame number in the output path, such as "
+                           "frame%%04d.ppm (found '%.200s')", o->frames, o->output);
+    if (!format_given)
+        o->format = rt_cli_ends_with_pfm(o->output) ? RT_CLI_FORMAT_PFM : RT_CLI_FORMAT_PPM;
+    return 0;
+}
+
+int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err, size_t n)
+{
+    int i = 1, positional = 0, only_positional = 0, format_given = 0;
+    const char *pos[2] = { NULL, NULL };
+    rt_cli_options_default(o);
+    if (err && n > 0)
+        err[0] = '\0';
+    if (argc > 1 && argv[1] && strcmp(argv[1], "compare") == 0) {
+        o->mode = RT_CLI_COMPARE;
+        i = 2;
+    }
+    for (; i < argc && argv[i]; i++) {
+        const char *arg = argv[i];
+        if (only_positional || arg[0] != '-' || arg[1] == '\0') {
+            if (positional >= (o->mode == RT_CLI_COMPARE ? 2 : 1))
+                return rt_cli_fail(err, n, o->mode == RT_CLI_COMPARE
+                                               ? "compare takes two images; extra argument '%.200s'"
+                                               : "only one scene file may be given; extra "
+                                                 "argument '%.200s'", arg);
+            pos[positional++] = arg;
+            continue;
+        }
+        if (strcmp(arg, "--") == 0) {
+            only_positional = 1;
+            continue;
+        }
+        if (arg[1] == '-') {
+            const char *name = arg + 2, *eq = strchr(name, '=');
+            size_t len = eq ? (size_t)(eq - name) : strlen(name);
+            const rt_cli_option *opt = rt_cli_find_long(name, len);
+            const char *value = eq ? eq + 1 : NULL;
+            int r;
+            if (!opt || (o->mode == RT_CLI_COMPARE && !opt->in_compare))
+                return rt_cli_fail(err, n, "%sunknown option '--%.*s'",
+                                   o->mode == RT_CLI_COMPARE ? "compare: " : "",
+                                   (int)(len > 60 ? 60 : len), name);
+            if (!opt->has_arg && value)
+                return rt_cli_fail(err, n, "option '--%s' takes no argument", opt->name);
+            if (opt->has_arg && !value) {
+                if (i + 1 >= argc || !argv[i + 1])
+                    return rt_cli_fail(err, n, "option '--%s' needs an argument", opt->name);
+                value = argv[++i];
+            }
+            if ((r = rt_cli_apply(o, opt, value, err, n)) < 0)
+                return -1;
+            format_given |= r;
+            if (o->mode == RT_CLI_HELP || o->mode == RT_CLI_VERSION)
+                return 0;
+            continue;
+        }
+        /* one or more short options: -q, -qh, -W64, -W 64 */
+        for (arg++; *arg; arg++) {
+            const rt_cli_option *opt = rt_cli_find_short(*arg);
+            const char *value = NULL;
+            int r;
+            if (!opt || (o->mode == RT_CLI_COMPARE && !opt->in_compare)) {
+                unsigned char c = (unsigned char)*arg;
+                if (c > 32 && c < 127)
+                    return rt_cli_fail(err, n, "%sunknown option '-%c'",
+                                       o->mode == RT_CLI_COMPARE ? "compare: " : "", *arg);
+                return rt_cli_fail(err, n, "unknown option (byte 0x%02x)", (unsigned)c);
+            }
+            if (opt->has_arg) {
+                if (arg[1] != '\0')
+                    value = arg + 1;
+                else if (i + 1 < argc && argv[i + 1])
+                    value = argv[++i];
+                else
+                    return rt_cli_fail(err, n, "option '-%c' needs an argument", *arg);
+            }
+            if ((r = rt_cli_apply(o, opt, value, err, n)) < 0)
+                return -1;
+            format_given |= r;
+            if (o->mode == RT_CLI_HELP || o->mode == RT_CLI_VERSION)
+                return 0;
+            if (opt->has_arg)
+                break;
+        }
+    }
+    if (o->mode == RT_CLI_COMPARE) {
+        if (positional != 2)
+            return rt_cli_fail(err, n, "compare needs two images: raytrace-cli compare A B");
+        o->compare[0] = pos[0];
+        o->compare[1] = pos[1];
+    } else {
+        o->scene = pos[0];
+    }
+    return rt_cli_finish(o, format_given, err, n);
+}

@@ -1,0 +1,374 @@
+#!/bin/sh
+# test_cli.sh: end-to-end tests of raytrace-cli (POSIX sh and coreutils).
+# Run by `make test` through tests/run.sh, which sets BUILD (the build
+# directory) and RUN (an emulator prefix for cross builds, may be empty).
+# Works in $BUILD/cli-test; prints one line per check and ends with
+# "N passed, M failed"; exits non-zero if any check failed.
+
+cd "$(dirname "$0")/.." || exit 1
+BUILD=${BUILD:-build}
+CLI=$BUILD/raytrace-cli
+T=$BUILD/cli-test
+rm -rf "$T" && mkdir -p "$T" || exit 1
+CLI_ABS=$(cd "$BUILD" && pwd)/raytrace-cli
+umask 022
+
+passed=0
+failed=0
+pass() { passed=$((passed + 1)); echo "ok   $1"; }
+fail() { failed=$((failed + 1)); echo "FAIL $1${2:+: $2}"; }
+skip() { echo "skip $1${2:+: $2}"; }
+
+# run ARGS...: runs the CLI with stdout and stderr in $T/out, $T/err; rc = status
+run() {
+    $RUN "$CLI" "$@" >"$T/out" 2>"$T/err"
+    rc=$?
+}
+
+# fresh NAME: an empty directory $T/NAME, in $d
+fresh() {
+    d=$T/$1
+    rm -rf "$d" && mkdir -p "$d"
+}
+
+is_empty_dir() { [ -z "$(ls -A "$1")" ]; }
+
+# only_files DIR NAME...: DIR holds exactly these names (no temporaries)
+only_files() {
+    dir=$1
+    shift
+    [ "$(ls -A "$dir" | LC_ALL=C sort | tr '\n' ' ')" = "$(printf '%s\n' "$@" | LC_ALL=C sort | tr '\n' ' ')" ]
+}
+
+# has_line NAME VALUE: $T/out has the line "NAME: VALUE"
+has_line() { grep -qx "$1: $2" "$T/out"; }
+
+# header FILE N: the first N bytes of FILE
+header() { dd if="$1" bs="$2" count=1 2>/dev/null; }
+
+# is_p6 FILE W H: a binary PPM of W x H with maxval 255 and the right size
+is_p6() {
+    [ "$(header "$1" 3 | od -An -c | tr -d ' ')" = 'P6\n' ] || return 1
+    hdr="P6
+$2 $3
+255
+"
+    [ "$(header "$1" ${#hdr})" = "$(printf '%s' "$hdr")" ] || return 1
+    [ "$(wc -c <"$1" | tr -d ' ')" -eq $((${#hdr} + $2 * $3 * 3)) ]
+}
+
+# distinct_bytes FILE SKIP: number of different byte values after SKIP bytes
+distinct_bytes() {
+    dd if="$1" bs="$2" skip=1 2>/dev/null | od -An -v -t u1 |
+        awk '{ for (i = 1; i <= NF; i++) seen[$i] = 1 } END { n = 0; for (k in seen) n++; print n }'
+}
+
+# differ A B: the files are not byte-identical
+differ() { ! cmp -s "$1" "$2"; }
+
+# --- the default render -----------------------------------------------------
+
+fresh default
+(cd "$d" && $RUN "$CLI_ABS" >"../default.out" 2>"../default.err")
+rc=$?
+if [ $rc -eq 0 ]; then pass "default render exits 0"; else fail "default render exits 0" "status $rc"; fi
+if is_p6 "$d/out.ppm" 640 480; then pass "default render writes out.ppm as a 640x480 P6 image"
+else fail "default render writes out.ppm as a 640x480 P6 image"; fi
+n=$(distinct_bytes "$d/out.ppm" 15)
+if [ "${n:-0}" -ge 32 ]; then pass "default render is not blank ($n distinct byte values)"
+else fail "default render is not blank" "${n:-0} distinct byte values"; fi
+if only_files "$d" out.ppm; then pass "default render leaves no temporary file"
+else fail "default render leaves no temporary file" "$(ls -A "$d" | tr '\n' ' ')"; fi
+if [ ! -s "$T/default.out" ] && [ ! -s "$T/default.err" ]; then
+    pass "without a terminal and without --stats nothing is printed"
+else fail "without a terminal and without --stats nothing is printed"; fi
+case $(ls -l "$d/out.ppm" | cut -c1-10) in
+-rw-r--r--) pass "the output file gets the usual mode under umask 022" ;;
+*) fail "the output file gets the usual mode under umask 022" "$(ls -l "$d/out.ppm")" ;;
+esac
+
+# --- frames -----------------------------------------------------------------
+
+fresh frames
+run --frames 3 -o "$d/f%02d.ppm"
+if [ $rc -eq 0 ] && only_files "$d" f00.ppm f01.ppm f02.ppm; then
+    pass "--frames 3 -o f%02d.ppm writes f00.ppm f01.ppm f02.ppm"
+else fail "--frames 3 -o f%02d.ppm writes f00.ppm f01.ppm f02.ppm" "status $rc, $(ls -A "$d" | tr '\n' ' ')"; fi
+if differ "$d/f00.ppm" "$d/f01.ppm" && differ "$d/f01.ppm" "$d/f02.ppm" && differ "$d/f00.ppm" "$d/f02.ppm"; then
+    pass "the three frames all differ"
+else fail "the three frames all differ"; fi
+if cmp -s "$d/f00.ppm" "$T/default/out.ppm"; then pass "frame 0 equals the single default render"
+else fail "frame 0 equals the single default render"; fi
+
+fresh dt
+run -W 32 -H 24 --frames 3 --dt 0.3 -o "$d/a%d.ppm" && run -W 32 -H 24 --frames 2 --dt 0.6 -o "$d/b%d.ppm"
+if [ $rc -eq 0 ] && cmp -s "$d/a2.ppm" "$d/b1.ppm"; then
+    pass "frame k orbits by k*dt from the initial camera (frame 2 at dt 0.3 = frame 1 at dt 0.6)"
+else fail "frame k orbits by k*dt from the initial camera"; fi
+run -W 32 -H 24 --frames 4 -o "$d/c%d.ppm" && run -W 32 -H 24 --frames 4 --dt 1.5707963267948966 -o "$d/e%d.ppm"
+if [ $rc -eq 0 ] && cmp -s "$d/c3.ppm" "$d/e3.ppm" && differ "$d/c3.ppm" "$d/c1.ppm"; then
+    pass "the default dt is 2 pi / frames"
+else fail "the default dt is 2 pi / frames"; fi
+
+fresh pattern
+run -W 8 -H 6 --frames 2 -o "$d/p%%%d.ppm"
+if [ $rc -eq 0 ] && only_files "$d" 'p%0.ppm' 'p%1.ppm'; then pass "%% in the output pattern is a percent sign"
+else fail "%% in the output pattern is a percent sign" "$(ls -A "$d" | tr '\n' ' ')"; fi
+run -W 8 -H 6 -o "$d/q%04d.ppm"
+if [ $rc -eq 0 ] && [ -f "$d/q0000.ppm" ]; then pass "one frame with %04d is numbered 0000"
+else fail "one frame with %04d is numbered 0000"; fi
+
+# --- formats and encodings --------------------------------------------------
+
+fresh formats
+run -W 64 -H 48 -o "$d/x.pfm"
+if [ $rc -eq 0 ] && [ "$(header "$d/x.pfm" 3 | od -An -c | tr -d ' ')" = 'PF\n' ]; then
+    pass "-o x.pfm writes a PFM (from the extension)"
+else fail "-o x.pfm writes a PFM (from the extension)"; fi
+run compare "$d/x.pfm" "$d/x.pfm"
+if [ $rc -eq 0 ] && has_line rmse 0; then pass "the PFM reads back and compares to itself with rmse 0"
+else fail "the PFM reads back and compares to itself with rmse 0" "status $rc"; fi
+run -W 64 -H 48 --linear -o "$d/x.ppm"
+run compare "$d/x.pfm" "$d/x.ppm"
+# the PPM holds round(255 v) of each linear value v the PFM keeps (clamped
+# to [0, 1]), so their codes agree everywhere though the values do not
+if [ $rc -eq 0 ] && has_line differing_8bit 0; then
+    pass "PFM and linear PPM of the same render: every 8-bit code agrees"
+else fail "PFM and linear PPM of the same render: every 8-bit code agrees" "$(tr '\n' ' ' <"$T/out")"; fi
+run -W 64 -H 48 -o "$d/y.pfm"
+if cmp -s "$d/x.pfm" "$d/y.pfm"; then pass "rendering the same PFM twice gives the same bytes"
+else fail "rendering the same PFM twice gives the same bytes"; fi
+run -W 64 -H 48 --format pfm -o "$d/z.img"
+run2=$rc
+run -W 64 -H 48 --format ppm -o "$d/w.pfm"
+if [ $run2 -eq 0 ] && [ $rc -eq 0 ] && [ "$(header "$d/z.img" 3 | od -An -c | tr -d ' ')" = 'PF\n' ] &&
+    is_p6 "$d/w.pfm" 64 48; then
+    pass "--format overrides the extension"
+else fail "--format overrides the extension"; fi
+run -W 64 -H 48 --srgb -o "$d/s.ppm"
+if [ $rc -eq 0 ] && differ "$d/s.ppm" "$d/x.ppm"; then pass "--srgb changes the codes of the seed scene (linear)"
+else fail "--srgb changes the codes of the seed scene (linear)"; fi
+run -W 64 -H 48 -o "$d/n.ppm"
+if [ $rc -eq 0 ] && cmp -s "$d/n.ppm" "$d/x.ppm"; then pass "the seed scene is encoded linear by default"
+else fail "the seed scene is encoded linear by default"; fi
+run -W 64 -H 48 --spp 4 --depth 2 --fresnel exact -o "$d/o.ppm"
+if [ $rc -eq 0 ] && is_p6 "$d/o.ppm" 64 48 && differ "$d/o.ppm" "$d/x.ppm"; then
+    pass "--spp, --depth and --fresnel render a different picture"
+else fail "--spp, --depth and --fresnel render a different picture"; fi
+run -W 64 -H 48 --cutoff 0 -o "$d/c.ppm"
+if [ $rc -eq 0 ] && cmp -s "$d/c.ppm" "$d/x.ppm"; then pass "--cutoff 0 gives the seed scene's default render byte for byte"
+else fail "--cutoff 0 gives the seed scene's default render byte for byte"; fi
+run -W 64 -H 48 --aa adaptive --aa-depth 3 --aa-threshold 0.05 -o "$d/a.ppm"
+if [ $rc -eq 0 ] && is_p6 "$d/a.ppm" 64 48 && differ "$d/a.ppm" "$d/x.ppm"; then
+    pass "--aa adaptive renders a different picture"
+else fail "--aa adaptive renders a different picture"; fi
+if only_files "$d" x.pfm x.ppm y.pfm z.img w.pfm s.ppm n.ppm o.ppm c.ppm a.ppm; then pass "no temporary files are left"
+else fail "no temporary files are left" "$(ls -A "$d" | tr '\n' ' ')"; fi
+
+# --- stats --------------------------------------------------------------------
+
+fresh stats
+run -W 64 -H 48 --stats -o "$d/s.ppm"
+if [ $rc -eq 0 ] && has_line primary_rays 3072 && has_line frames 1; then
+    pass "--stats counts 64 x 48 primary rays"
+else fail "--stats counts 64 x 48 primary rays" "$(tr '\n' ' ' <"$T/out")"; fi
+missing=
+for k in shadow_rays reflected_rays refracted_rays total_rays sphere_tests sphere_hits plane_tests \
+    plane_hits cylinder_tests cylinder_hits nodes_visited shadow_skipped_facing shadow_skipped_dark \
+    shadow_skipped_material deepest_recursion cutoff_branches render_seconds rays_per_second; do
+    grep -q "^$k: [0-9][0-9.]*\$" "$T/out" || missing="$missing $k"
+done
+if [ -z "$missing" ]; then pass "--stats prints every counter as name: number"
+else fail "--stats prints every counter as name: number" "missing$missing"; fi
+if [ ! -s "$T/err" ]; then pass "--stats prints nothing on stderr"; else fail "--stats prints nothing on stderr"; fi
+run -W 64 -H 48 --spp 4 --frames 2 --stats -q -o "$d/t%d.ppm"
+if [ $rc -eq 0 ] && has_line primary_rays 24576 && has_line frames 2; then
+    pass "--stats sums the frames of a run (2 x 64 x 48 x 4 primary rays)"
+else fail "--stats sums the frames of a run" "$(tr '\n' ' ' <"$T/out")"; fi
+
+# --- compare ------------------------------------------------------------------
+
+fresh compare
+run -W 64 -H 48 --frames 2 -o "$d/c%d.ppm"
+run -W 32 -H 48 -o "$d/small.ppm"
+run compare "$d/c0.ppm" "$d/c0.ppm"
+if [ $rc -eq 0 ] && has_line rmse 0 && has_line psnr inf && has_line max_abs 0 && has_line differing 0 &&
+    has_line differing_8bit 0 && has_line pixels 3072; then
+    pass "compare of an image with itself gives rmse: 0"
+else fail "compare of an image with itself gives rmse: 0" "$(tr '\n' ' ' <"$T/out")"; fi
+run compare "$d/c0.ppm" "$d/c1.ppm"
+if [ $rc -eq 0 ] && grep -q '^rmse: 0\.[0-9]' "$T/out" && ! has_line differing 0; then
+    pass "compare of two different frames exits 0 with rmse > 0"
+else fail "compare of two different frames exits 0 with rmse > 0" "status $rc"; fi
+run compare "$d/c0.ppm" "$d/small.ppm"
+if [ $rc -eq 2 ] && grep -q "small.ppm" "$T/err"; then pass "compare of different sizes exits 2 naming the file"
+else fail "compare of different sizes exits 2 naming the file" "status $rc"; fi
+run compare "$d/c0.ppm" "$d/missing.ppm"
+if [ $rc -eq 2 ] && grep -q "missing.ppm" "$T/err"; then pass "compare of a missing file exits 2 naming it"
+else fail "compare of a missing file exits 2 naming it" "status $rc"; fi
+run compare examples/scenes/seed.scene "$d/c0.ppm"
+if [ $rc -eq 2 ] && grep -q "seed.scene" "$T/err"; then pass "compare of a non-image exits 2 naming it"
+else fail "compare of a non-image exits 2 naming it" "status $rc"; fi
+run compare "$d/c0.ppm"
+if [ $rc -eq 2 ]; then pass "compare with one image is a usage error"; else fail "compare with one image is a usage error"; fi
+
+# --- broken scenes --------------------------------------------------------------
+
+nbad=0
+CR=$(printf '\r')
+for f in tests/scenes/bad/*.scene; do
+    [ -f "$f" ] || continue
+    nbad=$((nbad + 1))
+    name=${f##*/}
+    name=${name%.scene}
+    IFS= read -r expect <"$f"
+    expect=${expect%"$CR"}
+    case $expect in "# expect: "*) expect=${expect#"# expect: "} ;; *) expect= ;; esac
+    loc=${expect%%: *}
+    msg=${expect#*: }
+    line=${loc%%:*}
+    col=${loc#*:}
+    # rt_error_format leaves out a line or column of 0
+    if [ "$line" = 0 ]; then prefix="$f: "
+    elif [ "$col" = 0 ]; then prefix="$f:$line: "
+    else prefix="$f:$line:$col: "; fi
+    d=$T/bad
+    mkdir -p "$d"
+    run "$f" -o "$d/out.ppm"
+    why=
+    [ -n "$expect" ] || why="$why no '# expect:' first line;"
+    [ $rc -eq 2 ] || why="$why status $rc;"
+    P=$prefix S=$msg awk 'index($0, ENVIRON["P"]) == 1 && index($0, ENVIRON["S"]) > 0 { found = 1 }
+        END { exit !found }' "$T/err" || why="$why stderr '$(head -n 1 "$T/err")' does not start '$prefix' with '$msg';"
+    is_empty_dir "$d" || { why="$why left $(ls -A "$d" | tr '\n' ' ');"; rm -rf "$d"; }
+    if [ -z "$why" ]; then pass "broken scene $name: exit 2, $prefix$msg, no output"
+    else fail "broken scene $name" "$why"; fi
+done
+if [ $nbad -gt 0 ]; then pass "found $nbad broken scenes in tests/scenes/bad"
+else fail "found broken scenes in tests/scenes/bad" "none"; fi
+
+# --- bad arguments ------------------------------------------------------------
+
+# usage ARGS...: exit 2, a message, and nothing written to $T/args
+mkdir -p "$T/args"
+usage() {
+    is_empty_dir "$T/args" || { rm -rf "$T/args" && mkdir -p "$T/args"; }
+    run -W 16 -H 12 -o "$T/args/out.ppm" "$@"
+    if [ $rc -eq 2 ] && [ -s "$T/err" ] && is_empty_dir "$T/args"; then pass "usage error, exit 2, no output: $*"
+    else fail "usage error, exit 2, no output: $*" "status $rc, $(head -n 1 "$T/err")"; fi
+}
+usage -W 0
+usage -W -5
+usage --height 0
+usage -H -1
+usage --spp 0
+usage --depth -1
+usage --depth 65
+usage --frames 0
+usage --frames -2
+usage -W abc
+usage -W 12x
+usage --spp ''
+usage --dt 1x
+usage --dt nan
+usage --dt inf
+usage -W 99999999999999999999
+usage -W 65536 -H 65536
+usage --fresnel fast
+usage --aa best
+usage --aa-depth 9
+usage --aa-threshold -1
+usage --cutoff 2
+usage --cutoff -0.1
+usage --format png
+usage --bogus
+usage -x
+usage --stats=yes
+usage --frames 2
+usage -o "$T/args/a%d%d.ppm" --frames 2
+usage -o "$T/args/a%s.ppm"
+usage -o "$T/args/a%.2d.ppm"
+usage -o "$T/args/a%-3d.ppm"
+usage -o "$T/args/a%"
+usage -o ''
+usage -o "$T/args/"
+usage -o "$T/args/no/such/dir/x.ppm"
+usage -o "$T/missing-dir/x.ppm"
+usage -o "$T/args/d%d/x.ppm" --frames 2
+usage "$T"
+usage "$T/no-such.scene"
+usage examples/scenes/seed.scene examples/scenes/seed.scene
+usage --width
+usage -o
+
+fresh unreadable
+cp examples/scenes/seed.scene "$d/u.scene" && chmod 000 "$d/u.scene"
+if [ -r "$d/u.scene" ]; then
+    skip "an unreadable scene file is a usage error" "running as root, the file stays readable"
+else
+    usage "$d/u.scene"
+fi
+chmod 644 "$d/u.scene"
+
+fresh same
+cp examples/scenes/seed.scene "$d/s.scene"
+outs="$d/s.scene $d/./s.scene"
+if ln "$d/s.scene" "$d/link.ppm" 2>/dev/null; then outs="$outs $d/link.ppm"
+else skip "refuses to write over the scene file through a hard link" "no hard links here"; fi
+for out in $outs; do
+    run "$d/s.scene" -W 16 -H 12 -o "$out"
+    if [ $rc -eq 2 ] && cmp -s "$d/s.scene" examples/scenes/seed.scene && grep -q "scene" "$T/err" &&
+        [ "$(ls -A "$d" | grep -c tmp)" -eq 0 ]; then
+        pass "refuses to write over the scene file it reads: -o $out"
+    else fail "refuses to write over the scene file it reads: -o $out" "status $rc"; fi
+done
+
+# --- help and version -----------------------------------------------------------
+
+run --help
+if [ $rc -eq 0 ] && grep -q -- '--output' "$T/out" && grep -q -- '--frames' "$T/out" &&
+    grep -q 'Exit status' "$T/out"; then
+    pass "--help exits 0 and lists the options"
+else fail "--help exits 0 and lists the options" "status $rc"; fi
+run -h
+if [ $rc -eq 0 ] && grep -q -- '--output' "$T/out"; then pass "-h prints the help"
+else fail "-h prints the help" "status $rc"; fi
+version=$(sed -n 's/^#define RT_VERSION "\(.*\)"/\1/p' include/raytrace.h)
+run --version
+if [ $rc -eq 0 ] && grep -q "^raytrace-cli $version" "$T/out"; then pass "--version exits 0 and prints $version"
+else fail "--version exits 0 and prints $version" "status $rc, $(cat "$T/out")"; fi
+
+# --- interrupting -------------------------------------------------------------
+
+# interrupt SIG STATUS: a big render stopped by SIG dies of it (shell status
+# STATUS) and leaves neither the output nor a temporary file
+interrupt() {
+    fresh "int-$1"
+    $RUN "$CLI" -W 2000 -H 2000 --spp 16 -o "$d/big.ppm" >/dev/null 2>"$T/int.err" &
+    pid=$!
+    sleep 1
+    kill -"$1" $pid
+    # a watchdog, in case the signal is ignored; it ends soon after the render
+    (i=0
+     while [ $i -lt 30 ] && kill -0 $pid 2>/dev/null; do sleep 1; i=$((i + 1)); done
+     if kill -0 $pid 2>/dev/null; then kill -KILL $pid; fi) >/dev/null 2>&1 &
+    { wait $pid; } 2>/dev/null
+    rc=$?
+    if [ $rc -eq "$2" ] && is_empty_dir "$d"; then pass "SIG$1 stops a render: status $rc, no output, no temporary"
+    else fail "SIG$1 stops a render: status $2, no output, no temporary" "status $rc, left $(ls -A "$d" | tr '\n' ' ')"; fi
+}
+interrupt INT 130
+interrupt TERM 143
+
+# --- example scenes -------------------------------------------------------------
+
+fresh examples
+for f in examples/scenes/*.scene; do
+    name=$(basename "$f" .scene)
+    run "$f" -W 80 -H 60 -o "$d/$name.ppm"
+    if [ $rc -eq 0 ] && is_p6 "$d/$name.ppm" 80 60; then pass "example $name renders at 80x60"
+    else fail "example $name renders at 80x60" "status $rc, $(head -n 1 "$T/err")"; fi
+done
+
+echo "$passed passed, $failed failed"
+[ $failed -eq 0 ]
