@@ -131,11 +131,12 @@ static rt_status rt_write_file(const rt_image *img, const char *path, rt_encodin
 {
     rt_allocator a = rt_allocator_resolve(&img->alloc);
     size_t len = strlen(path);
-    char *tmp = rt_mem_alloc(&a, len + 5);
+    char *tmp;
     FILE *f;
     rt_status st;
     if (!img->pixels)
         return RT_ERR_INVALID_ARGUMENT;
+    tmp = rt_mem_alloc(&a, len + 5);
     if (!tmp)
         return RT_ERR_NO_MEMORY;
     memcpy(tmp, path, len);

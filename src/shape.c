@@ -108,6 +108,19 @@ bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_ma
 
 /* ---- cylinder ---- */
 
+/* Roots of the side, in the plane across the axis: f and d are the origin
+ * (relative to the base) and the direction with their axial parts removed,
+ * d_len2 the squared length of the whole direction. A direction within
+ * rounding of the axis (its across part no larger than the few ulps that
+ * removing the axial part leaves) is parallel: the side has no roots. */
+static int rt_cylinder_side_roots(rt_vec3 f, rt_vec3 d, rt_real d_len2, rt_real r2, rt_real t[2])
+{
+    const rt_real tol = 4 * RT_REAL_EPSILON;
+    if (!(rt_vec3_dot(d, d) > tol * tol * d_len2))
+        return 0;
+    return rt_quadric_roots_any(f, d, r2, t);
+}
+
 /* v with its component along the unit axis a removed. */
 static rt_vec3 rt_across(rt_vec3 v, rt_vec3 a)
 {
@@ -118,7 +131,7 @@ int rt_cylinder_roots(const rt_cylinder *c, rt_ray r, rt_real t[2])
 {
     rt_vec3 f = rt_across(rt_vec3_sub(r.origin, c->base), c->axis);
     rt_vec3 d = rt_across(r.direction, c->axis);
-    return rt_quadric_roots_any(f, d, c->radius * c->radius, t);
+    return rt_cylinder_side_roots(f, d, rt_vec3_dot(r.direction, r.direction), c->radius * c->radius, t);
 }
 
 bool rt_cylinder_nearest(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real t_max, rt_real *t,
@@ -133,7 +146,7 @@ bool rt_cylinder_nearest(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real 
     rt_real slack = 8 * RT_REAL_EPSILON * (c->height + rt_rfabs(fa));
     rt_real root[2], best = t_max;
     int i, found = 0;
-    if (rt_quadric_roots_any(fp, dp, r2, root)) {
+    if (rt_cylinder_side_roots(fp, dp, rt_vec3_dot(r.direction, r.direction), r2, root)) {
         for (i = 0; i < 2; i++) {
             rt_real h = fa + root[i] * da;
             if (root[i] > t_min && root[i] < best && h >= -slack && h <= c->height + slack) {
