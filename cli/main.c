@@ -158,26 +158,6 @@ static int rt_cli_render_options(const rt_cli_run *r, rt_render_options *ro)
     return 0;
 }
 
-static void rt_cli_stats_add(rt_render_stats *sum, const rt_render_stats *s)
-{
-    int i;
-    sum->primary_rays += s->primary_rays;
-    sum->shadow_rays += s->shadow_rays;
-    sum->reflected_rays += s->reflected_rays;
-    sum->refracted_rays += s->refracted_rays;
-    for (i = 0; i < RT_SHAPE_KIND_COUNT; i++) {
-        sum->tests[i] += s->tests[i];
-        sum->hits[i] += s->hits[i];
-    }
-    sum->nodes_visited += s->nodes_visited;
-    sum->shadow_skipped_facing += s->shadow_skipped_facing;
-    sum->shadow_skipped_dark += s->shadow_skipped_dark;
-    sum->shadow_skipped_material += s->shadow_skipped_material;
-    sum->cutoff_branches += s->cutoff_branches;
-    if (s->deepest > sum->deepest)
-        sum->deepest = s->deepest;
-}
-
 /* --stats: the whole run (all frames) on stdout, one "name: value" a line. */
 static int rt_cli_stats_print(const rt_cli_run *r, const rt_render_options *ro)
 {
@@ -199,6 +179,9 @@ static int rt_cli_stats_print(const rt_cli_run *r, const rt_render_options *ro)
         printf("%s_hits: %" PRIu64 "\n", kind[i], s->hits[i]);
     }
     printf("nodes_visited: %" PRIu64 "\n", s->nodes_visited);
+    printf("nodes_per_ray: %.2f\n", rays ? (double)s->nodes_visited / (double)rays : 0.0);
+    printf("tests_per_ray: %.2f\n",
+           rays ? (double)(s->tests[0] + s->tests[1] + s->tests[2]) / (double)rays : 0.0);
     printf("shadow_skipped_facing: %" PRIu64 "\n", s->shadow_skipped_facing);
     printf("shadow_skipped_dark: %" PRIu64 "\n", s->shadow_skipped_dark);
     printf("shadow_skipped_material: %" PRIu64 "\n", s->shadow_skipped_material);
@@ -258,7 +241,7 @@ static int rt_cli_frame(rt_cli_run *r, rt_render_options *ro, const rt_camera *c
         fprintf(stderr, "raytrace-cli: rendering frame %d: %s\n", k, rt_status_string(st));
         return 1;
     }
-    rt_cli_stats_add(&r->total, &fs);
+    rt_render_stats_add(&r->total, &fs);
     rt_cli_pattern_format(o->output, k, r->path, r->path_size);
     wr = rt_cli_output_write(&img, r->path, o->format, ro->encoding, err, sizeof err);
     rt_image_free(&img);

@@ -323,6 +323,31 @@ static void test_shadow_rays_that_cannot_matter_are_not_cast(void)
     CHECK(black.shadow_rays == 0 && black.shadow_skipped_material == floor_hits);
 }
 
+static void test_stats_of_two_renders_add_up(void)
+{
+    rt_scene *s = load_seed();
+    rt_render_options o;
+    rt_image img;
+    rt_render_stats a, b, sum;
+    if (!s)
+        return;
+    o = seed_options(s, 16, 12);
+    CHECK(rt_render(s, &o, &img, &a) == RT_OK);
+    rt_image_free(&img);
+    o.max_depth = 1;
+    CHECK(rt_render(s, &o, &img, &b) == RT_OK);
+    rt_image_free(&img);
+    memset(&sum, 0, sizeof sum);
+    rt_render_stats_add(&sum, &a);
+    rt_render_stats_add(&sum, &b);
+    CHECK(sum.primary_rays == 2 * 16 * 12);
+    CHECK(sum.reflected_rays == a.reflected_rays + b.reflected_rays);
+    CHECK(sum.tests[RT_SHAPE_SPHERE] == a.tests[RT_SHAPE_SPHERE] + b.tests[RT_SHAPE_SPHERE]);
+    CHECK(sum.nodes_visited == a.nodes_visited + b.nodes_visited);
+    CHECK(b.deepest == 1 && sum.deepest == a.deepest);
+    rt_scene_destroy(s);
+}
+
 int main(void)
 {
     RUN(test_default_cutoff_keeps_the_seed_render_byte_identical);
@@ -336,5 +361,6 @@ int main(void)
     RUN(test_a_progress_callback_can_cancel_and_no_image_is_returned);
     RUN(test_bvh_and_flat_loop_render_identical_seed_images);
     RUN(test_shadow_rays_that_cannot_matter_are_not_cast);
+    RUN(test_stats_of_two_renders_add_up);
     return check_summary("test_render");
 }

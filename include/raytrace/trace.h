@@ -82,6 +82,9 @@ typedef struct rt_render_stats {
     int deepest;                         /* deepest recursion level traced */
 } rt_render_stats;
 
+/* Adds the counts of *add to *sum (deepest: the larger). */
+void rt_render_stats_add(rt_render_stats *sum, const rt_render_stats *add);
+
 /* Fills *opts with the defaults above. */
 void rt_render_options_default(rt_render_options *opts);
 
@@ -100,8 +103,8 @@ rt_vec3 rt_trace_with(const rt_scene *scene, const rt_render_options *opts, rt_r
 
 /* Renders a committed scene into *out, which it creates (opts->width x
  * opts->height, through the scene's allocator; free it with rt_image_free).
- * opts NULL means the scene's options. stats (may be NULL) is reset and
- * filled. On failure *out holds no pixels. The same scene and options give
+ * opts NULL means the scene's options. stats (may be NULL) is reset, then
+ * counted into as the render goes, so a progress callback may read it. On failure *out holds no pixels. The same scene and options give
  * the same pixels, bit for bit. */
 rt_status rt_render(const rt_scene *scene, const rt_render_options *opts, rt_image *out,
                     rt_render_stats *stats);
