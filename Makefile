@@ -113,7 +113,8 @@ bench: $(BUILD)/tools/bench $(CLI)
 # "N passed, M failed"; tests/run.sh adds them up and
 # fails if any program failed or crashed.
 test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress
-	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS) $(BUILD)/tools/stress tests/test_cli.sh
+	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS) $(BUILD)/tools/stress tests/test_examples.sh \
+	    tests/test_cli.sh
 
 REAL_PC_CFLAGS = $(REAL_CFLAGS)
 install: all

@@ -125,22 +125,28 @@ static rt_real rt_vec3_max_component(rt_vec3 v)
     return m > v.z ? m : v.z;
 }
 
-/* Traces a reflected or refracted ray of the given weight, or counts it as
- * cut off and returns what the depth limit returns. */
-static rt_vec3 rt_trace_branch(const rt_tracer *tr, rt_ray r, int depth, rt_real weight, bool refracted)
+/* The radiance arriving at the hit from direction dir, a reflected or
+ * refracted ray of the given weight at recursion level depth. Beyond the
+ * depth limit, or below the weight cutoff, no ray is spawned or traced and
+ * the branch is La (the second case counted as cut off). */
+static rt_vec3 rt_trace_branch(const rt_tracer *tr, const rt_hit *hit, rt_vec3 dir, int depth,
+                               rt_real weight, bool refracted)
 {
+    rt_render_stats *stats = tr->stats;
+    if (depth > tr->opts->max_depth)
+        return tr->scene->ambient;
     if (weight < tr->opts->cutoff) {
-        if (tr->stats)
-            tr->stats->cutoff_branches++;
+        if (stats)
+            stats->cutoff_branches++;
         return tr->scene->ambient;
     }
-    if (tr->stats) {
+    if (stats) {
         if (refracted)
-            tr->stats->refracted_rays++;
+            stats->refracted_rays++;
         else
-            tr->stats->reflected_rays++;
+            stats->reflected_rays++;
     }
-    return rt_trace_ray(tr, r, depth, weight);
+    return rt_trace_ray(tr, rt_ray_spawn(hit, dir), depth, weight);
 }
 
 static rt_vec3 rt_shade_reflective(const rt_tracer *tr, const rt_material *m, const rt_hit *hit,
@@ -149,8 +155,8 @@ static rt_vec3 rt_shade_reflective(const rt_tracer *tr, const rt_material *m, co
     rt_real cos_i = -rt_vec3_dot(d, n);
     rt_vec3 f = tr->opts->fresnel == RT_FRESNEL_EXACT ? rt_fresnel_conductor_rgb(cos_i, m->n, m->kappa)
                                                       : rt_fresnel_schlick_rgb(m->f0, cos_i);
-    rt_ray refl = rt_ray_spawn(hit, rt_vec3_reflect(d, n));
-    return rt_vec3_mul(f, rt_trace_branch(tr, refl, depth + 1, weight * rt_vec3_max_component(f), false));
+    return rt_vec3_mul(f, rt_trace_branch(tr, hit, rt_vec3_reflect(d, n), depth + 1,
+                                          weight * rt_vec3_max_component(f), false));
 }
 
 static rt_vec3 rt_shade_refractive(const rt_tracer *tr, const rt_material *m, const rt_hit *hit,
@@ -168,11 +174,9 @@ static rt_vec3 rt_shade_refractive(const rt_tracer *tr, const rt_material *m, co
         f = rt_fresnel_dielectric(cos_i, eta);
     else /* Schlick's cosine is the one on the less dense (outer) side */
         f = rt_fresnel_schlick(m->f0.x, hit->outside ? cos_i : -rt_vec3_dot(t, n));
-    c = rt_vec3_scale(rt_trace_branch(tr, rt_ray_spawn(hit, rt_vec3_reflect(d, n)), depth + 1, weight * f,
-                                      false), f);
+    c = rt_vec3_scale(rt_trace_branch(tr, hit, rt_vec3_reflect(d, n), depth + 1, weight * f, false), f);
     if (refracts)
-        c = rt_vec3_add_scaled(c, rt_trace_branch(tr, rt_ray_spawn(hit, t), depth + 1, weight * (1 - f), true),
-                               1 - f);
+        c = rt_vec3_add_scaled(c, rt_trace_branch(tr, hit, t, depth + 1, weight * (1 - f), true), 1 - f);
     return c;
 }
 

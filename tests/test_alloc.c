@@ -79,8 +79,10 @@ static rt_status seed_job(counting *c, const char *out_path)
 
 static void test_every_failed_allocation_of_a_whole_job_is_reported_and_leaks_nothing(void)
 {
-    const char *path = "build-alloc-test.ppm";
+    char path[512];
     long k, wrong_status = 0, leaks = 0;
+    const char *dir = getenv("BUILD");
+    snprintf(path, sizeof path, "%s/alloc-test.ppm", dir && *dir ? dir : ".");
     for (k = 1; k < 100000; k++) {
         counting c;
         rt_status st;

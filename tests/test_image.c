@@ -1,0 +1,703 @@
+/* Tests of images and their files: a tiny asymmetric 3 x 2 picture (every
+ * pixel and channel distinct, so flips and channel swaps show) written and
+ * read back bit for bit as PPM and PFM, the exact bytes of both formats,
+ * hand-built files in the other variants (big-endian PFM, ASCII P3, 16-bit
+ * P6), malformed and truncated files, failed writes, the 8-bit encodings and
+ * image comparison. Temporary files go to $BUILD (set by make test) or ".". */
+#include <stdlib.h>
+#include <string.h>
+#include "raytrace.h"
+#include "check.h"
+
+/* ---- helpers ---- */
+
+static char path_buf[4][512];
+
+/* "<dir>/test_image_<name>", in one of four rotating buffers. */
+static const char *temp_path(const char *name)
+{
+    static int next;
+    const char *dir = getenv("BUILD");
+    char *p = path_buf[next++ % 4];
+    sprintf(p, "%.400s/test_image_%.64s", dir && *dir ? dir : ".", name);
+    return p;
+}
+
+static bool file_exists(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (f)
+        fclose(f);
+    return f != NULL;
+}
+
+/* Reads up to cap bytes of a file; returns the count, or -1. */
+static long read_bytes(const char *path, unsigned char *buf, long cap)
+{
+    FILE *f = fopen(path, "rb");
+    long n;
+    if (!f)
+        return -1;
+    n = (long)fread(buf, 1, (size_t)cap, f);
+    fclose(f);
+    return n;
+}
+
+static bool write_bytes(const char *path, const void *data, size_t n)
+{
+    FILE *f = fopen(path, "wb");
+    bool ok;
+    if (!f)
+        return false;
+    ok = fwrite(data, 1, n, f) == n;
+    return fclose(f) == 0 && ok;
+}
+
+/* The 8-bit code of channel c of pixel (x, y) of the 3 x 2 test picture:
+ * all 18 distinct. */
+static int code_at(int x, int y, int c)
+{
+    return 10 + 40 * (3 * y + x) + 13 * c;
+}
+
+/* The 3 x 2 picture with values code / 255. */
+static bool make_coded_image(rt_image *img)
+{
+    int x, y, c;
+    CHECK(rt_image_create(img, 3, 2, NULL) == RT_OK);
+    if (!img->pixels)
+        return false;
+    for (y = 0; y < 2; y++)
+        for (x = 0; x < 3; x++)
+            for (c = 0; c < 3; c++)
+                rt_image_at(img, x, y)[c] = (float)(code_at(x, y, c) / 255.0);
+    return true;
+}
+
+/* A float of the 3 x 2 PFM test picture: distinct, some beyond [0, 1]. */
+static float float_at(int x, int y, int c)
+{
+    static const float v[18] = {0.1f, 0.2f, 0.3f, 1.5f, -0.25f, 3e-5f, 7.0f, 1e20f, 0.0f,
+                                0.5f, 0.75f, 0.875f, 2.0f, 1e-30f, 65504.0f, 0.333f, 0.666f, 12.5f};
+    return v[3 * (3 * y + x) + c];
+}
+
+/* IEEE single float as little- (le = true) or big-endian bytes. */
+static void float_bytes(float v, bool le, unsigned char out[4])
+{
+    uint32_t u;
+    int i;
+    memcpy(&u, &v, 4);
+    for (i = 0; i < 4; i++)
+        out[le ? i : 3 - i] = (unsigned char)((u >> (8 * i)) & 0xff);
+}
+
+static bool same_float(float a, float b)
+{
+    return memcmp(&a, &b, sizeof a) == 0;
+}
+
+/* ---- create ---- */
+
+static void test_image_create_gives_a_black_image_and_rejects_bad_sizes(void)
+{
+    rt_image img;
+    int i;
+    CHECK(rt_image_create(&img, 4, 3, NULL) == RT_OK && img.pixels);
+    CHECK(img.width == 4 && img.height == 3);
+    if (img.pixels)
+        for (i = 0; i < 36; i++)
+            CHECK(img.pixels[i] == 0);
+    /* row-major from the top, three floats per pixel */
+    CHECK(rt_image_at(&img, 1, 2) == img.pixels + 3 * (2 * 4 + 1));
+    rt_image_free(&img);
+    CHECK(img.pixels == NULL);
+    rt_image_free(&img); /* twice is fine */
+    CHECK(rt_image_create(&img, 0, 3, NULL) == RT_ERR_INVALID_ARGUMENT && img.pixels == NULL);
+    CHECK(rt_image_create(&img, 3, -1, NULL) == RT_ERR_INVALID_ARGUMENT && img.pixels == NULL);
+    CHECK(rt_image_create(&img, RT_IMAGE_MAX_SIDE + 1, 1, NULL) == RT_ERR_TOO_LARGE && img.pixels == NULL);
+    CHECK(rt_image_create(&img, RT_IMAGE_MAX_SIDE, RT_IMAGE_MAX_SIDE, NULL) == RT_ERR_TOO_LARGE);
+}
+
+/* ---- PPM ---- */
+
+static void test_ppm_bytes_are_p6_header_then_rgb_rows_from_the_top(void)
+{
+    const char *path = temp_path("bytes.ppm");
+    static const char header[] = "P6\n3 2\n255\n";
+    unsigned char buf[64];
+    rt_image img;
+    long n;
+    int x, y, c;
+    if (!make_coded_image(&img))
+        return;
+    CHECK(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR) == RT_OK);
+    n = read_bytes(path, buf, sizeof buf);
+    CHECK(n == (long)strlen(header) + 18);
+    if (n == (long)strlen(header) + 18) {
+        CHECK(memcmp(buf, header, strlen(header)) == 0);
+        for (y = 0; y < 2; y++)
+            for (x = 0; x < 3; x++)
+                for (c = 0; c < 3; c++)
+                    CHECK(buf[strlen(header) + 3 * (3 * y + x) + c] == code_at(x, y, c));
+    }
+    CHECK(!file_exists(temp_path("bytes.ppm.tmp")));
+    remove(path);
+    rt_image_free(&img);
+}
+
+static void test_ppm_written_and_read_back_is_bit_exact(void)
+{
+    const char *path = temp_path("roundtrip.ppm");
+    rt_image img, back;
+    int i;
+    if (!make_coded_image(&img))
+        return;
+    CHECK(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR) == RT_OK);
+    CHECK(rt_image_read(path, &back, NULL) == RT_OK);
+    CHECK(back.width == 3 && back.height == 2);
+    if (back.pixels && back.width == 3 && back.height == 2)
+        for (i = 0; i < 18; i++)
+            CHECK(same_float(back.pixels[i], img.pixels[i]));
+    remove(path);
+    rt_image_free(&img);
+    rt_image_free(&back);
+}
+
+/* Values at the sRGB decodings of the codes encode back to those codes. */
+static void test_srgb_ppm_stores_the_codes_whose_decodings_were_written(void)
+{
+    const char *path = temp_path("srgb.ppm");
+    rt_image img;
+    unsigned char buf[64];
+    int x, y, c;
+    long n;
+    CHECK(rt_image_create(&img, 3, 2, NULL) == RT_OK);
+    if (!img.pixels)
+        return;
+    for (y = 0; y < 2; y++)
+        for (x = 0; x < 3; x++)
+            for (c = 0; c < 3; c++)
+                rt_image_at(&img, x, y)[c] = rt_decode_8bit((unsigned char)code_at(x, y, c), RT_ENCODING_SRGB);
+    CHECK(rt_image_write_ppm(&img, path, RT_ENCODING_SRGB) == RT_OK);
+    n = read_bytes(path, buf, sizeof buf);
+    CHECK(n == 11 + 18);
+    if (n == 11 + 18)
+        for (y = 0; y < 2; y++)
+            for (x = 0; x < 3; x++)
+                for (c = 0; c < 3; c++)
+                    CHECK(buf[11 + 3 * (3 * y + x) + c] == code_at(x, y, c));
+    remove(path);
+    rt_image_free(&img);
+}
+
+static void test_ppm_clamps_to_0_1_and_writes_nan_as_0(void)
+{
+    const char *path = temp_path("clamp.ppm");
+    volatile float zero = 0;
+    unsigned char buf[32];
+    rt_image img;
+    CHECK(rt_image_create(&img, 1, 1, NULL) == RT_OK);
+    if (!img.pixels)
+        return;
+    img.pixels[0] = -3;
+    img.pixels[1] = 7;
+    img.pixels[2] = zero / zero;
+    CHECK(rt_image_write_ppm(&img, path, RT_ENCODING_SRGB) == RT_OK);
+    CHECK(read_bytes(path, buf, sizeof buf) == 11 + 3); /* "P6\n1 1\n255\n" is 11 bytes */
+    CHECK(buf[11] == 0 && buf[12] == 255 && buf[13] == 0);
+    remove(path);
+    rt_image_free(&img);
+}
+
+/* ---- PFM ---- */
+
+static bool make_float_image(rt_image *img)
+{
+    int x, y, c;
+    CHECK(rt_image_create(img, 3, 2, NULL) == RT_OK);
+    if (!img->pixels)
+        return false;
+    for (y = 0; y < 2; y++)
+        for (x = 0; x < 3; x++)
+            for (c = 0; c < 3; c++)
+                rt_image_at(img, x, y)[c] = float_at(x, y, c);
+    return true;
+}
+
+static void test_pfm_bytes_are_pf_header_then_little_endian_rows_from_the_bottom(void)
+{
+    const char *path = temp_path("bytes.pfm");
+    static const char header[] = "PF\n3 2\n-1.0\n";
+    size_t h = strlen(header);
+    unsigned char buf[128], want[4];
+    rt_image img;
+    long n;
+    int x, y, c;
+    if (!make_float_image(&img))
+        return;
+    CHECK(rt_image_write_pfm(&img, path) == RT_OK);
+    n = read_bytes(path, buf, sizeof buf);
+    CHECK(n == (long)(h + 72));
+    if (n == (long)(h + 72)) {
+        CHECK(memcmp(buf, header, h) == 0);
+        for (y = 0; y < 2; y++) /* file row 0 is image row 1 */
+            for (x = 0; x < 3; x++)
+                for (c = 0; c < 3; c++) {
+                    float_bytes(float_at(x, 1 - y, c), true, want);
+                    CHECK(memcmp(buf + h + 4 * (3 * (3 * y + x) + c), want, 4) == 0);
+                }
+    }
+    remove(path);
+    rt_image_free(&img);
+}
+
+static void test_pfm_written_and_read_back_is_bit_exact(void)
+{
+    const char *path = temp_path("roundtrip.pfm");
+    rt_image img, back;
+    if (!make_float_image(&img))
+        return;
+    CHECK(rt_image_write_pfm(&img, path) == RT_OK);
+    CHECK(rt_image_read(path, &back, NULL) == RT_OK);
+    CHECK(back.width == 3 && back.height == 2);
+    if (back.pixels && back.width == 3 && back.height == 2)
+        CHECK(memcmp(back.pixels, img.pixels, 18 * sizeof(float)) == 0);
+    remove(path);
+    rt_image_free(&img);
+    rt_image_free(&back);
+}
+
+/* A positive scale means big-endian samples. */
+static void test_big_endian_pfm_reads_correctly(void)
+{
+    static const char header[] = "PF\n3 2\n1.0\n";
+    unsigned char file[128];
+    size_t h = strlen(header);
+    rt_image img;
+    int x, y, c;
+    memcpy(file, header, h);
+    for (y = 0; y < 2; y++)
+        for (x = 0; x < 3; x++)
+            for (c = 0; c < 3; c++)
+                float_bytes(float_at(x, 1 - y, c), false, file + h + 4 * (3 * (3 * y + x) + c));
+    CHECK(rt_image_decode(file, h + 72, &img, NULL) == RT_OK);
+    CHECK(img.width == 3 && img.height == 2);
+    if (img.pixels && img.width == 3 && img.height == 2)
+        for (y = 0; y < 2; y++)
+            for (x = 0; x < 3; x++)
+                for (c = 0; c < 3; c++)
+                    CHECK(same_float(rt_image_at(&img, x, y)[c], float_at(x, y, c)));
+    rt_image_free(&img);
+}
+
+static void test_greyscale_pfm_fills_all_three_channels(void)
+{
+    static const char header[] = "Pf\n2 1\n-1.0\n";
+    unsigned char file[64];
+    size_t h = strlen(header);
+    rt_image img;
+    memcpy(file, header, h);
+    float_bytes(0.25f, true, file + h);
+    float_bytes(4.0f, true, file + h + 4);
+    CHECK(rt_image_decode(file, h + 8, &img, NULL) == RT_OK);
+    if (img.pixels) {
+        CHECK(img.pixels[0] == 0.25f && img.pixels[1] == 0.25f && img.pixels[2] == 0.25f);
+        CHECK(img.pixels[3] == 4.0f && img.pixels[4] == 4.0f && img.pixels[5] == 4.0f);
+    }
+    rt_image_free(&img);
+}
+
+/* ---- other PPM variants ---- */
+
+static void test_ascii_p3_with_comments_reads_code_over_maxval(void)
+{
+    static const char file[] = "P3\n# a comment\n2 1 # another\n7\n0 1 2\n3 4\t7\n";
+    rt_image img;
+    int i;
+    CHECK(rt_image_decode(file, strlen(file), &img, NULL) == RT_OK);
+    CHECK(img.width == 2 && img.height == 1);
+    if (img.pixels)
+        for (i = 0; i < 6; i++)
+            CHECK_REL(img.pixels[i], (i == 5 ? 7 : i) / 7.0, FLT_EPSILON);
+    rt_image_free(&img);
+}
+
+/* maxval 65535: two bytes per sample, most significant first. */
+static void test_16_bit_p6_reads_big_endian_samples(void)
+{
+    static const unsigned char file[] = {'P', '6', '\n', '2', ' ', '1', '\n', '6', '5', '5', '3', '5', '\n',
+                                         0x01, 0x02, 0xff, 0xff, 0x00, 0x00, 0x80, 0x00, 0x00, 0xff, 0x12, 0x34};
+    static const long want[6] = {0x0102, 0xffff, 0, 0x8000, 0x00ff, 0x1234};
+    rt_image img;
+    int i;
+    CHECK(rt_image_decode(file, sizeof file, &img, NULL) == RT_OK);
+    CHECK(img.width == 2 && img.height == 1);
+    if (img.pixels)
+        for (i = 0; i < 6; i++)
+            CHECK_REL(img.pixels[i], want[i] / 65535.0, FLT_EPSILON);
+    rt_image_free(&img);
+}
+
+/* ---- malformed files ---- */
+
+static rt_status decode_text(const char *text, rt_image *img)
+{
+    return rt_image_decode(text, strlen(text), img, NULL);
+}
+
+static void test_malformed_files_are_rejected_without_pixels(void)
+{
+    static const char *format_errors[] = {
+        "", "P", "P5\n1 1\n255\n\0\0\0", "Q6\n1 1\n255\nabc", "p6\n1 1\n255\nabc", "P7\n1 1\n255\nabc",
+        "P6\n1 1\n0\nabc",           /* maxval 0 */
+        "P6\n1 1\n65536\nabcdef",    /* maxval too big */
+        "P6\n0 1\n255\n",            /* no pixels */
+        "P6\n1\n255\nabc",           /* missing height */
+        "P6\n-1 1\n255\nabc",        /* negative width */
+        "P6\n2 1\n255\nabc",         /* one pixel of data short */
+        "P6\n1 1\n255",              /* header not ended */
+        "P3\n1 1\n7\n0 8 0\n",       /* a value above maxval */
+        "P3\n2 1\n255\n1 2 3 4 5\n", /* one value short */
+        "P3\n1 1\n255\n1 x 3\n",     /* not a number */
+        "PF\n1 1\n-1.0\nabcdefgh",   /* 8 of 12 bytes */
+        "PF\n1 1\n0.0\nabcdefghijkl",/* zero scale */
+        "PF\n1 1\nabcdefghijkl",     /* no scale */
+        "Pf\n2 1\n-1.0\nabcd",       /* 4 of 8 bytes */
+    };
+    rt_image img;
+    size_t i;
+    for (i = 0; i < sizeof format_errors / sizeof *format_errors; i++) {
+        rt_status st = decode_text(format_errors[i], &img);
+        CHECK(st == RT_ERR_FORMAT);
+        if (st != RT_ERR_FORMAT)
+            printf("    case %d gave %s\n", (int)i, rt_status_string(st));
+        CHECK(img.pixels == NULL);
+        rt_image_free(&img);
+    }
+}
+
+static void test_16_bit_sample_above_maxval_is_rejected(void)
+{
+    /* maxval 1000 (> 255, so two bytes), sample 1001 = 0x03e9 */
+    static const unsigned char file[] = {'P', '6', ' ', '1', ' ', '1', ' ', '1', '0', '0', '0', '\n',
+                                         0x00, 0x01, 0x03, 0xe9, 0x00, 0x00};
+    rt_image img;
+    CHECK(rt_image_decode(file, sizeof file, &img, NULL) == RT_ERR_FORMAT && img.pixels == NULL);
+}
+
+static void test_huge_sizes_are_too_large_and_allocate_nothing(void)
+{
+    rt_image img;
+    rt_status st;
+    CHECK(decode_text("P6\n100000 1\n255\nabc", &img) == RT_ERR_TOO_LARGE && img.pixels == NULL);
+    CHECK(decode_text("P6\n60000 60000\n255\nabc", &img) == RT_ERR_TOO_LARGE && img.pixels == NULL);
+    CHECK(decode_text("PF\n1 100000\n-1\nabcdefghijkl", &img) == RT_ERR_TOO_LARGE && img.pixels == NULL);
+    st = decode_text("P6\n99999999999999999999 1\n255\nabc", &img);
+    CHECK((st == RT_ERR_FORMAT || st == RT_ERR_TOO_LARGE) && img.pixels == NULL);
+    st = decode_text("P3\n4294967297 4294967297\n255\n0 0 0\n", &img);
+    CHECK((st == RT_ERR_FORMAT || st == RT_ERR_TOO_LARGE) && img.pixels == NULL);
+}
+
+/* An allocator that refuses blocks over 1 MiB, as on a small machine. */
+static void *small_alloc(void *ud, void *ptr, size_t old_size, size_t new_size)
+{
+    size_t *largest = ud;
+    (void)old_size;
+    if (new_size == 0) {
+        free(ptr);
+        return NULL;
+    }
+    if (new_size > *largest)
+        *largest = new_size;
+    return new_size > ((size_t)1 << 20) ? NULL : realloc(ptr, new_size);
+}
+
+/* A P3 header promising 2^27 pixels followed by three values is malformed
+ * (each value needs a digit and a separator), whatever the memory: the
+ * reader says so before asking for 1.5 GiB of pixels. */
+static void test_truncated_ascii_ppm_is_a_format_error_even_when_memory_is_short(void)
+{
+    size_t largest = 0;
+    rt_allocator a;
+    rt_image img;
+    static const char big[] = "P3\n65536 2048\n255\n0 0 0\n", small[] = "P3 1 1 255 0 51 255";
+    a.fn = small_alloc;
+    a.ud = &largest;
+    CHECK(rt_image_decode(big, strlen(big), &img, &a) == RT_ERR_FORMAT);
+    CHECK(img.pixels == NULL);
+    CHECK(largest <= ((size_t)1 << 20));
+    /* while a complete small one still reads through the same allocator */
+    CHECK(rt_image_decode(small, strlen(small), &img, &a) == RT_OK && img.pixels);
+    if (img.pixels)
+        CHECK(img.pixels[0] == 0 && img.pixels[2] == 1);
+    rt_image_free(&img);
+}
+
+/* Every proper prefix of a valid binary file is rejected. */
+static void test_every_truncation_of_a_valid_file_is_rejected(void)
+{
+    const char *paths[2];
+    unsigned char buf[256];
+    rt_image img, back;
+    int k;
+    long n, len;
+    paths[0] = temp_path("trunc.ppm");
+    paths[1] = temp_path("trunc.pfm");
+    if (!make_float_image(&img))
+        return;
+    CHECK(rt_image_write_ppm(&img, paths[0], RT_ENCODING_SRGB) == RT_OK);
+    CHECK(rt_image_write_pfm(&img, paths[1]) == RT_OK);
+    for (k = 0; k < 2; k++) {
+        len = read_bytes(paths[k], buf, sizeof buf);
+        CHECK(len > 0);
+        for (n = 0; n < len; n++) {
+            rt_status st = rt_image_decode(buf, (size_t)n, &back, NULL);
+            CHECK(st == RT_ERR_FORMAT);
+            if (st != RT_ERR_FORMAT)
+                printf("    file %d cut to %ld bytes gave %s\n", k, n, rt_status_string(st));
+            rt_image_free(&back);
+        }
+        CHECK(rt_image_decode(buf, (size_t)len, &back, NULL) == RT_OK);
+        rt_image_free(&back);
+        remove(paths[k]);
+    }
+    rt_image_free(&img);
+}
+
+/* Random byte changes to valid files must never crash the reader (run with
+ * SAN=1 to catch reads out of bounds); seed printed on failure. */
+static void test_randomly_corrupted_files_decode_or_fail_cleanly(void)
+{
+    const unsigned seed = 0x1ade5u;
+    const char *paths[2];
+    unsigned char orig[256], buf[256];
+    uint32_t s = seed;
+    rt_image img, back;
+    int k, i, j, bad = 0;
+    paths[0] = temp_path("fuzz.ppm");
+    paths[1] = temp_path("fuzz.pfm");
+    if (!make_float_image(&img))
+        return;
+    CHECK(rt_image_write_ppm(&img, paths[0], RT_ENCODING_SRGB) == RT_OK);
+    CHECK(rt_image_write_pfm(&img, paths[1]) == RT_OK);
+    for (k = 0; k < 2; k++) {
+        long len = read_bytes(paths[k], orig, sizeof orig);
+        for (i = 0; i < 2000 && len > 0; i++) {
+            rt_status st;
+            memcpy(buf, orig, (size_t)len);
+            for (j = 0; j < 3; j++) {
+                s = s * 1664525u + 1013904223u;
+                buf[(s >> 8) % (uint32_t)len] = (unsigned char)(s >> 24);
+            }
+            st = rt_image_decode(buf, (size_t)len, &back, NULL);
+            if (st == RT_OK && (back.width < 1 || back.height < 1 || !back.pixels))
+                bad++;
+            if (st != RT_OK && st != RT_ERR_FORMAT && st != RT_ERR_TOO_LARGE)
+                bad++;
+            if (st != RT_OK && back.pixels)
+                bad++;
+            rt_image_free(&back);
+        }
+        remove(paths[k]);
+    }
+    CHECK(bad == 0);
+    if (bad)
+        printf("    seed %#x: %d bad results\n", seed, bad);
+    rt_image_free(&img);
+}
+
+/* ---- failures on write and read ---- */
+
+static void test_write_into_a_missing_directory_is_an_io_error_and_leaves_no_file(void)
+{
+    const char *ppm = temp_path("no-such-dir/out.ppm"), *pfm = temp_path("no-such-dir/out.pfm");
+    char tmp[600];
+    rt_image img;
+    if (!make_coded_image(&img))
+        return;
+    CHECK(rt_image_write_ppm(&img, ppm, RT_ENCODING_SRGB) == RT_ERR_IO);
+    CHECK(rt_image_write_pfm(&img, pfm) == RT_ERR_IO);
+    CHECK(!file_exists(ppm) && !file_exists(pfm));
+    sprintf(tmp, "%.500s.tmp", ppm);
+    CHECK(!file_exists(tmp));
+    rt_image_free(&img);
+}
+
+/* Counts live blocks. */
+static void *live_alloc(void *ud, void *ptr, size_t old_size, size_t new_size)
+{
+    long *live = ud;
+    (void)old_size;
+    if (new_size == 0) {
+        *live -= ptr != NULL;
+        free(ptr);
+        return NULL;
+    }
+    if (ptr)
+        return realloc(ptr, new_size);
+    ptr = malloc(new_size);
+    *live += ptr != NULL;
+    return ptr;
+}
+
+static void test_failed_write_keeps_the_previous_file(void)
+{
+    const char *path = temp_path("keep.ppm");
+    unsigned char buf[64];
+    rt_image img, empty;
+    long live = 0;
+    if (!make_coded_image(&img))
+        return;
+    CHECK(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR) == RT_OK);
+    /* no pixels: refused before touching the file, and nothing kept */
+    memset(&empty, 0, sizeof empty);
+    empty.alloc.fn = live_alloc;
+    empty.alloc.ud = &live;
+    CHECK(rt_image_write_ppm(&empty, path, RT_ENCODING_LINEAR) == RT_ERR_INVALID_ARGUMENT);
+    CHECK(rt_image_write_pfm(&empty, path) == RT_ERR_INVALID_ARGUMENT);
+    CHECK(live == 0);
+    CHECK(read_bytes(path, buf, sizeof buf) == 11 + 18 && buf[11] == code_at(0, 0, 0));
+    remove(path);
+    rt_image_free(&img);
+}
+
+static void test_stream_writer_reports_a_failed_write_as_io_error(void)
+{
+    const char *path = temp_path("readonly.bin");
+    rt_image img;
+    FILE *f;
+    if (!make_coded_image(&img))
+        return;
+    CHECK(write_bytes(path, "x", 1));
+    f = fopen(path, "rb"); /* a stream that cannot be written */
+    CHECK(f != NULL);
+    if (f) {
+        CHECK(rt_image_write_ppm_stream(&img, f, RT_ENCODING_SRGB) == RT_ERR_IO);
+        CHECK(rt_image_write_pfm_stream(&img, f) == RT_ERR_IO);
+        fclose(f);
+    }
+    remove(path);
+    rt_image_free(&img);
+}
+
+static void test_reading_a_missing_file_is_an_io_error(void)
+{
+    rt_image img;
+    CHECK(rt_image_read(temp_path("does-not-exist.ppm"), &img, NULL) == RT_ERR_IO && img.pixels == NULL);
+}
+
+/* ---- encodings ---- */
+
+static void test_8_bit_encodings_round_trip_every_code(void)
+{
+    int c;
+    for (c = 0; c < 256; c++) {
+        CHECK(rt_encode_8bit(rt_decode_8bit((unsigned char)c, RT_ENCODING_SRGB), RT_ENCODING_SRGB) == c);
+        CHECK(rt_encode_8bit(rt_decode_8bit((unsigned char)c, RT_ENCODING_LINEAR), RT_ENCODING_LINEAR) == c);
+    }
+}
+
+static void test_srgb_decoding_follows_the_srgb_curve(void)
+{
+    int c;
+    float prev = -1;
+    for (c = 0; c < 256; c++) {
+        long double x = c / 255.0L;
+        long double want = x <= 0.04045L ? x / 12.92L : powl((x + 0.055L) / 1.055L, 2.4L);
+        float v = rt_decode_8bit((unsigned char)c, RT_ENCODING_SRGB);
+        CHECK_REL(v, want, FLT_EPSILON);
+        CHECK(v > prev);
+        prev = v;
+    }
+    CHECK(rt_decode_8bit(0, RT_ENCODING_SRGB) == 0 && rt_decode_8bit(255, RT_ENCODING_SRGB) == 1);
+    CHECK_REL(rt_decode_8bit(51, RT_ENCODING_LINEAR), 0.2, FLT_EPSILON);
+}
+
+static void test_8_bit_encoding_clamps_and_maps_nan_to_0(void)
+{
+    volatile float zero = 0;
+    CHECK(rt_encode_8bit(-1, RT_ENCODING_SRGB) == 0 && rt_encode_8bit(2, RT_ENCODING_SRGB) == 255);
+    CHECK(rt_encode_8bit(-1, RT_ENCODING_LINEAR) == 0 && rt_encode_8bit(1e30f, RT_ENCODING_LINEAR) == 255);
+    CHECK(rt_encode_8bit(zero / zero, RT_ENCODING_SRGB) == 0);
+    /* linear rounds to nearest: 0.5 -> 127.5 + 0.5 -> 128 */
+    CHECK(rt_encode_8bit(0.5f, RT_ENCODING_LINEAR) == 128);
+    /* sRGB lifts the darks: linear 0.5 is about 0.735 -> 188 */
+    CHECK(rt_encode_8bit(0.5f, RT_ENCODING_SRGB) == 188);
+}
+
+/* ---- comparison ---- */
+
+static void test_image_compared_with_itself_has_zero_difference(void)
+{
+    rt_image img;
+    rt_image_diff d;
+    if (!make_float_image(&img))
+        return;
+    CHECK(rt_image_compare(&img, &img, RT_ENCODING_SRGB, &d) == RT_OK);
+    CHECK(d.rmse == 0 && d.max_abs == 0 && d.differing == 0 && d.differing_8bit == 0);
+    CHECK(d.psnr == HUGE_VAL);
+    rt_image_free(&img);
+}
+
+/* 2 x 1 images all 0.25 but one channel 0.75 in b: one difference of 0.5
+ * among 6 values, rmse = 0.5 / sqrt 6, psnr = 10 log10(24). */
+static void test_image_compare_of_a_known_difference(void)
+{
+    rt_image a, b, big;
+    rt_image_diff d;
+    int i;
+    CHECK(rt_image_create(&a, 2, 1, NULL) == RT_OK && rt_image_create(&b, 2, 1, NULL) == RT_OK);
+    if (!a.pixels || !b.pixels)
+        return;
+    for (i = 0; i < 6; i++)
+        a.pixels[i] = b.pixels[i] = 0.25f;
+    b.pixels[4] = 0.75f;
+    CHECK(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d) == RT_OK);
+    CHECK_REL(d.rmse, 0.5 / sqrt(6.0), 4 * DBL_EPSILON);
+    CHECK_REL(d.psnr, 10 * log10(24.0), 4 * DBL_EPSILON);
+    CHECK(d.max_abs == 0.5 && d.differing == 1 && d.differing_8bit == 1);
+    /* a difference of one float ulp changes a pixel but not its 8-bit code */
+    b.pixels[4] = 0.25f;
+    b.pixels[0] = nextafterf(0.25f, 1.0f);
+    CHECK(rt_image_compare(&a, &b, RT_ENCODING_SRGB, &d) == RT_OK);
+    CHECK(d.differing == 1 && d.differing_8bit == 0);
+    CHECK(d.max_abs == (double)nextafterf(0.25f, 1.0f) - 0.25);
+    /* sizes must match */
+    CHECK(rt_image_create(&big, 1, 2, NULL) == RT_OK);
+    CHECK(rt_image_compare(&a, &big, RT_ENCODING_SRGB, &d) == RT_ERR_INVALID_ARGUMENT);
+    rt_image_free(&a);
+    rt_image_free(&b);
+    rt_image_free(&big);
+}
+
+int main(void)
+{
+    RUN(test_image_create_gives_a_black_image_and_rejects_bad_sizes);
+    RUN(test_ppm_bytes_are_p6_header_then_rgb_rows_from_the_top);
+    RUN(test_ppm_written_and_read_back_is_bit_exact);
+    RUN(test_srgb_ppm_stores_the_codes_whose_decodings_were_written);
+    RUN(test_ppm_clamps_to_0_1_and_writes_nan_as_0);
+    RUN(test_pfm_bytes_are_pf_header_then_little_endian_rows_from_the_bottom);
+    RUN(test_pfm_written_and_read_back_is_bit_exact);
+    RUN(test_big_endian_pfm_reads_correctly);
+    RUN(test_greyscale_pfm_fills_all_three_channels);
+    RUN(test_ascii_p3_with_comments_reads_code_over_maxval);
+    RUN(test_16_bit_p6_reads_big_endian_samples);
+    RUN(test_malformed_files_are_rejected_without_pixels);
+    RUN(test_16_bit_sample_above_maxval_is_rejected);
+    RUN(test_huge_sizes_are_too_large_and_allocate_nothing);
+    RUN(test_truncated_ascii_ppm_is_a_format_error_even_when_memory_is_short);
+    RUN(test_every_truncation_of_a_valid_file_is_rejected);
+    RUN(test_randomly_corrupted_files_decode_or_fail_cleanly);
+    RUN(test_write_into_a_missing_directory_is_an_io_error_and_leaves_no_file);
+    RUN(test_failed_write_keeps_the_previous_file);
+    RUN(test_stream_writer_reports_a_failed_write_as_io_error);
+    RUN(test_reading_a_missing_file_is_an_io_error);
+    RUN(test_8_bit_encodings_round_trip_every_code);
+    RUN(test_srgb_decoding_follows_the_srgb_curve);
+    RUN(test_8_bit_encoding_clamps_and_maps_nan_to_0);
+    RUN(test_image_compared_with_itself_has_zero_difference);
+    RUN(test_image_compare_of_a_known_difference);
+    return check_summary("test_image");
+}
