@@ -62,16 +62,21 @@ static inline bool rt_bvh_node_hit(const rt_bvh_node *n, const rt_ray_query *q, 
                                    rt_real t_max, rt_real *t_entry)
 {
     static const rt_real widen = 1 + 4 * RT_REAL_EPSILON;
-    const rt_real *o = &q->o.x;
-    rt_real t_near = t_min, t_far = t_max;
-    int i;
-    for (i = 0; i < 3; i++) {
-        rt_real t0 = (n->lo[i] - o[i]) * q->inv[i];
-        rt_real t1 = (n->hi[i] - o[i]) * q->inv[i];
-        rt_real lo = t0 < t1 ? t0 : t1, hi = (t0 < t1 ? t1 : t0) * widen;
-        t_near = lo > t_near ? lo : t_near;
-        t_far = hi < t_far ? hi : t_far;
-    }
+    rt_real x0 = (n->lo[0] - q->o.x) * q->inv[0], x1 = (n->hi[0] - q->o.x) * q->inv[0];
+    rt_real y0 = (n->lo[1] - q->o.y) * q->inv[1], y1 = (n->hi[1] - q->o.y) * q->inv[1];
+    rt_real z0 = (n->lo[2] - q->o.z) * q->inv[2], z1 = (n->hi[2] - q->o.z) * q->inv[2];
+    rt_real t_near = x0 < x1 ? x0 : x1, t_far = x0 < x1 ? x1 : x0, a, b;
+    a = y0 < y1 ? y0 : y1;
+    b = y0 < y1 ? y1 : y0;
+    t_near = a > t_near ? a : t_near;
+    t_far = b < t_far ? b : t_far;
+    a = z0 < z1 ? z0 : z1;
+    b = z0 < z1 ? z1 : z0;
+    t_near = a > t_near ? a : t_near;
+    t_far = b < t_far ? b : t_far;
+    t_near = t_min > t_near ? t_min : t_near;
+    t_far = t_far * widen;
+    t_far = t_max < t_far ? t_max : t_far;
     *t_entry = t_near;
     return t_near <= t_far;
 }
