@@ -115,7 +115,7 @@ bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_ma
  * removing the axial part leaves) is parallel: the side has no roots. */
 static int rt_cylinder_side_roots(rt_vec3 f, rt_vec3 d, rt_real d_len2, rt_real r2, rt_real t[2])
 {
-    const rt_real tol = 4 * RT_REAL_EPSILON;
+    const rt_real tol = 16 * RT_REAL_EPSILON;
     if (!(rt_vec3_dot(d, d) > tol * tol * d_len2))
         return 0;
     return rt_quadric_roots_any(f, d, r2, t);
