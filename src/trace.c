@@ -307,18 +307,11 @@ static void rt_render_row_stratified(const rt_renderer *rr, rt_image *out, int y
     }
 }
 
-static rt_real rt_clamp01(rt_real v)
-{
-    return v > 1 ? 1 : v > 0 ? v : 0;
-}
-
-/* True if two corner colours differ by more than the threshold in a channel
- * once clamped to the displayable range. */
+/* True if two corner colours differ by more than the threshold in a channel. */
 static bool rt_corners_differ(rt_vec3 a, rt_vec3 b, rt_real threshold)
 {
-    return rt_rfabs(rt_clamp01(a.x) - rt_clamp01(b.x)) > threshold ||
-           rt_rfabs(rt_clamp01(a.y) - rt_clamp01(b.y)) > threshold ||
-           rt_rfabs(rt_clamp01(a.z) - rt_clamp01(b.z)) > threshold;
+    return rt_rfabs(a.x - b.x) > threshold || rt_rfabs(a.y - b.y) > threshold ||
+           rt_rfabs(a.z - b.z) > threshold;
 }
 
 /* The average over the square [x, x+size] x [y, y+size] with corner colours

@@ -161,7 +161,7 @@ static void test_adaptive_pixel_without_subdivision_is_the_mean_of_its_corners(v
         return;
     o = seed_options(s, 32, 24);
     o.aa = RT_AA_ADAPTIVE;
-    o.aa_threshold = 2; /* clamped colours never differ by more than 1 */
+    o.aa_threshold = (rt_real)1e30; /* no two corners differ by more */
     CHECK(rt_render(s, &o, &img, &st) == RT_OK);
     CHECK(st.primary_rays == 33 * 25); /* every corner once, shared */
     cam = rt_scene_camera(s);

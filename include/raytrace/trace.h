@@ -60,8 +60,8 @@ typedef struct rt_render_options {
                                 RT_DEFAULT_CUTOFF */
     rt_aa_mode aa;           /* default RT_AA_STRATIFIED */
     rt_real aa_threshold;    /* adaptive: subdivide a square whose corners
-                                differ by more than this in a channel, after
-                                clamping to [0, 1]; default 0.1 */
+                                differ by more than this in a channel of
+                                linear radiance; default 0.1 */
     int aa_depth;            /* adaptive: at most this many halvings of a
                                 pixel, 0 .. RT_MAX_AA_DEPTH; default 2 */
     const rt_camera *camera; /* NULL: the scene's camera */
