@@ -20,16 +20,17 @@ typedef struct rt_scene rt_scene;
 struct rt_render_options;
 
 /* How rt_scene_commit organises the bounded shapes (spheres, cylinders) of
- * each kind: a bounding volume hierarchy, or one box around a plain loop.
- * AUTO uses the hierarchy for a kind with at least RT_ACCEL_BVH_MIN shapes
- * (the break-even point measured by `make bench`). Planes are always a loop. */
+ * each kind: a bounding volume hierarchy, or a plain loop behind one bounding
+ * sphere. AUTO uses the hierarchy for a kind with at least RT_ACCEL_BVH_MIN
+ * shapes: `make bench` measures the two break even at about 14 spheres, the
+ * hierarchy 5% faster from 24. Planes are always a loop. */
 typedef enum rt_accel {
     RT_ACCEL_AUTO,
     RT_ACCEL_FLAT,
     RT_ACCEL_BVH
 } rt_accel;
 
-#define RT_ACCEL_BVH_MIN 32
+#define RT_ACCEL_BVH_MIN 16
 
 /* Creates an empty scene: ambient and background black, the default render
  * options, and a camera at (0, 0, 1) looking at the origin with up (0, 1, 0)
