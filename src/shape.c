@@ -149,7 +149,9 @@ bool rt_cylinder_nearest(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real 
     if (rt_cylinder_side_roots(fp, dp, rt_vec3_dot(r.direction, r.direction), r2, root)) {
         for (i = 0; i < 2; i++) {
             rt_real h = fa + root[i] * da;
-            if (root[i] > t_min && root[i] < best && h >= -slack && h <= c->height + slack) {
+            /* only an entering ray needs it; it covers the rounding of h */
+            rt_real s = i == 0 ? slack + 8 * RT_REAL_EPSILON * rt_rfabs(root[i] * da) : 0;
+            if (root[i] > t_min && root[i] < best && h >= -s && h <= c->height + s) {
                 best = root[i];
                 *part = RT_CYLINDER_SIDE;
                 found = 1;
@@ -162,7 +164,9 @@ bool rt_cylinder_nearest(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real 
             rt_real tc = ((i ? c->height : 0) - fa) / da;
             if (tc > t_min && tc < best) {
                 rt_vec3 v = rt_vec3_add_scaled(fp, dp, tc);
-                if (rt_vec3_dot(v, v) <= r2 * (1 + 8 * RT_REAL_EPSILON)) {
+                rt_real tol = 8 * RT_REAL_EPSILON *
+                              (r2 + c->radius * (rt_vec3_max_abs(f) + rt_rfabs(tc) * rt_vec3_max_abs(dp)));
+                if (rt_vec3_dot(v, v) <= r2 + tol) {
                     best = tc;
                     *part = i ? RT_CYLINDER_TOP_CAP : RT_CYLINDER_BASE_CAP;
                     found = 1;
@@ -180,19 +184,25 @@ void rt_cylinder_finish(const rt_cylinder *c, rt_ray r, rt_real t, int part, rt_
     rt_vec3 f = rt_vec3_sub(rt_ray_at(r, t), c->base);
     rt_real h = rt_vec3_dot(f, c->axis);
     rt_vec3 v = rt_across(f, c->axis);
+    rt_real error = rt_hit_error(rt_vec3_max_abs(c->base) + c->height + c->radius);
+    /* A point at a rim is kept this far inside the other face, so that a ray
+     * spawned off one face cannot start, after rounding, beyond the other. */
+    rt_real margin = 2 * error * (rt_rfabs(c->axis.x) + rt_rfabs(c->axis.y) + rt_rfabs(c->axis.z));
     rt_vec3 n, p;
     if (part == RT_CYLINDER_SIDE) {
-        rt_real len = rt_vec3_length(v);
-        h = h < 0 ? 0 : h > c->height ? c->height : h;
+        rt_real len = rt_vec3_length(v), lo = margin < c->height / 2 ? margin : c->height / 2;
+        h = h < lo ? lo : h > c->height - lo ? c->height - lo : h;
         n = len > 0 ? rt_vec3_scale(v, 1 / len) : rt_vec3_normalize(rt_across(rt_vec3_make(1, 0, 0), c->axis));
         p = rt_vec3_add(rt_vec3_add_scaled(c->base, c->axis, h), rt_vec3_scale(n, c->radius));
     } else {
+        rt_real len = rt_vec3_length(v), rmax = c->radius > margin ? c->radius - margin : 0;
+        if (len > rmax)
+            v = rt_vec3_scale(v, rmax / len);
         h = part == RT_CYLINDER_TOP_CAP ? c->height : 0;
         n = part == RT_CYLINDER_TOP_CAP ? c->axis : rt_vec3_neg(c->axis);
         p = rt_vec3_add(rt_vec3_add_scaled(c->base, c->axis, h), rt_across(v, c->axis));
     }
-    rt_hit_set(hit, t, p, n, rt_hit_error(rt_vec3_max_abs(c->base) + c->height + c->radius),
-               c->material, RT_SHAPE_CYLINDER, r.direction);
+    rt_hit_set(hit, t, p, n, error, c->material, RT_SHAPE_CYLINDER, r.direction);
 }
 
 bool rt_cylinder_intersect(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)
