@@ -40,8 +40,10 @@ typedef struct rt_cylinder {
 } rt_cylinder;
 
 /* Roots t of |origin + t dir - center| = radius, ascending, in t[0], t[1].
- * Returns 2 (a tangent ray gives a double root t[0] == t[1]) or 0 on a miss
- * or a zero direction. */
+ * Returns 2 (a tangent ray gives a double root t[0] == t[1]) or 0 on a miss,
+ * a zero direction, or one whose squared length is not a normal number
+ * (|dir| outside about 1e-154 .. 1e154 in double, 1e-19 .. 1e19 in float;
+ * rt_trace normalises its rays, so renders never meet this). */
 int rt_sphere_roots(const rt_sphere *s, rt_ray r, rt_real t[2]);
 
 /* Nearest hit with t_min < t < t_max: returns true and fills *hit. */
