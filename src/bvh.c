@@ -282,13 +282,18 @@ void rt_ray_query_init(rt_ray_query *q, rt_ray r)
     q->has_inv = false;
 }
 
+/* 1 / d, or the largest finite value of d's sign where that overflows (so a
+ * slab test never multiplies 0 by infinity). */
+static rt_real rt_inverse(rt_real d)
+{
+    rt_real v = 1 / d;
+    return rt_real_is_finite(v) ? v : rt_rcopysign(RT_REAL_MAX, d);
+}
+
 void rt_ray_query_init_inv(rt_ray_query *q)
 {
-    const rt_real *d = &q->d.x;
-    int i;
-    for (i = 0; i < 3; i++) {
-        rt_real v = 1 / d[i];
-        q->inv[i] = rt_real_is_finite(v) ? v : rt_rcopysign(RT_REAL_MAX, d[i]);
-    }
+    q->inv[0] = rt_inverse(q->d.x);
+    q->inv[1] = rt_inverse(q->d.y);
+    q->inv[2] = rt_inverse(q->d.z);
     q->has_inv = true;
 }

@@ -1,4 +1,5 @@
 /* The pinhole camera and its orbit. */
+#include <string.h>
 #include "raytrace/camera.h"
 
 /* up counts as parallel to the view direction when the sine of the angle
@@ -30,6 +31,7 @@ static bool rt_camera_basis(rt_camera *cam)
 rt_status rt_camera_set(rt_camera *cam, rt_vec3 eye, rt_vec3 lookat, rt_vec3 up, rt_real fov_deg)
 {
     rt_camera c;
+    memset(&c, 0, sizeof c);
     if (!rt_vec3_is_finite(eye) || !rt_vec3_is_finite(lookat) || !rt_vec3_is_finite(up) ||
         !rt_real_is_finite(fov_deg) || !(fov_deg > 0 && fov_deg < 180))
         return RT_ERR_INVALID_ARGUMENT;

@@ -115,7 +115,7 @@ rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f)
             int n = img->width - x0 < 256 ? img->width - x0 : 256;
             const float *p = rt_image_at(img, x0, y);
             for (i = 0; i < 3 * n; i++)
-                rt_float_to_le(p[i], buf + 4 * i);
+                rt_float_to_le(p[i], buf + (size_t)4 * (size_t)i);
             if (rt_put(f, buf, (size_t)n * 12) != RT_OK)
                 return RT_ERR_IO;
         }
@@ -378,6 +378,15 @@ rt_status rt_image_read(const char *path, rt_image *out, const rt_allocator *all
 
 /* ---- comparison ---- */
 
+/* The bit pattern of v: "differing" means not bit-identical (so -0 and 0,
+ * or two NaNs, count as different). */
+static uint32_t rt_float_bits(float v)
+{
+    uint32_t u;
+    memcpy(&u, &v, sizeof u);
+    return u;
+}
+
 rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc, rt_image_diff *out)
 {
     size_t i, n;
@@ -395,7 +404,7 @@ rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc
             if (!(d <= out->max_abs))
                 out->max_abs = d;
             sum += d * d;
-            differs = differs || memcmp(&va, &vb, sizeof va) != 0;
+            differs = differs || rt_float_bits(va) != rt_float_bits(vb);
             differs8 = differs8 || rt_encode_8bit(va, enc) != rt_encode_8bit(vb, enc);
         }
         out->differing += differs;

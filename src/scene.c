@@ -378,8 +378,10 @@ static bool rt_bvh_guard_hit(const rt_bvh *bvh, const rt_ray_query *q, rt_real t
 static int rt_bvh_traverse(const rt_scene *s, const rt_bvh *bvh, rt_leaf_fn leaf, rt_ray_query *q,
                            rt_real t_min, rt_found *f, bool any, uint64_t visited[2])
 {
-    uint32_t stack[RT_BVH_MAX_DEPTH + 2];
-    rt_real entry[RT_BVH_MAX_DEPTH + 2];
+    struct {
+        uint32_t node;
+        rt_real entry;
+    } stack[RT_BVH_MAX_DEPTH + 2];
     int sp = 0, hits = 0;
     uint32_t node = 0;
     rt_real te;
@@ -403,8 +405,8 @@ static int rt_bvh_traverse(const rt_scene *s, const rt_bvh *bvh, rt_leaf_fn leaf
             visited[0] += 2;
             if (hl && hr) {
                 bool left_first = tl <= tr;
-                stack[sp] = left_first ? r : l;
-                entry[sp++] = left_first ? tr : tl;
+                stack[sp].node = left_first ? r : l;
+                stack[sp++].entry = left_first ? tr : tl;
                 node = left_first ? l : r;
                 continue;
             }
@@ -413,11 +415,13 @@ static int rt_bvh_traverse(const rt_scene *s, const rt_bvh *bvh, rt_leaf_fn leaf
                 continue;
             }
         }
-        while (sp > 0 && entry[sp - 1] > f->t_max)
+        /* stack[0 .. sp) is always written; cppcheck cannot follow sp */
+        /* cppcheck-suppress uninitvar */
+        while (sp > 0 && stack[sp - 1].entry > f->t_max)
             sp--;
         if (sp == 0)
             break;
-        node = stack[--sp];
+        node = stack[--sp].node;
     }
     return hits;
 }

@@ -868,6 +868,7 @@ static rt_status rt_statement_colour(rt_parser *p, const rt_token *kw, bool back
     rt_value v;
     rt_token t;
     rt_status st;
+    memset(&v, 0, sizeof v);
     v.key = *kw;
     if ((st = rt_numbers_parse(p, what, 3, 3, &v)) != RT_OK)
         return st;

@@ -250,7 +250,7 @@ static rt_real rt_random01(uint32_t a, uint32_t b, uint32_t c)
  * uniformly inside each stratum by a hash of pixel, sample and seed. */
 static void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_real *ox, rt_real *oy)
 {
-    int m = 1, n;
+    int m = 1, n, row, column;
     uint32_t key = pixel * 0x9e3779b9U + (uint32_t)k;
     if (spp == 1) {
         *ox = *oy = (rt_real)0.5;
@@ -259,8 +259,10 @@ static void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_r
     while ((m + 1) * (m + 1) <= spp)
         m++;
     n = (spp + m - 1) / m;
-    *ox = ((rt_real)(k % m) + rt_random01(key, seed, 0x51ed2701U)) / (rt_real)m;
-    *oy = ((rt_real)(k / m) + rt_random01(key, seed, 0x2545f491U)) / (rt_real)n;
+    column = k % m;
+    row = k / m;
+    *ox = ((rt_real)column + rt_random01(key, seed, 0x51ed2701U)) / (rt_real)m;
+    *oy = ((rt_real)row + rt_random01(key, seed, 0x2545f491U)) / (rt_real)n;
 }
 
 /* A radiance as a stored float; values beyond float's range saturate. */

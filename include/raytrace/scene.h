@@ -49,9 +49,9 @@ rt_status rt_scene_add_material(rt_scene *scene, const rt_material *m, uint32_t 
  * a non-finite value, radius or height <= 0, a zero-length normal or axis, or
  * an undefined material index; RT_ERR_NO_MEMORY if the scene cannot grow.
  * On error the scene is unchanged. */
-rt_status rt_scene_add_sphere(rt_scene *scene, rt_sphere s);
-rt_status rt_scene_add_plane(rt_scene *scene, rt_plane p);
-rt_status rt_scene_add_cylinder(rt_scene *scene, rt_cylinder c);
+rt_status rt_scene_add_sphere(rt_scene *scene, rt_sphere sphere);
+rt_status rt_scene_add_plane(rt_scene *scene, rt_plane plane);
+rt_status rt_scene_add_cylinder(rt_scene *scene, rt_cylinder cylinder);
 
 /* Copies the light in (a directional light's direction is normalised). */
 rt_status rt_scene_add_light(rt_scene *scene, rt_light light);
