@@ -173,6 +173,24 @@ static size_t rt_bvh_split(rt_bvh_builder *b, size_t begin, size_t end, rt_box b
     }
 }
 
+/* v as a float no larger (rt_float_down) or no smaller (rt_float_up) than v;
+ * beyond float's range, the infinity on that side. */
+static float rt_float_down(rt_real v)
+{
+    float f;
+    if (!(v > -FLT_MAX))
+        return -HUGE_VALF;
+    if (v > FLT_MAX)
+        return FLT_MAX;
+    f = (float)v;
+    return (rt_real)f > v ? nextafterf(f, -HUGE_VALF) : f;
+}
+
+static float rt_float_up(rt_real v)
+{
+    return -rt_float_down(-v);
+}
+
 /* Sets the node's box to the bounds of order[begin, end) and returns them. */
 static rt_box rt_bvh_bound(rt_bvh_builder *b, size_t node, size_t begin, size_t end)
 {
@@ -181,12 +199,12 @@ static rt_box rt_bvh_bound(rt_bvh_builder *b, size_t node, size_t begin, size_t 
     size_t i;
     for (i = begin; i < end; i++)
         bounds = rt_box_union(bounds, b->boxes[bvh->order[i]]);
-    bvh->nodes[node].lo[0] = bounds.lo.x;
-    bvh->nodes[node].lo[1] = bounds.lo.y;
-    bvh->nodes[node].lo[2] = bounds.lo.z;
-    bvh->nodes[node].hi[0] = bounds.hi.x;
-    bvh->nodes[node].hi[1] = bounds.hi.y;
-    bvh->nodes[node].hi[2] = bounds.hi.z;
+    bvh->nodes[node].lo[0] = rt_float_down(bounds.lo.x);
+    bvh->nodes[node].lo[1] = rt_float_down(bounds.lo.y);
+    bvh->nodes[node].lo[2] = rt_float_down(bounds.lo.z);
+    bvh->nodes[node].hi[0] = rt_float_up(bounds.hi.x);
+    bvh->nodes[node].hi[1] = rt_float_up(bounds.hi.y);
+    bvh->nodes[node].hi[2] = rt_float_up(bounds.hi.z);
     return bounds;
 }
 

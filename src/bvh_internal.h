@@ -9,9 +9,10 @@
 
 /* Nodes are stored depth first: an inner node's left child follows it and
  * `index` names its right child; a leaf holds `count` > 0 primitives from
- * `index` on in the hierarchy's primitive order. */
+ * `index` on in the hierarchy's primitive order. Boxes are floats rounded
+ * outwards, whatever rt_real is: 32 bytes a node, two to a cache line. */
 typedef struct rt_bvh_node {
-    rt_real lo[3], hi[3];
+    float lo[3], hi[3];
     uint32_t index;
     uint32_t count;
 } rt_bvh_node;
@@ -62,9 +63,9 @@ static inline bool rt_bvh_node_hit(const rt_bvh_node *n, const rt_ray_query *q, 
                                    rt_real t_max, rt_real *t_entry)
 {
     static const rt_real widen = 1 + 4 * RT_REAL_EPSILON;
-    rt_real x0 = (n->lo[0] - q->o.x) * q->inv[0], x1 = (n->hi[0] - q->o.x) * q->inv[0];
-    rt_real y0 = (n->lo[1] - q->o.y) * q->inv[1], y1 = (n->hi[1] - q->o.y) * q->inv[1];
-    rt_real z0 = (n->lo[2] - q->o.z) * q->inv[2], z1 = (n->hi[2] - q->o.z) * q->inv[2];
+    rt_real x0 = ((rt_real)n->lo[0] - q->o.x) * q->inv[0], x1 = ((rt_real)n->hi[0] - q->o.x) * q->inv[0];
+    rt_real y0 = ((rt_real)n->lo[1] - q->o.y) * q->inv[1], y1 = ((rt_real)n->hi[1] - q->o.y) * q->inv[1];
+    rt_real z0 = ((rt_real)n->lo[2] - q->o.z) * q->inv[2], z1 = ((rt_real)n->hi[2] - q->o.z) * q->inv[2];
     rt_real t_near = x0 < x1 ? x0 : x1, t_far = x0 < x1 ? x1 : x0, a, b;
     a = y0 < y1 ? y0 : y1;
     b = y0 < y1 ? y1 : y0;

@@ -1,0 +1,351 @@
+#!/bin/sh
+# bench.sh: what `make bench` runs after building both benchmark binaries.
+#
+#   BUILD=build sh tests/bench.sh          full run (a few minutes; references cached)
+#   BUILD=build BENCH_QUICK=1 sh tests/bench.sh   quick run for CI (small images,
+#                                          3 repeats, no 1e5/1e6, no Embree/POV-Ray)
+#
+# Runs $BUILD/tools/bench (double) and $BUILD/float/tools/bench (float) one
+# after the other, merges their CSVs into $BUILD/bench/bench.csv, draws
+# bench.svg (seed) and bench_glass.svg, times Embree 3 (../shared/bench/embree)
+# and POV-Ray 3.7 on the same machine in the same run when they are installed
+# (as root it tries `apt-get install -y libembree-dev povray` unless
+# BENCH_INSTALL=0), and writes $BUILD/bench/summary.md.
+# Environment: BUILD, BENCH_QUICK, BENCH_SHARED (default ../shared/bench),
+# BENCH_INSTALL, BENCH_POV_RUNS (seed, default 5), BENCH_POV_RUNS_SPHERES (default 3),
+# BENCH_CLOCK (cpu, the default, or wall), BENCH_FLOAT_SECTIONS (what the float
+# binary runs; default seed,glass,spheres,growth,cloud with clouds up to 10 000).
+set -u
+BUILD=${BUILD:-build}
+SHARED=${BENCH_SHARED:-../shared/bench}
+QUICK=${BENCH_QUICK:-0}
+INSTALL=${BENCH_INSTALL:-1}
+POV_RUNS=${BENCH_POV_RUNS:-5}
+POV_RUNS_SPHERES=${BENCH_POV_RUNS_SPHERES:-3}
+OUT=$BUILD/bench
+DBL=$BUILD/tools/bench
+FLT=$BUILD/float/tools/bench
+CLOCK=${BENCH_CLOCK:-cpu}
+START=$(date +%s)
+LOAD=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)
+
+mkdir -p "$OUT/ref" || exit 1
+for b in "$DBL" "$FLT"; do
+    if [ ! -x "$b" ]; then
+        echo "bench.sh: $b is missing (run make bench)" >&2
+        exit 1
+    fi
+done
+
+if [ "$QUICK" = 1 ]; then
+    MODE=--quick
+    CMD="make bench BENCH_QUICK=1"
+else
+    MODE=
+    CMD="make bench"
+fi
+[ "$BUILD" != build ] && CMD="$CMD BUILD=$BUILD"
+NOTES=$OUT/notes.txt
+: > "$NOTES"
+note() {
+    echo "$*"
+    echo "- $*" >> "$NOTES"
+}
+
+# --- the N = 100 000 scene, generated like the N <= 10 000 ones ---
+if [ "$QUICK" != 1 ]; then
+    if [ -f "$SHARED/spheres_100000.scene" ] || [ -f "$OUT/spheres_100000.scene" ]; then
+        :
+    elif [ -f "$SHARED/gen_spheres.py" ] && command -v python3 >/dev/null 2>&1; then
+        python3 "$SHARED/gen_spheres.py" 100000 --outdir "$OUT" >/dev/null ||
+            note "gen_spheres.py 100000 failed: N = 100 000 skipped"
+    else
+        note "no $SHARED/gen_spheres.py (or python3): N = 100 000 skipped"
+    fi
+fi
+[ -d "$SHARED" ] || note "$SHARED is absent: N-spheres scenes, Embree and POV-Ray skipped"
+
+# --- references: missing ones are rendered two at a time (the timing runs
+# below are sequential, one core each) ---
+"$DBL" $MODE --out "$OUT" --shared "$SHARED" --refs-only 0/2 &
+p0=$!
+"$DBL" $MODE --out "$OUT" --shared "$SHARED" --refs-only 1/2 &
+p1=$!
+wait $p0
+wait $p1
+
+# --- our library, both precisions, one after the other ---
+"$DBL" $MODE --clock "$CLOCK" --out "$OUT" --shared "$SHARED" || exit 1
+echo
+"$FLT" $MODE --clock "$CLOCK" --out "$OUT" --shared "$SHARED" \
+    --sections "${BENCH_FLOAT_SECTIONS:-seed,glass,spheres,growth,cloud}" --cloud-max 10000 || exit 1
+echo
+
+# --- merged CSV, chart and report ---
+{
+    cat "$OUT/bench_double.csv"
+    tail -n +2 "$OUT/bench_float.csv"
+} > "$OUT/bench.csv"
+"$DBL" --chart "$OUT/bench.csv" "$OUT/bench.svg" seed || exit 1
+"$DBL" --chart "$OUT/bench.csv" "$OUT/bench_glass.svg" glass >/dev/null 2>&1 || rm -f "$OUT/bench_glass.svg"
+"$DBL" --report "$OUT/bench.csv" > "$OUT/report.md" || exit 1
+
+# value of key in a key=value file (empty if absent)
+val() {
+    sed -n "s/^$2=//p" "$1" 2>/dev/null | tail -n 1
+}
+
+have_root() {
+    [ "$(id -u)" = 0 ] && [ "$INSTALL" != 0 ] && command -v apt-get >/dev/null 2>&1
+}
+
+try_install() {
+    # $1 package; quietly, and never fatal
+    echo "bench.sh: trying apt-get install -y $1 ..."
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$1" >/dev/null 2>&1 ||
+        { DEBIAN_FRONTEND=noninteractive apt-get update -qq >/dev/null 2>&1 &&
+          DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$1" >/dev/null 2>&1; }
+}
+
+EMB_MD=$OUT/embree.md
+POV_MD=$OUT/povray.md
+: > "$EMB_MD"
+: > "$POV_MD"
+rm -f "$OUT/pov_seed.txt" "$OUT/embree_ratios.txt"
+
+# --- Embree 3: its single-ray program beside our kernel ---
+embree_ok() {
+    printf '#include <embree3/rtcore.h>\nint main(void){return 0;}\n' > "$OUT/embree_probe.c" &&
+        ${CC:-cc} -o "$OUT/embree_probe" "$OUT/embree_probe.c" -lembree3 >/dev/null 2>&1
+}
+if [ "$QUICK" = 1 ]; then
+    note "quick mode: Embree and POV-Ray comparisons skipped"
+elif [ ! -f "$SHARED/embree/embree_spheres.c" ]; then
+    note "no $SHARED/embree/embree_spheres.c: Embree comparison skipped"
+else
+    if ! embree_ok && have_root; then
+        try_install libembree-dev
+    fi
+    if ! embree_ok; then
+        note "Embree 3 (libembree-dev) is not installed: Embree comparison skipped"
+    elif ! ${CC:-cc} -std=c99 -O2 -Wall -Wextra -o "$OUT/embree_spheres" "$SHARED/embree/embree_spheres.c" -lembree3 -lm \
+            2> "$OUT/embree_build.log"; then
+        note "building embree_spheres failed (see $OUT/embree_build.log): Embree comparison skipped"
+    else
+        {
+            echo "### Embree 3 single-ray path against our kernel (same sphere cloud, 640x480, one thread)"
+            echo
+            echo "Embree: \`embree_spheres -n N -r 5\` (rtcIntersect1 / rtcOccluded1; median of 5 passes; its wall clock"
+            echo "and its thread CPU time). Ours: the same kernel through rt_scene_intersect / rt_scene_occluded in"
+            echo "tests/bench.c (median of 5 samples; wall clock and process CPU time), both precisions, same run."
+            echo "Mrays/s; ratio = ours / Embree (above 1: we are faster). Shadow rays: one per primary hit."
+            echo
+            echo "| N | clock | Embree primary | Embree shadow | double primary | double shadow | float primary | float shadow | ratio primary (double) | ratio shadow (double) | ratio primary (float) | ratio shadow (float) |"
+            echo "|--:|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|"
+        } > "$EMB_MD"
+        : > "$OUT/embree_counts.md"
+        : > "$OUT/embree_ratios.txt"
+        for n in 5 100 10000 1000000; do
+            dp=$(val "$OUT/bench_double.kv" "cloud_${n}_prim_mrays")
+            [ -n "$dp" ] || continue
+            b=1
+            [ "$n" -lt 1000000 ] && b=5
+            line=$("$OUT/embree_spheres" -n "$n" -r 5 -b "$b" 2>&1 | grep '^embree ')
+            if [ -z "$line" ]; then
+                note "embree_spheres -n $n failed"
+                continue
+            fi
+            echo "$line" > "$OUT/embree_$n.txt"
+            ekey() {
+                echo "$line" | tr ' ' '\n' | sed -n "s/^$1=//p"
+            }
+            for clk in cpu wall; do
+                if [ $clk = cpu ]; then sfx=_cpu; else sfx=; fi
+                ep=$(ekey "prim_Mrays$sfx")
+                es=$(ekey "shadow_Mrays$sfx")
+                dp=$(val "$OUT/bench_double.kv" "cloud_${n}_prim_mrays$sfx")
+                ds=$(val "$OUT/bench_double.kv" "cloud_${n}_shadow_mrays$sfx")
+                fp=$(val "$OUT/bench_float.kv" "cloud_${n}_prim_mrays$sfx")
+                fs=$(val "$OUT/bench_float.kv" "cloud_${n}_shadow_mrays$sfx")
+                awk -v n="$n" -v clk="$clk" -v ep="$ep" -v es="$es" -v dp="$dp" -v ds="$ds" -v fp="${fp:-0}" \
+                    -v fs="${fs:-0}" 'BEGIN {
+                    printf "| %d | %s | %.3f | %.3f | %.3f | %.3f | %s | %s | %.2fx | %.2fx | %s | %s |\n",
+                        n, clk, ep, es, dp, ds, (fp > 0 ? sprintf("%.3f", fp) : "-"), (fs > 0 ? sprintf("%.3f", fs) : "-"),
+                        dp / ep, ds / es, (fp > 0 ? sprintf("%.2fx", fp / ep) : "-"), (fs > 0 ? sprintf("%.2fx", fs / es) : "-") }' \
+                    >> "$EMB_MD"
+                [ $clk = cpu ] && awk -v n="$n" -v ep="$ep" -v es="$es" -v dp="$dp" -v ds="$ds" 'BEGIN {
+                    printf "N=%d %.2f/%.2f; ", n, dp / ep, ds / es }' >> "$OUT/embree_ratios.txt"
+            done
+            awk -v n="$n" -v eh="$(ekey hits)" -v eo="$(ekey occluded)" -v eb="$(ekey build_ms)" \
+                -v oh="$(val "$OUT/bench_double.kv" "cloud_${n}_hits")" -v oo="$(val "$OUT/bench_double.kv" "cloud_${n}_occluded")" \
+                -v ob="$(val "$OUT/bench_double.kv" "cloud_${n}_build_ms")" 'BEGIN {
+                printf "| %d | %d / %d | %d / %d | %.3f | %.3f | %.2fx |\n", n, eh, eo, oh, oo, eb, ob, (eb > 0 ? ob / eb : 0) }' \
+                >> "$OUT/embree_counts.md"
+        done
+        {
+            echo
+            echo "Work done (double build; the shadow origin is Embree's hit + 1e-4 normal, so the counts should match)"
+            echo "and build time (median commit; Embree: median rtcCommitScene, -b 5, or 1 at N = 10^6):"
+            echo
+            echo "| N | Embree hits / occluded | our hits / occluded | Embree build ms | our build ms | ours / Embree |"
+            echo "|--:|--:|--:|--:|--:|--:|"
+            cat "$OUT/embree_counts.md"
+        } >> "$EMB_MD"
+        echo >> "$EMB_MD"
+        cat "$EMB_MD"
+    fi
+fi
+
+# --- POV-Ray 3.7: its own reported trace time against our 1 spp render ---
+# "Trace Time: 0 hours 0 minutes 0 seconds (0.300 seconds)" and, on the next
+# line, "using 1 thread(s) with 0.264 CPU-seconds total".
+pov_times() {
+    # $1 scene.pov, $2 runs; prints "wall cpu" medians of the trace time
+    i=0
+    : > "$OUT/pov_times.txt"
+    while [ $i -lt "$2" ]; do
+        povray +I"$1" +O"$OUT/pov.png" +FN +W640 +H480 -A +WT1 -D -P -V Declare=MTL=6 > "$OUT/pov.log" 2>&1
+        awk '/Trace Time:/ { if (match($0, /\(([0-9.]+) seconds\)/)) { w = substr($0, RSTART + 1, RLENGTH - 10) + 0 }
+                             getline; if (match($0, /with [0-9.]+ CPU/)) { c = substr($0, RSTART + 5, RLENGTH - 9) + 0 }
+                             print w, c }' "$OUT/pov.log" >> "$OUT/pov_times.txt"
+        i=$((i + 1))
+    done
+    sort -n -k1,1 "$OUT/pov_times.txt" | awk '{ w[NR] = $1 } END { if (NR) printf "%s ", (NR % 2 ? w[(NR + 1) / 2] : (w[NR / 2] + w[NR / 2 + 1]) / 2) ; else printf "- " }'
+    sort -n -k2,2 "$OUT/pov_times.txt" | awk '{ c[NR] = $2 } END { if (NR) printf "%s\n", (NR % 2 ? c[(NR + 1) / 2] : (c[NR / 2] + c[NR / 2 + 1]) / 2) ; else print "-" }'
+}
+if [ "$QUICK" != 1 ] && [ -f "$SHARED/seed.pov" ]; then
+    if ! command -v povray >/dev/null 2>&1 && have_root; then
+        try_install povray
+    fi
+    if ! command -v povray >/dev/null 2>&1; then
+        note "POV-Ray is not installed: POV-Ray comparison skipped"
+    else
+        {
+            echo "### POV-Ray 3.7 against our 1 spp render (640x480, depth 5, one thread)"
+            echo
+            echo "POV-Ray: \`povray +ISCENE.pov +W640 +H480 -A +WT1 -D -P -V Declare=MTL=6\` (primary + 5 bounces, like our"
+            echo "depth 5), median of $POV_RUNS (seed) or $POV_RUNS_SPHERES runs of its own reported Trace Time (wall) and trace CPU-seconds (parsing and"
+            echo "its ~0.6 s of process idling excluded). Ours: median of 5 rt_render calls on SCENE.scene (parsing"
+            echo "excluded), same run. Speed-up = POV-Ray time / our time, CPU against CPU and wall against wall"
+            echo "(target: at least 10x on the seed scene)."
+            echo
+            echo "| scene | POV-Ray cpu s | POV-Ray wall s | double cpu s | double wall s | float cpu s | speed-up double (cpu) | speed-up double (wall) | speed-up float (cpu) |"
+            echo "|---|--:|--:|--:|--:|--:|--:|--:|--:|"
+        } > "$POV_MD"
+        for sc in seed spheres_10 spheres_100 spheres_1000 spheres_10000 spheres_100000; do
+            key=${sc}_1spp
+            dw=$(val "$OUT/bench_double.kv" "${key}_wall")
+            [ -n "$dw" ] || continue
+            pov=$SHARED/$sc.pov
+            [ -f "$pov" ] || pov=$OUT/$sc.pov
+            [ -f "$pov" ] || continue
+            runs=$POV_RUNS_SPHERES
+            [ "$sc" = seed ] && runs=$POV_RUNS
+            set -- $(pov_times "$pov" "$runs")
+            pw=$1
+            pc=$2
+            if [ "$pw" = - ]; then
+                note "POV-Ray printed no Trace Time for $sc (see $OUT/pov.log)"
+                continue
+            fi
+            dc=$(val "$OUT/bench_double.kv" "${key}_cpu")
+            fc=$(val "$OUT/bench_float.kv" "${key}_cpu")
+            [ "$sc" = seed ] && awk -v pc="$pc" -v dc="$dc" -v fc="${fc:-0}" 'BEGIN {
+                printf "%.1fx (%.3f s against %.3f s cpu); float %s\n", pc / dc, dc, pc, (fc > 0 ? sprintf("%.1fx", pc / fc) : "-") }' \
+                > "$OUT/pov_seed.txt"
+            awk -v sc="$sc" -v pw="$pw" -v pc="$pc" -v dw="$dw" -v dc="$dc" -v fc="${fc:-0}" 'BEGIN {
+                printf "| %s | %.3f | %.3f | %.4f | %.4f | %s | %.1fx | %.1fx | %s |\n", sc, pc, pw, dc, dw,
+                    (fc > 0 ? sprintf("%.4f", fc) : "-"), pc / dc, pw / dw, (fc > 0 ? sprintf("%.1fx", pc / fc) : "-") }' >> "$POV_MD"
+        done
+        echo >> "$POV_MD"
+        cat "$POV_MD"
+    fi
+fi
+
+# --- the issue's targets in one table ---
+yesno() {
+    case "$1" in 1) echo yes ;; 0) echo no ;; *) echo "-" ;; esac
+}
+headline() {
+    D=$OUT/bench_double.kv
+    F=$OUT/bench_float.kv
+    echo "| target (issue 4) | measured | met |"
+    echo "|---|---|---|"
+    if [ -s "$OUT/pov_seed.txt" ]; then
+        r=$(cat "$OUT/pov_seed.txt")
+        m=$(echo "$r" | awk '{ print ($1 + 0 >= 10) ? "yes" : "no" }')
+        echo "| seed 640x480, 1 spp, depth 5: >= 10x faster than POV-Ray 3.7 (trace CPU time) | $r | $m |"
+    else
+        echo "| seed: >= 10x faster than POV-Ray 3.7 | not measured (no POV-Ray or quick mode) | - |"
+    fi
+    g=$(val "$D" growth_ratio_both)
+    gf=$(val "$F" growth_ratio_both)
+    if [ -n "$g" ]; then
+        awk -v g="$g" -v gf="${gf:-0}" -v n="$(grep -o 'growth_[0-9]*_ns_both' "$D" | tail -n 1 | tr -dc 0-9)" 'BEGIN {
+            printf "| N spheres, primary + shadow: per-ray cost from N = 10 to %d grows <= 4x | %.2fx (float %s) | %s |\n",
+                n, g, (gf > 0 ? sprintf("%.2fx", gf) : "-"), (g <= 4 ? "yes" : "no") }'
+    fi
+    if [ -s "$OUT/embree_ratios.txt" ]; then
+        r=$(cat "$OUT/embree_ratios.txt")
+        m=$(echo "$r" | tr ';' '\n' | awk 'NF { split($2, a, "/"); if (a[1] < 1 || a[2] < 1) bad = 1 } END { print bad ? "no" : "yes" }')
+        echo "| sphere cloud: throughput >= Embree 3 single-ray (ours/Embree, primary/shadow, CPU time, double) | $r | $m |"
+    else
+        echo "| sphere cloud: throughput >= Embree 3 single-ray | not measured (no Embree or quick mode) | - |"
+    fi
+    a=$(grep '^Adaptive target (double)' "$OUT/report.md" | head -n 1)
+    if [ -n "$a" ]; then
+        m=$(echo "$a" | grep -q ': met)' && echo yes || echo no)
+        a=$(echo "$a" | sed 's/^Adaptive target (double): //; s/ (target <= 50%: [a-z ]*)\.$//; s/\.$//')
+        echo "| adaptive AA reaches the error (rmse) of 16 spp stratified in <= half its time (seed, double) | $a | $m |"
+    fi
+    echo "| default configuration keeps the seed PPM byte-identical to the uncut render (double; float) | $(yesno "$(val "$D" seed_default_ppm_identical)"); $(yesno "$(val "$F" seed_default_ppm_identical)") | $(yesno "$(val "$D" seed_default_ppm_identical)") |"
+    echo "| flat loop and BVH give bit-identical images (seed; glass) | $(yesno "$(val "$D" seed_accel_flat_identical)"), $(yesno "$(val "$D" seed_accel_bvh_identical)"); $(yesno "$(val "$D" glass_accel_flat_identical)"), $(yesno "$(val "$D" glass_accel_bvh_identical)") | - |"
+    b=$(val "$D" breakeven_n)
+    [ -n "$b" ] && awk -v b="$b" -v b5="$(val "$D" breakeven_5pct_n)" -v cur="$(val "$D" accel_bvh_min)" 'BEGIN {
+        printf "| flat/BVH break-even, measured (sets RT_ACCEL_BVH_MIN, now %s) | N = %.0f; BVH >= 5%% faster from N = %s | - |\n", cur, b, b5 }'
+    echo
+}
+
+# --- summary.md ---
+END=$(date +%s)
+SUM=$OUT/summary.md
+{
+    echo "## Benchmark results"
+    echo
+    echo "Produced by \`$CMD\` on $(date -u '+%Y-%m-%d %H:%M UTC'): $(uname -sm), $(nproc 2>/dev/null || echo '?') cores"
+    echo "($(cc --version 2>/dev/null | head -n 1)), one thread, in $((END - START)) s (load average before the run:"
+    echo "$LOAD). Medians of 5 runs for the headline numbers (1 spp renders, kernels); slower configurations use 3"
+    echo "or 2 (column runs). Rays/s, ns/ray, ratios and the chart use process CPU time (CLOCK_PROCESS_CPUTIME_ID;"
+    echo "BENCH_CLOCK=wall for wall time); both clocks are listed. Files: bench.csv (every row, both precisions),"
+    echo "bench.svg (seed chart), bench_glass.svg."
+    echo
+    if [ -s "$NOTES" ]; then
+        echo "Notes:"
+        echo
+        cat "$NOTES"
+        echo
+    fi
+    echo "### Targets"
+    echo
+    headline
+    echo "![seed scene: time against error](bench.svg)"
+    echo
+    echo "### Time against error, all scenes"
+    echo
+    cat "$OUT/report.md"
+    [ -s "$POV_MD" ] && cat "$POV_MD"
+    [ -s "$EMB_MD" ] && cat "$EMB_MD"
+    echo "## Details: double build"
+    echo
+    cat "$OUT/bench_double.md"
+    echo "## Details: float build"
+    echo
+    cat "$OUT/bench_float.md"
+} > "$SUM"
+
+echo
+echo "==================== summary ($SUM) ===================="
+echo
+cat "$OUT/report.md"
+headline
+echo "bench.sh: wrote $OUT/bench.csv, $OUT/bench.svg, $SUM in $((END - START)) s"
