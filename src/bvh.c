@@ -75,10 +75,18 @@ static void rt_bvh_select(rt_bvh_builder *b, size_t begin, size_t end, size_t k,
             i++;
             j--;
         }
-        if (k <= j)
+        if (i == j) { /* both scans stopped on one entry: it is in place */
+            if (k == j)
+                return;
+            if (k < j)
+                end = j;
+            else
+                begin = j + 1;
+        } else if (k <= j) {
             end = j + 1;
-        else
+        } else {
             begin = j + 1;
+        }
     }
 }
 
@@ -272,7 +280,8 @@ rt_status rt_bvh_build(rt_bvh *bvh, const rt_allocator *a, const rt_box *boxes, 
     b.boxes = boxes;
     for (i = 0; i < n; i++) {
         bvh->order[i] = (uint32_t)i;
-        b.centroids[i] = rt_vec3_scale(rt_vec3_add(boxes[i].lo, boxes[i].hi), (rt_real)0.5);
+        /* halves first: lo + hi overflows for boxes near the largest value */
+        b.centroids[i] = rt_vec3_add(rt_vec3_scale(boxes[i].lo, (rt_real)0.5), rt_vec3_scale(boxes[i].hi, (rt_real)0.5));
     }
     bvh->n_nodes = 1;
     rt_bvh_set_guard(bvh, boxes, n);

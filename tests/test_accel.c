@@ -118,6 +118,33 @@ static void test_bvh_and_flat_loop_agree_on_degenerate_layouts(void)
     compare_paths(4, 1, 1, 0, 5000);    /* a single shape of each kind */
 }
 
+/* Found by fuzzing: a sphere near the largest coordinate made the median
+ * split loop for ever (and box centroids overflow there). */
+static void test_bvh_builds_with_a_sphere_at_the_edge_of_the_range(void)
+{
+    rt_scene *bvh;
+    rt_material m = rt_material_rough(rt_vec3_splat((rt_real)0.5), rt_vec3_splat(0), 1);
+    rt_hit h;
+    uint32_t id;
+    int i;
+    CHECK(rt_scene_create(&bvh, NULL) == RT_OK);
+    rt_scene_add_material(bvh, &m, &id);
+    for (i = 0; i < 40; i++) {
+        rt_sphere sp;
+        sp.center = rt_vec3_make((rt_real)(i % 8) - 4, (rt_real)(i / 8), 0);
+        if (i == 17)
+            sp.center.x = -RT_REAL_MAX / 2;
+        sp.radius = (rt_real)0.25;
+        sp.material = id;
+        CHECK(rt_scene_add_sphere(bvh, sp) == RT_OK);
+    }
+    rt_scene_set_accel(bvh, RT_ACCEL_BVH);
+    CHECK(rt_scene_commit(bvh) == RT_OK);
+    CHECK(rt_scene_intersect(bvh, rt_ray_make(rt_vec3_make(-4, 0, 5), rt_vec3_make(0, 0, -1)), 0, RT_INFINITY, &h));
+    CHECK_NEAR(h.t, 4.75, 64 * RT_REAL_EPSILON);
+    rt_scene_destroy(bvh);
+}
+
 static void test_bvh_visits_fewer_boxes_than_shapes_per_ray(void)
 {
     rt_scene *s = make_scene(99, 10000, 0, 0, RT_ACCEL_AUTO);
@@ -142,6 +169,7 @@ int main(void)
 {
     RUN(test_bvh_and_flat_loop_find_identical_hits_in_a_cloud);
     RUN(test_bvh_and_flat_loop_agree_on_degenerate_layouts);
+    RUN(test_bvh_builds_with_a_sphere_at_the_edge_of_the_range);
     RUN(test_bvh_visits_fewer_boxes_than_shapes_per_ray);
     return check_summary("test_accel");
 }
