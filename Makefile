@@ -5,9 +5,43 @@
 #   make install         PREFIX=/usr/local DESTDIR=
 #   make bench           run time against error: tables, CSV and SVG (tests/bench.c)
 #   make stress          numerical stability, full size (tests/stress.c)
+#   make TARGET=s390x test   cross build (s390x, aarch64, i686), run under qemu
+#   make cross           make test for every cross target, in $(BUILD)/cross/<target>
+#   make portable        the seed scene gives the same bytes everywhere (tests/test_portable.sh)
+#   make fuzz            libFuzzer targets, FUZZ_SECONDS each (tests/fuzz/run.sh)
+#   make coverage        gcov line coverage of src/ by make test (tests/coverage.sh)
 #   make clean
 # Variables: CC, BUILD (output directory, default build), REAL=double|float,
-#            OPT (optimisation flags, default -O2), SAN=1 (sanitizers).
+#            OPT (optimisation flags, default -O2), SAN=1 (sanitizers),
+#            TARGET (a cross target; sets CC, AR and RUN), TEST_CC (compiler
+#            for the test programs, default CC), FUZZ_SECONDS (default 60).
+
+# Cross targets: the Debian cross gcc for each, and qemu-user to run what it
+# builds (binfmt is not assumed, so RUN names qemu). x87 arithmetic would
+# round differently from every other target, so i686 uses SSE2.
+CROSS_TARGETS = s390x aarch64 i686
+CROSS_TRIPLE_s390x = s390x-linux-gnu
+CROSS_TRIPLE_aarch64 = aarch64-linux-gnu
+CROSS_TRIPLE_i686 = i686-linux-gnu
+CROSS_QEMU_s390x = qemu-s390x
+CROSS_QEMU_aarch64 = qemu-aarch64
+CROSS_QEMU_i686 = qemu-i386
+CROSS_CFLAGS_i686 = -msse2 -mfpmath=sse
+
+TARGET ?=
+ifneq ($(TARGET),)
+CROSS_TRIPLE = $(CROSS_TRIPLE_$(TARGET))
+ifeq ($(CROSS_TRIPLE),)
+$(error TARGET must be one of $(CROSS_TARGETS))
+endif
+# override: a CC or RUN inherited from the command line of an outer make
+# (make CC=clang cross) must not replace the cross compiler.
+override CC := $(CROSS_TRIPLE)-gcc
+override AR := $(CROSS_TRIPLE)-ar
+override RUN := $(CROSS_QEMU_$(TARGET)) -L /usr/$(CROSS_TRIPLE)
+TARGET_CFLAGS = $(CROSS_CFLAGS_$(TARGET))
+BUILD ?= build/cross/$(TARGET)
+endif
 
 CC ?= cc
 BUILD ?= build
@@ -33,19 +67,38 @@ endif
 
 # gcc evaluates float arithmetic in a wider type on some targets unless told
 # not to; clang rejects the flag, so it goes to gcc only ("gcc version" in -v).
-CC_IS_GCC := $(shell $(CC) -v 2>&1 | grep -c '^gcc version')
-ifneq ($(CC_IS_GCC),0)
-CC_FLAGS_FAMILY = -fexcess-precision=fast
+cc_family_flags = $(if $(filter 0,$(shell $(1) -v 2>&1 | grep -c '^gcc version')),,-fexcess-precision=fast)
+CC_FLAGS_FAMILY := $(call cc_family_flags,$(CC))
+
+# tcc 0.9.27 (x86-64) miscompiles long double: a double argument passed to a
+# long double parameter arrives wrong when there are several, and
+# `double - long double expression` subtracts the wrong way round. The library
+# uses no long double, but the tests compute their references in it; so with
+# tcc the library, the CLI and the examples are built with tcc and the test
+# programs are compiled with cc (and linked by tcc against the tcc library).
+CC_IS_TCC := $(shell $(CC) -v 2>&1 | grep -c '^tcc version')
+ifneq ($(CC_IS_TCC),0)
+TEST_CC ?= cc
+endif
+TEST_CC ?= $(CC)
+ifeq ($(TEST_CC),$(CC))
+TEST_FLAGS_FAMILY = $(CC_FLAGS_FAMILY)
 else
-CC_FLAGS_FAMILY =
+TEST_FLAGS_FAMILY := $(call cc_family_flags,$(TEST_CC))
 endif
 
 SAN_FLAGS_1 = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# For the libFuzzer build (make fuzz): the library instrumented for coverage
+# feedback; the fuzz programs add -fsanitize=fuzzer when they link.
+SAN_FLAGS_fuzz = -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all \
+                 -fno-omit-frame-pointer -g
 SAN_FLAGS = $(SAN_FLAGS_$(SAN))
 
 WARN = -Wall -Wextra -Wpedantic -Werror
-CFLAGS_ALL = -std=c99 $(WARN) $(OPT) -ffp-contract=off $(CC_FLAGS_FAMILY) $(SAN_FLAGS) \
-             $(REAL_CFLAGS) -Iinclude $(CFLAGS)
+CFLAGS_COMMON = -std=c99 $(WARN) $(OPT) -ffp-contract=off $(TARGET_CFLAGS) $(SAN_FLAGS) \
+                $(REAL_CFLAGS) -Iinclude $(CFLAGS)
+CFLAGS_ALL = $(CFLAGS_COMMON) $(CC_FLAGS_FAMILY)
+TEST_CFLAGS_ALL = $(CFLAGS_COMMON) $(TEST_FLAGS_FAMILY)
 LDFLAGS_ALL = $(SAN_FLAGS) $(LDFLAGS)
 LDLIBS_ALL = -lm $(LDLIBS)
 
@@ -60,7 +113,8 @@ EXAMPLE_SRCS = $(wildcard examples/*.c)
 EXAMPLES = $(EXAMPLE_SRCS:examples/%.c=$(BUILD)/examples/%)
 CLI_SRCS = $(wildcard cli/*.c)
 
-.PHONY: all lib cli test examples install clean bench stress tools
+.PHONY: all lib cli test examples install clean bench stress tools cross portable fuzz fuzz-build \
+        coverage $(CROSS_RUNS)
 all: $(LIB) $(CLI)
 lib: $(LIB)
 cli: $(CLI)
@@ -82,9 +136,11 @@ $(BUILD)/gen/seed_scene.h: examples/scenes/seed.scene tests/embed.sh
 $(CLI): $(CLI_SRCS) $(wildcard cli/*.h) $(BUILD)/gen/seed_scene.h $(LIB) $(HDRS)
 	$(CC) $(CFLAGS_ALL) -I$(BUILD)/gen -o $@ $(CLI_SRCS) $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
 
+# Test programs are compiled with TEST_CC and linked by CC (see tcc above).
 $(BUILD)/tests/%: tests/%.c tests/check.h $(LIB) $(HDRS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) -o $@ $< $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
+	$(TEST_CC) $(TEST_CFLAGS_ALL) -c -o $@.o $<
+	$(CC) $(CFLAGS_ALL) -o $@ $@.o $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
 
 $(BUILD)/examples/%: examples/%.c $(LIB) $(HDRS)
 	@mkdir -p $(dir $@)
@@ -95,15 +151,16 @@ examples: $(EXAMPLES)
 # Programs that are not unit tests: the benchmark and the stress test.
 $(BUILD)/tools/%: tests/%.c tests/check.h $(LIB) $(HDRS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) -o $@ $< $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
+	$(TEST_CC) $(TEST_CFLAGS_ALL) -c -o $@.o $<
+	$(CC) $(CFLAGS_ALL) -o $@ $@.o $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
 
 tools: $(BUILD)/tools/stress $(BUILD)/tools/bench
 
 # Both precisions: the float library is built beside the double one.
 stress: $(BUILD)/tools/stress
 	$(MAKE) --no-print-directory REAL=float BUILD=$(BUILD)/float $(BUILD)/float/tools/stress
-	$(RUN) $(BUILD)/tools/stress --full
-	$(RUN) $(BUILD)/float/tools/stress --full
+	@status=0; $(RUN) $(BUILD)/tools/stress --full || status=1; \
+	$(RUN) $(BUILD)/float/tools/stress --full || status=1; exit $$status
 
 bench: $(BUILD)/tools/bench $(CLI)
 	$(MAKE) --no-print-directory REAL=float BUILD=$(BUILD)/float $(BUILD)/float/tools/bench
@@ -115,6 +172,64 @@ bench: $(BUILD)/tools/bench $(CLI)
 test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress
 	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS) $(BUILD)/tools/stress tests/test_examples.sh \
 	    tests/test_cli.sh
+
+# Every cross target, each in its own build directory; with -j2 two run at
+# once. Each target's output is kept in $(BUILD)/cross/<target>.log and shown
+# when it is done; the last line adds up their "N passed, M failed".
+CROSS_RUNS = $(CROSS_TARGETS:%=cross-%)
+cross: $(CROSS_RUNS)
+	@awk 'FNR == 1 { P += p; F += f; p = f = 0 } /^[0-9]+ passed, [0-9]+ failed$$/ { p = $$1; f = $$3 } \
+	    END { P += p; F += f; print P " passed, " F " failed" }' $(CROSS_TARGETS:%=$(BUILD)/cross/%.log)
+
+$(CROSS_RUNS): cross-%:
+	@mkdir -p $(BUILD)/cross
+	+@$(MAKE) --no-print-directory TARGET=$* BUILD=$(BUILD)/cross/$* test >$(BUILD)/cross/$*.log 2>&1; \
+	    st=$$?; echo "=== make TARGET=$* test"; cat $(BUILD)/cross/$*.log; exit $$st
+
+# Small renders for tests/test_portable.sh: the embedded seed scene at
+# 160x120 and each example scene at 80x60, as PPM or PFM.
+$(BUILD)/render/seed.ppm $(BUILD)/render/seed.pfm: $(CLI)
+	@mkdir -p $(dir $@)
+	$(RUN) $(CLI) -q -W 160 -H 120 -o $@
+
+# (two rules: a pattern rule with two targets would make both in one go)
+$(BUILD)/render/%.ppm: examples/scenes/%.scene $(CLI)
+	@mkdir -p $(dir $@)
+	$(RUN) $(CLI) -q -W 80 -H 60 -o $@ $<
+
+$(BUILD)/render/%.pfm: examples/scenes/%.scene $(CLI)
+	@mkdir -p $(dir $@)
+	$(RUN) $(CLI) -q -W 80 -H 60 -o $@ $<
+
+# (+: the script's makes share this one's job slots)
+portable:
+	+@BUILD="$(BUILD)" MAKE="$(MAKE)" sh tests/test_portable.sh
+
+# libFuzzer (clang): the library, the scene parser, the image readers and the
+# CLI's option parser, instrumented, in $(BUILD)/fuzz.
+FUZZ_SECONDS ?= 60
+FUZZ_CC ?= clang
+FUZZ_TARGETS = scene image args
+FUZZ_LINK = -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+fuzz:
+	@$(MAKE) --no-print-directory CC=$(FUZZ_CC) SAN=fuzz OPT=-O1 BUILD=$(BUILD)/fuzz fuzz-build
+	@BUILD="$(BUILD)/fuzz" FUZZ_SECONDS="$(FUZZ_SECONDS)" sh tests/fuzz/run.sh $(FUZZ_TARGETS)
+
+fuzz-build: $(FUZZ_TARGETS:%=$(BUILD)/fuzz_%)
+
+$(BUILD)/fuzz_args: tests/fuzz/fuzz_args.c cli/options.c cli/options.h $(LIB) $(HDRS)
+	$(CC) $(CFLAGS_ALL) -Icli -o $@ tests/fuzz/fuzz_args.c cli/options.c $(LIB) $(FUZZ_LINK) $(LDLIBS_ALL)
+
+$(BUILD)/fuzz_%: tests/fuzz/fuzz_%.c $(LIB) $(HDRS)
+	$(CC) $(CFLAGS_ALL) -o $@ $< $(LIB) $(FUZZ_LINK) $(LDLIBS_ALL)
+
+# Line coverage of src/ by make test (unit tests, quick stress, examples, CLI).
+coverage:
+	@mkdir -p $(BUILD)/coverage/obj
+	@find $(BUILD)/coverage -name '*.gcda' -exec rm -f {} +
+	+@$(MAKE) --no-print-directory CC=gcc OPT=-O0 SAN=0 BUILD=$(BUILD)/coverage \
+	    CFLAGS="--coverage $(CFLAGS)" LDFLAGS="--coverage $(LDFLAGS)" test; st=$$?; \
+	sh tests/coverage.sh $(BUILD)/coverage/obj $(SRCS) && exit $$st
 
 REAL_PC_CFLAGS = $(REAL_CFLAGS)
 install: all
