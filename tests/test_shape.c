@@ -27,31 +27,17 @@ static rt_ray ray(rt_vec3 o, rt_vec3 d)
 
 static rt_sphere sphere(rt_vec3 c, rt_real r, uint32_t m)
 {
-    rt_sphere s;
-    s.center = c;
-    s.radius = r;
-    s.material = m;
-    return s;
+    return rt_sphere_make(c, r, m);
 }
 
 static rt_plane plane(rt_vec3 p, rt_vec3 n, uint32_t m)
 {
-    rt_plane pl;
-    pl.point = p;
-    pl.normal = n;
-    pl.material = m;
-    return pl;
+    return rt_plane_make(p, n, m);
 }
 
 static rt_cylinder cylinder(rt_vec3 base, rt_vec3 axis, rt_real r, rt_real h, uint32_t m)
 {
-    rt_cylinder c;
-    c.base = base;
-    c.axis = axis;
-    c.radius = r;
-    c.height = h;
-    c.material = m;
-    return c;
+    return rt_cylinder_make(base, axis, r, h, m);
 }
 
 /* |x - ref| in units of the spacing of rt_real at ref. */

@@ -39,6 +39,36 @@ typedef struct rt_cylinder {
     uint32_t material;
 } rt_cylinder;
 
+static inline rt_sphere rt_sphere_make(rt_vec3 center, rt_real radius, uint32_t material)
+{
+    rt_sphere s;
+    s.center = center;
+    s.radius = radius;
+    s.material = material;
+    return s;
+}
+
+static inline rt_plane rt_plane_make(rt_vec3 point, rt_vec3 normal, uint32_t material)
+{
+    rt_plane p;
+    p.point = point;
+    p.normal = normal;
+    p.material = material;
+    return p;
+}
+
+static inline rt_cylinder rt_cylinder_make(rt_vec3 base, rt_vec3 axis, rt_real radius, rt_real height,
+                                           uint32_t material)
+{
+    rt_cylinder c;
+    c.base = base;
+    c.axis = axis;
+    c.radius = radius;
+    c.height = height;
+    c.material = material;
+    return c;
+}
+
 /* Roots t of |origin + t dir - center| = radius, ascending, in t[0], t[1].
  * Returns 2 (a tangent ray gives a double root t[0] == t[1]) or 0 on a miss,
  * a zero direction, or one whose squared length is not a normal number
