@@ -5,7 +5,11 @@
  * minimises the surface area heuristic, area(L) n(L) + area(R) n(R), wins if
  * it beats keeping the node as a leaf. Degenerate splits fall back to the
  * median, and below RT_BVH_MEDIAN_DEPTH every split is the median, so the
- * tree stays within RT_BVH_MAX_DEPTH for any input. */
+ * tree stays within RT_BVH_MAX_DEPTH for any input.
+ *
+ * The binary tree is then collapsed into the RT_BVH_WIDTH-wide hierarchy
+ * traversal uses: each node takes a binary node's two children and keeps
+ * opening the inner child of largest area until it has RT_BVH_WIDTH. */
 #include <string.h>
 #include "alloc_internal.h"
 #include "bvh_internal.h"
@@ -17,10 +21,21 @@
 /* cost of visiting a node relative to one primitive test */
 #define RT_BVH_TRAVERSAL_COST ((rt_real)0.5)
 
+/* A binary node, stored depth first: an inner node's left child follows it
+ * and `index` names its right child; a leaf holds `count` > 0 primitives from
+ * `index` on. The box is already rounded outwards to floats. */
+typedef struct rt_bvh_bnode {
+    float lo[3], hi[3];
+    uint32_t index;
+    uint32_t count;
+} rt_bvh_bnode;
+
 typedef struct rt_bvh_builder {
     rt_bvh *bvh;
     const rt_box *boxes;
     rt_vec3 *centroids;
+    rt_bvh_bnode *nodes; /* the binary tree */
+    size_t n_nodes;
 } rt_bvh_builder;
 
 static rt_box rt_box_empty(void)
@@ -90,7 +105,7 @@ static void rt_bvh_select(rt_bvh_builder *b, size_t begin, size_t end, size_t k,
     }
 }
 
-static void rt_bvh_leaf(rt_bvh_node *node, size_t begin, size_t end)
+static void rt_bvh_leaf(rt_bvh_bnode *node, size_t begin, size_t end)
 {
     node->index = (uint32_t)begin;
     node->count = (uint32_t)(end - begin);
@@ -202,45 +217,102 @@ static float rt_float_up(rt_real v)
 /* Sets the node's box to the bounds of order[begin, end) and returns them. */
 static rt_box rt_bvh_bound(rt_bvh_builder *b, size_t node, size_t begin, size_t end)
 {
-    rt_bvh *bvh = b->bvh;
+    rt_bvh_bnode *bn = &b->nodes[node];
     rt_box bounds = rt_box_empty();
     size_t i;
     for (i = begin; i < end; i++)
-        bounds = rt_box_union(bounds, b->boxes[bvh->order[i]]);
-    bvh->nodes[node].lo[0] = rt_float_down(bounds.lo.x);
-    bvh->nodes[node].lo[1] = rt_float_down(bounds.lo.y);
-    bvh->nodes[node].lo[2] = rt_float_down(bounds.lo.z);
-    bvh->nodes[node].hi[0] = rt_float_up(bounds.hi.x);
-    bvh->nodes[node].hi[1] = rt_float_up(bounds.hi.y);
-    bvh->nodes[node].hi[2] = rt_float_up(bounds.hi.z);
+        bounds = rt_box_union(bounds, b->boxes[b->bvh->order[i]]);
+    bn->lo[0] = rt_float_down(bounds.lo.x);
+    bn->lo[1] = rt_float_down(bounds.lo.y);
+    bn->lo[2] = rt_float_down(bounds.lo.z);
+    bn->hi[0] = rt_float_up(bounds.hi.x);
+    bn->hi[1] = rt_float_up(bounds.hi.y);
+    bn->hi[2] = rt_float_up(bounds.hi.z);
     return bounds;
-}
-
-static void rt_bvh_build_leaf(rt_bvh_builder *b, size_t node, size_t begin, size_t end)
-{
-    (void)rt_bvh_bound(b, node, begin, end);
-    rt_bvh_leaf(&b->bvh->nodes[node], begin, end);
 }
 
 static void rt_bvh_build_node(rt_bvh_builder *b, size_t node, size_t begin, size_t end, int depth)
 {
-    rt_bvh *bvh = b->bvh;
     rt_box bounds = rt_bvh_bound(b, node, begin, end);
-    size_t split;
-    if (depth > bvh->depth)
-        bvh->depth = depth;
-    split = rt_bvh_split(b, begin, end, bounds, depth);
+    size_t split = rt_bvh_split(b, begin, end, bounds, depth);
     if (split == begin || split == end) {
-        rt_bvh_leaf(&bvh->nodes[node], begin, end);
+        rt_bvh_leaf(&b->nodes[node], begin, end);
         return;
     }
     /* depth-first: the left child is the next node made */
-    bvh->nodes[node].count = 0;
-    bvh->n_nodes++;
+    b->nodes[node].count = 0;
+    b->n_nodes++;
     rt_bvh_build_node(b, node + 1, begin, split, depth + 1);
-    bvh->nodes[node].index = (uint32_t)bvh->n_nodes;
-    bvh->n_nodes++;
-    rt_bvh_build_node(b, bvh->nodes[node].index, split, end, depth + 1);
+    b->nodes[node].index = (uint32_t)b->n_nodes;
+    b->n_nodes++;
+    rt_bvh_build_node(b, b->nodes[node].index, split, end, depth + 1);
+}
+
+static rt_real rt_bnode_area(const rt_bvh_bnode *n)
+{
+    rt_real x = (rt_real)n->hi[0] - (rt_real)n->lo[0], y = (rt_real)n->hi[1] - (rt_real)n->lo[1],
+            z = (rt_real)n->hi[2] - (rt_real)n->lo[2];
+    return x * y + y * z + z * x;
+}
+
+/* The binary nodes that become the children of the node made from binary
+ * inner node `node`: its two children, then, while there is room, the inner
+ * one of largest area (the first of equals) replaced by its two. Returns how
+ * many (2 .. RT_BVH_WIDTH), in left-to-right order. */
+static int rt_bvh_gather(const rt_bvh_builder *b, uint32_t node, uint32_t kids[RT_BVH_WIDTH])
+{
+    int n = 2, i, open;
+    kids[0] = node + 1;
+    kids[1] = b->nodes[node].index;
+    while (n < RT_BVH_WIDTH) {
+        rt_real best = -1;
+        open = -1;
+        for (i = 0; i < n; i++) {
+            const rt_bvh_bnode *k = &b->nodes[kids[i]];
+            rt_real area = k->count ? -1 : rt_bnode_area(k);
+            if (area > best) {
+                best = area;
+                open = i;
+            }
+        }
+        if (open < 0)
+            break;
+        for (i = n; i > open + 1; i--)
+            kids[i] = kids[i - 1];
+        kids[open + 1] = b->nodes[kids[open]].index;
+        kids[open] = kids[open] + 1;
+        n++;
+    }
+    return n;
+}
+
+/* Makes the hierarchy node `wide` from binary inner node `node` and,
+ * depth first after it, the nodes of its inner children; with no nodes
+ * array, only counts them. */
+static void rt_bvh_collapse(rt_bvh_builder *b, uint32_t node, size_t wide)
+{
+    rt_bvh *bvh = b->bvh;
+    rt_bvh_node *w = bvh->nodes ? &bvh->nodes[wide] : NULL;
+    uint32_t kids[RT_BVH_WIDTH];
+    int n = rt_bvh_gather(b, node, kids), i, axis;
+    for (i = 0; i < RT_BVH_WIDTH; i++) {
+        const rt_bvh_bnode *k = i < n ? &b->nodes[kids[i]] : NULL;
+        uint32_t child = 0;
+        if (k && !k->count) {
+            child = (uint32_t)bvh->n_nodes++;
+            rt_bvh_collapse(b, kids[i], child);
+        } else if (k) {
+            child = k->index;
+        }
+        if (!w)
+            continue;
+        for (axis = 0; axis < 3; axis++) {
+            w->box[axis][i] = k ? k->lo[axis] : HUGE_VALF;
+            w->box[3 + axis][i] = k ? k->hi[axis] : -HUGE_VALF;
+        }
+        w->child[i] = child;
+        w->count[i] = k ? k->count : 0;
+    }
 }
 
 /* The guard sphere: centred on the union box, through its corners, widened
@@ -262,40 +334,59 @@ rt_status rt_bvh_build(rt_bvh *bvh, const rt_allocator *a, const rt_box *boxes, 
                        bool single_leaf)
 {
     rt_bvh_builder b;
-    size_t i;
+    size_t i, cap = 2 * n - 1;
+    rt_status st = RT_OK;
     memset(bvh, 0, sizeof *bvh);
     if (n == 0 || n > UINT32_MAX / 2)
         return RT_ERR_INVALID_ARGUMENT;
-    bvh->cap_nodes = single_leaf ? 1 : 2 * n - 1;
     bvh->n_prims = n;
-    bvh->nodes = rt_mem_alloc(a, bvh->cap_nodes * sizeof *bvh->nodes);
     bvh->order = rt_mem_alloc(a, n * sizeof *bvh->order);
-    b.centroids = rt_mem_alloc(a, n * sizeof *b.centroids);
-    if (!bvh->nodes || !bvh->order || !b.centroids) {
-        rt_mem_free(a, b.centroids, n * sizeof *b.centroids);
+    if (!bvh->order) {
         rt_bvh_free(bvh, a);
         return RT_ERR_NO_MEMORY;
     }
-    b.bvh = bvh;
-    b.boxes = boxes;
-    for (i = 0; i < n; i++) {
+    for (i = 0; i < n; i++)
         bvh->order[i] = (uint32_t)i;
-        /* halves first: lo + hi overflows for boxes near the largest value */
-        b.centroids[i] = rt_vec3_add(rt_vec3_scale(boxes[i].lo, (rt_real)0.5), rt_vec3_scale(boxes[i].hi, (rt_real)0.5));
-    }
-    bvh->n_nodes = 1;
     rt_bvh_set_guard(bvh, boxes, n);
     if (single_leaf)
-        rt_bvh_build_leaf(&b, 0, 0, n);
-    else
+        return RT_OK;
+    b.bvh = bvh;
+    b.boxes = boxes;
+    b.centroids = rt_mem_alloc(a, n * sizeof *b.centroids);
+    b.nodes = rt_mem_alloc(a, cap * sizeof *b.nodes);
+    if (b.centroids && b.nodes) {
+        for (i = 0; i < n; i++)
+            /* halves first: lo + hi overflows for boxes near the largest value */
+            b.centroids[i] = rt_vec3_add(rt_vec3_scale(boxes[i].lo, (rt_real)0.5), rt_vec3_scale(boxes[i].hi, (rt_real)0.5));
+        b.n_nodes = 1;
         rt_bvh_build_node(&b, 0, 0, n, 0);
+        if (b.nodes[0].count) {
+            bvh->n_nodes = 0; /* one leaf after all: the guard serves it */
+        } else {
+            /* count the nodes, then make them */
+            bvh->n_nodes = 1;
+            rt_bvh_collapse(&b, 0, 0);
+            i = bvh->n_nodes;
+            bvh->nodes = rt_mem_alloc(a, i * sizeof *bvh->nodes);
+            bvh->n_nodes = 1;
+            if (bvh->nodes)
+                rt_bvh_collapse(&b, 0, 0);
+            else
+                st = RT_ERR_NO_MEMORY;
+        }
+    } else {
+        st = RT_ERR_NO_MEMORY;
+    }
+    rt_mem_free(a, b.nodes, cap * sizeof *b.nodes);
     rt_mem_free(a, b.centroids, n * sizeof *b.centroids);
-    return RT_OK;
+    if (st != RT_OK)
+        rt_bvh_free(bvh, a);
+    return st;
 }
 
 void rt_bvh_free(rt_bvh *bvh, const rt_allocator *a)
 {
-    rt_mem_free(a, bvh->nodes, bvh->cap_nodes * sizeof *bvh->nodes);
+    rt_mem_free(a, bvh->nodes, bvh->n_nodes * sizeof *bvh->nodes);
     rt_mem_free(a, bvh->order, bvh->n_prims * sizeof *bvh->order);
     memset(bvh, 0, sizeof *bvh);
 }
@@ -319,8 +410,17 @@ static rt_real rt_inverse(rt_real d)
 
 void rt_ray_query_init_inv(rt_ray_query *q)
 {
+    int axis;
+    q->org[0] = q->o.x;
+    q->org[1] = q->o.y;
+    q->org[2] = q->o.z;
     q->inv[0] = rt_inverse(q->d.x);
     q->inv[1] = rt_inverse(q->d.y);
     q->inv[2] = rt_inverse(q->d.z);
+    for (axis = 0; axis < 3; axis++) {
+        bool neg = q->inv[axis] < 0;
+        q->near[axis] = neg ? 3 + axis : axis;
+        q->far[axis] = neg ? axis : 3 + axis;
+    }
     q->has_inv = true;
 }

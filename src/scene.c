@@ -371,57 +371,59 @@ static bool rt_bvh_guard_hit(const rt_bvh *bvh, const rt_ray_query *q, rt_real t
     return root[1] >= t_min && root[0] <= t_max;
 }
 
-/* Ordered traversal: of two children hit, the nearer is visited first and
- * the farther pushed with its entry distance, to be skipped if a hit found
- * meanwhile is closer. Returns the number of hits found; counts visited
- * nodes and tested shapes into visited[0] and visited[1]. */
+/* Ordered traversal: of a node's children hit, the nearest is visited next
+ * and the others stay on the stack with their entry distances, to be skipped
+ * if a hit found meanwhile is closer. Returns the number of hits
+ * found; counts tested boxes and shapes into visited[0] and visited[1]. */
 static int rt_bvh_traverse(const rt_scene *s, const rt_bvh *bvh, rt_leaf_fn leaf, rt_ray_query *q,
                            rt_real t_min, rt_found *f, bool any, uint64_t visited[2])
 {
-    struct {
-        uint32_t node;
+    typedef struct rt_bvh_entry {
+        uint32_t child, count; /* as in rt_bvh_node */
         rt_real entry;
-    } stack[RT_BVH_MAX_DEPTH + 2];
+    } rt_bvh_entry;
+    rt_bvh_entry stack[(RT_BVH_WIDTH - 1) * RT_BVH_MAX_DEPTH + 1], cur;
     int sp = 0, hits = 0;
-    uint32_t node = 0;
-    rt_real te;
     if (!q->has_inv)
         rt_ray_query_init_inv(q);
-    visited[0]++;
-    if (!rt_bvh_node_hit(&bvh->nodes[0], q, t_min, f->t_max, &te))
-        return 0;
+    cur.child = 0;
+    cur.count = 0;
     for (;;) {
-        const rt_bvh_node *n = &bvh->nodes[node];
-        if (n->count) {
-            visited[1] += n->count;
-            hits += leaf(s, q, n->index, n->count, t_min, f, any);
+        if (cur.count) {
+            visited[1] += cur.count;
+            hits += leaf(s, q, cur.child, cur.count, t_min, f, any);
             if (hits && any)
                 break;
         } else {
-            rt_real tl, tr;
-            uint32_t l = node + 1, r = n->index;
-            bool hl = rt_bvh_node_hit(&bvh->nodes[l], q, t_min, f->t_max, &tl);
-            bool hr = rt_bvh_node_hit(&bvh->nodes[r], q, t_min, f->t_max, &tr);
-            visited[0] += 2;
-            if (hl && hr) {
-                bool left_first = tl <= tr;
-                stack[sp].node = left_first ? r : l;
-                stack[sp++].entry = left_first ? tr : tl;
-                node = left_first ? l : r;
-                continue;
+            const rt_bvh_node *n = &bvh->nodes[cur.child];
+            rt_real entry[RT_BVH_WIDTH];
+            int base = sp, i, j;
+            rt_bvh_node_hit(n, q, t_min, f->t_max, entry);
+            visited[0] += RT_BVH_WIDTH;
+            /* push the children hit, kept sorted nearest on top (equal
+             * entries in child order), and take the top one */
+            for (i = 0; i < RT_BVH_WIDTH; i++) {
+                if (!(entry[i] < RT_INFINITY))
+                    continue;
+                /* stack[0 .. sp) is always written; cppcheck cannot follow sp */
+                /* cppcheck-suppress uninitvar */
+                for (j = sp; j > base && stack[j - 1].entry <= entry[i]; j--)
+                    stack[j] = stack[j - 1];
+                stack[j].child = n->child[i];
+                stack[j].count = n->count[i];
+                stack[j].entry = entry[i];
+                sp++;
             }
-            if (hl || hr) {
-                node = hl ? l : r;
+            if (sp > base) {
+                cur = stack[--sp];
                 continue;
             }
         }
-        /* stack[0 .. sp) is always written; cppcheck cannot follow sp */
-        /* cppcheck-suppress uninitvar */
         while (sp > 0 && stack[sp - 1].entry > f->t_max)
             sp--;
         if (sp == 0)
             break;
-        node = stack[--sp].node;
+        cur = stack[--sp];
     }
     return hits;
 }
@@ -433,13 +435,13 @@ static int rt_kind_query(const rt_scene *s, const rt_bvh *bvh, rt_leaf_fn leaf, 
 {
     uint64_t visited[2] = {0, 0};
     int hits = 0;
-    if (bvh->n_nodes == 0)
+    if (bvh->n_prims == 0)
         return 0;
-    if (bvh->nodes[0].count) {
+    if (bvh->n_nodes == 0) {
         visited[0] = 1;
         if (rt_bvh_guard_hit(bvh, q, t_min, f->t_max)) {
-            visited[1] = bvh->nodes[0].count;
-            hits = leaf(s, q, 0, bvh->nodes[0].count, t_min, f, any);
+            visited[1] = bvh->n_prims;
+            hits = leaf(s, q, 0, (uint32_t)bvh->n_prims, t_min, f, any);
         }
     } else {
         hits = rt_bvh_traverse(s, bvh, leaf, q, t_min, f, any, visited);

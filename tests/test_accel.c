@@ -73,7 +73,9 @@ static rt_vec3 random_target(const rt_scene *s)
     return rng_vec(-10, 10);
 }
 
-/* Fires rays from random origins around the cloud at points near its shapes. */
+/* Fires rays from random origins around the cloud at points near its shapes;
+ * every fourth ray runs along a coordinate axis instead (slabs it never
+ * crosses, inverses clamped to the largest value). */
 static void compare_paths(uint32_t seed, int n_spheres, int n_cylinders, int layout, int rays)
 {
     rt_scene *flat = make_scene(seed, n_spheres, n_cylinders, layout, RT_ACCEL_FLAT);
@@ -85,6 +87,19 @@ static void compare_paths(uint32_t seed, int n_spheres, int n_cylinders, int lay
     for (i = 0; i < rays; i++) {
         rt_vec3 target = random_target(flat), o = rt_vec3_add(target, rng_vec(-30, 30));
         rt_ray r = rt_ray_make(o, rt_vec3_normalize(rt_vec3_sub(target, o)));
+        if (i % 4 == 3) {
+            int axis = (int)(rng01() * 3);
+            rt_real sign = rng01() < 0.5 ? -1 : 1, *e = axis == 0 ? &r.direction.x : axis == 1 ? &r.direction.y : &r.direction.z;
+            r.origin = target;
+            r.direction = rt_vec3_splat(0);
+            *e = sign;
+            if (axis == 0)
+                r.origin.x -= 30 * sign;
+            else if (axis == 1)
+                r.origin.y -= 30 * sign;
+            else
+                r.origin.z -= 30 * sign;
+        }
         rt_hit a, b;
         bool ha = rt_scene_intersect(flat, r, 0, RT_INFINITY, &a);
         bool hb = rt_scene_intersect(bvh, r, 0, RT_INFINITY, &b);
@@ -116,6 +131,15 @@ static void test_bvh_and_flat_loop_agree_on_degenerate_layouts(void)
     compare_paths(2, 300, 0, 2, 5000);  /* one centre: no split possible */
     compare_paths(3, 400, 0, 3, 5000);  /* two far clusters */
     compare_paths(4, 1, 1, 0, 5000);    /* a single shape of each kind */
+}
+
+/* Every small size: nodes with two, three and four children, empty child
+ * slots, leaves beside inner nodes. */
+static void test_bvh_and_flat_loop_agree_on_every_small_scene(void)
+{
+    int n;
+    for (n = 2; n <= 48; n++)
+        compare_paths((uint32_t)(100 + n), n, n % 3, 0, 400);
 }
 
 /* Found by fuzzing: a sphere near the largest coordinate made the median
@@ -169,6 +193,7 @@ int main(void)
 {
     RUN(test_bvh_and_flat_loop_find_identical_hits_in_a_cloud);
     RUN(test_bvh_and_flat_loop_agree_on_degenerate_layouts);
+    RUN(test_bvh_and_flat_loop_agree_on_every_small_scene);
     RUN(test_bvh_builds_with_a_sphere_at_the_edge_of_the_range);
     RUN(test_bvh_visits_fewer_boxes_than_shapes_per_ray);
     return check_summary("test_accel");
