@@ -348,6 +348,32 @@ static void test_stats_of_two_renders_add_up(void)
     rt_scene_destroy(s);
 }
 
+/* Without options rt_render uses the scene's; options that fail
+ * rt_render_options_check are refused before anything is traced. */
+static void test_render_without_options_uses_the_scenes_and_refuses_bad_ones(void)
+{
+    rt_scene *s = load_seed();
+    rt_render_options o;
+    rt_image a, b;
+    rt_render_stats st;
+    if (!s)
+        return;
+    o = *rt_scene_options(s);
+    o.width = 24;
+    o.height = 18;
+    CHECK(rt_scene_set_options(s, &o) == RT_OK);
+    CHECK(rt_render(s, NULL, &a, NULL) == RT_OK);
+    CHECK(rt_render(s, &o, &b, NULL) == RT_OK);
+    CHECK(a.width == 24 && a.height == 18);
+    CHECK(images_identical(&a, &b));
+    rt_image_free(&a);
+    rt_image_free(&b);
+    o.spp = 0;
+    CHECK(rt_render(s, &o, &a, &st) == RT_ERR_INVALID_ARGUMENT);
+    CHECK(a.pixels == NULL && st.primary_rays == 0);
+    rt_scene_destroy(s);
+}
+
 int main(void)
 {
     RUN(test_default_cutoff_keeps_the_seed_render_byte_identical);
@@ -362,5 +388,6 @@ int main(void)
     RUN(test_bvh_and_flat_loop_render_identical_seed_images);
     RUN(test_shadow_rays_that_cannot_matter_are_not_cast);
     RUN(test_stats_of_two_renders_add_up);
+    RUN(test_render_without_options_uses_the_scenes_and_refuses_bad_ones);
     return check_summary("test_render");
 }
