@@ -1,5 +1,6 @@
 /* The acceleration structures built by rt_scene_commit: a hierarchy and the
  * flat loop must find exactly the same hits, for any distribution of shapes. */
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include "check.h"
@@ -38,8 +39,9 @@ static rt_scene *make_scene(uint32_t seed, int n_spheres, int n_cylinders, int l
         sp.center = layout == 0 ? rng_vec(-10, 10)
                   : layout == 1 ? rt_vec3_make((rt_real)(i * 0.5), 0, 0)
                   : layout == 2 ? rt_vec3_splat(1)
-                                : rt_vec3_add(rng_vec(-1, 1), rt_vec3_splat((rt_real)(i % 2 ? 1000 : -1000)));
-        sp.radius = (rt_real)(0.05 + 0.5 * rng01());
+                  : layout == 3 ? rt_vec3_add(rng_vec(-1, 1), rt_vec3_splat((rt_real)(i % 2 ? 1000 : -1000)))
+                                : rt_vec3_make((rt_real)pow(2, i), 0, 0);
+        sp.radius = (rt_real)(layout == 4 ? 0.4 * pow(2, i) : 0.05 + 0.5 * rng01());
         sp.material = id;
         CHECK(rt_scene_add_sphere(s, sp) == RT_OK);
     }
@@ -130,6 +132,10 @@ static void test_bvh_and_flat_loop_agree_on_degenerate_layouts(void)
     compare_paths(1, 2000, 0, 1, 5000); /* a line: deep splits */
     compare_paths(2, 300, 0, 2, 5000);  /* one centre: no split possible */
     compare_paths(3, 400, 0, 3, 5000);  /* two far clusters */
+#ifndef RT_REAL_FLOAT /* float cannot square these radii */
+    compare_paths(5, 100, 0, 4, 5000);  /* x = 2^i, r = 0.4 x: a chain of lopsided SAH
+                                          * splits, median splits below depth 32 */
+#endif
     compare_paths(4, 1, 1, 0, 5000);    /* a single shape of each kind */
 }
 
