@@ -137,7 +137,7 @@ $(CLI): $(CLI_SRCS) $(wildcard cli/*.h) $(BUILD)/gen/seed_scene.h $(LIB) $(HDRS)
 	$(CC) $(CFLAGS_ALL) -I$(BUILD)/gen -o $@ $(CLI_SRCS) $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
 
 # Test programs are compiled with TEST_CC and linked by CC (see tcc above).
-$(BUILD)/tests/%: tests/%.c tests/check.h $(LIB) $(HDRS)
+$(BUILD)/tests/%: tests/%.c tests/check.h tests/shorthand.h $(LIB) $(HDRS)
 	@mkdir -p $(dir $@)
 	$(TEST_CC) $(TEST_CFLAGS_ALL) -c -o $@.o $<
 	$(CC) $(CFLAGS_ALL) -o $@ $@.o $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)

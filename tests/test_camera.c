@@ -6,13 +6,9 @@
 #include <string.h>
 #include "raytrace.h"
 #include "check.h"
+#include "shorthand.h"
 
 #define EPS RT_REAL_EPSILON
-
-static rt_vec3 v3(rt_real x, rt_real y, rt_real z)
-{
-    return rt_vec3_make(x, y, z);
-}
 
 /* The seed's camera. */
 static rt_camera seed_camera(void)

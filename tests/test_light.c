@@ -3,13 +3,9 @@
  * rejects. Tolerances are multiples of RT_REAL_EPSILON. */
 #include "raytrace.h"
 #include "check.h"
+#include "shorthand.h"
 
 #define EPS RT_REAL_EPSILON
-
-static rt_vec3 v3(rt_real x, rt_real y, rt_real z)
-{
-    return rt_vec3_make(x, y, z);
-}
 
 static void test_point_light_radiance_is_intensity_over_distance_squared(void)
 {

@@ -5,17 +5,13 @@
  * Tolerances are multiples of RT_REAL_EPSILON. */
 #include "raytrace.h"
 #include "check.h"
+#include "shorthand.h"
 
 #define EPS RT_REAL_EPSILON
 
 /* Gold and silver per RGB channel, as in the seed scene. */
 static const rt_real gold_n[3] = {0.17, 0.35, 1.5}, gold_k[3] = {3.1, 2.7, 1.9};
 static const rt_real silver_n[3] = {0.14, 0.16, 0.13}, silver_k[3] = {4.1, 2.3, 3.1};
-
-static rt_vec3 v3(rt_real x, rt_real y, rt_real z)
-{
-    return rt_vec3_make(x, y, z);
-}
 
 static long double conductor_f0(rt_real n, rt_real k)
 {

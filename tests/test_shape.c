@@ -6,6 +6,7 @@
 #include <stdint.h>
 #include "raytrace.h"
 #include "check.h"
+#include "shorthand.h"
 
 #define EPS RT_REAL_EPSILON
 
@@ -15,29 +16,9 @@
 #define NEXTAFTER(x, y) nextafter(x, y)
 #endif
 
-static rt_vec3 v3(rt_real x, rt_real y, rt_real z)
-{
-    return rt_vec3_make(x, y, z);
-}
-
 static rt_ray ray(rt_vec3 o, rt_vec3 d)
 {
     return rt_ray_make(o, d);
-}
-
-static rt_sphere sphere(rt_vec3 c, rt_real r, uint32_t m)
-{
-    return rt_sphere_make(c, r, m);
-}
-
-static rt_plane plane(rt_vec3 p, rt_vec3 n, uint32_t m)
-{
-    return rt_plane_make(p, n, m);
-}
-
-static rt_cylinder cylinder(rt_vec3 base, rt_vec3 axis, rt_real r, rt_real h, uint32_t m)
-{
-    return rt_cylinder_make(base, axis, r, h, m);
 }
 
 /* |x - ref| in units of the spacing of rt_real at ref. */

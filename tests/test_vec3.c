@@ -2,13 +2,9 @@
  * mirror law and Snell's law. Tolerances are multiples of RT_REAL_EPSILON. */
 #include "raytrace.h"
 #include "check.h"
+#include "shorthand.h"
 
 #define EPS RT_REAL_EPSILON
-
-static rt_vec3 v3(rt_real x, rt_real y, rt_real z)
-{
-    return rt_vec3_make(x, y, z);
-}
 
 /* |a x b| / (|a| |b|): the sine of the angle between a and b. */
 static rt_real sine_between(rt_vec3 a, rt_vec3 b)
