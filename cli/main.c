@@ -70,25 +70,45 @@ static int rt_cli_check_scene(rt_cli_run *r)
     return 0;
 }
 
-/* Checks every frame's output path before anything is written. */
-static int rt_cli_check_outputs(rt_cli_run *r)
+/* Writes frame k's output path into r->path. */
+static void rt_cli_frame_path(rt_cli_run *r, int k)
+{
+    if (rt_cli_output_is_pattern(r->o))
+        rt_cli_pattern_format(r->o->output, k, r->path, r->path_size);
+    else
+        memcpy(r->path, r->o->output, r->path_size);
+}
+
+/* Checks frame k's output path (a usage error if it cannot be written). */
+static int rt_cli_check_output(rt_cli_run *r, int k)
 {
     char err[RT_CLI_PATH_MAX + 512];
-    int k;
+    rt_cli_frame_path(r, k);
+    if (rt_cli_output_check(r->path, r->have_scene_st ? &r->scene_st : NULL, err, sizeof err) != 0)
+        return rt_cli_usage_error(err);
+    return 0;
+}
+
+/* Checks the output paths before anything is rendered: the first and the
+ * last frame's (which has the longest name), so a directory or name that
+ * cannot be written stops the run at once; every other frame's path is
+ * checked just before that frame is rendered (a billion frames are not all
+ * looked at first). */
+static int rt_cli_check_outputs(rt_cli_run *r)
+{
+    int rc;
     /* the last frame number has the most digits */
-    r->path_size = rt_cli_pattern_length(r->o->output, r->o->frames - 1) + 1;
+    r->path_size = rt_cli_output_is_pattern(r->o) ? rt_cli_pattern_length(r->o->output, r->o->frames - 1) + 1
+                                                 : strlen(r->o->output) + 1;
     if (r->path_size > RT_CLI_PATH_MAX + 1)
         return rt_cli_usage_error("output path too long");
     if ((r->path = malloc(r->path_size)) == NULL) {
         fprintf(stderr, "raytrace-cli: %s\n", rt_status_string(RT_ERR_NO_MEMORY));
         return 1;
     }
-    for (k = 0; k < r->o->frames; k++) {
-        rt_cli_pattern_format(r->o->output, k, r->path, r->path_size);
-        if (rt_cli_output_check(r->path, r->have_scene_st ? &r->scene_st : NULL, err, sizeof err) != 0)
-            return rt_cli_usage_error(err);
-    }
-    return 0;
+    if ((rc = rt_cli_check_output(r, 0)) != 0)
+        return rc;
+    return r->o->frames > 1 ? rt_cli_check_output(r, r->o->frames - 1) : 0;
 }
 
 static int rt_cli_load_scene(rt_cli_run *r)
@@ -96,14 +116,19 @@ static int rt_cli_load_scene(rt_cli_run *r)
     rt_error e;
     rt_status st;
     char msg[sizeof e.file + sizeof e.message + 64];
+    rt_load_options lo;
     memset(&e, 0, sizeof e);
+    memset(&lo, 0, sizeof lo);
+    lo.cancel = rt_cli_cancel;
     if (r->o->scene)
-        st = rt_scene_load(r->o->scene, &r->scene, &e);
+        st = rt_scene_load_with(r->o->scene, &lo, &r->scene, &e);
     else
         st = rt_scene_parse(rt_cli_seed_scene, RT_CLI_SEED_NAME, &r->scene, &e);
     if (st == RT_OK)
         return 0;
     r->scene = NULL;
+    if (st == RT_ERR_CANCELLED)
+        return 1; /* the caller sees the signal */
     if (st == RT_ERR_NO_MEMORY) {
         fprintf(stderr, "raytrace-cli: %s: %s\n", r->o->scene ? r->o->scene : RT_CLI_SEED_NAME,
                 rt_status_string(st));
@@ -146,6 +171,8 @@ static int rt_cli_render_options(const rt_cli_run *r, rt_render_options *ro)
     ro->camera = NULL;
     ro->progress = NULL;
     ro->progress_ud = NULL;
+    ro->cancel = rt_cli_cancel;
+    ro->cancel_ud = NULL;
     if ((st = rt_render_options_check(ro)) != RT_OK) {
         char msg[160];
         if (st == RT_ERR_TOO_LARGE)
@@ -242,7 +269,7 @@ static int rt_cli_frame(rt_cli_run *r, rt_render_options *ro, const rt_camera *c
         return 1;
     }
     rt_render_stats_add(&r->total, &fs);
-    rt_cli_pattern_format(o->output, k, r->path, r->path_size);
+    rt_cli_frame_path(r, k);
     wr = rt_cli_output_write(&img, r->path, o->format, ro->encoding, err, sizeof err);
     rt_image_free(&img);
     if (wr == RT_CLI_WRITE_INTERRUPTED)
@@ -277,6 +304,10 @@ static int rt_cli_render(const rt_cli_options *o)
     for (k = 0; k < o->frames; k++) {
         if (rt_cli_signal_pending())
             return rt_cli_interrupted(&r, k);
+        if (k > 0 && k < o->frames - 1 && (rc = rt_cli_check_output(&r, k)) != 0) {
+            rt_cli_run_free(&r);
+            return rc;
+        }
         rc = rt_cli_frame(&r, &ro, &cam0, dt, k);
         if (rc < 0)
             return rt_cli_interrupted(&r, k);

@@ -394,6 +394,11 @@ static void rt_cli_options_default(rt_cli_options *o)
     o->format = RT_CLI_FORMAT_PPM;
 }
 
+int rt_cli_output_is_pattern(const rt_cli_options *o)
+{
+    return o->frames > 1 && strcmp(o->output, "-") != 0;
+}
+
 /* Checks what only makes sense once every option is known. */
 static int rt_cli_finish(rt_cli_options *o, int format_given, char *err, size_t n)
 {
@@ -402,9 +407,12 @@ static int rt_cli_finish(rt_cli_options *o, int format_given, char *err, size_t 
         return 0;
     if (o->output[0] == '\0')
         return rt_cli_fail(err, n, "--output: empty path");
-    if ((conv = rt_cli_pattern_check(o->output, err, n)) < 0)
+    /* one frame's path, and "-", are literal */
+    if (!rt_cli_output_is_pattern(o))
+        conv = 1;
+    else if ((conv = rt_cli_pattern_check(o->output, err, n)) < 0)
         return -1;
-    if (o->frames > 1 && conv == 0)
+    if (conv == 0)
         return rt_cli_fail(err, n,
                            "--frames %d needs a frame number in the output path, such as "
                            "frame%%04d.ppm (found '%.200s')", o->frames, o->output);

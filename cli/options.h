@@ -25,7 +25,8 @@ typedef enum rt_cli_format {
 typedef struct rt_cli_options {
     rt_cli_mode mode;
     const char *scene;  /* NULL: the embedded seed scene */
-    const char *output; /* pattern; default "out.ppm" */
+    const char *output; /* path, "-", or with frames > 1 a pattern;
+                           default "out.ppm" */
     int width, height;  /* 1 .. 65536, or -1 */
     int spp;            /* 1 .. 65536, or -1 */
     int depth;          /* 0 .. 64, or -1 */
@@ -49,6 +50,10 @@ typedef struct rt_cli_options {
  * err, of size n (always NUL-terminated when n > 0). Strings in *opts point
  * into argv. --help and --version stop parsing where they appear. */
 int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *opts, char *err, size_t n);
+
+/* True if the output path is a frame pattern: with --frames N > 1, unless
+ * it is "-" (standard output). One frame's path is literal. */
+int rt_cli_output_is_pattern(const rt_cli_options *o);
 
 /* Checks an output pattern: plain text, "%%" for a percent sign and at most
  * one integer conversion "%d" with optional flag 0 and a width up to 64

@@ -18,6 +18,7 @@
 #include "raytrace/camera.h"
 #include "raytrace/scene.h"
 #include "raytrace/image.h"
+#include "raytrace/output.h"
 #include "raytrace/trace.h"
 #include "raytrace/scene_file.h"
 

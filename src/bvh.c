@@ -36,6 +36,9 @@ typedef struct rt_bvh_builder {
     rt_vec3 *centroids;
     rt_bvh_bnode *nodes; /* the binary tree */
     size_t n_nodes;
+    rt_cancel_fn cancel; /* asked once a node; may be NULL */
+    void *cancel_ud;
+    bool cancelled;
 } rt_bvh_builder;
 
 static rt_box rt_box_empty(void)
@@ -234,7 +237,13 @@ static rt_box rt_bvh_bound(rt_bvh_builder *b, size_t node, size_t begin, size_t 
 static void rt_bvh_build_node(rt_bvh_builder *b, size_t node, size_t begin, size_t end, int depth)
 {
     rt_box bounds = rt_bvh_bound(b, node, begin, end);
-    size_t split = rt_bvh_split(b, begin, end, bounds, depth);
+    size_t split;
+    /* a node costs O(end - begin): asking at every one keeps a cancel prompt */
+    if (b->cancelled || (b->cancel && (b->cancelled = b->cancel(b->cancel_ud) != 0))) {
+        rt_bvh_leaf(&b->nodes[node], begin, end);
+        return;
+    }
+    split = rt_bvh_split(b, begin, end, bounds, depth);
     if (split == begin || split == end) {
         rt_bvh_leaf(&b->nodes[node], begin, end);
         return;
@@ -331,7 +340,7 @@ static void rt_bvh_set_guard(rt_bvh *bvh, const rt_box *boxes, size_t n)
 }
 
 rt_status rt_bvh_build(rt_bvh *bvh, const rt_allocator *a, const rt_box *boxes, size_t n,
-                       bool single_leaf)
+                       bool single_leaf, rt_cancel_fn cancel, void *cancel_ud)
 {
     rt_bvh_builder b;
     size_t i, cap = 2 * n - 1;
@@ -352,6 +361,9 @@ rt_status rt_bvh_build(rt_bvh *bvh, const rt_allocator *a, const rt_box *boxes, 
         return RT_OK;
     b.bvh = bvh;
     b.boxes = boxes;
+    b.cancel = cancel;
+    b.cancel_ud = cancel_ud;
+    b.cancelled = false;
     b.centroids = rt_mem_alloc(a, n * sizeof *b.centroids);
     b.nodes = rt_mem_alloc(a, cap * sizeof *b.nodes);
     if (b.centroids && b.nodes) {
@@ -360,7 +372,9 @@ rt_status rt_bvh_build(rt_bvh *bvh, const rt_allocator *a, const rt_box *boxes, 
             b.centroids[i] = rt_vec3_add(rt_vec3_scale(boxes[i].lo, (rt_real)0.5), rt_vec3_scale(boxes[i].hi, (rt_real)0.5));
         b.n_nodes = 1;
         rt_bvh_build_node(&b, 0, 0, n, 0);
-        if (b.nodes[0].count) {
+        if (b.cancelled) {
+            st = RT_ERR_CANCELLED;
+        } else if (b.nodes[0].count) {
             bvh->n_nodes = 0; /* one leaf after all: the guard serves it */
         } else {
             /* count the nodes, then make them */

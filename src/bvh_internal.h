@@ -44,9 +44,11 @@ typedef struct rt_box {
 #define RT_BVH_MAX_DEPTH 64
 
 /* Builds the hierarchy over n boxes (n >= 1) with binned SAH, or, with
- * single_leaf, one leaf holding them all in their given order. */
+ * single_leaf, one leaf holding them all in their given order. cancel (may be
+ * NULL) is asked once a node; if it asks to stop, the build returns
+ * RT_ERR_CANCELLED and keeps nothing. */
 rt_status rt_bvh_build(rt_bvh *bvh, const rt_allocator *a, const rt_box *boxes, size_t n,
-                       bool single_leaf);
+                       bool single_leaf, rt_cancel_fn cancel, void *cancel_ud);
 void rt_bvh_free(rt_bvh *bvh, const rt_allocator *a);
 
 /* A ray prepared for shape and box tests. */

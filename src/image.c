@@ -6,6 +6,7 @@
 #include <string.h>
 #include "alloc_internal.h"
 #include "raytrace/image.h"
+#include "raytrace/output.h"
 
 static rt_status rt_image_size_check(long width, long height)
 {
@@ -124,41 +125,22 @@ rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f)
 
 typedef rt_status (*rt_stream_writer)(const rt_image *img, FILE *f, rt_encoding enc);
 
-/* Writes through "<path>.tmp" and renames it over path; removes the
- * temporary file on any failure. */
+/* Writes through rt_output: a temporary beside the target, renamed into place
+ * (or a FIFO or device written directly). */
 static rt_status rt_write_file(const rt_image *img, const char *path, rt_encoding enc,
                                rt_stream_writer write)
 {
-    rt_allocator a = rt_allocator_resolve(&img->alloc);
-    size_t len = strlen(path);
-    char *tmp;
-    FILE *f;
+    rt_output o;
     rt_status st;
-    if (!img->pixels)
+    if (!img->pixels || !path)
         return RT_ERR_INVALID_ARGUMENT;
-    tmp = rt_mem_alloc(&a, len + 5);
-    if (!tmp)
-        return RT_ERR_NO_MEMORY;
-    memcpy(tmp, path, len);
-    memcpy(tmp + len, ".tmp", 5);
-    f = fopen(tmp, "wb");
-    if (!f) {
-        rt_mem_free(&a, tmp, len + 5);
-        return RT_ERR_IO;
+    if ((st = rt_output_open(&o, path)) != RT_OK)
+        return st;
+    if ((st = write(img, o.file, enc)) != RT_OK) {
+        rt_output_discard(&o);
+        return st;
     }
-    st = write(img, f, enc);
-    if (fclose(f) != 0)
-        st = RT_ERR_IO;
-    if (st == RT_OK && rename(tmp, path) != 0) {
-        /* some systems do not rename over an existing file */
-        (void)remove(path);
-        if (rename(tmp, path) != 0)
-            st = RT_ERR_IO;
-    }
-    if (st != RT_OK)
-        (void)remove(tmp);
-    rt_mem_free(&a, tmp, len + 5);
-    return st;
+    return rt_output_commit(&o);
 }
 
 static rt_status rt_pfm_writer(const rt_image *img, FILE *f, rt_encoding enc)

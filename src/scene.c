@@ -148,6 +148,8 @@ rt_status rt_scene_set_options(rt_scene *s, const rt_render_options *opts)
     s->options.camera = NULL;
     s->options.progress = NULL;
     s->options.progress_ud = NULL;
+    s->options.cancel = NULL;
+    s->options.cancel_ud = NULL;
     return RT_OK;
 }
 
@@ -229,7 +231,7 @@ static bool rt_scene_wants_bvh(const rt_scene *s, size_t n)
 
 /* Builds the hierarchy of one bounded kind from its boxes (temporary). */
 static rt_status rt_scene_build_kind(rt_scene *s, rt_bvh *bvh, size_t n, rt_box (*box_of)(const void *),
-                                     const void *items, size_t elem)
+                                     const void *items, size_t elem, rt_cancel_fn cancel, void *ud)
 {
     rt_box *boxes;
     rt_status st;
@@ -241,7 +243,7 @@ static rt_status rt_scene_build_kind(rt_scene *s, rt_bvh *bvh, size_t n, rt_box 
         return RT_ERR_NO_MEMORY;
     for (i = 0; i < n; i++)
         boxes[i] = box_of((const char *)items + i * elem);
-    st = rt_bvh_build(bvh, &s->alloc, boxes, n, !rt_scene_wants_bvh(s, n));
+    st = rt_bvh_build(bvh, &s->alloc, boxes, n, !rt_scene_wants_bvh(s, n), cancel, ud);
     rt_mem_free(&s->alloc, boxes, n * sizeof *boxes);
     return st;
 }
@@ -249,14 +251,15 @@ static rt_status rt_scene_build_kind(rt_scene *s, rt_bvh *bvh, size_t n, rt_box 
 static rt_box rt_sphere_box_of(const void *p) { return rt_sphere_box(p); }
 static rt_box rt_cylinder_box_of(const void *p) { return rt_cylinder_box(p); }
 
-static rt_status rt_scene_build(rt_scene *s)
+static rt_status rt_scene_build(rt_scene *s, rt_cancel_fn cancel, void *ud)
 {
     rt_status st;
     size_t i;
-    st = rt_scene_build_kind(s, &s->sphere_bvh, s->n_spheres, rt_sphere_box_of, s->spheres, sizeof *s->spheres);
+    st = rt_scene_build_kind(s, &s->sphere_bvh, s->n_spheres, rt_sphere_box_of, s->spheres, sizeof *s->spheres,
+                             cancel, ud);
     if (st == RT_OK)
         st = rt_scene_build_kind(s, &s->cylinder_bvh, s->n_cylinders, rt_cylinder_box_of, s->cylinders,
-                                 sizeof *s->cylinders);
+                                 sizeof *s->cylinders, cancel, ud);
     if (st != RT_OK)
         return st;
     if (s->n_spheres) {
@@ -283,9 +286,14 @@ static rt_status rt_scene_build(rt_scene *s)
 
 rt_status rt_scene_commit(rt_scene *s)
 {
+    return rt_scene_commit_with(s, NULL, NULL);
+}
+
+rt_status rt_scene_commit_with(rt_scene *s, rt_cancel_fn cancel, void *ud)
+{
     rt_status st;
     rt_scene_release_accel(s);
-    st = rt_scene_build(s);
+    st = rt_scene_build(s, cancel, ud);
     if (st != RT_OK) {
         rt_scene_release_accel(s);
         return st;

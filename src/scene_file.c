@@ -104,6 +104,8 @@
 #define RT_QUOTE_SIZE (4 * RT_QUOTE_MAX + 8)
 #define RT_INT_SATURATE 1000000000L /* integers beyond this are kept at it */
 #define RT_READ_CHUNK 4096
+/* Lines parsed between two calls of the cancel callback (about a millisecond). */
+#define RT_CANCEL_LINES 4096
 
 typedef struct rt_token {
     const char *s;
@@ -133,6 +135,8 @@ typedef struct rt_parser {
     rt_name *names;                /* open-addressing hash table */
     size_t names_cap, names_count;
     size_t objects;
+    rt_cancel_fn cancel; /* may be NULL */
+    void *cancel_ud;
 } rt_parser;
 
 /* ---- bytes and tokens ---- */
@@ -269,6 +273,14 @@ static rt_status rt_out_of_memory(rt_error *err)
     err->column = 0;
     snprintf(err->message, sizeof err->message, "out of memory");
     return RT_ERR_NO_MEMORY;
+}
+
+static rt_status rt_cancelled(rt_error *err)
+{
+    err->line = 0;
+    err->column = 0;
+    snprintf(err->message, sizeof err->message, "cancelled");
+    return RT_ERR_CANCELLED;
 }
 
 /* A failure of rt_scene_add_* after the parser's own checks passed: only
@@ -1132,6 +1144,8 @@ static rt_status rt_lines_parse(rt_parser *p, const char *data, size_t size)
         size_t end = nl ? (size_t)(nl - data) : size;
         if (p->line < INT_MAX)
             p->line++;
+        if (p->cancel && p->line % RT_CANCEL_LINES == 0 && p->cancel(p->cancel_ud))
+            return rt_cancelled(p->err);
         p->line_start = p->cur = data + pos;
         p->end = data + end;
         if ((st = rt_line_parse(p)) != RT_OK)
@@ -1152,16 +1166,19 @@ static rt_status rt_parser_finish(rt_parser *p)
     st = rt_scene_set_options(p->scene, &p->opts);
     if (st != RT_OK)
         return rt_fail_file(p, "invalid image or render settings (%s)", rt_status_string(st));
-    st = rt_scene_commit(p->scene);
+    st = rt_scene_commit_with(p->scene, p->cancel, p->cancel_ud);
     if (st == RT_ERR_NO_MEMORY)
         return rt_out_of_memory(p->err);
+    if (st == RT_ERR_CANCELLED)
+        return rt_cancelled(p->err);
     if (st != RT_OK)
         return rt_fail_file(p, "the scene cannot be prepared for tracing (%s)", rt_status_string(st));
     return RT_OK;
 }
 
-rt_status rt_scene_parse_buffer(const char *data, size_t size, const char *name, const rt_allocator *alloc,
-                                rt_scene **out, rt_error *err)
+/* rt_scene_parse_buffer with the allocator and cancel of opts (not NULL). */
+static rt_status rt_buffer_parse(const char *data, size_t size, const char *name, const rt_load_options *opts,
+                                 rt_scene **out, rt_error *err)
 {
     rt_error scratch;
     rt_parser p;
@@ -1177,7 +1194,9 @@ rt_status rt_scene_parse_buffer(const char *data, size_t size, const char *name,
         return RT_ERR_INVALID_ARGUMENT;
     p.line_start = p.cur = p.end = NULL;
     p.line = 0;
-    p.alloc = rt_allocator_resolve(alloc);
+    p.alloc = rt_allocator_resolve(opts->alloc);
+    p.cancel = opts->cancel;
+    p.cancel_ud = opts->cancel_ud;
     p.err = err;
     for (i = 0; i < RT_ONCE_COUNT; i++)
         p.first_line[i] = 0;
@@ -1199,6 +1218,15 @@ rt_status rt_scene_parse_buffer(const char *data, size_t size, const char *name,
     return RT_OK;
 }
 
+rt_status rt_scene_parse_buffer(const char *data, size_t size, const char *name, const rt_allocator *alloc,
+                                rt_scene **out, rt_error *err)
+{
+    rt_load_options opts;
+    memset(&opts, 0, sizeof opts);
+    opts.alloc = alloc;
+    return rt_buffer_parse(data, size, name, &opts, out, err);
+}
+
 rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_error *err)
 {
     if (!text) {
@@ -1212,22 +1240,26 @@ rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_
 }
 
 /* Reads the whole stream into a buffer from the allocator, doubling it as
- * needed; *cap receives its size (for freeing), *len the bytes read. */
-static rt_status rt_file_read_all(FILE *f, const rt_allocator *a, char **data, size_t *len, size_t *cap,
-                             rt_error *err)
+ * needed up to max + 1 bytes; *cap receives its size (for freeing), *len
+ * the bytes read. Past max bytes it stops: RT_ERR_TOO_LARGE. */
+static rt_status rt_file_read_all(FILE *f, const rt_load_options *opts, const rt_allocator *a, char **data,
+                                  size_t *len, size_t *cap, rt_error *err)
 {
+    size_t max = opts->max_bytes ? opts->max_bytes : RT_SCENE_MAX_BYTES;
     *data = NULL;
     *len = *cap = 0;
     for (;;) {
         size_t n;
         if (*len == *cap) {
-            size_t new_cap = *cap ? *cap * 2 : RT_READ_CHUNK;
+            size_t new_cap = *cap ? (*cap <= max / 2 ? *cap * 2 : max + 1) : RT_READ_CHUNK;
             char *p = new_cap > *cap ? a->fn(a->ud, *data, *cap, new_cap) : NULL;
             if (!p)
                 return rt_out_of_memory(err);
             *data = p;
             *cap = new_cap;
         }
+        if (opts->cancel && opts->cancel(opts->cancel_ud))
+            return rt_cancelled(err);
         errno = 0;
         n = fread(*data + *len, 1, *cap - *len, f);
         *len += n;
@@ -1236,19 +1268,30 @@ static rt_status rt_file_read_all(FILE *f, const rt_allocator *a, char **data, s
                      errno ? strerror(errno) : "read error");
             return RT_ERR_IO;
         }
+        if (*len > max) {
+            snprintf(err->message, sizeof err->message,
+                     "larger than the limit of %lu bytes for a scene file", (unsigned long)max);
+            return RT_ERR_TOO_LARGE;
+        }
         if (feof(f))
             return RT_OK;
     }
 }
 
-rt_status rt_scene_load_with(const char *path, const rt_allocator *alloc, rt_scene **out, rt_error *err)
+rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_scene **out, rt_error *err)
 {
-    rt_allocator a = rt_allocator_resolve(alloc);
+    rt_load_options defaults;
+    rt_allocator a;
     rt_error scratch;
     char *data;
     size_t len, cap;
     rt_status st;
     FILE *f;
+    if (!opts) {
+        memset(&defaults, 0, sizeof defaults);
+        opts = &defaults;
+    }
+    a = rt_allocator_resolve(opts->alloc);
     if (!err)
         err = &scratch;
     rt_error_init(err, path);
@@ -1263,10 +1306,13 @@ rt_status rt_scene_load_with(const char *path, const rt_allocator *alloc, rt_sce
         snprintf(err->message, sizeof err->message, "cannot open: %s", errno ? strerror(errno) : "unknown error");
         return RT_ERR_IO;
     }
-    st = rt_file_read_all(f, &a, &data, &len, &cap, err);
+    st = rt_file_read_all(f, opts, &a, &data, &len, &cap, err);
     fclose(f); /* read-only: nothing to lose if closing fails */
-    if (st == RT_OK)
-        st = rt_scene_parse_buffer(data, len, path, &a, out, err);
+    if (st == RT_OK) {
+        rt_load_options with_alloc = *opts;
+        with_alloc.alloc = &a;
+        st = rt_buffer_parse(data, len, path, &with_alloc, out, err);
+    }
     rt_mem_free(&a, data, cap);
     return st;
 }

@@ -4,11 +4,41 @@
 #include "alloc_internal.h"
 #include "scene_internal.h"
 
+/* The cancel callback and how many rays remain until it is asked again. */
+typedef struct rt_poll {
+    rt_cancel_fn fn;
+    void *ud;
+    unsigned countdown;
+    bool cancelled;
+} rt_poll;
+
 typedef struct rt_tracer {
     const rt_scene *scene;
     const rt_render_options *opts;
     rt_render_stats *stats;
+    rt_poll *poll; /* NULL without a cancel callback */
 } rt_tracer;
+
+static void rt_poll_init(rt_poll *p, const rt_render_options *o)
+{
+    p->fn = o->cancel;
+    p->ud = o->cancel_ud;
+    p->countdown = RT_CANCEL_POLL_RAYS;
+    p->cancelled = false;
+}
+
+/* Counts one ray; true once the callback has asked to stop. Every ray after
+ * that returns at once, so even a tree of 2^64 branches unwinds quickly. */
+static bool rt_poll_stop(rt_poll *p)
+{
+    if (!p)
+        return false;
+    if (!p->cancelled && --p->countdown == 0) {
+        p->countdown = RT_CANCEL_POLL_RAYS;
+        p->cancelled = p->fn(p->ud) != 0;
+    }
+    return p->cancelled;
+}
 
 void rt_render_options_default(rt_render_options *o)
 {
@@ -27,6 +57,8 @@ void rt_render_options_default(rt_render_options *o)
     o->camera = NULL;
     o->progress = NULL;
     o->progress_ud = NULL;
+    o->cancel = NULL;
+    o->cancel_ud = NULL;
 }
 
 rt_status rt_render_options_check(const rt_render_options *o)
@@ -105,6 +137,8 @@ static rt_vec3 rt_shade_rough(const rt_tracer *tr, const rt_material *m, const r
         }
         if (stats)
             stats->shadow_rays++;
+        if (rt_poll_stop(tr->poll))
+            return c;
         if (rt_scene_occluded_counted(s, rt_ray_spawn(hit, l), 0, dist, stats))
             continue;
         spec = rt_vec3_splat(0);
@@ -187,7 +221,7 @@ static rt_vec3 rt_trace_ray(const rt_tracer *tr, rt_ray r, int depth, rt_real we
     const rt_material *m;
     rt_hit hit;
     rt_vec3 n;
-    if (depth > tr->opts->max_depth)
+    if (depth > tr->opts->max_depth || rt_poll_stop(tr->poll))
         return s->ambient;
     if (tr->stats && depth > tr->stats->deepest)
         tr->stats->deepest = depth;
@@ -206,25 +240,49 @@ static rt_vec3 rt_trace_ray(const rt_tracer *tr, rt_ray r, int depth, rt_real we
     return s->background;
 }
 
-rt_vec3 rt_trace_with(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,
-                      rt_render_stats *stats)
+rt_status rt_trace_with(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,
+                        rt_render_stats *stats, rt_vec3 *out)
 {
     rt_tracer tr;
+    rt_poll poll;
     rt_real len = rt_vec3_length(r.direction);
+    if (!out)
+        return RT_ERR_INVALID_ARGUMENT;
+    *out = rt_vec3_splat(0);
+    if (!scene)
+        return RT_ERR_INVALID_ARGUMENT;
     tr.scene = scene;
     tr.opts = opts ? opts : &scene->options;
     tr.stats = stats;
-    if (!rt_vec3_is_finite(r.origin) || !rt_real_is_finite(len) || !(len > 0))
-        return scene->background;
+    tr.poll = NULL;
+    if (rt_render_options_check(tr.opts) != RT_OK || depth < 0 || depth > RT_MAX_DEPTH_LIMIT)
+        return RT_ERR_INVALID_ARGUMENT;
+    if (!scene->committed)
+        return RT_ERR_NOT_COMMITTED;
+    if (tr.opts->cancel) {
+        rt_poll_init(&poll, tr.opts);
+        tr.poll = &poll;
+    }
+    if (!rt_vec3_is_finite(r.origin) || !rt_real_is_finite(len) || !(len > 0)) {
+        *out = scene->background;
+        return RT_OK;
+    }
     r.direction = rt_vec3_scale(r.direction, 1 / len);
     if (stats && depth == 0)
         stats->primary_rays++;
-    return rt_trace_ray(&tr, r, depth, 1);
+    *out = rt_trace_ray(&tr, r, depth, 1);
+    if (tr.poll && poll.cancelled) {
+        *out = rt_vec3_splat(0);
+        return RT_ERR_CANCELLED;
+    }
+    return RT_OK;
 }
 
 rt_vec3 rt_trace(const rt_scene *scene, rt_ray r, int depth)
 {
-    return rt_trace_with(scene, NULL, r, depth, NULL);
+    rt_vec3 c;
+    (void)rt_trace_with(scene, NULL, r, depth, NULL, &c);
+    return c;
 }
 
 /* A stateless integer hash (xorshift-multiply rounds), for sample jitter. */
@@ -278,6 +336,12 @@ typedef struct rt_renderer {
     int width, height;
 } rt_renderer;
 
+/* True once the cancel callback has asked to stop. */
+static bool rt_renderer_cancelled(const rt_renderer *rr)
+{
+    return rr->tr.poll && rr->tr.poll->cancelled;
+}
+
 /* Radiance of the primary ray through image position (px, py). */
 static rt_vec3 rt_render_sample(const rt_renderer *rr, rt_real px, rt_real py)
 {
@@ -293,7 +357,8 @@ static void rt_pixel_store(float *px, rt_vec3 c)
     px[2] = rt_to_float(c.z);
 }
 
-static void rt_render_row_stratified(const rt_renderer *rr, rt_image *out, int y)
+/* Renders row y; false if cancelled on the way. */
+static bool rt_render_row_stratified(const rt_renderer *rr, rt_image *out, int y)
 {
     const rt_render_options *o = rr->tr.opts;
     int x, k;
@@ -305,8 +370,11 @@ static void rt_render_row_stratified(const rt_renderer *rr, rt_image *out, int y
             rt_sample_offset(k, o->spp, pixel, o->seed, &ox, &oy);
             sum = rt_vec3_add(sum, rt_render_sample(rr, (rt_real)x + ox, (rt_real)y + oy));
         }
+        if (rt_renderer_cancelled(rr))
+            return false;
         rt_pixel_store(rt_image_at(out, x, y), rt_vec3_scale(sum, 1 / (rt_real)o->spp));
     }
+    return true;
 }
 
 /* True if two corner colours differ by more than the threshold in a channel. */
@@ -372,14 +440,14 @@ static rt_status rt_render_adaptive(const rt_renderer *rr, const rt_scene *scene
     rt_corner_row(rr, above, 0);
     for (y = 0; y < rr->height; y++) {
         rt_corner_row(rr, below, y + 1);
-        for (x = 0; x < rr->width; x++) {
+        for (x = 0; x < rr->width && !rt_renderer_cancelled(rr); x++) {
             rt_vec3 c[4];
             c[0] = above[x], c[1] = above[x + 1], c[2] = below[x], c[3] = below[x + 1];
             rt_pixel_store(rt_image_at(out, x, y),
                            rt_adaptive_square(rr, (rt_real)x, (rt_real)y, 1, c, o->aa_depth));
         }
         swap = above, above = below, below = swap;
-        if (o->progress && o->progress(o->progress_ud, y + 1, rr->height)) {
+        if (rt_renderer_cancelled(rr) || (o->progress && o->progress(o->progress_ud, y + 1, rr->height))) {
             rt_mem_free(&scene->alloc, rows, 2 * row_bytes);
             return RT_ERR_CANCELLED;
         }
@@ -393,8 +461,8 @@ static rt_status rt_render_stratified(const rt_renderer *rr, rt_image *out)
     const rt_render_options *o = rr->tr.opts;
     int y;
     for (y = 0; y < rr->height; y++) {
-        rt_render_row_stratified(rr, out, y);
-        if (o->progress && o->progress(o->progress_ud, y + 1, rr->height))
+        if (!rt_render_row_stratified(rr, out, y) ||
+            (o->progress && o->progress(o->progress_ud, y + 1, rr->height)))
             return RT_ERR_CANCELLED;
     }
     return RT_OK;
@@ -404,6 +472,7 @@ rt_status rt_render(const rt_scene *scene, const rt_render_options *opts, rt_ima
                     rt_render_stats *stats)
 {
     rt_renderer rr;
+    rt_poll poll;
     rt_status st;
     memset(out, 0, sizeof *out);
     if (!opts)
@@ -419,6 +488,11 @@ rt_status rt_render(const rt_scene *scene, const rt_render_options *opts, rt_ima
     rr.tr.scene = scene;
     rr.tr.opts = opts;
     rr.tr.stats = stats;
+    rr.tr.poll = NULL;
+    if (opts->cancel) {
+        rt_poll_init(&poll, opts);
+        rr.tr.poll = &poll;
+    }
     rr.cam = opts->camera ? opts->camera : &scene->camera;
     rr.width = opts->width;
     rr.height = opts->height;

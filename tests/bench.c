@@ -1248,15 +1248,18 @@ static void section_growth(const bench *b)
         double build;
         mem_counter mc;
         rt_allocator a = mem_counter_allocator(&mc);
+        rt_load_options lo;
         rt_error err;
         rt_status st;
+        memset(&lo, 0, sizeof lo);
+        lo.alloc = &a;
         if (b->quick && SPHERES_N[i] > 10000)
             continue;
         if (!spheres_path(b, SPHERES_N[i], path, sizeof path)) {
             say(b, "(spheres_%lu.scene not found: skipped)\n\n", (unsigned long)SPHERES_N[i]);
             continue;
         }
-        if ((st = rt_scene_load_with(path, &a, &s, &err)) != RT_OK) {
+        if ((st = rt_scene_load_with(path, &lo, &s, &err)) != RT_OK) {
             char msg[600];
             rt_error_format(&err, msg, sizeof msg);
             fprintf(stderr, "bench: %s (%s)\n", msg, rt_status_string(st));

@@ -1400,7 +1400,11 @@ typedef struct radiance_stats {
 static void radiance_trace(radiance_stats *st, const rt_scene *scene, const rt_render_options *opts, rt_ray r,
                            int depth)
 {
-    rt_vec3 c = opts ? rt_trace_with(scene, opts, r, depth, NULL) : rt_trace(scene, r, depth);
+    rt_vec3 c;
+    if (!opts)
+        c = rt_trace(scene, r, depth);
+    else if (rt_trace_with(scene, opts, r, depth, NULL, &c) != RT_OK)
+        c.x = RT_INFINITY; /* a refused call counts as a failure */
     st->rays++;
     if (!rt_vec3_is_finite(c)) {
         st->nonfinite++;

@@ -50,6 +50,7 @@ static void *counting_alloc(void *ud, void *ptr, size_t old_size, size_t new_siz
 static rt_status seed_job(counting *c, const char *out_path)
 {
     rt_allocator a;
+    rt_load_options lo;
     rt_scene *s = NULL;
     rt_error err;
     rt_render_options o;
@@ -57,7 +58,9 @@ static rt_status seed_job(counting *c, const char *out_path)
     rt_status st;
     a.fn = counting_alloc;
     a.ud = c;
-    st = rt_scene_load_with("examples/scenes/seed.scene", &a, &s, &err);
+    memset(&lo, 0, sizeof lo);
+    lo.alloc = &a;
+    st = rt_scene_load_with("examples/scenes/seed.scene", &lo, &s, &err);
     if (st != RT_OK) {
         CHECK(s == NULL);
         return st;

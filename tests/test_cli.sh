@@ -114,9 +114,12 @@ fresh pattern
 run -W 8 -H 6 --frames 2 -o "$d/p%%%d.ppm"
 if [ $rc -eq 0 ] && only_files "$d" 'p%0.ppm' 'p%1.ppm'; then pass "%% in the output pattern is a percent sign"
 else fail "%% in the output pattern is a percent sign" "$(ls -A "$d" | tr '\n' ' ')"; fi
-run -W 8 -H 6 -o "$d/q%04d.ppm"
-if [ $rc -eq 0 ] && [ -f "$d/q0000.ppm" ]; then pass "one frame with %04d is numbered 0000"
-else fail "one frame with %04d is numbered 0000"; fi
+run -W 8 -H 6 --frames 1 -o "$d/q%04d.ppm"
+if [ $rc -eq 0 ] && only_files "$d" 'p%0.ppm' 'p%1.ppm' 'q%04d.ppm'; then pass "one frame's path is literal: -o q%04d.ppm writes q%04d.ppm"
+else fail "one frame's path is literal: -o q%04d.ppm writes q%04d.ppm" "$(ls -A "$d" | tr '\n' ' ')"; fi
+run -W 8 -H 6 -o "$d/100%.ppm"
+if [ $rc -eq 0 ] && [ -f "$d/100%.ppm" ]; then pass "one frame's path is literal: -o 100%.ppm writes 100%.ppm"
+else fail "one frame's path is literal: -o 100%.ppm writes 100%.ppm" "status $rc"; fi
 
 # --- formats and encodings --------------------------------------------------
 
@@ -286,10 +289,10 @@ usage -x
 usage --stats=yes
 usage --frames 2
 usage -o "$T/args/a%d%d.ppm" --frames 2
-usage -o "$T/args/a%s.ppm"
-usage -o "$T/args/a%.2d.ppm"
-usage -o "$T/args/a%-3d.ppm"
-usage -o "$T/args/a%"
+usage -o "$T/args/a%s.ppm" --frames 2
+usage -o "$T/args/a%.2d.ppm" --frames 2
+usage -o "$T/args/a%-3d.ppm" --frames 2
+usage -o "$T/args/a%" --frames 2
 usage -o ''
 usage -o "$T/args/"
 usage -o "$T/args/no/such/dir/x.ppm"
@@ -359,6 +362,183 @@ interrupt() {
 }
 interrupt INT 130
 interrupt TERM 143
+
+# --- the output path: nothing of the user's is lost ---------------------------
+
+# size_p6 W H: the byte size of a W x H binary PPM with maxval 255
+size_p6() { hdr="P6
+$1 $2
+255
+"; echo $((${#hdr} + $1 * $2 * 3)); }
+
+fresh outpath
+# a character device is written, never replaced (a private one: never /dev/null)
+if mknod "$d/nul" c 1 3 2>/dev/null; then
+    run -W 8 -H 6 --stats -o "$d/nul"
+    if [ $rc -eq 0 ] && [ -c "$d/nul" ] && only_files "$d" nul; then
+        pass "-o a character device writes to it and leaves it a device"
+    else fail "-o a character device writes to it and leaves it a device" "status $rc, $(ls -l "$d/nul")"; fi
+    rm -f "$d/nul"
+else skip "-o a character device writes to it and leaves it a device" "mknod not permitted"; fi
+
+# a FIFO is written, never replaced: its reader gets the whole image
+if mkfifo "$d/f.ppm" 2>/dev/null; then
+    cat "$d/f.ppm" >"$T/fifo.got" &
+    reader=$!
+    run -W 8 -H 6 -o "$d/f.ppm"
+    wait $reader
+    if [ $rc -eq 0 ] && [ -p "$d/f.ppm" ] && is_p6 "$T/fifo.got" 8 6 && only_files "$d" f.ppm; then
+        pass "-o a FIFO writes the image to its reader and leaves the FIFO"
+    else fail "-o a FIFO writes the image to its reader and leaves the FIFO" "status $rc"; fi
+    rm -f "$d/f.ppm"
+else skip "-o a FIFO writes the image to its reader and leaves the FIFO" "mkfifo failed"; fi
+
+# -o - writes to standard output; several frames one after another
+$RUN "$CLI" -W 8 -H 6 -o - >"$T/stdout.ppm" 2>"$T/err"
+rc=$?
+if [ $rc -eq 0 ] && is_p6 "$T/stdout.ppm" 8 6; then pass "-o - writes the image to standard output"
+else fail "-o - writes the image to standard output" "status $rc"; fi
+$RUN "$CLI" -W 8 -H 6 --frames 3 -o - >"$T/stdout3.ppm" 2>"$T/err"
+rc=$?
+one=$(size_p6 8 6)
+if [ $rc -eq 0 ] && [ "$(wc -c <"$T/stdout3.ppm" | tr -d ' ')" -eq $((3 * one)) ] &&
+    [ "$(dd if="$T/stdout3.ppm" bs="$one" skip=2 count=1 2>/dev/null | head -c 3 | od -An -c | tr -d ' ')" = 'P6\n' ]; then
+    pass "--frames 3 -o - writes three PPMs one after another to standard output"
+else fail "--frames 3 -o - writes three PPMs one after another to standard output" "status $rc"; fi
+
+# a symlink is followed: the file it names is replaced, the link stays a link
+fresh symlink
+mkdir "$d/real"
+printf 'old\n' >"$d/real/img.ppm"
+ln -s real/img.ppm "$d/link.ppm"
+run -W 8 -H 6 -o "$d/link.ppm"
+if [ $rc -eq 0 ] && [ -L "$d/link.ppm" ] && [ "$(readlink "$d/link.ppm")" = real/img.ppm ] &&
+    is_p6 "$d/real/img.ppm" 8 6 && only_files "$d/real" img.ppm; then
+    pass "-o a symlink replaces the file it names and keeps the link"
+else fail "-o a symlink replaces the file it names and keeps the link" "status $rc, $(ls -lA "$d" "$d/real" | tr '\n' ' ')"; fi
+ln -s real/new.ppm "$d/dangling.ppm"
+run -W 8 -H 6 -o "$d/dangling.ppm"
+if [ $rc -eq 0 ] && [ -L "$d/dangling.ppm" ] && is_p6 "$d/real/new.ppm" 8 6; then
+    pass "-o a dangling symlink creates the file it names and keeps the link"
+else fail "-o a dangling symlink creates the file it names and keeps the link" "status $rc"; fi
+
+# permission bits are kept; a write-protected file is refused before rendering
+fresh perms
+printf 'old\n' >"$d/private.ppm" && chmod 600 "$d/private.ppm"
+printf 'old\n' >"$d/shared.ppm" && chmod 640 "$d/shared.ppm"
+run -W 8 -H 6 -o "$d/private.ppm" && run -W 8 -H 6 -o "$d/shared.ppm"
+if [ $rc -eq 0 ] && [ "$(stat -c %a "$d/private.ppm")" = 600 ] && [ "$(stat -c %a "$d/shared.ppm")" = 640 ] &&
+    is_p6 "$d/private.ppm" 8 6; then
+    pass "an existing output keeps its permission bits (0600 and 0640)"
+else fail "an existing output keeps its permission bits (0600 and 0640)" "$(stat -c %a "$d/private.ppm" "$d/shared.ppm" | tr '\n' ' ')"; fi
+printf 'keep\n' >"$d/ro.ppm" && chmod 444 "$d/ro.ppm"
+run -W 4000 -H 4000 -o "$d/ro.ppm"
+if [ $rc -eq 2 ] && [ "$(cat "$d/ro.ppm")" = keep ] && [ "$(stat -c %a "$d/ro.ppm")" = 444 ] &&
+    grep -q 'write-protected' "$T/err" && only_files "$d" private.ppm shared.ppm ro.ppm; then
+    pass "a 0444 output is refused (exit 2) before rendering, and left as it was"
+else fail "a 0444 output is refused (exit 2) before rendering, and left as it was" "status $rc, $(cat "$T/err")"; fi
+
+# a name too long for its directory is refused before rendering
+long=$(printf '%0256d' 0)
+run -W 4000 -H 4000 -o "$d/$long.ppm"
+if [ $rc -eq 2 ] && grep -q 'too long' "$T/err"; then pass "a 256-byte file name is refused (exit 2) before rendering"
+else fail "a 256-byte file name is refused (exit 2) before rendering" "status $rc, $(cat "$T/err")"; fi
+
+# another user's file in a sticky directory cannot be replaced: refused first
+if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1; then
+    fresh sticky
+    chmod 1777 "$d"
+    printf 'root\n' >"$d/theirs.ppm" && chmod 666 "$d/theirs.ppm"
+    setpriv --reuid=65534 --regid=65534 --clear-groups $RUN "$CLI_ABS" -W 4000 -H 4000 -o "$d/theirs.ppm" \
+        >"$T/out" 2>"$T/err"
+    rc=$?
+    if [ $rc -eq 2 ] && grep -q 'sticky' "$T/err" && [ "$(cat "$d/theirs.ppm")" = root ] && only_files "$d" theirs.ppm; then
+        pass "another user's file in a sticky directory is refused (exit 2) before rendering"
+    else fail "another user's file in a sticky directory is refused (exit 2) before rendering" "status $rc, $(cat "$T/err")"; fi
+else skip "another user's file in a sticky directory is refused before rendering" "needs root and setpriv"; fi
+
+# two writers of one path always leave one complete image (30 pairs)
+fresh race
+bad=0
+i=0
+while [ $i -lt 30 ]; do
+    $RUN "$CLI" -W 24 -H 16 -o "$d/same.ppm" 2>/dev/null &
+    a=$!
+    $RUN "$CLI" -W 24 -H 16 --spp 4 -o "$d/same.ppm" 2>/dev/null &
+    b=$!
+    wait $a; ra=$?
+    wait $b; rb=$?
+    if [ $ra -ne 0 ] || [ $rb -ne 0 ] || ! is_p6 "$d/same.ppm" 24 16 || ! only_files "$d" same.ppm; then bad=$((bad + 1)); fi
+    rm -f "$d/same.ppm"
+    i=$((i + 1))
+done
+if [ $bad -eq 0 ]; then pass "30 pairs of concurrent writers of one path each leave one complete image"
+else fail "30 pairs of concurrent writers of one path each leave one complete image" "$bad of 30 pairs failed"; fi
+
+# --- stopping: every run ends promptly on a signal -------------------------
+
+# now_ms: milliseconds since the epoch (GNU date)
+now_ms() { echo $(($(date +%s%N) / 1000000)); }
+
+# stops SIG STATUS MS NAME ARGS...: a run of ARGS (writing into $d), sent SIG
+# after 0.5 s, dies of it (shell status STATUS) within MS milliseconds of the
+# signal, and leaves in $d only complete 64x48 frames (none for a single
+# frame) and no temporary file; a watchdog kills it after 30 s
+stops() {
+    sig=$1 want=$2 limit=$3 name=$4
+    shift 4
+    rm -rf "$d" && mkdir -p "$d"
+    $RUN "$CLI" "$@" >/dev/null 2>"$T/stop.err" &
+    pid=$!
+    sleep 0.5
+    t0=$(now_ms)
+    kill -"$sig" $pid
+    (i=0
+     while [ $i -lt 30 ] && kill -0 $pid 2>/dev/null; do sleep 1; i=$((i + 1)); done
+     if kill -0 $pid 2>/dev/null; then kill -KILL $pid; fi) >/dev/null 2>&1 &
+    { wait $pid; } 2>/dev/null
+    rc=$?
+    ms=$(($(now_ms) - t0))
+    partial=0
+    for f in "$d"/*; do
+        [ -e "$f" ] || continue
+        is_p6 "$f" 64 48 || partial=$((partial + 1))
+    done
+    if [ $rc -eq "$want" ] && [ $ms -le "$limit" ] && [ $partial -eq 0 ]; then
+        pass "SIG$sig stops $name within ${limit} ms (status $rc after $ms ms, nothing partial left)"
+    else fail "SIG$sig stops $name within ${limit} ms" "status $rc after $ms ms, $partial partial: $(ls -A "$d" | head -c 200)"; fi
+}
+
+fresh stop
+stops INT 130 1000 "a 65536 x 2 image at 65536 spp" -W 65536 -H 2 --spp 65536 -o "$d/wide.ppm"
+stops TERM 143 1000 "a billion frames" -W 64 -H 48 --frames 1000000000 -o "$d/f%d.ppm"
+nested=$T/nested.scene
+{
+    echo "camera eye 0 0 100 lookat 0 0 0 up 0 1 0 fov 1"
+    echo "light directional direction 0 0 1 radiance 1 1 1"
+    echo "material glass refractive n 1.5"
+    i=1
+    while [ $i -le 40 ]; do echo "sphere center 0 0 0 radius $i material glass"; i=$((i + 1)); done
+} >"$nested"
+stops TERM 143 1000 "40 nested glass spheres at --cutoff 0 --depth 64 (2^64 branches a pixel)" \
+    "$nested" -W 1 -H 1 --cutoff 0 --depth 64 -o "$d/nested.ppm"
+big=$T/big.scene
+awk 'BEGIN { print "camera eye 0 0 -5 lookat 0 0 0 up 0 1 0 fov 60";
+             print "material m rough kd 0.5 0.5 0.5 ks 0 0 0 shininess 1";
+             for (i = 0; i < 400000; i++) printf "sphere center %d %d %d radius 0.4 material m\n", i % 100, int(i / 100) % 100, int(i / 10000) }' >"$big"
+stops TERM 143 1000 "reading and committing 400000 spheres" "$big" -W 8 -H 6 -o "$d/big.ppm"
+rm -f "$big"
+
+# nohup: an ignored SIGHUP stays ignored and the render completes
+fresh nohup
+(trap '' HUP; exec $RUN "$CLI_ABS" -W 400 -H 300 --spp 4 -o "$d/n.ppm" >/dev/null 2>&1) &
+pid=$!
+sleep 0.3
+kill -HUP $pid 2>/dev/null
+{ wait $pid; } 2>/dev/null
+rc=$?
+if [ $rc -eq 0 ] && is_p6 "$d/n.ppm" 400 300; then pass "an ignored SIGHUP (nohup) stays ignored: the render completes"
+else fail "an ignored SIGHUP (nohup) stays ignored: the render completes" "status $rc"; fi
 
 # --- example scenes -------------------------------------------------------------
 

@@ -1176,15 +1176,17 @@ static void test_every_allocation_failure_while_loading_a_file_is_clean(void)
 {
     counting c;
     rt_allocator a;
+    rt_load_options lo = { NULL, 0, NULL, NULL };
     long k;
     bool all = true;
     rt_status st = RT_ERR_NO_MEMORY;
+    lo.alloc = &a;
     for (k = 1; k < 10000 && st != RT_OK; k++) {
         rt_scene *s = (rt_scene *)&s;
         rt_error e;
         a = counting_allocator(&c);
         c.fail_at = k;
-        st = rt_scene_load_with(seed_path, &a, &s, &e);
+        st = rt_scene_load_with(seed_path, &lo, &s, &e);
         if (st == RT_OK)
             rt_scene_destroy(s);
         else if (st != RT_ERR_NO_MEMORY || s != NULL)
@@ -1233,12 +1235,14 @@ static void test_a_parse_error_frees_everything(void)
 {
     counting c;
     rt_allocator a = counting_allocator(&c);
+    rt_load_options lo = { NULL, 0, NULL, NULL };
     rt_scene *s = (rt_scene *)&s;
     rt_error e;
+    lo.alloc = &a;
     CHECK(rt_scene_parse_buffer(MINIMAL MINIMAL, strlen(MINIMAL MINIMAL), "t", &a, &s, &e) == RT_ERR_PARSE);
     CHECK(s == NULL);
     CHECK(c.allocations > 0 && c.bytes == 0 && c.blocks == 0);
-    CHECK(rt_scene_load_with("tests/scenes/bad/zero_axis.scene", &a, &s, &e) == RT_ERR_PARSE);
+    CHECK(rt_scene_load_with("tests/scenes/bad/zero_axis.scene", &lo, &s, &e) == RT_ERR_PARSE);
     CHECK(c.bytes == 0 && c.blocks == 0);
 }
 

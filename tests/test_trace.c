@@ -494,7 +494,8 @@ static void test_total_internal_reflection_traps_the_ray_until_max_depth(void)
     CHECK(rt_scene_commit(s) == RT_OK);
     rt_render_options_default(&o);
     memset(&st, 0, sizeof st);
-    c = rt_trace_with(s, &o, ray(v3(0, 0, 0), v3(rt_rsin(RT_PI / 3), 0, rt_rcos(RT_PI / 3))), 0, &st);
+    CHECK(rt_trace_with(s, &o, ray(v3(0, 0, 0), v3(rt_rsin(RT_PI / 3), 0, rt_rcos(RT_PI / 3))), 0, &st, &c) ==
+          RT_OK);
     CHECK(c.x == la.x && c.y == la.y && c.z == la.z);
     CHECK(st.refracted_rays == 0);     /* never, under total internal reflection */
     CHECK(st.reflected_rays >= 5);     /* at depths 1 .. 5 (and the one at 6 returns La) */
@@ -595,7 +596,7 @@ static void test_branches_below_the_cutoff_count_as_ambient(void)
     rt_render_options_default(&o);
     o.cutoff = 0.5;
     memset(&st, 0, sizeof st);
-    c = rt_trace_with(s, &o, ray(v3(0, 0, 1), v3(0, 0, -1)), 0, &st);
+    CHECK(rt_trace_with(s, &o, ray(v3(0, 0, 1), v3(0, 0, -1)), 0, &st, &c) == RT_OK);
     CHECK_RGB_REL(c, 0.04 * la.x, 0.04 * la.y, 0.04 * la.z, 16 * EPS);
     CHECK(st.cutoff_branches == 1 && st.reflected_rays == 0);
     rt_scene_destroy(s);

@@ -6,8 +6,10 @@
  * linear floats bit for bit. The readers take P6 and P3 with any maxval up to
  * 65535 (values become code / maxval) and PFM of either byte order.
  *
- * Path writers write a temporary file beside the target ("<path>.tmp") and
- * rename it into place, so a failed write never leaves a partial image. */
+ * Path writers go through rt_output (output.h): a uniquely named temporary
+ * beside the target, renamed into place once complete, so a failed write
+ * never leaves a partial image and never harms an existing file; a FIFO or
+ * character device is written directly. */
 #ifndef RAYTRACE_IMAGE_H
 #define RAYTRACE_IMAGE_H
 
@@ -53,6 +55,10 @@ unsigned char rt_encode_8bit(float v, rt_encoding enc);
 /* The linear value of 8-bit code c (the inverse of rt_encode_8bit at codes). */
 float rt_decode_8bit(unsigned char c, rt_encoding enc);
 
+/* Writes img to path (see output.h for the rules). RT_ERR_INVALID_ARGUMENT
+ * for an image without pixels or a NULL or empty path; RT_ERR_IO when the
+ * path is refused or a write fails (nothing is left behind, and an existing
+ * file is as it was); RT_ERR_TOO_LARGE for a path beyond RT_OUTPUT_PATH_MAX. */
 rt_status rt_image_write_ppm(const rt_image *img, const char *path, rt_encoding enc);
 rt_status rt_image_write_pfm(const rt_image *img, const char *path);
 

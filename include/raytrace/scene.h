@@ -67,7 +67,7 @@ rt_status rt_scene_set_background(rt_scene *scene, rt_vec3 bg);
 void rt_scene_set_camera(rt_scene *scene, const rt_camera *cam);
 
 /* Replaces the scene's render options (rt_render_options_check must pass;
- * the camera and progress pointers are not kept). */
+ * the camera, progress and cancel pointers are not kept). */
 rt_status rt_scene_set_options(rt_scene *scene, const struct rt_render_options *opts);
 
 rt_vec3 rt_scene_ambient(const rt_scene *scene);
@@ -88,6 +88,11 @@ void rt_scene_set_accel(rt_scene *scene, rt_accel accel);
 /* Prepares the scene for tracing: builds the per-kind structures. RT_ERR_NO_MEMORY leaves it uncommitted
  * and otherwise intact. */
 rt_status rt_scene_commit(rt_scene *scene);
+
+/* The same, asking cancel(ud) (may be NULL) at every node of the hierarchies
+ * it builds, so a commit of 10^6 shapes stops within milliseconds:
+ * RT_ERR_CANCELLED, and the scene is left uncommitted and otherwise intact. */
+rt_status rt_scene_commit_with(rt_scene *scene, rt_cancel_fn cancel, void *ud);
 
 /* True if the scene is committed and unchanged since. */
 bool rt_scene_is_committed(const rt_scene *scene);

@@ -15,8 +15,14 @@ typedef enum rt_status {
     RT_ERR_IO,               /* a file could not be opened, read or written */
     RT_ERR_FORMAT,           /* an image file is malformed or unsupported */
     RT_ERR_PARSE,            /* a scene file is malformed (see rt_error) */
-    RT_ERR_CANCELLED         /* a progress callback asked to stop */
+    RT_ERR_CANCELLED         /* a cancel or progress callback asked to stop */
 } rt_status;
+
+/* Asked by long calls (rendering, reading and committing a scene) every few
+ * milliseconds of work: a non-zero return stops the call, which then returns
+ * RT_ERR_CANCELLED and leaves nothing half-made. It must not call back into
+ * the library on the object being worked on. */
+typedef int (*rt_cancel_fn)(void *ud);
 
 /* A short, static English description of st; never NULL. */
 const char *rt_status_string(rt_status st);

@@ -26,7 +26,8 @@ typedef enum rt_fresnel_mode {
     RT_FRESNEL_EXACT    /* rt_fresnel_conductor / rt_fresnel_dielectric */
 } rt_fresnel_mode;
 
-/* Called after each finished row; a non-zero return cancels the render. */
+/* Called after each finished row; a non-zero return cancels the render (for
+ * prompt stopping use the options' cancel, which is asked far more often). */
 typedef int (*rt_progress_fn)(void *ud, int rows_done, int rows_total);
 
 /* How pixels are sampled. */
@@ -67,7 +68,17 @@ typedef struct rt_render_options {
     const rt_camera *camera; /* NULL: the scene's camera */
     rt_progress_fn progress; /* may be NULL */
     void *progress_ud;
+    rt_cancel_fn cancel;     /* asked every RT_CANCEL_POLL_RAYS rays traced
+                                (shadow rays included) and so at least every
+                                few milliseconds, however deep a pixel's
+                                tree; may be NULL */
+    void *cancel_ud;
 } rt_render_options;
+
+/* How many rays rt_render traces between two calls of opts->cancel: a ray
+ * costs well under 10 microseconds even in a 10^6-shape scene, so a cancel
+ * is seen within milliseconds. */
+#define RT_CANCEL_POLL_RAYS 256
 
 /* What a render did; every field counts for one rt_render call. */
 typedef struct rt_render_stats {
@@ -93,13 +104,22 @@ void rt_render_options_default(rt_render_options *opts);
 rt_status rt_render_options_check(const rt_render_options *opts);
 
 /* Radiance along r at recursion depth `depth` (0 for a primary ray), with the
- * scene's own options. The direction need not be unit; a zero or non-finite
- * ray returns the background. */
-rt_vec3 rt_trace(const rt_scene *scene, rt_ray r, int depth);
+ * scene's own options, into *out. The direction need not be unit; a zero or
+ * non-finite ray gives the background. opts NULL means the scene's options;
+ * counts are added to *stats (may be NULL); opts->cancel is polled as in
+ * rt_render. RT_ERR_INVALID_ARGUMENT (and *out black) for a NULL scene or out,
+ * options that fail rt_render_options_check, or depth outside
+ * 0 .. RT_MAX_DEPTH_LIMIT; RT_ERR_NOT_COMMITTED for a scene changed since its
+ * commit; RT_ERR_CANCELLED (and *out black) if opts->cancel asked to stop.
+ * The recursion is at most max_depth + 1 calls deep, so the stack it needs
+ * is bounded. */
+rt_status rt_trace_with(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,
+                        rt_render_stats *stats, rt_vec3 *out);
 
-/* The same with explicit options, adding its counts to *stats (may be NULL). */
-rt_vec3 rt_trace_with(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,
-                      rt_render_stats *stats);
+/* rt_trace_with with the scene's options, returning the radiance: black for
+ * any call rt_trace_with refuses (a depth < 0 or > RT_MAX_DEPTH_LIMIT, an
+ * uncommitted scene). */
+rt_vec3 rt_trace(const rt_scene *scene, rt_ray r, int depth);
 
 /* Renders a committed scene into *out, which it creates (opts->width x
  * opts->height, through the scene's allocator; free it with rt_image_free).

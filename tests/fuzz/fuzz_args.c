@@ -67,9 +67,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     memset(err, 'x', sizeof err);
     if (rt_cli_parse_args((int)argc, argv, &opts, err, sizeof err) == 0) {
-        if (opts.mode == RT_CLI_RENDER) {
-            int conv = rt_cli_pattern_check(opts.output, perr, sizeof perr);
-            if (conv < 0 || (conv == 0 && opts.frames > 1))
+        if (opts.mode == RT_CLI_RENDER && rt_cli_output_is_pattern(&opts)) {
+            if (rt_cli_pattern_check(opts.output, perr, sizeof perr) <= 0)
                 abort(); /* the parser accepted a pattern it must refuse */
             check_pattern(opts.output, 0);
             check_pattern(opts.output, opts.frames - 1);

@@ -1,0 +1,389 @@
+/* Tests of rt_output and the path writers built on it: what is replaced,
+ * followed, written in place or refused, that nothing the writer did not
+ * create is ever removed, and that concurrent writers of one path always
+ * leave one complete file. Work happens in $BUILD/test_output (or ./). The
+ * POSIX file kinds (symlinks, FIFOs, modes, other users) need POSIX; where it
+ * is missing only the portable checks run. */
+#if defined(__unix__) || defined(__unix) || (defined(__APPLE__) && defined(__MACH__))
+#define _XOPEN_SOURCE 700
+#define HAVE_POSIX 1
+#else
+#define HAVE_POSIX 0
+#endif
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include "raytrace.h"
+#include "check.h"
+#if HAVE_POSIX
+#include <dirent.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#endif
+
+#if HAVE_POSIX
+
+static char dir[512];
+
+/* "<dir>/<name>" in one of four rotating buffers. */
+static const char *at(const char *name)
+{
+    static char buf[4][1024];
+    static int next;
+    char *p = buf[next++ % 4];
+    sprintf(p, "%s/%.500s", dir, name);
+    return p;
+}
+
+/* A w x h image whose every channel is distinct (so images of one size
+ * written by different writers are told apart by `tag`). */
+static rt_image picture(int w, int h, float tag)
+{
+    rt_image img;
+    size_t i;
+    CHECK(rt_image_create(&img, w, h, NULL) == RT_OK);
+    for (i = 0; img.pixels && i < (size_t)w * (size_t)h * 3; i++)
+        img.pixels[i] = tag + (float)i / 1024.0f;
+    return img;
+}
+
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "wb");
+    CHECK(f != NULL);
+    if (f) {
+        fputs(text, f);
+        fclose(f);
+    }
+}
+
+static bool has_text(const char *path, const char *text)
+{
+    char buf[256];
+    size_t n;
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return false;
+    n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    return strcmp(buf, text) == 0;
+}
+
+/* The file holds exactly the PFM of img. */
+static bool holds(const char *path, const rt_image *img)
+{
+    rt_image back;
+    bool same;
+    if (rt_image_read(path, &back, NULL) != RT_OK)
+        return false;
+    same = back.width == img->width && back.height == img->height &&
+           memcmp(back.pixels, img->pixels, (size_t)img->width * (size_t)img->height * 3 * sizeof(float)) == 0;
+    rt_image_free(&back);
+    return same;
+}
+
+/* Removes every entry of dir (files, links, FIFOs, empty directories). */
+static void clean_dir(void)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    if (!d)
+        return;
+    while ((e = readdir(d)) != NULL) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+            continue;
+        if (unlink(at(e->d_name)) != 0)
+            (void)rmdir(at(e->d_name));
+    }
+    closedir(d);
+}
+
+/* Number of entries in dir. */
+static int entries(void)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    int n = 0;
+    if (!d)
+        return -1;
+    while ((e = readdir(d)) != NULL)
+        n += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+    closedir(d);
+    return n;
+}
+
+static void setup(void)
+{
+    const char *b = getenv("BUILD");
+    sprintf(dir, "%.400s/test_output", b && *b ? b : ".");
+    (void)mkdir(dir, 0755);
+    clean_dir();
+}
+
+/* ---- tests ---- */
+
+static void test_a_new_file_is_written_whole_and_no_temporary_is_left(void)
+{
+    rt_image img = picture(3, 2, 0.25f);
+    clean_dir();
+    CHECK(rt_image_write_pfm(&img, at("new.pfm")) == RT_OK);
+    CHECK(holds(at("new.pfm"), &img));
+    CHECK(entries() == 1);
+    rt_image_free(&img);
+}
+
+static void test_check_creates_and_changes_nothing(void)
+{
+    rt_output o;
+    clean_dir();
+    write_text(at("old.ppm"), "old");
+    CHECK(rt_output_check(at("new.ppm"), &o) == RT_OK && !o.exists && o.kind == RT_OUTPUT_FILE);
+    CHECK(rt_output_check(at("old.ppm"), &o) == RT_OK && o.exists);
+    CHECK(entries() == 1 && has_text(at("old.ppm"), "old"));
+}
+
+static void test_the_users_own_dot_tmp_files_are_never_touched(void)
+{
+    rt_image img = picture(3, 2, 0.5f);
+    clean_dir();
+    write_text(at("x.ppm.tmp"), "mine");
+    write_text(at("victim"), "victim");
+    CHECK(symlink("victim", at("y.ppm.tmp")) == 0);
+    CHECK(rt_image_write_pfm(&img, at("x.ppm")) == RT_OK);
+    CHECK(rt_image_write_pfm(&img, at("y.ppm")) == RT_OK);
+    CHECK(has_text(at("x.ppm.tmp"), "mine"));
+    CHECK(has_text(at("victim"), "victim"));
+    CHECK(entries() == 5);
+    rt_image_free(&img);
+}
+
+static void test_a_directory_at_the_output_path_is_refused_and_kept(void)
+{
+    rt_image img = picture(3, 2, 0.5f);
+    rt_output o;
+    struct stat st;
+    clean_dir();
+    CHECK(mkdir(at("d.ppm"), 0755) == 0);
+    CHECK(rt_image_write_ppm(&img, at("d.ppm"), RT_ENCODING_SRGB) == RT_ERR_IO);
+    CHECK(rt_output_check(at("d.ppm"), &o) == RT_ERR_IO && o.sys_errno == EISDIR && o.why);
+    CHECK(stat(at("d.ppm"), &st) == 0 && S_ISDIR(st.st_mode));
+    CHECK(entries() == 1);
+    rt_image_free(&img);
+}
+
+static void test_a_symlink_is_followed_and_stays_a_link(void)
+{
+    rt_image img = picture(3, 2, 0.75f);
+    struct stat st;
+    char link[64];
+    ssize_t n;
+    clean_dir();
+    write_text(at("real.pfm"), "old");
+    CHECK(symlink("real.pfm", at("a.pfm")) == 0);
+    CHECK(symlink("a.pfm", at("b.pfm")) == 0); /* a chain of two */
+    CHECK(rt_image_write_pfm(&img, at("b.pfm")) == RT_OK);
+    CHECK(lstat(at("b.pfm"), &st) == 0 && S_ISLNK(st.st_mode));
+    CHECK(lstat(at("a.pfm"), &st) == 0 && S_ISLNK(st.st_mode));
+    n = readlink(at("b.pfm"), link, sizeof link - 1);
+    CHECK(n == 5 && memcmp(link, "a.pfm", 5) == 0);
+    CHECK(holds(at("real.pfm"), &img));
+    CHECK(entries() == 3);
+    /* a dangling link creates the file it names */
+    CHECK(symlink("made.pfm", at("c.pfm")) == 0);
+    CHECK(rt_image_write_pfm(&img, at("c.pfm")) == RT_OK);
+    CHECK(lstat(at("c.pfm"), &st) == 0 && S_ISLNK(st.st_mode) && holds(at("made.pfm"), &img));
+    rt_image_free(&img);
+}
+
+static void test_an_existing_file_keeps_its_permission_bits(void)
+{
+    static const unsigned modes[] = { 0600, 0640, 0604, 0660 };
+    rt_image img = picture(3, 2, 1.0f);
+    struct stat st;
+    size_t i;
+    clean_dir();
+    for (i = 0; i < sizeof modes / sizeof modes[0]; i++) {
+        write_text(at("m.pfm"), "old");
+        CHECK(chmod(at("m.pfm"), (mode_t)modes[i]) == 0);
+        CHECK(rt_image_write_pfm(&img, at("m.pfm")) == RT_OK);
+        CHECK(stat(at("m.pfm"), &st) == 0 && (unsigned)(st.st_mode & 07777) == modes[i]);
+        CHECK(holds(at("m.pfm"), &img));
+    }
+    rt_image_free(&img);
+}
+
+static void test_a_write_protected_file_is_refused_and_untouched(void)
+{
+    rt_image img = picture(3, 2, 1.0f);
+    rt_output o;
+    struct stat st;
+    clean_dir();
+    write_text(at("ro.pfm"), "keep");
+    CHECK(chmod(at("ro.pfm"), 0444) == 0);
+    CHECK(rt_output_check(at("ro.pfm"), &o) == RT_ERR_IO && o.why && strstr(o.why, "write-protected"));
+    CHECK(rt_image_write_pfm(&img, at("ro.pfm")) == RT_ERR_IO);
+    CHECK(has_text(at("ro.pfm"), "keep") && stat(at("ro.pfm"), &st) == 0 && (st.st_mode & 07777) == 0444);
+    CHECK(entries() == 1);
+    rt_image_free(&img);
+}
+
+static void test_a_name_too_long_for_its_directory_is_refused_before_writing(void)
+{
+    char name[300];
+    rt_output o;
+    clean_dir();
+    memset(name, 'n', 256);
+    strcpy(name + 256, ".ppm");
+    CHECK(rt_output_check(at(name), &o) == RT_ERR_IO && o.sys_errno == ENAMETOOLONG);
+    /* a name at the limit works, its temporary shortened to fit */
+    memset(name, 'n', 255);
+    name[255] = '\0';
+    CHECK(rt_output_open(&o, at(name)) == RT_OK);
+    CHECK(fputs("x", o.file) >= 0 && rt_output_commit(&o) == RT_OK);
+    CHECK(has_text(at(name), "x") && entries() == 1);
+}
+
+static void test_a_fifo_is_written_in_place_and_kept(void)
+{
+    rt_image img = picture(3, 2, 0.125f);
+    struct stat st;
+    int status = -1;
+    pid_t child;
+    clean_dir();
+    CHECK(mkfifo(at("f.pfm"), 0644) == 0);
+    child = fork();
+    if (child == 0) {
+        /* the reader: copies the FIFO into a file */
+        FILE *in = fopen(at("f.pfm"), "rb"), *out = fopen(at("got.pfm"), "wb");
+        int c;
+        while (in && out && (c = getc(in)) != EOF)
+            putc(c, out);
+        _exit(in && out && fclose(out) == 0 ? 0 : 1);
+    }
+    CHECK(child > 0);
+    CHECK(rt_image_write_pfm(&img, at("f.pfm")) == RT_OK);
+    CHECK(waitpid(child, &status, 0) == child && WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    CHECK(lstat(at("f.pfm"), &st) == 0 && S_ISFIFO(st.st_mode));
+    CHECK(holds(at("got.pfm"), &img));
+    CHECK(entries() == 2);
+    rt_image_free(&img);
+}
+
+static void test_a_full_device_fails_as_io_and_stays_a_device(void)
+{
+    rt_image img = picture(64, 64, 0.5f);
+    struct stat st;
+    rt_output o;
+    if (stat("/dev/full", &st) != 0 || !S_ISCHR(st.st_mode))
+        return; /* no /dev/full here */
+    CHECK(rt_output_check("/dev/full", &o) == RT_OK && o.kind == RT_OUTPUT_STREAM);
+    CHECK(rt_image_write_pfm(&img, "/dev/full") == RT_ERR_IO);
+    CHECK(stat("/dev/full", &st) == 0 && S_ISCHR(st.st_mode));
+    rt_image_free(&img);
+}
+
+static void test_discard_removes_the_temporary_and_keeps_the_target(void)
+{
+    rt_output o;
+    clean_dir();
+    write_text(at("t.ppm"), "old");
+    CHECK(rt_output_open(&o, at("t.ppm")) == RT_OK && o.temp[0] != '\0' && o.file);
+    CHECK(entries() == 2); /* the target and the temporary beside it */
+    CHECK(fputs("new", o.file) >= 0);
+    rt_output_discard(&o);
+    CHECK(entries() == 1 && has_text(at("t.ppm"), "old"));
+    rt_output_discard(&o); /* twice is harmless */
+    CHECK(rt_output_commit(&o) == RT_ERR_INVALID_ARGUMENT);
+}
+
+static void test_a_missing_directory_and_empty_paths_are_refused(void)
+{
+    rt_output o;
+    clean_dir();
+    CHECK(rt_output_check(at("no/such/x.ppm"), &o) == RT_ERR_IO && o.sys_errno == ENOENT);
+    CHECK(rt_output_check("", &o) == RT_ERR_INVALID_ARGUMENT);
+    CHECK(rt_output_check(NULL, &o) == RT_ERR_INVALID_ARGUMENT);
+    CHECK(rt_output_check(at("x/"), &o) == RT_ERR_IO);
+    CHECK(entries() == 0);
+}
+
+/* Another user's file in a sticky directory cannot be renamed over: checked
+ * as user nobody (needs root to become it). */
+static void test_another_users_file_in_a_sticky_directory_is_refused(void)
+{
+    int status = -1;
+    pid_t child;
+    if (geteuid() != 0)
+        return;
+    clean_dir();
+    CHECK(chmod(dir, 01777) == 0);
+    write_text(at("theirs.ppm"), "root");
+    CHECK(chmod(at("theirs.ppm"), 0666) == 0);
+    child = fork();
+    if (child == 0) {
+        rt_output o;
+        if (setgid(65534) != 0 || setuid(65534) != 0)
+            _exit(2);
+        _exit(rt_output_check(at("theirs.ppm"), &o) == RT_ERR_IO && o.sys_errno == EPERM ? 0 : 1);
+    }
+    CHECK(child > 0 && waitpid(child, &status, 0) == child && WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    CHECK(has_text(at("theirs.ppm"), "root") && entries() == 1);
+    CHECK(chmod(dir, 0755) == 0);
+}
+
+/* 30 pairs of processes write different images to one path at once: every
+ * time, both succeed and the file is exactly one of the two images. */
+static void test_two_concurrent_writers_always_leave_one_complete_file(void)
+{
+    rt_image a = picture(40, 30, 0.25f), b = picture(41, 31, 0.5f);
+    int pair, good = 0;
+    clean_dir();
+    for (pair = 0; pair < 30; pair++) {
+        pid_t kids[2];
+        int k, ok = 1;
+        for (k = 0; k < 2; k++) {
+            kids[k] = fork();
+            if (kids[k] == 0)
+                _exit(rt_image_write_pfm(k ? &b : &a, at("same.pfm")) == RT_OK ? 0 : 1);
+        }
+        for (k = 0; k < 2; k++) {
+            int status = -1;
+            ok = ok && kids[k] > 0 && waitpid(kids[k], &status, 0) == kids[k] && WIFEXITED(status) &&
+                 WEXITSTATUS(status) == 0;
+        }
+        good += ok && (holds(at("same.pfm"), &a) || holds(at("same.pfm"), &b)) && entries() == 1;
+        (void)unlink(at("same.pfm"));
+    }
+    CHECK(good == 30);
+    rt_image_free(&a);
+    rt_image_free(&b);
+}
+
+#endif /* HAVE_POSIX */
+
+int main(void)
+{
+#if HAVE_POSIX
+    setup();
+    RUN(test_a_new_file_is_written_whole_and_no_temporary_is_left);
+    RUN(test_check_creates_and_changes_nothing);
+    RUN(test_the_users_own_dot_tmp_files_are_never_touched);
+    RUN(test_a_directory_at_the_output_path_is_refused_and_kept);
+    RUN(test_a_symlink_is_followed_and_stays_a_link);
+    RUN(test_an_existing_file_keeps_its_permission_bits);
+    RUN(test_a_write_protected_file_is_refused_and_untouched);
+    RUN(test_a_name_too_long_for_its_directory_is_refused_before_writing);
+    RUN(test_a_fifo_is_written_in_place_and_kept);
+    RUN(test_a_full_device_fails_as_io_and_stays_a_device);
+    RUN(test_discard_removes_the_temporary_and_keeps_the_target);
+    RUN(test_a_missing_directory_and_empty_paths_are_refused);
+    RUN(test_another_users_file_in_a_sticky_directory_is_refused);
+    RUN(test_two_concurrent_writers_always_leave_one_complete_file);
+    clean_dir();
+#endif
+    return check_summary("test_output");
+}
