@@ -406,6 +406,14 @@ if [ $rc -eq 0 ] && [ "$(wc -c <"$T/stdout3.ppm" | tr -d ' ')" -eq $((3 * one)) 
     pass "--frames 3 -o - writes three PPMs one after another to standard output"
 else fail "--frames 3 -o - writes three PPMs one after another to standard output" "status $rc"; fi
 
+# -o /dev/stdout into a pipe writes the pipe and leaves the link alone
+if [ -L /dev/stdout ]; then
+    { $RUN "$CLI" -W 8 -H 6 -o /dev/stdout 2>"$T/err"; echo $? >"$T/devstdout.rc"; } | cat >"$T/devstdout.ppm"
+    if [ "$(cat "$T/devstdout.rc")" -eq 0 ] && is_p6 "$T/devstdout.ppm" 8 6 && [ -L /dev/stdout ]; then
+        pass "-o /dev/stdout into a pipe writes the image and leaves /dev/stdout a symlink"
+    else fail "-o /dev/stdout into a pipe writes the image and leaves /dev/stdout a symlink" "$(cat "$T/err")"; fi
+else skip "-o /dev/stdout into a pipe writes the image" "/dev/stdout is not a symlink here"; fi
+
 # a symlink is followed: the file it names is replaced, the link stays a link
 fresh symlink
 mkdir "$d/real"
@@ -525,19 +533,19 @@ stops TERM 143 1000 "40 nested glass spheres at --cutoff 0 --depth 64 (2^64 bran
 big=$T/big.scene
 awk 'BEGIN { print "camera eye 0 0 -5 lookat 0 0 0 up 0 1 0 fov 60";
              print "material m rough kd 0.5 0.5 0.5 ks 0 0 0 shininess 1";
-             for (i = 0; i < 400000; i++) printf "sphere center %d %d %d radius 0.4 material m\n", i % 100, int(i / 100) % 100, int(i / 10000) }' >"$big"
-stops TERM 143 1000 "reading and committing 400000 spheres" "$big" -W 8 -H 6 -o "$d/big.ppm"
+             for (i = 0; i < 600000; i++) printf "sphere center %d %d %d radius 0.4 material m\n", i % 100, int(i / 100) % 100, int(i / 10000) }' >"$big"
+stops TERM 143 1000 "reading and committing 600000 spheres" "$big" -W 8 -H 6 -o "$d/big.ppm"
 rm -f "$big"
 
 # nohup: an ignored SIGHUP stays ignored and the render completes
 fresh nohup
-(trap '' HUP; exec $RUN "$CLI_ABS" -W 400 -H 300 --spp 4 -o "$d/n.ppm" >/dev/null 2>&1) &
+(trap '' HUP; exec $RUN "$CLI_ABS" -W 640 -H 480 --spp 36 -o "$d/n.ppm" >/dev/null 2>&1) &
 pid=$!
 sleep 0.3
 kill -HUP $pid 2>/dev/null
 { wait $pid; } 2>/dev/null
 rc=$?
-if [ $rc -eq 0 ] && is_p6 "$d/n.ppm" 400 300; then pass "an ignored SIGHUP (nohup) stays ignored: the render completes"
+if [ $rc -eq 0 ] && is_p6 "$d/n.ppm" 640 480; then pass "an ignored SIGHUP (nohup) stays ignored: the render completes"
 else fail "an ignored SIGHUP (nohup) stays ignored: the render completes" "status $rc"; fi
 
 # --- example scenes -------------------------------------------------------------
