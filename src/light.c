@@ -21,11 +21,38 @@ rt_light rt_light_point(rt_vec3 position, rt_vec3 intensity)
     return l;
 }
 
+/* A radiance that overflowed saturates at the largest finite rt_real, so a
+ * brighter light never delivers less. */
+static rt_vec3 rt_radiance_saturate(rt_vec3 r)
+{
+    return rt_vec3_make(r.x > RT_REAL_MAX ? RT_REAL_MAX : r.x, r.y > RT_REAL_MAX ? RT_REAL_MAX : r.y,
+                        r.z > RT_REAL_MAX ? RT_REAL_MAX : r.z);
+}
+
+/* A point light so near (d^2 underflows) or so far (d^2 overflows) that
+ * 1 / d^2 is not finite: the distance comes from v scaled by its largest
+ * component, and the radiance from dividing by d twice. */
+static bool rt_light_sample_scaled(const rt_light *light, rt_vec3 v, rt_vec3 *to_light,
+                                   rt_real *distance, rt_vec3 *radiance)
+{
+    rt_real m = rt_vec3_max_abs(v), len, d;
+    rt_vec3 u, r = light->radiance;
+    if (!(m > 0) || !rt_real_is_finite(m))
+        return false;
+    u = rt_vec3_scale(v, 1 / m);
+    len = rt_vec3_length(u);
+    d = m * len;
+    *to_light = rt_vec3_scale(u, 1 / len);
+    *distance = d;
+    *radiance = rt_radiance_saturate(rt_vec3_make(r.x / d / d, r.y / d / d, r.z / d / d));
+    return true;
+}
+
 bool rt_light_sample(const rt_light *light, rt_vec3 p, rt_vec3 *to_light, rt_real *distance,
                      rt_vec3 *radiance)
 {
     rt_vec3 v;
-    rt_real d2, d;
+    rt_real d2, inv, d;
     if (light->kind == RT_LIGHT_DIRECTIONAL) {
         *to_light = light->direction;
         *distance = RT_INFINITY;
@@ -34,13 +61,14 @@ bool rt_light_sample(const rt_light *light, rt_vec3 p, rt_vec3 *to_light, rt_rea
     }
     v = rt_vec3_sub(light->position, p);
     d2 = rt_vec3_length2(v);
+    inv = 1 / d2;
+    if (!rt_real_is_finite(d2) || !rt_real_is_finite(inv))
+        return rt_light_sample_scaled(light, v, to_light, distance, radiance);
     d = rt_rsqrt(d2);
-    if (!(d > 0) || !rt_real_is_finite(d2))
-        return false;
     *to_light = rt_vec3_scale(v, 1 / d);
     *distance = d;
-    *radiance = rt_vec3_scale(light->radiance, 1 / d2);
-    return rt_vec3_is_finite(*radiance);
+    *radiance = rt_radiance_saturate(rt_vec3_scale(light->radiance, inv));
+    return true;
 }
 
 rt_status rt_light_check(const rt_light *light)

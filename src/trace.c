@@ -72,6 +72,18 @@ static bool rt_vec3_is_zero(rt_vec3 v)
     return v.x == 0 && v.y == 0 && v.z == 0;
 }
 
+/* Radiance is a sum of non-negative terms, so overflow only ever gives +inf:
+ * clamping it keeps every result finite and brighter never darker (a NaN
+ * would need inf * 0, which clamping the factors first rules out). The
+ * clamp changes nothing below RT_REAL_MAX. */
+static rt_vec3 rt_saturate(rt_vec3 v)
+{
+    v.x = v.x > RT_REAL_MAX ? RT_REAL_MAX : v.x;
+    v.y = v.y > RT_REAL_MAX ? RT_REAL_MAX : v.y;
+    v.z = v.z > RT_REAL_MAX ? RT_REAL_MAX : v.z;
+    return v;
+}
+
 /* ka La + the lights that see the point: the seed's rough material. Work
  * that cannot change the result is skipped and counted: shadow rays towards
  * lights behind the surface or delivering nothing, every light for a
@@ -87,7 +99,7 @@ static rt_vec3 rt_shade_rough(const rt_tracer *tr, const rt_material *m, const r
     if (!specular && rt_vec3_is_zero(m->kd)) {
         if (stats)
             stats->shadow_skipped_material += s->n_lights;
-        return c;
+        return rt_saturate(c);
     }
     for (i = 0; i < s->n_lights; i++) {
         rt_vec3 l, le, h, spec;
@@ -114,9 +126,9 @@ static rt_vec3 rt_shade_rough(const rt_tracer *tr, const rt_material *m, const r
             if (nh > 0)
                 spec = rt_vec3_scale(m->ks, rt_rpow(nh, m->shininess));
         }
-        c = rt_vec3_add(c, rt_vec3_mul(le, rt_vec3_add(rt_vec3_scale(m->kd, ndl), spec)));
+        c = rt_vec3_add(c, rt_vec3_mul(le, rt_saturate(rt_vec3_add(rt_vec3_scale(m->kd, ndl), spec))));
     }
-    return c;
+    return rt_saturate(c);
 }
 
 static rt_real rt_vec3_max_component(rt_vec3 v)
@@ -155,8 +167,8 @@ static rt_vec3 rt_shade_reflective(const rt_tracer *tr, const rt_material *m, co
     rt_real cos_i = -rt_vec3_dot(d, n);
     rt_vec3 f = tr->opts->fresnel == RT_FRESNEL_EXACT ? rt_fresnel_conductor_rgb(cos_i, m->n, m->kappa)
                                                       : rt_fresnel_schlick_rgb(m->f0, cos_i);
-    return rt_vec3_mul(f, rt_trace_branch(tr, hit, rt_vec3_reflect(d, n), depth + 1,
-                                          weight * rt_vec3_max_component(f), false));
+    return rt_saturate(rt_vec3_mul(f, rt_trace_branch(tr, hit, rt_vec3_reflect(d, n), depth + 1,
+                                                      weight * rt_vec3_max_component(f), false)));
 }
 
 static rt_vec3 rt_shade_refractive(const rt_tracer *tr, const rt_material *m, const rt_hit *hit,
@@ -176,7 +188,7 @@ static rt_vec3 rt_shade_refractive(const rt_tracer *tr, const rt_material *m, co
         f = rt_fresnel_schlick(m->f0.x, hit->outside ? cos_i : -rt_vec3_dot(t, n));
     c = rt_vec3_scale(rt_trace_branch(tr, hit, rt_vec3_reflect(d, n), depth + 1, weight * f, false), f);
     if (refracts)
-        c = rt_vec3_add_scaled(c, rt_trace_branch(tr, hit, t, depth + 1, weight * (1 - f), true), 1 - f);
+        c = rt_saturate(rt_vec3_add_scaled(c, rt_trace_branch(tr, hit, t, depth + 1, weight * (1 - f), true), 1 - f));
     return c;
 }
 

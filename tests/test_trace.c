@@ -766,6 +766,123 @@ static void test_scene_scaled_by_1e_3_and_1e3_renders_the_same_image(void)
     rt_scene_destroy(s);
 }
 
+/* ---- radiance at the edge of rt_real ---- */
+
+static bool is_finite_rgb(rt_vec3 c)
+{
+    return rt_vec3_is_finite(c) && c.x >= 0 && c.y >= 0 && c.z >= 0;
+}
+
+/* A ray straight down onto the plane z = 0 under a light straight above:
+ * n.l = n.h = 1, so L = Le (kd + ks). In double these are kd 3e307,
+ * ks 1e308 and Le 1e308, whose product overflows; in float the same
+ * fractions of RT_REAL_MAX. Where Le (kd + ks) is beyond RT_REAL_MAX the
+ * result is RT_REAL_MAX; kd + ks itself overflowing times Le = 0 is 0, not
+ * NaN. */
+static void test_overflowing_shading_saturates_at_the_largest_real(void)
+{
+#ifdef RT_REAL_FLOAT
+    const rt_real kd = RT_REAL_MAX / 6, ks = RT_REAL_MAX / (rt_real)1.8, le = RT_REAL_MAX / (rt_real)1.8;
+#else
+    const rt_real kd = 3e307, ks = 1e308, le = 1e308;
+#endif
+    rt_scene *s = empty_scene(v3(0, 0, 0), v3(0, 0, 0));
+    rt_vec3 c;
+    if (!s)
+        return;
+    add_material(s, rt_material_rough_ka(v3(0, 0, 0), v3(kd, RT_REAL_MAX / 2, RT_REAL_MAX / 2),
+                                         v3(ks, RT_REAL_MAX * (rt_real)0.75, RT_REAL_MAX * (rt_real)0.75), 10));
+    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
+    CHECK(rt_scene_add_light(s, rt_light_directional(v3(0, 0, 1), v3(le, 0, 0.5))) == RT_OK);
+    CHECK(rt_scene_commit(s) == RT_OK);
+    c = rt_trace(s, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
+    CHECK(is_finite_rgb(c));
+    CHECK(c.x == RT_REAL_MAX);
+    CHECK(c.y == 0);
+    CHECK(c.z == RT_REAL_MAX / 2);
+    rt_scene_destroy(s);
+}
+
+/* ka La beyond RT_REAL_MAX, a point light at distance 0.5 whose I / d^2
+ * overflows, and a mirror and a glass sphere reflecting that: all finite,
+ * and the saturated channels exactly RT_REAL_MAX (F * MAX for the mirror
+ * and the glass within rounding). */
+static void test_saturated_radiance_stays_finite_through_mirrors_and_glass(void)
+{
+    rt_scene *s = empty_scene(v3(RT_REAL_MAX, RT_REAL_MAX, RT_REAL_MAX), v3(RT_REAL_MAX, 1, 0));
+    rt_vec3 c;
+    uint32_t rough, mirror, glass;
+    if (!s)
+        return;
+    rough = add_material(s, rt_material_rough_ka(v3(2, 2, 2), v3(1, 1, 1), v3(1, 1, 1), 10));
+    mirror = add_material(s, rt_material_reflective(v3(1.5, 1.5, 1.5), v3(0, 0, 0)));
+    glass = add_material(s, rt_material_refractive(1.5));
+    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), rough)) == RT_OK);
+    CHECK(rt_scene_add_sphere(s, sphere(v3(10, 0, 1), 1, mirror)) == RT_OK);
+    CHECK(rt_scene_add_sphere(s, sphere(v3(20, 0, 1), 1, glass)) == RT_OK);
+    CHECK(rt_scene_add_light(s, rt_light_point(v3(0, 0, 0.5), v3(RT_REAL_MAX / 2, 0, 0))) == RT_OK);
+    CHECK(rt_scene_commit(s) == RT_OK);
+    c = rt_trace(s, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
+    CHECK(is_finite_rgb(c) && c.x == RT_REAL_MAX && c.y == RT_REAL_MAX && c.z == RT_REAL_MAX);
+    /* straight down onto the mirror's top: it reflects the background */
+    c = rt_trace(s, ray(v3(10, 0, 5), v3(0, 0, -1)), 0);
+    CHECK(is_finite_rgb(c));
+    CHECK_REL(c.x, (rt_real)0.04 * RT_REAL_MAX, 16 * EPS);
+    /* through the glass sphere's centre, every branch ends in the ambient
+     * or the background, both RT_REAL_MAX in red */
+    c = rt_trace(s, ray(v3(20, 0, 5), v3(0, 0, -1)), 0);
+    CHECK(is_finite_rgb(c));
+    CHECK_REL(c.x, RT_REAL_MAX, 64 * EPS);
+    rt_scene_destroy(s);
+}
+
+/* A row of pixels across the plane z = 0 under a point light 0.5 above it:
+ * for intensities from RT_REAL_MAX / 16 down by factors of 10, the render
+ * with 10 times the intensity is nowhere darker (overflowing I / d^2 used to
+ * count as no light, leaving the brightest spot black). */
+static void test_a_ten_times_brighter_light_never_renders_a_darker_pixel(void)
+{
+    enum { W = 33 };
+    rt_scene *s[2];
+    rt_camera cam;
+    rt_render_options o;
+    rt_real i0 = RT_REAL_MAX / 16;
+    int k, j, x, bad = 0;
+    CHECK(rt_camera_set(&cam, v3(0, 0, 3), v3(0, 0, 0), v3(0, 1, 0), 60) == RT_OK);
+    rt_render_options_default(&o);
+    o.width = W;
+    o.height = 1;
+    o.camera = &cam;
+    for (k = 0; k < 30; k++, i0 /= 10) {
+        rt_image img[2];
+        for (j = 0; j < 2; j++) {
+            rt_real i = j ? 10 * i0 : i0;
+            img[j].pixels = NULL;
+            s[j] = empty_scene(v3(0.1, 0.1, 0.1), v3(0, 0, 0));
+            if (!s[j])
+                continue;
+            add_material(s[j], rt_material_rough(v3(0.5, 0.5, 0.5), v3(0.5, 0.5, 0.5), 10));
+            CHECK(rt_scene_add_plane(s[j], plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
+            CHECK(rt_scene_add_light(s[j], rt_light_point(v3(0, 0, 0.5), v3(i, i, i))) == RT_OK);
+            CHECK(rt_scene_commit(s[j]) == RT_OK);
+            CHECK(rt_render(s[j], &o, &img[j], NULL) == RT_OK);
+        }
+        if (img[0].pixels && img[1].pixels)
+            for (x = 0; x < 3 * W; x++) {
+                float a = img[0].pixels[x], b = img[1].pixels[x];
+                if (!(b >= a && b - b == 0)) {
+                    if (bad++ < 5)
+                        printf("  I = %g, sample %d: %g, at 10 I: %g\n", (double)i0, x, a, b);
+                }
+            }
+        for (j = 0; j < 2; j++) {
+            rt_image_free(&img[j]);
+            rt_scene_destroy(s[j]);
+        }
+    }
+    CHECK(bad == 0);
+}
+
 int main(void)
 {
     RUN(test_a_miss_returns_the_background);
@@ -791,5 +908,8 @@ int main(void)
     RUN(test_seed_scene_render_has_no_nan_or_inf);
     RUN(test_rendering_the_same_scene_twice_gives_identical_bytes);
     RUN(test_scene_scaled_by_1e_3_and_1e3_renders_the_same_image);
+    RUN(test_overflowing_shading_saturates_at_the_largest_real);
+    RUN(test_saturated_radiance_stays_finite_through_mirrors_and_glass);
+    RUN(test_a_ten_times_brighter_light_never_renders_a_darker_pixel);
     return check_summary("test_trace");
 }

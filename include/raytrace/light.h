@@ -28,8 +28,11 @@ rt_light rt_light_directional(rt_vec3 direction, rt_vec3 radiance);
 rt_light rt_light_point(rt_vec3 position, rt_vec3 intensity);
 
 /* What the light delivers at p: the unit direction towards it, its distance
- * (RT_INFINITY for a directional light) and the radiance arriving. Returns
- * false when p is at a point light's position. */
+ * (RT_INFINITY for a directional light) and the radiance arriving. For a
+ * light that passes rt_light_check the radiance is finite: a point light's
+ * I / d^2 saturates at RT_REAL_MAX where it would overflow, so a brighter or
+ * nearer light never delivers less. Returns false when p is at a point
+ * light's position. */
 bool rt_light_sample(const rt_light *light, rt_vec3 p, rt_vec3 *to_light, rt_real *distance,
                      rt_vec3 *radiance);
 

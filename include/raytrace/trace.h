@@ -13,7 +13,8 @@
  * Schlick (cosine on the less dense side) or the exact formulas. A ray whose
  * weight (the product of the factors F or 1 - F on its way from the camera)
  * is below the cutoff is not traced and counts as La, like the depth limit.
- * Radiance is never NaN or infinite. */
+ * Radiance is never NaN or infinite: sums that would overflow saturate at
+ * RT_REAL_MAX per channel, so a brighter light never renders darker. */
 #ifndef RAYTRACE_TRACE_H
 #define RAYTRACE_TRACE_H
 
