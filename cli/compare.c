@@ -6,26 +6,57 @@
 #include <string.h>
 #include "raytrace.h"
 #include "compare.h"
+#include "escape.h"
+
+#define RT_CLI_PATH_SHOWN 256
 
 /* Reads one image; on failure says why and returns the exit status. */
-static int rt_cli_compare_read(const char *path, rt_image *img)
+static int rt_cli_compare_read(const char *path, size_t max_bytes, rt_image *img)
 {
-    rt_status st = rt_image_read(path, img, NULL);
+    rt_status st = rt_image_read_limited(path, img, NULL, max_bytes);
+    char shown[RT_CLI_PATH_SHOWN];
     FILE *f;
     if (st == RT_OK)
         return 0;
+    rt_cli_escape(path, shown, sizeof shown);
     if (st == RT_ERR_IO && (f = fopen(path, "rb")) == NULL) {
-        fprintf(stderr, "raytrace-cli: compare: %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "raytrace-cli: compare: %s: %s\n", shown, strerror(errno));
         return 2;
     }
     if (st == RT_ERR_IO && f)
         fclose(f);
-    fprintf(stderr, "raytrace-cli: compare: %s: %s\n", path,
-            st == RT_ERR_IO ? "cannot read the file (is it a directory?)"
-                            : st == RT_ERR_FORMAT || st == RT_ERR_TOO_LARGE
-                                  ? "not a PPM (P6/P3) or PFM image, or malformed"
-                                  : rt_status_string(st));
+    if (st == RT_ERR_INPUT_TOO_LARGE)
+        fprintf(stderr, "raytrace-cli: compare: %s: larger than the input limit of %zu bytes (--max-input)\n",
+                shown, max_bytes);
+    else if (st == RT_ERR_TOO_LARGE)
+        fprintf(stderr, "raytrace-cli: compare: %s: image larger than %d pixels a side or %ld pixels\n",
+                shown, RT_IMAGE_MAX_SIDE, (long)RT_IMAGE_MAX_PIXELS);
+    else
+        fprintf(stderr, "raytrace-cli: compare: %s: %s\n", shown,
+                st == RT_ERR_IO ? "cannot read the file (is it a directory?)"
+                : st == RT_ERR_FORMAT ? "not a PPM (P6/P3) or PFM image, or malformed"
+                                      : rt_status_string(st));
     return st == RT_ERR_NO_MEMORY ? 1 : 2;
+}
+
+/* "name: value", with infinities spelt inf and -inf on every platform. */
+static void rt_cli_print_real(const char *name, double v, int digits)
+{
+    if (isinf(v))
+        printf("%s: %sinf\n", name, v < 0 ? "-" : "");
+    else
+        printf("%s: %.*g\n", name, digits, v);
+}
+
+/* A NaN or infinity in an image is reported, never taken for a match. */
+static int rt_cli_compare_nonfinite(const char *path, long count)
+{
+    char shown[RT_CLI_PATH_SHOWN];
+    if (count == 0)
+        return 0;
+    fprintf(stderr, "raytrace-cli: compare: %s holds %ld NaN or infinite sample%s; it matches no image\n",
+            rt_cli_escape(path, shown, sizeof shown), count, count == 1 ? "" : "s");
+    return 1;
 }
 
 int rt_cli_compare(const rt_cli_options *opts)
@@ -33,36 +64,39 @@ int rt_cli_compare(const rt_cli_options *opts)
     rt_image a, b;
     rt_image_diff d;
     rt_encoding enc = opts->encoding < 0 ? RT_ENCODING_LINEAR : (rt_encoding)opts->encoding;
+    size_t max_bytes = opts->max_input ? opts->max_input : RT_IMAGE_READ_MAX_BYTES;
     int rc;
     memset(&a, 0, sizeof a);
     memset(&b, 0, sizeof b);
-    if ((rc = rt_cli_compare_read(opts->compare[0], &a)) != 0)
+    if ((rc = rt_cli_compare_read(opts->compare[0], max_bytes, &a)) != 0)
         return rc;
-    if ((rc = rt_cli_compare_read(opts->compare[1], &b)) != 0) {
+    if ((rc = rt_cli_compare_read(opts->compare[1], max_bytes, &b)) != 0) {
         rt_image_free(&a);
         return rc;
     }
     if (rt_image_compare(&a, &b, enc, &d) != RT_OK) {
-        fprintf(stderr, "raytrace-cli: compare: %s is %dx%d but %s is %dx%d\n", opts->compare[0],
-                a.width, a.height, opts->compare[1], b.width, b.height);
+        char sa[RT_CLI_PATH_SHOWN], sb[RT_CLI_PATH_SHOWN];
+        fprintf(stderr, "raytrace-cli: compare: %s is %dx%d but %s is %dx%d\n",
+                rt_cli_escape(opts->compare[0], sa, sizeof sa), a.width, a.height,
+                rt_cli_escape(opts->compare[1], sb, sizeof sb), b.width, b.height);
         rt_image_free(&a);
         rt_image_free(&b);
         return 2;
     }
-    printf("rmse: %.9g\n", d.rmse);
-    if (isinf(d.psnr))
-        printf("psnr: inf\n");
-    else
-        printf("psnr: %.6g\n", d.psnr);
-    printf("max_abs: %.9g\n", d.max_abs);
+    rt_cli_print_real("rmse", d.rmse, 9);
+    rt_cli_print_real("psnr", d.psnr, 6);
+    rt_cli_print_real("max_abs", d.max_abs, 9);
     printf("differing: %ld\n", d.differing);
     printf("differing_8bit: %ld\n", d.differing_8bit);
     printf("pixels: %ld\n", (long)a.width * (long)a.height);
+    printf("nonfinite_a: %ld\n", d.nonfinite_a);
+    printf("nonfinite_b: %ld\n", d.nonfinite_b);
     rt_image_free(&a);
     rt_image_free(&b);
     if (fflush(stdout) != 0 || ferror(stdout)) {
         fprintf(stderr, "raytrace-cli: compare: writing to stdout: %s\n", strerror(errno));
         return 1;
     }
-    return 0;
+    rc = rt_cli_compare_nonfinite(opts->compare[0], d.nonfinite_a);
+    return rt_cli_compare_nonfinite(opts->compare[1], d.nonfinite_b) || rc;
 }

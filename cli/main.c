@@ -16,6 +16,7 @@
 #include "raytrace.h"
 #include "seed_scene.h"
 #include "compare.h"
+#include "escape.h"
 #include "options.h"
 #include "output.h"
 #include "progress.h"
@@ -26,6 +27,15 @@ static int rt_cli_usage_error(const char *msg)
 {
     fprintf(stderr, "raytrace-cli: %s\nTry 'raytrace-cli --help' for more information.\n", msg);
     return 2;
+}
+
+/* Flushes what --help or --version printed: 0, or 1 with a message. */
+static int rt_cli_stdout_done(void)
+{
+    if (fflush(stdout) == 0 && !ferror(stdout))
+        return 0;
+    fprintf(stderr, "raytrace-cli: writing to stdout: %s\n", errno ? strerror(errno) : "write error");
+    return 1;
 }
 
 /* Everything a render run holds, so one function can release it. */
@@ -50,19 +60,21 @@ static void rt_cli_run_free(rt_cli_run *r)
 static int rt_cli_check_scene(rt_cli_run *r)
 {
     const char *path = r->o->scene;
+    char shown[RT_CLI_PATH_MAX + 64];
     FILE *f;
     if (!path)
         return 0;
+    rt_cli_escape(path, shown, sizeof shown);
     if (stat(path, &r->scene_st) != 0) {
-        fprintf(stderr, "raytrace-cli: %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "raytrace-cli: %s: %s\n", shown, strerror(errno));
         return 2;
     }
     if (S_ISDIR(r->scene_st.st_mode)) {
-        fprintf(stderr, "raytrace-cli: %s: is a directory, not a scene file\n", path);
+        fprintf(stderr, "raytrace-cli: %s: is a directory, not a scene file\n", shown);
         return 2;
     }
     if ((f = fopen(path, "rb")) == NULL) {
-        fprintf(stderr, "raytrace-cli: %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "raytrace-cli: %s: %s\n", shown, strerror(errno));
         return 2;
     }
     fclose(f);
@@ -95,7 +107,7 @@ static int rt_cli_load_scene(rt_cli_run *r)
 {
     rt_error e;
     rt_status st;
-    char msg[sizeof e.file + sizeof e.message + 64];
+    char msg[sizeof e.file + sizeof e.message + 64], shown[sizeof e.file];
     memset(&e, 0, sizeof e);
     if (r->o->scene)
         st = rt_scene_load(r->o->scene, &r->scene, &e);
@@ -104,15 +116,17 @@ static int rt_cli_load_scene(rt_cli_run *r)
     if (st == RT_OK)
         return 0;
     r->scene = NULL;
+    rt_cli_escape(r->o->scene ? r->o->scene : RT_CLI_SEED_NAME, shown, sizeof shown);
     if (st == RT_ERR_NO_MEMORY) {
-        fprintf(stderr, "raytrace-cli: %s: %s\n", r->o->scene ? r->o->scene : RT_CLI_SEED_NAME,
-                rt_status_string(st));
+        fprintf(stderr, "raytrace-cli: %s: %s\n", shown, rt_status_string(st));
         return 1;
     }
+    /* the file name as given, escaped like the tokens in the message */
+    rt_cli_escape(e.file, shown, sizeof shown);
+    memcpy(e.file, shown, sizeof e.file);
     rt_error_format(&e, msg, sizeof msg);
     if (e.file[0] == '\0' && e.message[0] == '\0')
-        snprintf(msg, sizeof msg, "%s: %s", r->o->scene ? r->o->scene : RT_CLI_SEED_NAME,
-                 rt_status_string(st));
+        snprintf(msg, sizeof msg, "%s: %s", shown, rt_status_string(st));
     fprintf(stderr, "%s\n", msg);
     return 2;
 }
@@ -299,10 +313,10 @@ int main(int argc, char **argv)
     switch (o.mode) {
     case RT_CLI_HELP:
         fputs(rt_cli_help_text(), stdout);
-        return fflush(stdout) != 0 || ferror(stdout) ? 1 : 0;
+        return rt_cli_stdout_done();
     case RT_CLI_VERSION:
         printf("raytrace-cli %s (rt_real = %s)\n", RT_VERSION, RT_REAL_NAME);
-        return fflush(stdout) != 0 || ferror(stdout) ? 1 : 0;
+        return rt_cli_stdout_done();
     case RT_CLI_COMPARE:
         return rt_cli_compare(&o);
     case RT_CLI_RENDER:

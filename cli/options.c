@@ -7,15 +7,19 @@
 #include <stdlib.h>
 #include <string.h>
 #include "raytrace.h"
+#include "escape.h"
 #include "options.h"
 
 #define RT_CLI_MAX_FRAMES 1000000000
 #define RT_CLI_MAX_PATTERN_WIDTH 64
+/* Sizes of the escaped copies of a value and of a path shown in a message. */
+#define RT_CLI_VALUE_SHOWN 164
+#define RT_CLI_PATH_SHOWN 256
 
 enum {
     OPT_OUTPUT, OPT_WIDTH, OPT_HEIGHT, OPT_SPP, OPT_DEPTH, OPT_FRESNEL, OPT_FRAMES, OPT_DT,
     OPT_FORMAT, OPT_LINEAR, OPT_SRGB, OPT_STATS, OPT_QUIET, OPT_HELP, OPT_VERSION, OPT_AA,
-    OPT_AA_THRESHOLD, OPT_AA_DEPTH, OPT_CUTOFF
+    OPT_AA_THRESHOLD, OPT_AA_DEPTH, OPT_CUTOFF, OPT_MAX_INPUT
 };
 
 typedef struct rt_cli_option {
@@ -46,12 +50,13 @@ static const rt_cli_option rt_cli_table[] = {
     { "quiet", 'q', 0, OPT_QUIET, 0 },
     { "help", 'h', 0, OPT_HELP, 1 },
     { "version", 0, 0, OPT_VERSION, 1 },
+    { "max-input", 0, 1, OPT_MAX_INPUT, 1 },
 };
 #define RT_CLI_TABLE_SIZE (sizeof rt_cli_table / sizeof rt_cli_table[0])
 
 static const char rt_cli_help[] =
     "Usage: raytrace-cli [options] [SCENE]\n"
-    "       raytrace-cli compare [--linear|--srgb] A B\n"
+    "       raytrace-cli compare [--linear|--srgb] [--max-input BYTES] A B\n"
     "\n"
     "Renders SCENE (a scene file; without one, the embedded seed scene) to PPM\n"
     "or PFM images. Options override the scene's `image` and `render` lines.\n"
@@ -90,22 +95,30 @@ static const char rt_cli_help[] =
     "                       one \"name: value\" per line\n"
     "  -q, --quiet          no progress bar (it is shown only when stderr is\n"
     "                       a terminal)\n"
+    "      --max-input BYTES\n"
+    "                       read at most BYTES of a scene file or a compared\n"
+    "                       image (K, M, G: KiB, MiB, GiB); a longer input is\n"
+    "                       an error, exit 2 (default: more than any valid\n"
+    "                       input needs; for images 1.5G + 64K)\n"
     "  -h, --help           print this help and exit\n"
     "      --version        print the version and exit\n"
     "Values may also be given as --name=VALUE or -W640; -- ends the options.\n"
     "\n"
     "compare A B reads two PPM or PFM images of the same size and prints rmse,\n"
     "psnr, max_abs, differing, differing_8bit (pixels whose 8-bit codes differ\n"
-    "under --linear, the default, or --srgb) and pixels, one \"name: value\"\n"
-    "per line (a scene file named compare is given as ./compare).\n"
+    "under --linear, the default, or --srgb), pixels, nonfinite_a and\n"
+    "nonfinite_b (NaN or infinite samples), one \"name: value\" per line (a\n"
+    "scene file named compare is given as ./compare). An image holding NaN or\n"
+    "infinity matches nothing: rmse and max_abs are inf, psnr -inf, exit 1.\n"
     "\n"
     "Each frame is written to a temporary file \".NAME.tmp.XXXXXX\" beside it\n"
     "and renamed into place once complete. SIGINT, SIGTERM or SIGHUP stop the\n"
     "render: the unfinished frame leaves no file, finished frames are kept, and\n"
     "raytrace-cli then dies of that signal (shell status 130, 143, 129).\n"
     "\n"
-    "Exit status: 0 success, 1 runtime failure (I/O, memory),\n"
-    "2 usage error or scene error (reported as FILE:LINE:COLUMN: message).\n";
+    "Exit status: 0 success, 1 runtime failure (I/O, memory; for compare, an\n"
+    "image holding NaN or infinity), 2 usage error, input beyond --max-input\n"
+    "or scene error (reported as FILE:LINE:COLUMN: message).\n";
 
 const char *rt_cli_help_text(void)
 {
@@ -129,14 +142,16 @@ static int rt_cli_parse_int(const char *opt, const char *s, int lo, int hi, int 
                             size_t n)
 {
     const char *p = s;
+    char shown[RT_CLI_VALUE_SHOWN];
     long v = 0;
     int neg = 0, big = 0;
+    rt_cli_escape(s, shown, sizeof shown);
     if (*p == '-') {
         neg = 1;
         p++;
     }
     if (*p < '0' || *p > '9')
-        return rt_cli_fail(err, n, "%s: expected an integer, found '%.40s'", opt, s);
+        return rt_cli_fail(err, n, "%s: expected an integer, found '%s'", opt, shown);
     for (; *p >= '0' && *p <= '9'; p++) {
         v = v * 10 + (*p - '0');
         if (v > 1000000000L) {
@@ -145,12 +160,12 @@ static int rt_cli_parse_int(const char *opt, const char *s, int lo, int hi, int 
         }
     }
     if (*p != '\0')
-        return rt_cli_fail(err, n, "%s: expected an integer, found '%.40s'", opt, s);
+        return rt_cli_fail(err, n, "%s: expected an integer, found '%s'", opt, shown);
     if (neg)
         v = -v;
     if (big || v < lo || v > hi)
-        return rt_cli_fail(err, n, "%s: expected an integer from %d to %d, found '%.40s'", opt, lo,
-                           hi, s);
+        return rt_cli_fail(err, n, "%s: expected an integer from %d to %d, found '%s'", opt, lo,
+                           hi, shown);
     *out = (int)v;
     return 0;
 }
@@ -158,18 +173,61 @@ static int rt_cli_parse_int(const char *opt, const char *s, int lo, int hi, int 
 /* A finite number in C syntax (strtod's), with nothing around it. */
 static int rt_cli_parse_double(const char *opt, const char *s, double *out, char *err, size_t n)
 {
-    char *end;
+    char *end, shown[RT_CLI_VALUE_SHOWN];
     double v;
+    rt_cli_escape(s, shown, sizeof shown);
     /* strtod would skip leading white space; "nan" and "inf" are refused below */
     if (*s == '\0' || !(*s == '-' || *s == '+' || *s == '.' || (*s >= '0' && *s <= '9')))
-        return rt_cli_fail(err, n, "%s: expected a number, found '%.40s'", opt, s);
+        return rt_cli_fail(err, n, "%s: expected a number, found '%s'", opt, shown);
     v = strtod(s, &end);
     if (*end != '\0')
-        return rt_cli_fail(err, n, "%s: expected a number, found '%.40s'", opt, s);
+        return rt_cli_fail(err, n, "%s: expected a number, found '%s'", opt, shown);
     if (!isfinite(v))
-        return rt_cli_fail(err, n, "%s: expected a finite number, found '%.40s'", opt, s);
+        return rt_cli_fail(err, n, "%s: expected a finite number, found '%s'", opt, shown);
     *out = v;
     return 0;
+}
+
+/* A byte count: decimal digits, then optionally K, M or G (KiB, MiB, GiB,
+ * either case), from 1 to SIZE_MAX. */
+static int rt_cli_parse_size(const char *opt, const char *s, size_t *out, char *err, size_t n)
+{
+    const char *p = s;
+    char shown[RT_CLI_VALUE_SHOWN];
+    size_t v = 0, unit = 1;
+    int big = 0;
+    rt_cli_escape(s, shown, sizeof shown);
+    if (*p < '0' || *p > '9')
+        return rt_cli_fail(err, n, "%s: expected a size in bytes (such as 4096, 64K, 512M or 2G), found '%s'",
+                           opt, shown);
+    for (; *p >= '0' && *p <= '9'; p++) {
+        big |= v > ((size_t)-1 - (size_t)(*p - '0')) / 10;
+        v = v * 10 + (size_t)(*p - '0');
+    }
+    if (*p == 'K' || *p == 'k')
+        unit = (size_t)1 << 10;
+    else if (*p == 'M' || *p == 'm')
+        unit = (size_t)1 << 20;
+    else if (*p == 'G' || *p == 'g')
+        unit = (size_t)1 << 30;
+    if (unit > 1)
+        p++;
+    if (*p != '\0')
+        return rt_cli_fail(err, n, "%s: expected a size in bytes (such as 4096, 64K, 512M or 2G), found '%s'",
+                           opt, shown);
+    if (big || v > (size_t)-1 / unit || v == 0)
+        return rt_cli_fail(err, n, "%s: expected a size from 1 to %zu bytes, found '%s'", opt,
+                           (size_t)-1, shown);
+    *out = v * unit;
+    return 0;
+}
+
+/* "output pattern 'PATTERN': why", with the pattern escaped. */
+static int rt_cli_pattern_fail(char *err, size_t n, const char *pattern, const char *why)
+{
+    char shown[RT_CLI_PATH_SHOWN];
+    return rt_cli_fail(err, n, "output pattern '%s': %s", rt_cli_escape(pattern, shown, sizeof shown),
+                       why);
 }
 
 int rt_cli_pattern_check(const char *pattern, char *err, size_t n)
@@ -187,23 +245,30 @@ int rt_cli_pattern_check(const char *pattern, char *err, size_t n)
         while (*p == '0')
             p++;
         for (; *p >= '0' && *p <= '9'; p++)
-            if ((width = width * 10 + (*p - '0')) > RT_CLI_MAX_PATTERN_WIDTH)
-                return rt_cli_fail(err, n, "output pattern '%.200s': width above %d in '%%...'",
-                                   pattern, RT_CLI_MAX_PATTERN_WIDTH);
+            if ((width = width * 10 + (*p - '0')) > RT_CLI_MAX_PATTERN_WIDTH) {
+                char why[64];
+                snprintf(why, sizeof why, "width above %d in '%%...'", RT_CLI_MAX_PATTERN_WIDTH);
+                return rt_cli_pattern_fail(err, n, pattern, why);
+            }
         if (*p != 'd') {
+            char conv[24], shown[4 * sizeof conv], why[sizeof shown + 128];
+            size_t len = (size_t)(p - start + 1);
             if (*p == '\0')
-                return rt_cli_fail(err, n,
-                                   "output pattern '%.200s': lone '%%' at the end (write %%%% for "
-                                   "a percent sign)", pattern);
-            return rt_cli_fail(err, n,
-                               "output pattern '%.200s': '%.*s' is not an integer conversion "
-                               "(allowed: %%d, %%Nd, %%0Nd, and %%%% for a percent sign)",
-                               pattern, (int)(p - start + 1), start);
+                return rt_cli_pattern_fail(err, n, pattern,
+                                           "lone '%' at the end (write %% for a percent sign)");
+            /* the conversion up to its bad byte, cut after a few of its zeros */
+            if (len > sizeof conv - 1)
+                len = sizeof conv - 1;
+            memcpy(conv, start, len);
+            conv[len] = '\0';
+            snprintf(why, sizeof why,
+                     "'%s' is not an integer conversion (allowed: %%d, %%Nd, %%0Nd, and %%%% for a "
+                     "percent sign)", rt_cli_escape(conv, shown, sizeof shown));
+            return rt_cli_pattern_fail(err, n, pattern, why);
         }
         if (++conversions > 1)
-            return rt_cli_fail(err, n,
-                               "output pattern '%.200s': more than one %% conversion (write %%%% for "
-                               "a percent sign)", pattern);
+            return rt_cli_pattern_fail(err, n, pattern,
+                                       "more than one % conversion (write %% for a percent sign)");
     }
     return conversions;
 }
@@ -291,7 +356,7 @@ static int rt_cli_ends_with_pfm(const char *s)
 static int rt_cli_apply(rt_cli_options *o, const rt_cli_option *opt, const char *value, char *err,
                         size_t n)
 {
-    char name[32];
+    char name[32], shown[RT_CLI_VALUE_SHOWN];
     snprintf(name, sizeof name, "--%s", opt->name);
     switch (opt->id) {
     case OPT_LINEAR: o->encoding = RT_ENCODING_LINEAR; return 0;
@@ -305,6 +370,7 @@ static int rt_cli_apply(rt_cli_options *o, const rt_cli_option *opt, const char 
     /* every other option takes a value */
     if (!value)
         return rt_cli_fail(err, n, "option '%s' needs an argument", name);
+    rt_cli_escape(value, shown, sizeof shown);
     switch (opt->id) {
     case OPT_OUTPUT:
         o->output = value;
@@ -317,21 +383,22 @@ static int rt_cli_apply(rt_cli_options *o, const rt_cli_option *opt, const char 
     case OPT_DT:
         o->have_dt = 1;
         return rt_cli_parse_double(name, value, &o->dt, err, n);
+    case OPT_MAX_INPUT: return rt_cli_parse_size(name, value, &o->max_input, err, n);
     case OPT_AA_DEPTH: return rt_cli_parse_int(name, value, 0, RT_MAX_AA_DEPTH, &o->aa_depth, err, n);
     case OPT_AA_THRESHOLD:
         o->have_aa_threshold = 1;
         if (rt_cli_parse_double(name, value, &o->aa_threshold, err, n) != 0)
             return -1;
         if (!(o->aa_threshold >= 0))
-            return rt_cli_fail(err, n, "%s: expected a number >= 0, found '%.40s'", name, value);
+            return rt_cli_fail(err, n, "%s: expected a number >= 0, found '%s'", name, shown);
         return 0;
     case OPT_CUTOFF:
         o->have_cutoff = 1;
         if (rt_cli_parse_double(name, value, &o->cutoff, err, n) != 0)
             return -1;
         if (!(o->cutoff >= 0 && o->cutoff <= 1))
-            return rt_cli_fail(err, n, "%s: expected a number from 0 to 1, found '%.40s'", name,
-                               value);
+            return rt_cli_fail(err, n, "%s: expected a number from 0 to 1, found '%s'", name,
+                               shown);
         return 0;
     case OPT_AA:
         if (strcmp(value, "stratified") == 0)
@@ -339,8 +406,8 @@ static int rt_cli_apply(rt_cli_options *o, const rt_cli_option *opt, const char 
         else if (strcmp(value, "adaptive") == 0)
             o->aa = RT_AA_ADAPTIVE;
         else
-            return rt_cli_fail(err, n, "--aa: expected stratified or adaptive, found '%.40s'",
-                               value);
+            return rt_cli_fail(err, n, "--aa: expected stratified or adaptive, found '%s'",
+                               shown);
         return 0;
     case OPT_FRESNEL:
         if (strcmp(value, "schlick") == 0)
@@ -348,7 +415,7 @@ static int rt_cli_apply(rt_cli_options *o, const rt_cli_option *opt, const char 
         else if (strcmp(value, "exact") == 0)
             o->fresnel = RT_FRESNEL_EXACT;
         else
-            return rt_cli_fail(err, n, "--fresnel: expected schlick or exact, found '%.40s'", value);
+            return rt_cli_fail(err, n, "--fresnel: expected schlick or exact, found '%s'", shown);
         return 0;
     case OPT_FORMAT:
         if (strcmp(value, "ppm") == 0)
@@ -356,7 +423,7 @@ static int rt_cli_apply(rt_cli_options *o, const rt_cli_option *opt, const char 
         else if (strcmp(value, "pfm") == 0)
             o->format = RT_CLI_FORMAT_PFM;
         else
-            return rt_cli_fail(err, n, "--format: expected ppm or pfm, found '%.40s'", value);
+            return rt_cli_fail(err, n, "--format: expected ppm or pfm, found '%s'", shown);
         return 1; /* tells the caller the format was given */
     }
     return rt_cli_fail(err, n, "internal error: unhandled option");
@@ -404,10 +471,13 @@ static int rt_cli_finish(rt_cli_options *o, int format_given, char *err, size_t 
         return rt_cli_fail(err, n, "--output: empty path");
     if ((conv = rt_cli_pattern_check(o->output, err, n)) < 0)
         return -1;
-    if (o->frames > 1 && conv == 0)
+    if (o->frames > 1 && conv == 0) {
+        char shown[RT_CLI_PATH_SHOWN];
         return rt_cli_fail(err, n,
                            "--frames %d needs a frame number in the output path, such as "
-                           "frame%%04d.ppm (found '%.200s')", o->frames, o->output);
+                           "frame%%04d.ppm (found '%s')", o->frames,
+                           rt_cli_escape(o->output, shown, sizeof shown));
+    }
     if (!format_given)
         o->format = rt_cli_ends_with_pfm(o->output) ? RT_CLI_FORMAT_PFM : RT_CLI_FORMAT_PPM;
     return 0;
@@ -426,12 +496,14 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
     }
     for (; i < argc && argv[i]; i++) {
         const char *arg = argv[i];
+        char shown[RT_CLI_PATH_SHOWN];
         if (only_positional || arg[0] != '-' || arg[1] == '\0') {
             if (positional >= (o->mode == RT_CLI_COMPARE ? 2 : 1))
                 return rt_cli_fail(err, n, o->mode == RT_CLI_COMPARE
-                                               ? "compare takes two images; extra argument '%.200s'"
+                                               ? "compare takes two images; extra argument '%s'"
                                                : "only one scene file may be given; extra "
-                                                 "argument '%.200s'", arg);
+                                                 "argument '%s'",
+                                   rt_cli_escape(arg, shown, sizeof shown));
             pos[positional++] = arg;
             continue;
         }
@@ -445,10 +517,15 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
             const rt_cli_option *opt = rt_cli_find_long(name, len);
             const char *value = eq ? eq + 1 : NULL;
             int r;
-            if (!opt || (o->mode == RT_CLI_COMPARE && !opt->in_compare))
-                return rt_cli_fail(err, n, "%sunknown option '--%.*s'",
+            if (!opt || (o->mode == RT_CLI_COMPARE && !opt->in_compare)) {
+                char given[61];
+                len = len > 60 ? 60 : len;
+                memcpy(given, name, len);
+                given[len] = '\0';
+                return rt_cli_fail(err, n, "%sunknown option '--%s'",
                                    o->mode == RT_CLI_COMPARE ? "compare: " : "",
-                                   (int)(len > 60 ? 60 : len), name);
+                                   rt_cli_escape(given, shown, sizeof shown));
+            }
             if (!opt->has_arg && value)
                 return rt_cli_fail(err, n, "option '--%s' takes no argument", opt->name);
             if (opt->has_arg && !value) {
@@ -469,11 +546,12 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
             const char *value = NULL;
             int r;
             if (!opt || (o->mode == RT_CLI_COMPARE && !opt->in_compare)) {
-                unsigned char c = (unsigned char)*arg;
-                if (c > 32 && c < 127)
-                    return rt_cli_fail(err, n, "%sunknown option '-%c'",
-                                       o->mode == RT_CLI_COMPARE ? "compare: " : "", *arg);
-                return rt_cli_fail(err, n, "unknown option (byte 0x%02x)", (unsigned)c);
+                char given[2];
+                given[0] = *arg;
+                given[1] = '\0';
+                return rt_cli_fail(err, n, "%sunknown option '-%s'",
+                                   o->mode == RT_CLI_COMPARE ? "compare: " : "",
+                                   rt_cli_escape(given, shown, sizeof shown));
             }
             if (opt->has_arg) {
                 if (arg[1] != '\0')

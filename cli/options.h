@@ -11,7 +11,7 @@
 
 typedef enum rt_cli_mode {
     RT_CLI_RENDER,  /* raytrace-cli [options] [SCENE] */
-    RT_CLI_COMPARE, /* raytrace-cli compare [--linear|--srgb] A B */
+    RT_CLI_COMPARE, /* raytrace-cli compare [--linear|--srgb] [--max-input BYTES] A B */
     RT_CLI_HELP,    /* -h, --help */
     RT_CLI_VERSION  /* --version */
 } rt_cli_mode;
@@ -41,6 +41,8 @@ typedef struct rt_cli_options {
     double dt;          /* radians, finite */
     rt_cli_format format; /* from --format, else from the output's extension */
     int stats, quiet;
+    size_t max_input;   /* --max-input: the most bytes read from a scene file or
+                           a compared image; 0: not given (each reader's default) */
     const char *compare[2]; /* the two images of the compare mode */
 } rt_cli_options;
 

@@ -321,59 +321,83 @@ static rt_status rt_decode_pfm(rt_reader *r, int channels, rt_image *out, const 
     return RT_OK;
 }
 
+/* The first two bytes of a PPM or PFM file. */
+static bool rt_image_magic(const unsigned char *p)
+{
+    return p[0] == 'P' && (p[1] == '6' || p[1] == '3' || p[1] == 'F' || p[1] == 'f');
+}
+
 rt_status rt_image_decode(const void *data, size_t size, rt_image *out, const rt_allocator *alloc)
 {
     rt_reader r;
     memset(out, 0, sizeof *out);
     r.p = data;
     r.end = r.p + size;
-    if (size < 2 || r.p[0] != 'P')
+    if (size < 2 || !rt_image_magic(r.p))
         return RT_ERR_FORMAT;
     r.p += 2;
     switch (r.p[-1]) {
     case '6': return rt_decode_ppm(&r, false, out, alloc);
     case '3': return rt_decode_ppm(&r, true, out, alloc);
     case 'F': return rt_decode_pfm(&r, 3, out, alloc);
-    case 'f': return rt_decode_pfm(&r, 1, out, alloc);
-    default: return RT_ERR_FORMAT;
+    default: return rt_decode_pfm(&r, 1, out, alloc);
     }
 }
 
-rt_status rt_image_read(const char *path, rt_image *out, const rt_allocator *alloc)
+/* Reads the whole of f into *buf (of *cap bytes, *len used), refusing it as
+ * soon as it holds more than max_bytes or does not start like an image. */
+static rt_status rt_read_all(FILE *f, const rt_allocator *a, size_t max_bytes, unsigned char **buf,
+                             size_t *len, size_t *cap)
+{
+    /* one byte past the limit tells a file of exactly max_bytes from a longer one */
+    size_t want = max_bytes < (size_t)-1 ? max_bytes + 1 : max_bytes;
+    for (;;) {
+        size_t got;
+        if (*len == *cap) {
+            size_t ncap = *cap == 0 ? 65536 : *cap <= (size_t)-1 / 2 ? *cap * 2 : (size_t)-1;
+            unsigned char *nb;
+            if (ncap > want)
+                ncap = want;
+            nb = ncap > *cap ? a->fn(a->ud, *buf, *cap, ncap) : NULL;
+            if (!nb)
+                return RT_ERR_NO_MEMORY;
+            *buf = nb;
+            *cap = ncap;
+        }
+        got = fread(*buf + *len, 1, *cap - *len, f);
+        /* only the first read can see the magic bytes arrive */
+        if (*len < 2 && *len + got >= 2 && !rt_image_magic(*buf))
+            return RT_ERR_FORMAT;
+        *len += got;
+        if (*len > max_bytes)
+            return RT_ERR_INPUT_TOO_LARGE;
+        if (got == 0)
+            return ferror(f) ? RT_ERR_IO : RT_OK;
+    }
+}
+
+rt_status rt_image_read_limited(const char *path, rt_image *out, const rt_allocator *alloc,
+                                size_t max_bytes)
 {
     rt_allocator a = rt_allocator_resolve(alloc);
     FILE *f = fopen(path, "rb");
     unsigned char *buf = NULL;
     size_t len = 0, cap = 0;
-    rt_status st = RT_OK;
+    rt_status st;
     memset(out, 0, sizeof *out);
     if (!f)
         return RT_ERR_IO;
-    for (;;) {
-        size_t got;
-        if (len == cap) {
-            size_t ncap = cap ? cap * 2 : 65536;
-            unsigned char *nb = ncap > cap ? a.fn(a.ud, buf, cap, ncap) : NULL;
-            if (!nb) {
-                st = RT_ERR_NO_MEMORY;
-                break;
-            }
-            buf = nb;
-            cap = ncap;
-        }
-        got = fread(buf + len, 1, cap - len, f);
-        len += got;
-        if (got == 0) {
-            if (ferror(f))
-                st = RT_ERR_IO;
-            break;
-        }
-    }
+    st = rt_read_all(f, &a, max_bytes, &buf, &len, &cap);
     fclose(f);
     if (st == RT_OK)
         st = rt_image_decode(buf, len, out, &a);
     rt_mem_free(&a, buf, cap);
     return st;
+}
+
+rt_status rt_image_read(const char *path, rt_image *out, const rt_allocator *alloc)
+{
+    return rt_image_read_limited(path, out, alloc, RT_IMAGE_READ_MAX_BYTES);
 }
 
 /* ---- comparison ---- */
@@ -385,6 +409,13 @@ static uint32_t rt_float_bits(float v)
     uint32_t u;
     memcpy(&u, &v, sizeof u);
     return u;
+}
+
+/* NaN or infinite: all exponent bits set, whatever the compiler does with
+ * floating-point comparisons. */
+static bool rt_float_nonfinite(float v)
+{
+    return (rt_float_bits(v) & 0x7f800000u) == 0x7f800000u;
 }
 
 rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc, rt_image_diff *out)
@@ -406,9 +437,16 @@ rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc
             sum += d * d;
             differs = differs || rt_float_bits(va) != rt_float_bits(vb);
             differs8 = differs8 || rt_encode_8bit(va, enc) != rt_encode_8bit(vb, enc);
+            out->nonfinite_a += rt_float_nonfinite(va);
+            out->nonfinite_b += rt_float_nonfinite(vb);
         }
         out->differing += differs;
         out->differing_8bit += differs8;
+    }
+    if (out->nonfinite_a || out->nonfinite_b) {
+        out->rmse = out->max_abs = HUGE_VAL;
+        out->psnr = -HUGE_VAL;
+        return RT_OK;
     }
     mse = sum / (double)(3 * n);
     out->rmse = sqrt(mse);

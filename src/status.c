@@ -13,6 +13,7 @@ const char *rt_status_string(rt_status st)
     case RT_ERR_FORMAT: return "malformed or unsupported image file";
     case RT_ERR_PARSE: return "malformed scene file";
     case RT_ERR_CANCELLED: return "cancelled";
+    case RT_ERR_INPUT_TOO_LARGE: return "input larger than the byte limit";
     }
     return "unknown status";
 }

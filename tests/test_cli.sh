@@ -212,6 +212,92 @@ else fail "compare of a non-image exits 2 naming it" "status $rc"; fi
 run compare "$d/c0.ppm"
 if [ $rc -eq 2 ]; then pass "compare with one image is a usage error"; else fail "compare with one image is a usage error"; fi
 
+# --- compare: NaN and infinity ----------------------------------------------------
+
+fresh nonfinite
+# 1 x 1 little-endian PFMs: (NaN, 1, 1), (1, 1, 1) and (1, 1, +inf)
+printf 'PF\n1 1\n-1.0\n\000\000\300\177\000\000\200\077\000\000\200\077' >"$d/nan.pfm"
+printf 'PF\n1 1\n-1.0\n\000\000\200\077\000\000\200\077\000\000\200\077' >"$d/one.pfm"
+printf 'PF\n1 1\n-1.0\n\000\000\200\077\000\000\200\077\000\000\200\177' >"$d/inf.pfm"
+run compare "$d/nan.pfm" "$d/one.pfm"
+if [ $rc -eq 1 ] && has_line nonfinite_a 1 && has_line nonfinite_b 0 && has_line rmse inf &&
+    has_line psnr -inf && grep -q "nan.pfm holds 1 NaN or infinite sample" "$T/err"; then
+    pass "compare of an image holding NaN exits 1, counts it and gives psnr -inf"
+else fail "compare of an image holding NaN exits 1, counts it and gives psnr -inf" "status $rc, $(tr '\n' ' ' <"$T/out")"; fi
+run compare "$d/nan.pfm" "$d/nan.pfm"
+if [ $rc -eq 1 ] && ! grep -q 'psnr: inf' "$T/out" && ! grep -qi 'nan' "$T/out"; then
+    pass "an image holding NaN does not match itself (no psnr: inf, no nan printed)"
+else fail "an image holding NaN does not match itself" "status $rc, $(tr '\n' ' ' <"$T/out")"; fi
+run compare "$d/one.pfm" "$d/inf.pfm"
+if [ $rc -eq 1 ] && has_line nonfinite_b 1 && has_line max_abs inf && grep -q "inf.pfm holds 1" "$T/err"; then
+    pass "compare against an image holding +inf exits 1 naming it"
+else fail "compare against an image holding +inf exits 1 naming it" "status $rc"; fi
+run compare "$d/one.pfm" "$d/one.pfm"
+if [ $rc -eq 0 ] && has_line psnr inf && has_line nonfinite_a 0 && has_line nonfinite_b 0; then
+    pass "finite images compare as before, with nonfinite_a: 0 and nonfinite_b: 0"
+else fail "finite images compare as before" "status $rc"; fi
+
+# --- input limits --------------------------------------------------------------
+
+if command -v timeout >/dev/null 2>&1; then limit() { timeout 20 "$@"; }; else limit() { "$@"; }; fi
+limit $RUN "$CLI" compare "$d/one.pfm" /dev/zero >"$T/out" 2>"$T/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "/dev/zero" "$T/err"; then pass "compare against /dev/zero exits 2 at once"
+else fail "compare against /dev/zero exits 2 at once" "status $rc, $(head -n 1 "$T/err")"; fi
+# an endless input that starts like a P3 image stops at the limit
+{ printf 'P3\n'; yes ''; } 2>/dev/null | limit $RUN "$CLI" compare --max-input 1M /dev/stdin "$d/one.pfm" \
+    >"$T/out" 2>"$T/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "/dev/stdin: larger than the input limit of 1048576 bytes (--max-input)" "$T/err"; then
+    pass "an endless P3 stream stops at --max-input 1M with exit 2"
+else fail "an endless P3 stream stops at --max-input 1M with exit 2" "status $rc, $(head -n 1 "$T/err")"; fi
+size=$(wc -c <"$d/one.pfm" | tr -d ' ')
+run compare --max-input "$size" "$d/one.pfm" "$d/one.pfm"
+run2=$rc
+run compare --max-input $((size - 1)) "$d/one.pfm" "$d/one.pfm"
+if [ $run2 -eq 0 ] && [ $rc -eq 2 ] && grep -q "limit of $((size - 1)) bytes" "$T/err"; then
+    pass "--max-input N reads a file of N bytes and refuses one of N + 1"
+else fail "--max-input N reads a file of N bytes and refuses one of N + 1" "status $run2, $rc"; fi
+run compare --max-input=1k "$d/one.pfm" "$d/one.pfm"
+run2=$rc
+run compare --max-input 2G "$d/one.pfm" "$d/one.pfm"
+if [ $run2 -eq 0 ] && [ $rc -eq 0 ]; then pass "--max-input takes K and G suffixes"
+else fail "--max-input takes K and G suffixes" "status $run2, $rc"; fi
+
+# --- messages escape what they echo ------------------------------------------------
+
+ESC=$(printf '\033')
+run -W "$(printf 'a\033[31mb\377c')"
+if [ $rc -eq 2 ] && grep -qF "found 'a\\x1B[31mb\\xFFc'" "$T/err" && ! grep -q "$ESC" "$T/err"; then
+    pass "an option value's ESC and invalid UTF-8 byte are shown as \\xHH"
+else fail "an option value's ESC and invalid UTF-8 byte are shown as \\xHH" "$(od -c "$T/err" | head -n 3)"; fi
+run "$T/$(printf 'x\033]0;y\377')"
+if [ $rc -eq 2 ] && grep -qF "x\\x1B]0;y\\xFF: " "$T/err" && ! grep -q "$ESC" "$T/err"; then
+    pass "a scene path's control and invalid bytes are escaped in its error"
+else fail "a scene path's control and invalid bytes are escaped in its error" "$(od -c "$T/err" | head -n 3)"; fi
+run compare "$d/$(printf '\033[2J\303\251')" "$d/one.pfm"
+if [ $rc -eq 2 ] && grep -qF "\\x1B[2J$(printf '\303\251'): " "$T/err" && ! grep -q "$ESC" "$T/err"; then
+    pass "compare escapes a path's ESC and keeps its valid UTF-8"
+else fail "compare escapes a path's ESC and keeps its valid UTF-8" "$(od -c "$T/err" | head -n 3)"; fi
+run --bogus"$(printf '\033')"
+if [ $rc -eq 2 ] && grep -qF "unknown option '--bogus\\x1B'" "$T/err"; then pass "an unknown option is escaped"
+else fail "an unknown option is escaped" "$(head -n 1 "$T/err")"; fi
+
+# --- a full stdout -----------------------------------------------------------------
+
+if [ -w /dev/full ]; then
+    for args in --help --version "compare $d/one.pfm $d/one.pfm"; do
+        # shellcheck disable=SC2086 # args is split on purpose
+        $RUN "$CLI" $args >/dev/full 2>"$T/err"
+        rc=$?
+        if [ $rc -eq 1 ] && grep -q "writing to stdout: No space left on device" "$T/err"; then
+            pass "$args > /dev/full exits 1 saying why"
+        else fail "$args > /dev/full exits 1 saying why" "status $rc, $(head -n 1 "$T/err")"; fi
+    done
+else
+    skip "output to /dev/full" "no /dev/full here"
+fi
+
 # --- broken scenes --------------------------------------------------------------
 
 nbad=0
@@ -281,6 +367,12 @@ usage --aa-threshold -1
 usage --cutoff 2
 usage --cutoff -0.1
 usage --format png
+usage --max-input 0
+usage --max-input 12X
+usage --max-input 1.5M
+usage --max-input ''
+usage --max-input -1
+usage --max-input 99999999999999999999999
 usage --bogus
 usage -x
 usage --stats=yes

@@ -671,6 +671,129 @@ static void test_image_compare_of_a_known_difference(void)
     rt_image_free(&big);
 }
 
+/* ---- the byte limit of the readers ---- */
+
+/* Counts the bytes the reader holds at its peak (realloc and free). */
+typedef struct peak_counter {
+    size_t now, peak;
+} peak_counter;
+
+static void *peak_alloc(void *ud, void *ptr, size_t old_size, size_t new_size)
+{
+    peak_counter *c = ud;
+    c->now -= ptr ? old_size : 0;
+    if (new_size == 0) {
+        free(ptr);
+        return NULL;
+    }
+    ptr = realloc(ptr, new_size);
+    c->now += ptr ? new_size : old_size;
+    if (c->now > c->peak)
+        c->peak = c->now;
+    return ptr;
+}
+
+/* "P3\n1 1\n255\n1 2 3" then `pad` spaces: a valid file of 16 + pad bytes. */
+static bool write_padded_p3(const char *path, size_t pad)
+{
+    static const char head[] = "P3\n1 1\n255\n1 2 3";
+    char *buf = malloc(sizeof head - 1 + pad);
+    bool ok;
+    if (!buf)
+        return false;
+    memcpy(buf, head, sizeof head - 1);
+    memset(buf + sizeof head - 1, ' ', pad);
+    ok = write_bytes(path, buf, sizeof head - 1 + pad);
+    free(buf);
+    return ok;
+}
+
+/* A file of exactly max_bytes reads; one byte more is RT_ERR_INPUT_TOO_LARGE,
+ * and the reader then held at most max_bytes + 1 bytes beside no pixels. */
+static void test_read_limit_accepts_max_bytes_and_refuses_one_more(void)
+{
+    const char *path = temp_path("limit.ppm");
+    const size_t size = 16 + 300000;
+    peak_counter c = {0, 0};
+    rt_allocator a;
+    rt_image img;
+    a.fn = peak_alloc;
+    a.ud = &c;
+    CHECK(write_padded_p3(path, size - 16));
+    CHECK(rt_image_read_limited(path, &img, &a, size) == RT_OK && img.width == 1 && img.height == 1);
+    if (img.pixels)
+        CHECK(img.pixels[2] == (float)(3 / 255.0));
+    rt_image_free(&img);
+    c.peak = 0;
+    CHECK(rt_image_read_limited(path, &img, &a, size - 1) == RT_ERR_INPUT_TOO_LARGE && img.pixels == NULL);
+    CHECK(c.peak <= size && c.now == 0);
+    c.peak = 0;
+    CHECK(rt_image_read_limited(path, &img, &a, 100) == RT_ERR_INPUT_TOO_LARGE && img.pixels == NULL);
+    CHECK(c.peak == 101 && c.now == 0);
+    CHECK(rt_image_read_limited(path, &img, &a, 0) == RT_ERR_INPUT_TOO_LARGE && c.now == 0);
+    /* the default limit is that of the largest binary image, with room for a header */
+    CHECK(rt_image_read(path, &img, NULL) == RT_OK);
+    rt_image_free(&img);
+    CHECK(RT_IMAGE_READ_MAX_BYTES >= (size_t)RT_IMAGE_MAX_PIXELS * 3 * 4 + 4096);
+    CHECK(remove(path) == 0);
+}
+
+/* A file that does not start with P6, P3, PF or Pf is refused after its
+ * first bytes: /dev/zero, which never ends, costs one 64 KiB read. */
+static void test_a_file_not_starting_like_an_image_is_refused_at_once(void)
+{
+    const char *path = temp_path("not-an-image.txt");
+    peak_counter c = {0, 0};
+    rt_allocator a;
+    rt_image img;
+    a.fn = peak_alloc;
+    a.ud = &c;
+    CHECK(write_bytes(path, "P5\n1 1\n255\nx", 12));
+    CHECK(rt_image_read_limited(path, &img, &a, 1000) == RT_ERR_FORMAT && img.pixels == NULL);
+    CHECK(remove(path) == 0);
+#if defined(__unix__) || defined(__APPLE__)
+    c.peak = 0;
+    CHECK(rt_image_read_limited("/dev/zero", &img, &a, (size_t)-1) == RT_ERR_FORMAT && img.pixels == NULL);
+    CHECK(c.peak <= 65536 && c.now == 0);
+    CHECK(rt_image_read("/dev/zero", &img, NULL) == RT_ERR_FORMAT);
+#endif
+}
+
+/* ---- NaN and infinity in comparisons ---- */
+
+/* One NaN in a and one +inf in b: each counted, and rmse, max_abs and psnr
+ * say the images are infinitely far apart, even where both hold the same
+ * NaN bits (a NaN is not a match for anything). */
+static void test_nan_and_inf_samples_are_counted_and_never_compare_equal(void)
+{
+    rt_image a, b;
+    rt_image_diff d;
+    float nan = (float)NAN, inf = (float)HUGE_VAL;
+    CHECK(make_coded_image(&a) && make_coded_image(&b));
+    if (!a.pixels || !b.pixels)
+        return;
+    a.pixels[4] = nan;
+    CHECK(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d) == RT_OK);
+    CHECK(d.nonfinite_a == 1 && d.nonfinite_b == 0);
+    CHECK(d.rmse == HUGE_VAL && d.max_abs == HUGE_VAL && d.psnr == -HUGE_VAL);
+    CHECK(d.differing == 1);
+    b.pixels[4] = nan;
+    b.pixels[17] = inf;
+    b.pixels[16] = -inf;
+    CHECK(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d) == RT_OK);
+    CHECK(d.nonfinite_a == 1 && d.nonfinite_b == 3);
+    CHECK(d.rmse == HUGE_VAL && d.psnr == -HUGE_VAL);
+    /* an image of NaNs compared with itself: bit-identical, still no match */
+    CHECK(rt_image_compare(&a, &a, RT_ENCODING_LINEAR, &d) == RT_OK);
+    CHECK(d.differing == 0 && d.nonfinite_a == 1 && d.nonfinite_b == 1 && d.psnr == -HUGE_VAL);
+    /* finite images count none */
+    a.pixels[4] = 0.5f;
+    CHECK(rt_image_compare(&a, &a, RT_ENCODING_LINEAR, &d) == RT_OK);
+    CHECK(d.nonfinite_a == 0 && d.nonfinite_b == 0 && d.rmse == 0 && d.psnr == HUGE_VAL);
+    rt_image_free(&a);
+    rt_image_free(&b);
+}
+
 int main(void)
 {
     RUN(test_image_create_gives_a_black_image_and_rejects_bad_sizes);
@@ -699,5 +822,8 @@ int main(void)
     RUN(test_8_bit_encoding_clamps_and_maps_nan_to_0);
     RUN(test_image_compared_with_itself_has_zero_difference);
     RUN(test_image_compare_of_a_known_difference);
+    RUN(test_read_limit_accepts_max_bytes_and_refuses_one_more);
+    RUN(test_a_file_not_starting_like_an_image_is_refused_at_once);
+    RUN(test_nan_and_inf_samples_are_counted_and_never_compare_equal);
     return check_summary("test_image");
 }

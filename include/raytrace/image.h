@@ -60,20 +60,43 @@ rt_status rt_image_write_pfm(const rt_image *img, const char *path);
 rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding enc);
 rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f);
 
-/* Reads a PPM (P6/P3) or PFM file into *out (which it creates). Returns
- * RT_ERR_IO if the file cannot be read, RT_ERR_FORMAT if it is malformed. */
+/* The most bytes rt_image_read takes from one file: the largest binary file
+ * of the largest image the readers accept, a PFM of RT_IMAGE_MAX_PIXELS with
+ * 3 channels of 4 bytes, plus 64 KiB for its header (about 1.5 GiB). A P6
+ * file of that size is smaller (at most 2 bytes a channel); only an ASCII P3
+ * file of some 90 M pixels or more could need more, far beyond what that
+ * format is used for. An endless input (a device, a pipe) stops here. */
+#define RT_IMAGE_READ_MAX_BYTES ((size_t)RT_IMAGE_MAX_PIXELS * 12 + 65536)
+
+/* Reads a PPM (P6/P3) or PFM file into *out (which it creates), taking at
+ * most RT_IMAGE_READ_MAX_BYTES from it. Returns RT_ERR_IO if the file cannot
+ * be read, RT_ERR_FORMAT if it is malformed, RT_ERR_INPUT_TOO_LARGE if it is
+ * longer than the limit. */
 rt_status rt_image_read(const char *path, rt_image *out, const rt_allocator *alloc);
+
+/* rt_image_read with a caller's limit: reading stops, with
+ * RT_ERR_INPUT_TOO_LARGE, as soon as byte max_bytes + 1 arrives, so an
+ * endless file costs at most max_bytes + 1 bytes of memory; and a file that
+ * does not start like a PPM or PFM ("P6", "P3", "PF", "Pf") is refused with
+ * RT_ERR_FORMAT after its first bytes, whatever follows. */
+rt_status rt_image_read_limited(const char *path, rt_image *out, const rt_allocator *alloc,
+                                size_t max_bytes);
 
 /* Decodes a PPM or PFM file held in memory. Never reads outside data[0..size). */
 rt_status rt_image_decode(const void *data, size_t size, rt_image *out, const rt_allocator *alloc);
 
-/* How far two images of the same size are apart, over all channels. */
+/* How far two images of the same size are apart, over all channels.
+ * A NaN or infinite sample is infinitely far from every value, itself
+ * included: when either image holds one, rmse and max_abs are INFINITY and
+ * psnr is -INFINITY, so such images never pass for equal. */
 typedef struct rt_image_diff {
     double rmse;           /* root mean square difference */
     double psnr;           /* 10 log10(1 / mse) dB, peak 1; INFINITY if equal */
     double max_abs;        /* largest per-channel difference */
-    long differing;        /* pixels with any channel different */
+    long differing;        /* pixels with any channel different (bit patterns) */
     long differing_8bit;   /* pixels whose 8-bit codes differ under `enc` */
+    long nonfinite_a;      /* samples (channels) of a that are NaN or infinite */
+    long nonfinite_b;      /* the same in b */
 } rt_image_diff;
 
 /* RT_ERR_INVALID_ARGUMENT if the sizes differ. */

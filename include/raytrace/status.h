@@ -15,7 +15,8 @@ typedef enum rt_status {
     RT_ERR_IO,               /* a file could not be opened, read or written */
     RT_ERR_FORMAT,           /* an image file is malformed or unsupported */
     RT_ERR_PARSE,            /* a scene file is malformed (see rt_error) */
-    RT_ERR_CANCELLED         /* a progress callback asked to stop */
+    RT_ERR_CANCELLED,        /* a progress callback asked to stop */
+    RT_ERR_INPUT_TOO_LARGE   /* an input is longer than the caller's byte limit */
 } rt_status;
 
 /* A short, static English description of st; never NULL. */
