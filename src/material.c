@@ -93,7 +93,9 @@ rt_real rt_fresnel_conductor(rt_real cos_i, rt_real n, rt_real kappa)
     rt_real a2b2 = rt_rsqrt(t0 * t0 + 4 * n * n * kappa * kappa);
     rt_real a = rt_rsqrt((a2b2 + t0) / 2);
     rt_real t1 = a2b2 + cos2, t2 = 2 * cos_i * a;
-    rt_real rs = (t1 - t2) / (t1 + t2);
+    /* 0 / 0 only for n = 1, kappa = 0 at grazing incidence: take the
+     * grazing limit of every other interface, as the dielectric does */
+    rt_real rs = t1 + t2 > 0 ? (t1 - t2) / (t1 + t2) : 1;
     rt_real t3 = cos2 * a2b2 + sin2 * sin2, t4 = t2 * sin2;
     rt_real rp = rs * (t3 - t4) / (t3 + t4);
     return (rs + rp) / 2;
@@ -111,9 +113,10 @@ static bool rt_nonneg(rt_vec3 v)
     return rt_vec3_is_finite(v) && v.x >= 0 && v.y >= 0 && v.z >= 0;
 }
 
-static bool rt_positive(rt_vec3 v)
+/* Every component in [lo, hi] (so not NaN). */
+static bool rt_within(rt_vec3 v, rt_real lo, rt_real hi)
 {
-    return rt_vec3_is_finite(v) && v.x > 0 && v.y > 0 && v.z > 0;
+    return v.x >= lo && v.x <= hi && v.y >= lo && v.y <= hi && v.z >= lo && v.z <= hi;
 }
 
 rt_status rt_material_check(const rt_material *m)
@@ -125,10 +128,10 @@ rt_status rt_material_check(const rt_material *m)
              rt_real_is_finite(m->shininess) && m->shininess >= 0;
         break;
     case RT_MATERIAL_REFLECTIVE:
-        ok = rt_positive(m->n) && rt_nonneg(m->kappa);
+        ok = rt_within(m->n, RT_IOR_MIN, RT_IOR_MAX) && rt_within(m->kappa, 0, RT_KAPPA_MAX);
         break;
     case RT_MATERIAL_REFRACTIVE:
-        ok = rt_positive(m->n);
+        ok = rt_within(m->n, RT_IOR_MIN, RT_IOR_MAX);
         break;
     }
     return ok && rt_nonneg(m->f0) ? RT_OK : RT_ERR_INVALID_ARGUMENT;

@@ -65,12 +65,18 @@
  *   - Ranges: fov in (0, 180) degrees; eye != lookat; up non-zero and not
  *     parallel to lookat - eye; width and height >= 1, each at most
  *     RT_IMAGE_MAX_SIDE and width * height at most RT_IMAGE_MAX_PIXELS;
- *     depth 0..RT_MAX_DEPTH_LIMIT; spp 1..RT_MAX_SPP; radius, height > 0
- *     (and radius^2 neither overflowing nor underflowing rt_real);
- *     normal, axis, direction non-zero (they are normalised); ambient,
+ *     depth 0..RT_MAX_DEPTH_LIMIT; spp 1..RT_MAX_SPP; height > 0; radius
+ *     in [RT_RADIUS_MIN, RT_RADIUS_MAX] (1e-161..1e154, float
+ *     1e-22..1e19: radius^2 neither overflows nor underflows); normal,
+ *     axis, direction non-zero (they are normalised); ambient,
  *     background, radiance, intensity, ka, kd, ks, kappa >= 0 and
- *     shininess >= 0 in every component; a metal's n > 0 in every
- *     component; a glass's index n > 0.
+ *     shininess >= 0 in every component; without ka, kd <= RT_REAL_MAX / pi
+ *     (so that ka = pi kd is finite); a metal's n in [RT_IOR_MIN,
+ *     RT_IOR_MAX] = [1e-6, 1e6] and kappa in [0, RT_KAPPA_MAX] = [0, 1e6]
+ *     in every component; a glass's index n in [1e-6, 1e6].
+ *   - A value below 0 (or not above 0 where it must be) is reported as
+ *     "KEY must be >= 0" ("> 0"); one beyond a limit as "KEY must be in
+ *     [LO, HI], found VALUE", at the value (a vector's component).
  *
  * Errors
  *   - The first problem stops the parse. It is reported as
@@ -637,6 +643,47 @@ static rt_status rt_components_check(rt_parser *p, const rt_value *v, const char
     return RT_OK;
 }
 
+/* A limit as %.3g writes it, without an exponent's '+' and leading zeros:
+ * 1e-06 is 1e-6, 5.72e+307 is 5.72e307. */
+static const char *rt_limit_text(rt_real x, char *buf, size_t n)
+{
+    char raw[32], *e, *q;
+    snprintf(raw, sizeof raw, "%.3g", (double)x);
+    e = strchr(raw, 'e');
+    if (e) {
+        q = e + 1;
+        if (*q == '+')
+            memmove(q, q + 1, strlen(q));
+        else if (*q == '-')
+            q++;
+        while (q[0] == '0' && q[1] != '\0')
+            memmove(q, q + 1, strlen(q));
+    }
+    snprintf(buf, n, "%s", raw);
+    return buf;
+}
+
+/* The first `count` components of v (3, or 1 for a single number) in
+ * [lo, hi]; else an error at the first that is not, naming the range (and
+ * note, if not empty, after it). The caller has checked the sign. */
+static rt_status rt_range_check(rt_parser *p, const rt_value *v, int count, const char *what, rt_real lo,
+                                rt_real hi, const char *note)
+{
+    rt_real c[3];
+    int k;
+    c[0] = v->v.x;
+    c[1] = v->v.y;
+    c[2] = v->v.z;
+    for (k = 0; k < count; k++)
+        if (!(c[k] >= lo && c[k] <= hi)) {
+            char b[RT_QUOTE_SIZE], l[32], h[32];
+            return rt_fail(p, v->tok[k].column, "%s must be in [%s, %s]%s%s, found %s", what,
+                           rt_limit_text(lo, l, sizeof l), rt_limit_text(hi, h, sizeof h),
+                           count > 1 ? " in every component" : "", note, rt_component_text(&v->tok[k], b));
+        }
+    return RT_OK;
+}
+
 static rt_status rt_positive_check(rt_parser *p, const rt_value *v, const char *what)
 {
     char b[RT_QUOTE_SIZE];
@@ -645,20 +692,14 @@ static rt_status rt_positive_check(rt_parser *p, const rt_value *v, const char *
     return rt_fail(p, v->tok[0].column, "%s must be > 0, found %s", what, rt_component_text(&v->tok[0], b));
 }
 
-/* A radius > 0 whose square is a positive finite rt_real, as the shapes'
- * quadratics need. */
+/* A radius > 0 in [RT_RADIUS_MIN, RT_RADIUS_MAX], where its square, which
+ * the shapes' quadratics need, is a positive finite rt_real. */
 static rt_status rt_radius_check(rt_parser *p, const rt_value *v)
 {
-    char b[RT_QUOTE_SIZE];
-    rt_real r = v->v.x;
     rt_status st = rt_positive_check(p, v, "radius");
     if (st != RT_OK)
         return st;
-    if (!rt_real_is_finite(r * r))
-        return rt_fail(p, v->tok[0].column, "radius %s is too large", rt_component_text(&v->tok[0], b));
-    if (!(r * r > 0))
-        return rt_fail(p, v->tok[0].column, "radius %s is too small", rt_component_text(&v->tok[0], b));
-    return RT_OK;
+    return rt_range_check(p, v, 1, "radius", RT_RADIUS_MIN, RT_RADIUS_MAX, "");
 }
 
 static rt_status rt_nonzero_check(rt_parser *p, const rt_value *v, const char *what)
@@ -932,6 +973,11 @@ static rt_status rt_material_rough_parse(rt_parser *p, const rt_token *kw, rt_ma
         (st = rt_components_check(p, &v[RT_ROUGH_KD], "kd", false)) != RT_OK ||
         (st = rt_components_check(p, &v[RT_ROUGH_KS], "ks", false)) != RT_OK)
         return st;
+    /* the default ka = pi kd must be finite */
+    if (!v[RT_ROUGH_KA].set &&
+        (st = rt_range_check(p, &v[RT_ROUGH_KD], 3, "kd", 0, RT_REAL_MAX / RT_PI,
+                             " when ka is not given (ka = pi kd)")) != RT_OK)
+        return st;
     if (!(v[RT_ROUGH_SHININESS].v.x >= 0)) {
         char b[RT_QUOTE_SIZE];
         return rt_fail(p, v[RT_ROUGH_SHININESS].tok[0].column, "shininess must be >= 0, found %s",
@@ -958,14 +1004,17 @@ static rt_status rt_material_kind_parse(rt_parser *p, const rt_token *kw, const 
     if (rt_token_is(kind, "reflective")) {
         if ((st = rt_keys_parse(p, "reflective material", kw, rt_reflective_keys, 2, v)) != RT_OK ||
             (st = rt_components_check(p, &v[RT_METAL_N], "n", true)) != RT_OK ||
-            (st = rt_components_check(p, &v[RT_METAL_KAPPA], "kappa", false)) != RT_OK)
+            (st = rt_range_check(p, &v[RT_METAL_N], 3, "n", RT_IOR_MIN, RT_IOR_MAX, "")) != RT_OK ||
+            (st = rt_components_check(p, &v[RT_METAL_KAPPA], "kappa", false)) != RT_OK ||
+            (st = rt_range_check(p, &v[RT_METAL_KAPPA], 3, "kappa", 0, RT_KAPPA_MAX, "")) != RT_OK)
             return st;
         *m = rt_material_reflective(v[RT_METAL_N].v, v[RT_METAL_KAPPA].v);
         return RT_OK;
     }
     if (rt_token_is(kind, "refractive")) {
         if ((st = rt_keys_parse(p, "refractive material", kw, rt_refractive_keys, 1, v)) != RT_OK ||
-            (st = rt_positive_check(p, &v[0], "n")) != RT_OK)
+            (st = rt_positive_check(p, &v[0], "n")) != RT_OK ||
+            (st = rt_range_check(p, &v[0], 1, "n", RT_IOR_MIN, RT_IOR_MAX, "")) != RT_OK)
             return st;
         *m = rt_material_refractive(v[0].v.x);
         return RT_OK;

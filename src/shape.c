@@ -222,11 +222,15 @@ static bool rt_is_unit(rt_vec3 v)
     return rt_vec3_is_finite(v) && rt_rfabs(rt_vec3_length(v) - 1) <= 8 * RT_REAL_EPSILON;
 }
 
+/* In range, and so not NaN: radius^2 is then positive and finite. */
+static bool rt_radius_ok(rt_real r)
+{
+    return r >= RT_RADIUS_MIN && r <= RT_RADIUS_MAX;
+}
+
 rt_status rt_sphere_check(const rt_sphere *s)
 {
-    bool ok = rt_vec3_is_finite(s->center) && rt_real_is_finite(s->radius) && s->radius > 0 &&
-              rt_real_is_finite(s->radius * s->radius) && s->radius * s->radius > 0;
-    return ok ? RT_OK : RT_ERR_INVALID_ARGUMENT;
+    return rt_vec3_is_finite(s->center) && rt_radius_ok(s->radius) ? RT_OK : RT_ERR_INVALID_ARGUMENT;
 }
 
 rt_status rt_plane_check(const rt_plane *p)
@@ -236,8 +240,7 @@ rt_status rt_plane_check(const rt_plane *p)
 
 rt_status rt_cylinder_check(const rt_cylinder *c)
 {
-    bool ok = rt_vec3_is_finite(c->base) && rt_is_unit(c->axis) && rt_real_is_finite(c->radius) &&
-              c->radius > 0 && rt_real_is_finite(c->radius * c->radius) && c->radius * c->radius > 0 &&
+    bool ok = rt_vec3_is_finite(c->base) && rt_is_unit(c->axis) && rt_radius_ok(c->radius) &&
               rt_real_is_finite(c->height) && c->height > 0;
     return ok ? RT_OK : RT_ERR_INVALID_ARGUMENT;
 }

@@ -128,6 +128,17 @@ static void test_material_check_rejects_out_of_range_parameters(void)
     CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
     m = rt_material_reflective(v3(0.2, 0.2, 0.2), v3(1, 1, 1));
     CHECK(rt_material_check(&m) == RT_OK);
+    /* beyond the range where the Fresnel formulas stay finite */
+    m = rt_material_reflective(v3(0.2, 2 * RT_IOR_MAX, 0.2), v3(1, 1, 1));
+    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    m = rt_material_reflective(v3(0.2, RT_IOR_MIN / 2, 0.2), v3(1, 1, 1));
+    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    m = rt_material_reflective(v3(0.2, 0.2, 0.2), v3(1, 1, 2 * RT_KAPPA_MAX));
+    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    m = rt_material_refractive(2 * RT_IOR_MAX);
+    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    m = rt_material_rough(v3(RT_REAL_MAX / 2, 0, 0), v3(0, 0, 0), 1); /* ka = pi kd overflows */
+    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
 }
 
 /* ---- Schlick ---- */
@@ -348,6 +359,43 @@ static void test_gold_red_reflectance_dips_below_f0_before_grazing(void)
     CHECK(rp < rs); /* the dip comes from the p component */
 }
 
+/* At the corners of the accepted range (n from RT_IOR_MIN to RT_IOR_MAX,
+ * kappa from 0 to RT_KAPPA_MAX) every Fresnel formula gives a reflectance
+ * in [0, 1] (the exact conductor to within 4 eps of rounding) at normal,
+ * oblique and grazing incidence, in float and double; so does the
+ * dielectric with eta = n and 1 / n. n = 1, kappa = 0 at grazing incidence
+ * used to give 0 / 0. */
+static void test_fresnel_stays_in_0_1_across_the_accepted_range(void)
+{
+    const rt_real ns[] = {RT_IOR_MIN, 1, RT_IOR_MAX}, ks[] = {0, 1, RT_KAPPA_MAX};
+    const rt_real cosines[] = {0, (rt_real)1e-3, (rt_real)0.5, 1};
+    int i, j, c, bad = 0;
+    for (i = 0; i < 3; i++)
+        for (c = 0; c < 4; c++) {
+            rt_real f[3];
+            int k;
+            rt_material m = rt_material_refractive(ns[i]);
+            f[0] = rt_fresnel_dielectric(cosines[c], ns[i]);
+            f[1] = rt_fresnel_dielectric(cosines[c], 1 / ns[i]);
+            f[2] = rt_fresnel_schlick(m.f0.x, cosines[c]);
+            for (k = 0; k < 3; k++)
+                bad += !(f[k] >= 0 && f[k] <= 1);
+            CHECK(rt_material_check(&m) == RT_OK);
+            for (j = 0; j < 3; j++) {
+                rt_material mm = rt_material_reflective(rt_vec3_splat(ns[i]), rt_vec3_splat(ks[j]));
+                rt_real fc = rt_fresnel_conductor(cosines[c], ns[i], ks[j]);
+                rt_real fs = rt_fresnel_schlick(mm.f0.x, cosines[c]);
+                CHECK(rt_material_check(&mm) == RT_OK);
+                if (!(fc >= -4 * RT_REAL_EPSILON && fc <= 1 + 4 * RT_REAL_EPSILON && fs >= 0 && fs <= 1)) {
+                    bad++;
+                    printf("  n %g kappa %g cos %g: exact %g, schlick %g\n", (double)ns[i], (double)ks[j],
+                           (double)cosines[c], (double)fc, (double)fs);
+                }
+            }
+        }
+    CHECK(bad == 0);
+}
+
 int main(void)
 {
     RUN(test_glass_of_index_1_5_has_f0_0_04);
@@ -372,5 +420,6 @@ int main(void)
     RUN(test_conductor_reflectance_is_in_0_1_and_reaches_1_at_grazing);
     RUN(test_conductor_reflectance_rises_monotonically_towards_grazing);
     RUN(test_gold_red_reflectance_dips_below_f0_before_grazing);
+    RUN(test_fresnel_stays_in_0_1_across_the_accepted_range);
     return check_summary("test_material");
 }

@@ -615,18 +615,85 @@ static void test_numbers_beyond_rt_real_are_out_of_range(void)
 #ifdef RT_REAL_FLOAT
     CHECK_FAILS(MINIMAL "sphere center 0 0 1e39 radius 1 material m\n", 4, 19, "is out of range");
     CHECK(sphere_radius_of("1e19") == (rt_real)1e19);
-    CHECK_FAILS(MINIMAL "sphere center 0 0 0 radius 3e38 material m\n", 4, 28, "radius 3e38 is too large");
+    CHECK_FAILS(MINIMAL "sphere center 0 0 0 radius 3e38 material m\n", 4, 28,
+                "radius must be in [1e-22, 1e19], found 3e38");
     CHECK_FAILS(MINIMAL "cylinder base 0 0 0 axis 0 1 0 radius 1e-30 height 1 material m\n", 4, 39,
-                "radius 1e-30 is too small");
+                "radius must be in [1e-22, 1e19], found 1e-30");
 #else
     CHECK(sphere_radius_of("1e39") == (rt_real)1e39);
     CHECK_FAILS(MINIMAL "sphere center 0 0 2e308 radius 1 material m\n", 4, 19, "is out of range");
-    CHECK_FAILS(MINIMAL "sphere center 0 0 0 radius 1e200 material m\n", 4, 28, "radius 1e200 is too large");
+    CHECK_FAILS(MINIMAL "sphere center 0 0 0 radius 1e200 material m\n", 4, 28,
+                "radius must be in [1e-161, 1e154], found 1e200");
     CHECK_FAILS(MINIMAL "cylinder base 0 0 0 axis 0 1 0 radius 1e-200 height 1 material m\n", 4, 39,
-                "radius 1e-200 is too small");
+                "radius must be in [1e-161, 1e154], found 1e-200");
 #endif
     /* too small to represent becomes 0 (and 0 is then not a valid radius) */
     CHECK_FAILS(MINIMAL "sphere center 0 0 0 radius 1e-999 material m\n", 4, 28, "radius must be > 0, found 1e-999");
+}
+
+/* Values too large or too small to use are reported at their own column
+ * (a vector's offending component), naming the key, the value and the
+ * accepted range, which README's table of limits lists. */
+static void test_numeric_limits_name_the_key_the_value_and_the_range(void)
+{
+#ifdef RT_REAL_FLOAT
+#define KD_HUGE "2e38"
+#define KD_LIMIT "1.08e38"
+#define R_MAX "1e19"
+#define R_MIN "1e-22"
+#define R_HUGE "1e30"
+#define R_TINY "1e-30"
+#else
+#define KD_HUGE "1e308"
+#define KD_LIMIT "5.72e307"
+#define R_MAX "1e154"
+#define R_MIN "1e-161"
+#define R_HUGE "1e300"
+#define R_TINY "1e-300"
+#endif
+    rt_scene *s;
+    CHECK_FAILS(MINIMAL "material g refractive n " R_HUGE "\n", 4, 25, "n must be in [1e-6, 1e6], found " R_HUGE);
+    CHECK_FAILS(MINIMAL "material g refractive n 1e-7 1 1\n", 4, 25, "n must be in [1e-6, 1e6], found 1e-7");
+    CHECK_FAILS(MINIMAL "material g reflective n 1 " R_HUGE " 1 kappa 0 0 0\n", 4, 27,
+                "n must be in [1e-6, 1e6] in every component, found " R_HUGE);
+    CHECK_FAILS(MINIMAL "material g reflective n 1 1 1 kappa 0 " R_HUGE " 0\n", 4, 39,
+                "kappa must be in [0, 1e6] in every component, found " R_HUGE);
+    CHECK_FAILS(MINIMAL "material g rough kd 0.5 " KD_HUGE " 0 ks 0 0 0 shininess 1\n", 4, 25,
+                "kd must be in [0, " KD_LIMIT "] in every component when ka is not given (ka = pi kd), found " KD_HUGE);
+    CHECK_FAILS(MINIMAL "sphere center 0 0 0 radius " R_HUGE " material m\n", 4, 28,
+                "radius must be in [" R_MIN ", " R_MAX "], found " R_HUGE);
+    CHECK_FAILS(MINIMAL "cylinder base 0 0 0 axis 0 1 0 radius " R_TINY " height 1 material m\n", 4, 39,
+                "radius must be in [" R_MIN ", " R_MAX "], found " R_TINY);
+    /* the limits themselves are accepted, and so is a huge kd with its own ka */
+    s = parse_ok(MINIMAL "material a refractive n 1e6\n"
+                         "material b refractive n 1e-6\n"
+                         "material c reflective n 1e-6 1 1e6 kappa 1e6 0 1e6\n"
+                         "material d rough kd " KD_HUGE " 0 0 ks 0 0 0 shininess 1 ka 1 1 1\n"
+                         "sphere center 0 0 0 radius " R_MAX " material a\n"
+                         "cylinder base 0 0 0 axis 0 1 0 radius " R_MIN " height 1 material d\n");
+    CHECK(s != NULL);
+    rt_scene_destroy(s);
+    /* the same limits hold for materials and shapes built in code */
+    {
+        rt_material m = rt_material_reflective(rt_vec3_make(1, RT_IOR_MAX * 2, 1), rt_vec3_make(0, 0, 0));
+        rt_sphere sp = rt_sphere_make(rt_vec3_make(0, 0, 0), RT_RADIUS_MAX * 2, 0);
+        CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+        m = rt_material_reflective(rt_vec3_make(1, 1, 1), rt_vec3_make(0, RT_KAPPA_MAX * 2, 0));
+        CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+        m = rt_material_refractive(RT_IOR_MIN / 2);
+        CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+        CHECK(rt_sphere_check(&sp) == RT_ERR_INVALID_ARGUMENT);
+        sp.radius = RT_RADIUS_MIN / 2;
+        CHECK(rt_sphere_check(&sp) == RT_ERR_INVALID_ARGUMENT);
+        sp.radius = RT_RADIUS_MIN;
+        CHECK(rt_sphere_check(&sp) == RT_OK);
+    }
+#undef KD_HUGE
+#undef KD_LIMIT
+#undef R_MAX
+#undef R_MIN
+#undef R_HUGE
+#undef R_TINY
 }
 
 static void test_integers_must_be_decimal_integers(void)
@@ -782,12 +849,14 @@ static const char *const bad_scenes[] = {
     "comment_glued_to_token.scene", "control_character.scene", "crlf_columns.scene",
     "cylinder_height_negative.scene", "cylinder_height_zero.scene", "cylinder_radius_zero.scene",
     "duplicate_key.scene", "duplicate_statement.scene", "empty.scene", "eye_is_lookat.scene",
-    "fov_180.scene", "fov_zero.scene", "glass_n_negative.scene", "glass_n_two_numbers.scene",
+    "fov_180.scene", "fov_zero.scene", "glass_n_negative.scene", "glass_n_too_large.scene",
+    "glass_n_two_numbers.scene",
     "hex_without_digits.scene", "image_height_negative.scene", "image_too_large.scene",
     "image_too_many_pixels.scene", "image_width_not_integer.scene", "image_width_zero.scene",
     "infinity.scene", "invalid_material_name.scene", "keyword_uppercase.scene", "long_number.scene",
     "malformed_exponent.scene", "malformed_number.scene", "material_name_case.scene",
-    "material_used_before_defined.scene", "metal_n_zero.scene", "missing_key.scene",
+    "material_used_before_defined.scene", "metal_kappa_too_large.scene", "metal_n_zero.scene",
+    "missing_key.scene",
     "missing_key_camera.scene", "missing_material_name.scene", "missing_value.scene", "nan.scene",
     "negative_ambient.scene", "negative_colour.scene", "negative_radiance.scene",
     "negative_shininess.scene", "no_camera.scene", "no_final_newline.scene", "no_objects.scene",
@@ -1257,6 +1326,7 @@ int main(void)
     RUN(test_numbers_use_c_syntax);
     RUN(test_malformed_and_nonfinite_numbers_are_rejected_at_their_column);
     RUN(test_numbers_beyond_rt_real_are_out_of_range);
+    RUN(test_numeric_limits_name_the_key_the_value_and_the_range);
     RUN(test_integers_must_be_decimal_integers);
     RUN(test_decimal_point_does_not_depend_on_the_locale);
     RUN(test_material_names_are_case_sensitive_and_may_be_keywords);

@@ -30,6 +30,16 @@ typedef struct rt_material {
     rt_vec3 f0;
 } rt_material;
 
+/* The range of a metal's n and kappa and of a glass's index n, the same in
+ * float and double. Within it every Fresnel formula stays finite: the exact
+ * conductor's n^4 and n^2 kappa^2 (about 1e24 at most) fit a float, and so
+ * do n^2 and the dielectric's eta^2 = 1 / n^2 at the small end. Real
+ * materials lie between 0.01 and 100; beyond 1e6 the exact formula overflowed
+ * to NaN (n 1e100 rendered white). */
+#define RT_IOR_MIN ((rt_real)1e-6)
+#define RT_IOR_MAX ((rt_real)1e6)
+#define RT_KAPPA_MAX ((rt_real)1e6)
+
 /* A rough material with ka = pi * kd (the seed's convention). */
 rt_material rt_material_rough(rt_vec3 kd, rt_vec3 ks, rt_real shininess);
 
@@ -65,7 +75,9 @@ rt_real rt_fresnel_conductor(rt_real cos_i, rt_real n, rt_real kappa);
 rt_vec3 rt_fresnel_conductor_rgb(rt_real cos_i, rt_vec3 n, rt_vec3 kappa);
 
 /* RT_OK if every parameter is finite and in range (kd, ks, ka >= 0,
- * shininess >= 0, n > 0, kappa >= 0), else RT_ERR_INVALID_ARGUMENT. */
+ * shininess >= 0; n in [RT_IOR_MIN, RT_IOR_MAX], kappa in [0, RT_KAPPA_MAX]),
+ * else RT_ERR_INVALID_ARGUMENT. rt_material_rough's ka = pi kd must be finite
+ * too, so there kd <= RT_REAL_MAX / pi. */
 rt_status rt_material_check(const rt_material *m);
 
 #endif

@@ -90,8 +90,20 @@ int rt_cylinder_roots(const rt_cylinder *c, rt_ray r, rt_real t[2]);
 /* Nearest hit on the side (between the caps) or on either cap. */
 bool rt_cylinder_intersect(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
 
-/* RT_OK if the shape is finite, its radius/height > 0 and its direction unit
- * length to within rounding; else RT_ERR_INVALID_ARGUMENT. */
+/* The radius range of spheres and cylinders: round limits inside those
+ * where radius^2, which the roots need, is still a positive finite rt_real
+ * (radius^2 from 1e-322 to 1e308 in double, 1e-44 to 1e38 in float). */
+#ifdef RT_REAL_FLOAT
+#define RT_RADIUS_MIN ((rt_real)1e-22)
+#define RT_RADIUS_MAX ((rt_real)1e19)
+#else
+#define RT_RADIUS_MIN ((rt_real)1e-161)
+#define RT_RADIUS_MAX ((rt_real)1e154)
+#endif
+
+/* RT_OK if the shape is finite, its radius in [RT_RADIUS_MIN, RT_RADIUS_MAX],
+ * its height > 0 and its direction unit length to within rounding; else
+ * RT_ERR_INVALID_ARGUMENT. */
 rt_status rt_sphere_check(const rt_sphere *s);
 rt_status rt_plane_check(const rt_plane *p);
 rt_status rt_cylinder_check(const rt_cylinder *c);
