@@ -2,11 +2,11 @@
  *
  * Option values and paths are the user's bytes: they may hold terminal
  * escape sequences or invalid UTF-8. Every message that echoes one passes it
- * through rt_cli_escape first, which follows the scene parser's rule for the
- * tokens it quotes (src/scene_file.c): printable ASCII and well-formed UTF-8
- * characters from U+00A0 up are kept, every other byte (controls, DEL, the
- * C1 controls U+0080..U+009F, invalid, overlong or surrogate sequences) is
- * written as \xHH. */
+ * through rt_cli_escape first, which is the library's rt_text_escape, the
+ * rule the scene parser quotes its tokens by: printable ASCII and
+ * well-formed UTF-8 characters from U+00A0 up are kept, every other byte
+ * (controls, DEL, the C1 controls U+0080..U+009F, invalid, overlong or
+ * surrogate sequences) is written as \xHH. */
 #ifndef RT_CLI_ESCAPE_H
 #define RT_CLI_ESCAPE_H
 

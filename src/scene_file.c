@@ -90,8 +90,10 @@
  *     a file that cannot be opened or read ("cannot open: <strerror>",
  *     line 0), RT_ERR_NO_MEMORY when an allocation fails ("out of memory",
  *     line 0), RT_ERR_INVALID_ARGUMENT for a NULL out, text or path.
- *   - Tokens are quoted in messages with non-printable bytes written as
- *     \xHH and long tokens cut to 40 bytes followed by "...". */
+ *   - Tokens are quoted in messages by rt_text_escape: printable ASCII and
+ *     well-formed UTF-8 from U+00A0 kept, every other byte as \xHH; long
+ *     tokens are cut to 40 bytes (and the rest of a character cut there)
+ *     followed by "...". */
 #include <errno.h>
 #include <limits.h>
 #include <locale.h>
@@ -107,7 +109,7 @@
 
 #define RT_NUMBER_MAX 256 /* longest number token accepted */
 #define RT_QUOTE_MAX 40   /* token bytes shown in a message */
-#define RT_QUOTE_SIZE (4 * RT_QUOTE_MAX + 8)
+#define RT_QUOTE_SIZE (4 * (RT_QUOTE_MAX + 3) + 8)
 #define RT_INT_SATURATE 1000000000L /* integers beyond this are kept at it */
 #define RT_READ_CHUNK 4096
 
@@ -201,25 +203,89 @@ static bool rt_token_is(const rt_token *t, const char *word)
     return t->len == n && memcmp(t->s, word, n) == 0;
 }
 
-/* The token in single quotes, printable and at most RT_QUOTE_MAX bytes of it. */
-static const char *rt_quote(const rt_token *t, char *buf)
+/* The length of the UTF-8 character of code point U+00A0 or above that
+ * starts s[0..n), or 0 if none does. */
+static size_t rt_utf8_length(const unsigned char *s, size_t n)
+{
+    unsigned long cp;
+    size_t len, i;
+    if (s[0] >= 0xC2 && s[0] <= 0xDF)
+        len = 2, cp = s[0] & 0x1Fu;
+    else if (s[0] >= 0xE0 && s[0] <= 0xEF)
+        len = 3, cp = s[0] & 0x0Fu;
+    else if (s[0] >= 0xF0 && s[0] <= 0xF4)
+        len = 4, cp = s[0] & 0x07u;
+    else
+        return 0;
+    if (len > n)
+        return 0;
+    for (i = 1; i < len; i++) {
+        if ((s[i] & 0xC0) != 0x80)
+            return 0;
+        cp = cp << 6 | (s[i] & 0x3Fu);
+    }
+    if (cp < 0xA0 || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) ||
+        (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF)
+        return 0;
+    return len;
+}
+
+/* How many bytes the escape of the byte or character at s[0..n) takes in and
+ * gives out. */
+static size_t rt_escape_piece(const unsigned char *s, size_t n, size_t *in)
+{
+    size_t len = s[0] >= 0x20 && s[0] < 0x7f ? 1 : rt_utf8_length(s, n);
+    *in = len ? len : 1;
+    return len ? len : 4;
+}
+
+const char *rt_text_escape(const char *s, size_t n, char *buf, size_t size)
 {
     static const char hex[] = "0123456789ABCDEF";
-    size_t i, o = 0;
-    buf[o++] = '\'';
-    for (i = 0; i < t->len && i < RT_QUOTE_MAX; i++) {
-        unsigned char c = (unsigned char)t->s[i];
-        if (c >= 0x20 && c < 0x7f) {
-            buf[o++] = (char)c;
-        } else {
-            buf[o++] = '\\';
-            buf[o++] = 'x';
-            buf[o++] = hex[c >> 4];
-            buf[o++] = hex[c & 15];
-        }
+    const unsigned char *p = (const unsigned char *)s;
+    size_t i, in, o = 0, total = 0;
+    if (size < 4) {
+        if (size > 0)
+            buf[0] = '\0';
+        return buf;
     }
+    for (i = 0; i < n; i += in)
+        total += rt_escape_piece(p + i, n - i, &in);
+    for (i = 0; i < n; i += in) {
+        size_t out = rt_escape_piece(p + i, n - i, &in);
+        /* when not all fits, keep room for "..." */
+        if (total > size - 1 && o + out + 3 > size - 1) {
+            memcpy(buf + o, "...", 3);
+            o += 3;
+            break;
+        }
+        if (out == in) {
+            memcpy(buf + o, p + i, in);
+        } else {
+            buf[o] = '\\';
+            buf[o + 1] = 'x';
+            buf[o + 2] = hex[p[i] >> 4];
+            buf[o + 3] = hex[p[i] & 15];
+        }
+        o += out;
+    }
+    buf[o] = '\0';
+    return buf;
+}
+
+/* The token in single quotes, escaped by rt_text_escape: at most its first
+ * RT_QUOTE_MAX bytes (and the rest of a UTF-8 character cut there), then
+ * "..." if there is more. */
+static const char *rt_quote(const rt_token *t, char *buf)
+{
+    size_t cut = t->len < RT_QUOTE_MAX ? t->len : RT_QUOTE_MAX, o;
+    while (cut < t->len && cut < RT_QUOTE_MAX + 3 && ((unsigned char)t->s[cut] & 0xC0) == 0x80)
+        cut++;
+    buf[0] = '\'';
+    rt_text_escape(t->s, cut, buf + 1, RT_QUOTE_SIZE - 5);
+    o = strlen(buf);
     buf[o++] = '\'';
-    if (t->len > RT_QUOTE_MAX) {
+    if (cut < t->len) {
         memcpy(buf + o, "...", 3);
         o += 3;
     }

@@ -696,6 +696,48 @@ static void test_numeric_limits_name_the_key_the_value_and_the_range(void)
 #undef R_TINY
 }
 
+/* rt_text_escape keeps printable ASCII and well-formed UTF-8 from U+00A0
+ * and writes every other byte as \xHH; the parser quotes tokens with it. */
+static void test_text_escape_keeps_utf8_and_escapes_everything_else(void)
+{
+    static const struct {
+        const char *in, *out;
+    } cases[] = {
+        {"plain \\ text", "plain \\ text"},
+        {"\033[31m", "\\x1B[31m"},
+        {"caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80", "caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80"},
+        {"\xC2\x9B" "2J", "\\xC2\\x9B2J"},                 /* C1 control CSI */
+        {"\xC2\xA0", "\xC2\xA0"},                           /* U+00A0, the first kept */
+        {"\xC0\xAF", "\\xC0\\xAF"},                         /* overlong '/' */
+        {"\xED\xA0\x80", "\\xED\\xA0\\x80"},                /* a surrogate */
+        {"\xF4\x90\x80\x80", "\\xF4\\x90\\x80\\x80"},       /* beyond U+10FFFF */
+        {"a\xFF" "b\x7F", "a\\xFFb\\x7F"},
+        {"\xE2\x82", "\\xE2\\x82"},                         /* cut short */
+    };
+    char buf[64];
+    size_t i;
+    for (i = 0; i < sizeof cases / sizeof *cases; i++) {
+        rt_text_escape(cases[i].in, strlen(cases[i].in), buf, sizeof buf);
+        if (strcmp(buf, cases[i].out) != 0) {
+            printf("  case %lu: got '%s'\n", (unsigned long)i, buf);
+            CHECK(strcmp(buf, cases[i].out) == 0);
+        }
+    }
+    /* NUL inside the bytes is escaped; text that does not fit ends with "..."
+     * cut before a whole escape or character */
+    CHECK(strcmp(rt_text_escape("a\0b", 3, buf, sizeof buf), "a\\x00b") == 0);
+    CHECK(strcmp(rt_text_escape("abcdefghij", 10, buf, 8), "abcd...") == 0);
+    CHECK(strcmp(rt_text_escape("abcdefg", 7, buf, 8), "abcdefg") == 0);
+    CHECK(strcmp(rt_text_escape("a\033bcdef", 7, buf, 9), "a\\x1B...") == 0);
+    CHECK(strcmp(rt_text_escape("ab\033", 3, buf, 8), "ab\\x1B") == 0);
+    CHECK(strcmp(rt_text_escape("abc\xE2\x82\xAC" "d", 7, buf, 7), "abc...") == 0);
+    CHECK(strcmp(rt_text_escape("abc\xE2\x82\xAC" "d", 7, buf, 8), "abc\xE2\x82\xAC" "d") == 0);
+    CHECK(strcmp(rt_text_escape("abc", 3, buf, 3), "") == 0);
+    /* the parser's quotes follow the same rule */
+    CHECK_FAILS(MINIMAL "sphere r\xC3\xA4" "dius 1\n", 4, 8, "unknown key 'r\xC3\xA4" "dius' in sphere");
+    CHECK_FAILS(MINIMAL "sphere \xFF\xC2\x9B 1\n", 4, 8, "unknown key '\\xFF\\xC2\\x9B' in sphere");
+}
+
 static void test_integers_must_be_decimal_integers(void)
 {
     CHECK_FAILS(MINIMAL "image width 1.5 height 2\n", 4, 13, "expected an integer for 'width', found '1.5'");
@@ -1327,6 +1369,7 @@ int main(void)
     RUN(test_malformed_and_nonfinite_numbers_are_rejected_at_their_column);
     RUN(test_numbers_beyond_rt_real_are_out_of_range);
     RUN(test_numeric_limits_name_the_key_the_value_and_the_range);
+    RUN(test_text_escape_keeps_utf8_and_escapes_everything_else);
     RUN(test_integers_must_be_decimal_integers);
     RUN(test_decimal_point_does_not_depend_on_the_locale);
     RUN(test_material_names_are_case_sensitive_and_may_be_keywords);

@@ -27,7 +27,17 @@ rt_status rt_scene_load_with(const char *path, const rt_allocator *alloc, rt_sce
                              rt_error *err);
 
 /* Writes "FILE:LINE:COLUMN: message" (or "FILE: message" without a line)
- * into buf of size n, always NUL-terminated. */
+ * into buf of size n, always NUL-terminated. FILE is the name as the caller
+ * gave it; pass it through rt_text_escape first if it may hold anything. */
 void rt_error_format(const rt_error *err, char *buf, size_t n);
+
+/* The n bytes at s, made safe to print, as error messages quote text:
+ * printable ASCII and well-formed UTF-8 characters from U+00A0 up are kept,
+ * every other byte (controls, DEL, the C1 controls U+0080..U+009F, invalid,
+ * overlong or surrogate sequences, NUL) becomes \xHH. Written into buf of
+ * size size (>= 4; else buf is left empty), always NUL-terminated; text that
+ * does not fit is cut at a character or escape and ends with "...".
+ * Returns buf. */
+const char *rt_text_escape(const char *s, size_t n, char *buf, size_t size);
 
 #endif
