@@ -62,7 +62,9 @@
  *   - Defaults: image 640 x 480, encoding srgb; render depth 5, spp 1,
  *     fresnel schlick (the library's rt_render_options_default); ambient
  *     0 0 0; background = ambient; ka = pi kd.
- *   - Ranges: fov in (0, 180) degrees; eye != lookat; up non-zero and not
+ *   - Ranges: fov in (0, 180) degrees; eye != lookat, |eye - lookat| in
+ *     [RT_RADIUS_MIN, RT_RADIUS_MAX] (its square must be positive and
+ *     finite); up non-zero and not
  *     parallel to lookat - eye; width and height >= 1, each at most
  *     RT_IMAGE_MAX_SIDE and width * height at most RT_IMAGE_MAX_PIXELS;
  *     depth 0..RT_MAX_DEPTH_LIMIT; spp 1..RT_MAX_SPP; height > 0; radius
@@ -867,7 +869,7 @@ static rt_status rt_statement_camera(rt_parser *p, const rt_token *kw)
     rt_value v[4];
     rt_camera cam;
     rt_vec3 eye, lookat, up, d;
-    rt_real fov;
+    rt_real fov, dist;
     char b[RT_QUOTE_SIZE];
     rt_status st = rt_keys_parse(p, "camera", kw, rt_camera_keys, 4, v);
     if (st != RT_OK)
@@ -884,9 +886,18 @@ static rt_status rt_statement_camera(rt_parser *p, const rt_token *kw)
     if ((st = rt_nonzero_check(p, &v[RT_CAMERA_UP], "up")) != RT_OK)
         return st;
     d = rt_vec3_sub(eye, lookat);
-    if (!rt_real_is_finite(rt_vec3_length2(d)) || !(rt_vec3_length2(d) > 0))
+    /* |d| from d scaled by its largest component, which cannot overflow; in
+     * the radius range |d|^2, which the camera needs, is positive and finite */
+    dist = rt_vec3_max_abs(d);
+    if (rt_real_is_finite(dist))
+        dist *= rt_vec3_length(rt_vec3_scale(d, 1 / dist));
+    if (!(dist >= RT_RADIUS_MIN && dist <= RT_RADIUS_MAX)) {
+        char l[32], h[32], f[32];
         return rt_fail(p, v[RT_CAMERA_LOOKAT].tok[0].column,
-                       "eye and lookat are too far apart or too close together");
+                       "eye and lookat are too far apart or too close together: they must be %s to %s "
+                       "apart, found %s", rt_limit_text(RT_RADIUS_MIN, l, sizeof l),
+                       rt_limit_text(RT_RADIUS_MAX, h, sizeof h), rt_limit_text(dist, f, sizeof f));
+    }
     if (!rt_real_is_finite(rt_vec3_length2(up)) || !(rt_vec3_length2(up) > 0))
         up = rt_unit(up);
     if (rt_camera_set(&cam, eye, lookat, up, fov) != RT_OK)

@@ -654,6 +654,12 @@ static void test_numeric_limits_name_the_key_the_value_and_the_range(void)
     rt_scene *s;
     CHECK_FAILS(MINIMAL "material g refractive n " R_HUGE "\n", 4, 25, "n must be in [1e-6, 1e6], found " R_HUGE);
     CHECK_FAILS(MINIMAL "material g refractive n 1e-7 1 1\n", 4, 25, "n must be in [1e-6, 1e6], found 1e-7");
+    /* the distance is reported at lookat's first number */
+    CHECK_FAILS("camera eye 0 0 " R_TINY " lookat 0 0 0 up 0 1 0 fov 45\n" MINIMAL, 1, 24 + (int)strlen(R_TINY),
+                "eye and lookat are too far apart or too close together: they must be " R_MIN " to " R_MAX
+                " apart, found " R_TINY);
+    CHECK_FAILS("camera eye 0 0 " R_HUGE " lookat 0 0 -" R_HUGE " up 0 1 0 fov 45\n" MINIMAL, 1,
+                24 + (int)strlen(R_HUGE), "apart, found 2e");
     CHECK_FAILS(MINIMAL "material g reflective n 1 " R_HUGE " 1 kappa 0 0 0\n", 4, 27,
                 "n must be in [1e-6, 1e6] in every component, found " R_HUGE);
     CHECK_FAILS(MINIMAL "material g reflective n 1 1 1 kappa 0 " R_HUGE " 0\n", 4, 39,
