@@ -275,6 +275,13 @@ run "$T/$(printf 'x\033]0;y\377')"
 if [ $rc -eq 2 ] && grep -qF "x\\x1B]0;y\\xFF: " "$T/err" && ! grep -q "$ESC" "$T/err"; then
     pass "a scene path's control and invalid bytes are escaped in its error"
 else fail "a scene path's control and invalid bytes are escaped in its error" "$(od -c "$T/err" | head -n 3)"; fi
+bad=$d/$(printf 'bad\033[1mx.scene')
+cp tests/scenes/bad/radius_zero.scene "$bad"
+run "$bad" -o "$d/out.ppm"
+if [ $rc -eq 2 ] && grep -qF "bad\x1B[1mx.scene:5:31: radius must be > 0" "$T/err" && ! grep -q "$ESC" "$T/err"; then
+    pass "a scene error names the file with its ESC escaped"
+else fail "a scene error names the file with its ESC escaped" "$(od -c "$T/err" | head -n 3)"; fi
+rm -f "$bad"
 run compare "$d/$(printf '\033[2J\303\251')" "$d/one.pfm"
 if [ $rc -eq 2 ] && grep -qF "\\x1B[2J$(printf '\303\251'): " "$T/err" && ! grep -q "$ESC" "$T/err"; then
     pass "compare escapes a path's ESC and keeps its valid UTF-8"
