@@ -25,8 +25,7 @@ rt_light rt_light_point(rt_vec3 position, rt_vec3 intensity)
  * brighter light never delivers less. */
 static rt_vec3 rt_radiance_saturate(rt_vec3 r)
 {
-    return rt_vec3_make(r.x > RT_REAL_MAX ? RT_REAL_MAX : r.x, r.y > RT_REAL_MAX ? RT_REAL_MAX : r.y,
-                        r.z > RT_REAL_MAX ? RT_REAL_MAX : r.z);
+    return rt_vec3_min(r, rt_vec3_splat(RT_REAL_MAX));
 }
 
 /* A point light so near (d^2 underflows) or so far (d^2 overflows) that

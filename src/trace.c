@@ -78,10 +78,7 @@ static bool rt_vec3_is_zero(rt_vec3 v)
  * clamp changes nothing below RT_REAL_MAX. */
 static rt_vec3 rt_saturate(rt_vec3 v)
 {
-    v.x = v.x > RT_REAL_MAX ? RT_REAL_MAX : v.x;
-    v.y = v.y > RT_REAL_MAX ? RT_REAL_MAX : v.y;
-    v.z = v.z > RT_REAL_MAX ? RT_REAL_MAX : v.z;
-    return v;
+    return rt_vec3_min(v, rt_vec3_splat(RT_REAL_MAX));
 }
 
 /* ka La + the lights that see the point: the seed's rough material. Work
