@@ -107,7 +107,7 @@ static int rt_cli_load_scene(rt_cli_run *r)
 {
     rt_error e;
     rt_status st;
-    char msg[sizeof e.file + sizeof e.message + 64], shown[sizeof e.file];
+    char msg[sizeof e.file + sizeof e.message + 64], shown[sizeof e.file], file[sizeof e.file];
     memset(&e, 0, sizeof e);
     if (r->o->scene)
         st = rt_scene_load(r->o->scene, &r->scene, &e);
@@ -122,8 +122,8 @@ static int rt_cli_load_scene(rt_cli_run *r)
         return 1;
     }
     /* the file name as given, escaped like the tokens in the message */
-    rt_cli_escape(e.file, shown, sizeof shown);
-    memcpy(e.file, shown, sizeof e.file);
+    rt_cli_escape(e.file, file, sizeof file);
+    memcpy(e.file, file, sizeof e.file);
     rt_error_format(&e, msg, sizeof msg);
     if (e.file[0] == '\0' && e.message[0] == '\0')
         snprintf(msg, sizeof msg, "%s: %s", shown, rt_status_string(st));
