@@ -11,7 +11,7 @@
 
 typedef enum rt_cli_mode {
     RT_CLI_RENDER,  /* raytrace-cli [options] [SCENE] */
-    RT_CLI_COMPARE, /* raytrace-cli compare [--linear|--srgb] A B */
+    RT_CLI_COMPARE, /* raytrace-cli compare [--linear|--srgb] [--max-input BYTES] A B */
     RT_CLI_HELP,    /* -h, --help */
     RT_CLI_VERSION  /* --version */
 } rt_cli_mode;
@@ -42,6 +42,8 @@ typedef struct rt_cli_options {
     double dt;          /* radians, finite */
     rt_cli_format format; /* from --format, else from the output's extension */
     int stats, quiet;
+    size_t max_input;   /* --max-input: the most bytes read from a scene file or
+                           a compared image; 0: not given (each reader's default) */
     const char *compare[2]; /* the two images of the compare mode */
 } rt_cli_options;
 
@@ -70,7 +72,8 @@ size_t rt_cli_pattern_length(const char *pattern, int frame);
  * always NUL-terminated when n > 0). */
 void rt_cli_pattern_format(const char *pattern, int frame, char *buf, size_t n);
 
-/* The text of --help. */
-const char *rt_cli_help_text(void);
+/* The text of --help, in parts 0 and 1 (printed one after the other);
+ * NULL for any other part. */
+const char *rt_cli_help_text(int part);
 
 #endif

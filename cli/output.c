@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
+#include "escape.h"
 #include "output.h"
 
 static volatile sig_atomic_t rt_cli_signal;
@@ -87,10 +88,12 @@ int rt_cli_signal_die(void)
 static void rt_cli_output_error(const char *path, const rt_output *o, rt_status st, char *err, size_t n)
 {
     const char *why = o->why ? o->why : rt_status_string(st);
+    char shown[RT_CLI_PATH_SHOWN];
+    rt_cli_escape(path, shown, sizeof shown);
     if (o->sys_errno)
-        snprintf(err, n, "%s: %s (%s)", path, why, strerror(o->sys_errno));
+        snprintf(err, n, "%s: %s (%s)", shown, why, strerror(o->sys_errno));
     else
-        snprintf(err, n, "%s: %s", path, why);
+        snprintf(err, n, "%s: %s", shown, why);
 }
 
 int rt_cli_output_check(const char *path, const struct stat *scene, char *err, size_t n)
@@ -110,7 +113,9 @@ int rt_cli_output_check(const char *path, const struct stat *scene, char *err, s
     }
     if (scene && o.exists && stat(o.target, &st) == 0 && st.st_dev == scene->st_dev &&
         st.st_ino == scene->st_ino) {
-        snprintf(err, n, "refusing to write over the scene file: '%s' is the scene being read", path);
+        char shown[RT_CLI_PATH_SHOWN];
+        snprintf(err, n, "refusing to write over the scene file: '%s' is the scene being read",
+                 rt_cli_escape(path, shown, sizeof shown));
         return -1;
     }
     return 0;
@@ -153,7 +158,8 @@ rt_cli_write_result rt_cli_output_write(const rt_image *img, const char *path, r
         rt_cli_tmp_active = 0;
         if (st == RT_OK)
             return RT_CLI_WRITE_INTERRUPTED;
-        snprintf(err, n, "%s: cannot be written (%s)", path, strerror(saved));
+        char shown[RT_CLI_PATH_SHOWN];
+        snprintf(err, n, "%s: cannot be written (%s)", rt_cli_escape(path, shown, sizeof shown), strerror(saved));
         return RT_CLI_WRITE_FAILED;
     }
     st = rt_output_commit(&o);

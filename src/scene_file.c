@@ -62,15 +62,23 @@
  *   - Defaults: image 640 x 480, encoding srgb; render depth 5, spp 1,
  *     fresnel schlick (the library's rt_render_options_default); ambient
  *     0 0 0; background = ambient; ka = pi kd.
- *   - Ranges: fov in (0, 180) degrees; eye != lookat; up non-zero and not
+ *   - Ranges: fov in (0, 180) degrees; eye != lookat, |eye - lookat| in
+ *     [RT_RADIUS_MIN, RT_RADIUS_MAX] (its square must be positive and
+ *     finite); up non-zero and not
  *     parallel to lookat - eye; width and height >= 1, each at most
  *     RT_IMAGE_MAX_SIDE and width * height at most RT_IMAGE_MAX_PIXELS;
- *     depth 0..RT_MAX_DEPTH_LIMIT; spp 1..RT_MAX_SPP; radius, height > 0
- *     (and radius^2 neither overflowing nor underflowing rt_real);
- *     normal, axis, direction non-zero (they are normalised); ambient,
+ *     depth 0..RT_MAX_DEPTH_LIMIT; spp 1..RT_MAX_SPP; height > 0; radius
+ *     in [RT_RADIUS_MIN, RT_RADIUS_MAX] (1e-161..1e154, float
+ *     1e-22..1e19: radius^2 neither overflows nor underflows); normal,
+ *     axis, direction non-zero (they are normalised); ambient,
  *     background, radiance, intensity, ka, kd, ks, kappa >= 0 and
- *     shininess >= 0 in every component; a metal's n > 0 in every
- *     component; a glass's index n > 0.
+ *     shininess >= 0 in every component; without ka, kd <= RT_REAL_MAX / pi
+ *     (so that ka = pi kd is finite); a metal's n in [RT_IOR_MIN,
+ *     RT_IOR_MAX] = [1e-6, 1e6] and kappa in [0, RT_KAPPA_MAX] = [0, 1e6]
+ *     in every component; a glass's index n in [1e-6, 1e6].
+ *   - A value below 0 (or not above 0 where it must be) is reported as
+ *     "KEY must be >= 0" ("> 0"); one beyond a limit as "KEY must be in
+ *     [LO, HI], found VALUE", at the value (a vector's component).
  *
  * Errors
  *   - The first problem stops the parse. It is reported as
@@ -84,8 +92,10 @@
  *     a file that cannot be opened or read ("cannot open: <strerror>",
  *     line 0), RT_ERR_NO_MEMORY when an allocation fails ("out of memory",
  *     line 0), RT_ERR_INVALID_ARGUMENT for a NULL out, text or path.
- *   - Tokens are quoted in messages with non-printable bytes written as
- *     \xHH and long tokens cut to 40 bytes followed by "...". */
+ *   - Tokens are quoted in messages by rt_text_escape: printable ASCII and
+ *     well-formed UTF-8 from U+00A0 kept, every other byte as \xHH; long
+ *     tokens are cut to 40 bytes (and the rest of a character cut there)
+ *     followed by "...". */
 #include <errno.h>
 #include <limits.h>
 #include <locale.h>
@@ -101,7 +111,7 @@
 
 #define RT_NUMBER_MAX 256 /* longest number token accepted */
 #define RT_QUOTE_MAX 40   /* token bytes shown in a message */
-#define RT_QUOTE_SIZE (4 * RT_QUOTE_MAX + 8)
+#define RT_QUOTE_SIZE (4 * (RT_QUOTE_MAX + 3) + 8)
 #define RT_INT_SATURATE 1000000000L /* integers beyond this are kept at it */
 #define RT_READ_CHUNK 4096
 /* Lines parsed between two calls of the cancel callback (about a millisecond). */
@@ -199,25 +209,89 @@ static bool rt_token_is(const rt_token *t, const char *word)
     return t->len == n && memcmp(t->s, word, n) == 0;
 }
 
-/* The token in single quotes, printable and at most RT_QUOTE_MAX bytes of it. */
-static const char *rt_quote(const rt_token *t, char *buf)
+/* The length of the UTF-8 character of code point U+00A0 or above that
+ * starts s[0..n), or 0 if none does. */
+static size_t rt_utf8_length(const unsigned char *s, size_t n)
+{
+    unsigned long cp;
+    size_t len, i;
+    if (s[0] >= 0xC2 && s[0] <= 0xDF)
+        len = 2, cp = s[0] & 0x1Fu;
+    else if (s[0] >= 0xE0 && s[0] <= 0xEF)
+        len = 3, cp = s[0] & 0x0Fu;
+    else if (s[0] >= 0xF0 && s[0] <= 0xF4)
+        len = 4, cp = s[0] & 0x07u;
+    else
+        return 0;
+    if (len > n)
+        return 0;
+    for (i = 1; i < len; i++) {
+        if ((s[i] & 0xC0) != 0x80)
+            return 0;
+        cp = cp << 6 | (s[i] & 0x3Fu);
+    }
+    if (cp < 0xA0 || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) ||
+        (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF)
+        return 0;
+    return len;
+}
+
+/* How many bytes the escape of the byte or character at s[0..n) takes in and
+ * gives out. */
+static size_t rt_escape_piece(const unsigned char *s, size_t n, size_t *in)
+{
+    size_t len = s[0] >= 0x20 && s[0] < 0x7f ? 1 : rt_utf8_length(s, n);
+    *in = len ? len : 1;
+    return len ? len : 4;
+}
+
+const char *rt_text_escape(const char *s, size_t n, char *buf, size_t size)
 {
     static const char hex[] = "0123456789ABCDEF";
-    size_t i, o = 0;
-    buf[o++] = '\'';
-    for (i = 0; i < t->len && i < RT_QUOTE_MAX; i++) {
-        unsigned char c = (unsigned char)t->s[i];
-        if (c >= 0x20 && c < 0x7f) {
-            buf[o++] = (char)c;
-        } else {
-            buf[o++] = '\\';
-            buf[o++] = 'x';
-            buf[o++] = hex[c >> 4];
-            buf[o++] = hex[c & 15];
-        }
+    const unsigned char *p = (const unsigned char *)s;
+    size_t i, in, o = 0, total = 0;
+    if (size < 4) {
+        if (size > 0)
+            buf[0] = '\0';
+        return buf;
     }
+    for (i = 0; i < n; i += in)
+        total += rt_escape_piece(p + i, n - i, &in);
+    for (i = 0; i < n; i += in) {
+        size_t out = rt_escape_piece(p + i, n - i, &in);
+        /* when not all fits, keep room for "..." */
+        if (total > size - 1 && o + out + 3 > size - 1) {
+            memcpy(buf + o, "...", 3);
+            o += 3;
+            break;
+        }
+        if (out == in) {
+            memcpy(buf + o, p + i, in);
+        } else {
+            buf[o] = '\\';
+            buf[o + 1] = 'x';
+            buf[o + 2] = hex[p[i] >> 4];
+            buf[o + 3] = hex[p[i] & 15];
+        }
+        o += out;
+    }
+    buf[o] = '\0';
+    return buf;
+}
+
+/* The token in single quotes, escaped by rt_text_escape: at most its first
+ * RT_QUOTE_MAX bytes (and the rest of a UTF-8 character cut there), then
+ * "..." if there is more. */
+static const char *rt_quote(const rt_token *t, char *buf)
+{
+    size_t cut = t->len < RT_QUOTE_MAX ? t->len : RT_QUOTE_MAX, o;
+    while (cut < t->len && cut < RT_QUOTE_MAX + 3 && ((unsigned char)t->s[cut] & 0xC0) == 0x80)
+        cut++;
+    buf[0] = '\'';
+    rt_text_escape(t->s, cut, buf + 1, RT_QUOTE_SIZE - 5);
+    o = strlen(buf);
     buf[o++] = '\'';
-    if (t->len > RT_QUOTE_MAX) {
+    if (cut < t->len) {
         memcpy(buf + o, "...", 3);
         o += 3;
     }
@@ -649,6 +723,47 @@ static rt_status rt_components_check(rt_parser *p, const rt_value *v, const char
     return RT_OK;
 }
 
+/* A limit as %.3g writes it, without an exponent's '+' and leading zeros:
+ * 1e-06 is 1e-6, 5.72e+307 is 5.72e307. */
+static const char *rt_limit_text(rt_real x, char *buf, size_t n)
+{
+    char raw[32], *e, *q;
+    snprintf(raw, sizeof raw, "%.3g", (double)x);
+    e = strchr(raw, 'e');
+    if (e) {
+        q = e + 1;
+        if (*q == '+')
+            memmove(q, q + 1, strlen(q));
+        else if (*q == '-')
+            q++;
+        while (q[0] == '0' && q[1] != '\0')
+            memmove(q, q + 1, strlen(q));
+    }
+    snprintf(buf, n, "%s", raw);
+    return buf;
+}
+
+/* The first `count` components of v (3, or 1 for a single number) in
+ * [lo, hi]; else an error at the first that is not, naming the range (and
+ * note, if not empty, after it). The caller has checked the sign. */
+static rt_status rt_range_check(rt_parser *p, const rt_value *v, int count, const char *what, rt_real lo,
+                                rt_real hi, const char *note)
+{
+    rt_real c[3];
+    int k;
+    c[0] = v->v.x;
+    c[1] = v->v.y;
+    c[2] = v->v.z;
+    for (k = 0; k < count; k++)
+        if (!(c[k] >= lo && c[k] <= hi)) {
+            char b[RT_QUOTE_SIZE], l[32], h[32];
+            return rt_fail(p, v->tok[k].column, "%s must be in [%s, %s]%s%s, found %s", what,
+                           rt_limit_text(lo, l, sizeof l), rt_limit_text(hi, h, sizeof h),
+                           count > 1 ? " in every component" : "", note, rt_component_text(&v->tok[k], b));
+        }
+    return RT_OK;
+}
+
 static rt_status rt_positive_check(rt_parser *p, const rt_value *v, const char *what)
 {
     char b[RT_QUOTE_SIZE];
@@ -657,20 +772,14 @@ static rt_status rt_positive_check(rt_parser *p, const rt_value *v, const char *
     return rt_fail(p, v->tok[0].column, "%s must be > 0, found %s", what, rt_component_text(&v->tok[0], b));
 }
 
-/* A radius > 0 whose square is a positive finite rt_real, as the shapes'
- * quadratics need. */
+/* A radius > 0 in [RT_RADIUS_MIN, RT_RADIUS_MAX], where its square, which
+ * the shapes' quadratics need, is a positive finite rt_real. */
 static rt_status rt_radius_check(rt_parser *p, const rt_value *v)
 {
-    char b[RT_QUOTE_SIZE];
-    rt_real r = v->v.x;
     rt_status st = rt_positive_check(p, v, "radius");
     if (st != RT_OK)
         return st;
-    if (!rt_real_is_finite(r * r))
-        return rt_fail(p, v->tok[0].column, "radius %s is too large", rt_component_text(&v->tok[0], b));
-    if (!(r * r > 0))
-        return rt_fail(p, v->tok[0].column, "radius %s is too small", rt_component_text(&v->tok[0], b));
-    return RT_OK;
+    return rt_range_check(p, v, 1, "radius", RT_RADIUS_MIN, RT_RADIUS_MAX, "");
 }
 
 static rt_status rt_nonzero_check(rt_parser *p, const rt_value *v, const char *what)
@@ -772,7 +881,7 @@ static rt_status rt_statement_camera(rt_parser *p, const rt_token *kw)
     rt_value v[4];
     rt_camera cam;
     rt_vec3 eye, lookat, up, d;
-    rt_real fov;
+    rt_real fov, dist;
     char b[RT_QUOTE_SIZE];
     rt_status st = rt_keys_parse(p, "camera", kw, rt_camera_keys, 4, v);
     if (st != RT_OK)
@@ -789,9 +898,18 @@ static rt_status rt_statement_camera(rt_parser *p, const rt_token *kw)
     if ((st = rt_nonzero_check(p, &v[RT_CAMERA_UP], "up")) != RT_OK)
         return st;
     d = rt_vec3_sub(eye, lookat);
-    if (!rt_real_is_finite(rt_vec3_length2(d)) || !(rt_vec3_length2(d) > 0))
+    /* |d| from d scaled by its largest component, which cannot overflow; in
+     * the radius range |d|^2, which the camera needs, is positive and finite */
+    dist = rt_vec3_max_abs(d);
+    if (rt_real_is_finite(dist))
+        dist *= rt_vec3_length(rt_vec3_scale(d, 1 / dist));
+    if (!(dist >= RT_RADIUS_MIN && dist <= RT_RADIUS_MAX)) {
+        char l[32], h[32], f[32];
         return rt_fail(p, v[RT_CAMERA_LOOKAT].tok[0].column,
-                       "eye and lookat are too far apart or too close together");
+                       "eye and lookat are too far apart or too close together: they must be %s to %s "
+                       "apart, found %s", rt_limit_text(RT_RADIUS_MIN, l, sizeof l),
+                       rt_limit_text(RT_RADIUS_MAX, h, sizeof h), rt_limit_text(dist, f, sizeof f));
+    }
     if (!rt_real_is_finite(rt_vec3_length2(up)) || !(rt_vec3_length2(up) > 0))
         up = rt_unit(up);
     if (rt_camera_set(&cam, eye, lookat, up, fov) != RT_OK)
@@ -944,6 +1062,11 @@ static rt_status rt_material_rough_parse(rt_parser *p, const rt_token *kw, rt_ma
         (st = rt_components_check(p, &v[RT_ROUGH_KD], "kd", false)) != RT_OK ||
         (st = rt_components_check(p, &v[RT_ROUGH_KS], "ks", false)) != RT_OK)
         return st;
+    /* the default ka = pi kd must be finite */
+    if (!v[RT_ROUGH_KA].set &&
+        (st = rt_range_check(p, &v[RT_ROUGH_KD], 3, "kd", 0, RT_REAL_MAX / RT_PI,
+                             " when ka is not given (ka = pi kd)")) != RT_OK)
+        return st;
     if (!(v[RT_ROUGH_SHININESS].v.x >= 0)) {
         char b[RT_QUOTE_SIZE];
         return rt_fail(p, v[RT_ROUGH_SHININESS].tok[0].column, "shininess must be >= 0, found %s",
@@ -970,14 +1093,17 @@ static rt_status rt_material_kind_parse(rt_parser *p, const rt_token *kw, const 
     if (rt_token_is(kind, "reflective")) {
         if ((st = rt_keys_parse(p, "reflective material", kw, rt_reflective_keys, 2, v)) != RT_OK ||
             (st = rt_components_check(p, &v[RT_METAL_N], "n", true)) != RT_OK ||
-            (st = rt_components_check(p, &v[RT_METAL_KAPPA], "kappa", false)) != RT_OK)
+            (st = rt_range_check(p, &v[RT_METAL_N], 3, "n", RT_IOR_MIN, RT_IOR_MAX, "")) != RT_OK ||
+            (st = rt_components_check(p, &v[RT_METAL_KAPPA], "kappa", false)) != RT_OK ||
+            (st = rt_range_check(p, &v[RT_METAL_KAPPA], 3, "kappa", 0, RT_KAPPA_MAX, "")) != RT_OK)
             return st;
         *m = rt_material_reflective(v[RT_METAL_N].v, v[RT_METAL_KAPPA].v);
         return RT_OK;
     }
     if (rt_token_is(kind, "refractive")) {
         if ((st = rt_keys_parse(p, "refractive material", kw, rt_refractive_keys, 1, v)) != RT_OK ||
-            (st = rt_positive_check(p, &v[0], "n")) != RT_OK)
+            (st = rt_positive_check(p, &v[0], "n")) != RT_OK ||
+            (st = rt_range_check(p, &v[0], 1, "n", RT_IOR_MIN, RT_IOR_MAX, "")) != RT_OK)
             return st;
         *m = rt_material_refractive(v[0].v.x);
         return RT_OK;
@@ -1241,7 +1367,7 @@ rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_
 
 /* Reads the whole stream into a buffer from the allocator, doubling it as
  * needed up to max + 1 bytes; *cap receives its size (for freeing), *len
- * the bytes read. Past max bytes it stops: RT_ERR_TOO_LARGE. */
+ * the bytes read. Past max bytes it stops: RT_ERR_INPUT_TOO_LARGE. */
 static rt_status rt_file_read_all(FILE *f, const rt_load_options *opts, const rt_allocator *a, char **data,
                                   size_t *len, size_t *cap, rt_error *err)
 {
@@ -1271,7 +1397,7 @@ static rt_status rt_file_read_all(FILE *f, const rt_load_options *opts, const rt
         if (*len > max) {
             snprintf(err->message, sizeof err->message,
                      "larger than the limit of %lu bytes for a scene file", (unsigned long)max);
-            return RT_ERR_TOO_LARGE;
+            return RT_ERR_INPUT_TOO_LARGE;
         }
         if (feof(f))
             return RT_OK;

@@ -253,7 +253,7 @@ static void test_a_scene_file_beyond_the_size_limit_is_refused_as_soon_as_it_is_
     CHECK(rt_scene_load_with(path, &lo, &s, &e) == RT_OK && s != NULL);
     rt_scene_destroy(s);
     lo.max_bytes = n - 1; /* one byte short: refused, with a message */
-    CHECK(rt_scene_load_with(path, &lo, &s, &e) == RT_ERR_TOO_LARGE && s == NULL);
+    CHECK(rt_scene_load_with(path, &lo, &s, &e) == RT_ERR_INPUT_TOO_LARGE && s == NULL);
     CHECK(strstr(e.message, "limit") != NULL && strcmp(e.file, path) == 0);
     remove(path);
     /* an endless input stops at the limit, not when memory runs out */
@@ -261,7 +261,7 @@ static void test_a_scene_file_beyond_the_size_limit_is_refused_as_soon_as_it_is_
     if (f) {
         fclose(f);
         lo.max_bytes = 1 << 20;
-        CHECK(rt_scene_load_with("/dev/zero", &lo, &s, &e) == RT_ERR_TOO_LARGE && s == NULL);
+        CHECK(rt_scene_load_with("/dev/zero", &lo, &s, &e) == RT_ERR_INPUT_TOO_LARGE && s == NULL);
     }
 }
 

@@ -30,7 +30,7 @@ rt_status rt_scene_parse_buffer(const char *data, size_t size, const char *name,
 typedef struct rt_load_options {
     const rt_allocator *alloc; /* NULL: the default allocator */
     size_t max_bytes;          /* 0: RT_SCENE_MAX_BYTES; reading stops with
-                                  RT_ERR_TOO_LARGE as soon as the file is
+                                  RT_ERR_INPUT_TOO_LARGE as soon as the file is
                                   longer (so /dev/zero is refused at once) */
     rt_cancel_fn cancel;       /* asked while reading, every few thousand
                                   lines parsed, and while committing; may be
@@ -39,14 +39,24 @@ typedef struct rt_load_options {
 } rt_load_options;
 
 /* Reads and parses the file at path. RT_ERR_IO if it cannot be read,
- * RT_ERR_TOO_LARGE beyond the size limit, RT_ERR_CANCELLED if opts->cancel
+ * RT_ERR_INPUT_TOO_LARGE beyond the size limit, RT_ERR_CANCELLED if opts->cancel
  * asked to stop (err says which in each case). opts may be NULL. */
 rt_status rt_scene_load(const char *path, rt_scene **out, rt_error *err);
 rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_scene **out,
                              rt_error *err);
 
 /* Writes "FILE:LINE:COLUMN: message" (or "FILE: message" without a line)
- * into buf of size n, always NUL-terminated. */
+ * into buf of size n, always NUL-terminated. FILE is the name as the caller
+ * gave it; pass it through rt_text_escape first if it may hold anything. */
 void rt_error_format(const rt_error *err, char *buf, size_t n);
+
+/* The n bytes at s, made safe to print, as error messages quote text:
+ * printable ASCII and well-formed UTF-8 characters from U+00A0 up are kept,
+ * every other byte (controls, DEL, the C1 controls U+0080..U+009F, invalid,
+ * overlong or surrogate sequences, NUL) becomes \xHH. Written into buf of
+ * size size (>= 4; else buf is left empty), always NUL-terminated; text that
+ * does not fit is cut at a character or escape and ends with "...".
+ * Returns buf. */
+const char *rt_text_escape(const char *s, size_t n, char *buf, size_t size);
 
 #endif

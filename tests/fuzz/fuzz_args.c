@@ -73,7 +73,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             check_pattern(opts.output, 0);
             check_pattern(opts.output, opts.frames - 1);
         }
-        if (opts.mode == RT_CLI_HELP && !rt_cli_help_text())
+        if (opts.mode == RT_CLI_HELP && (!rt_cli_help_text(0) || !rt_cli_help_text(1) || rt_cli_help_text(2)))
             abort();
     } else if (memchr(err, '\0', sizeof err) == NULL) {
         abort();
