@@ -227,44 +227,6 @@ rt_vec3 rt_trace(const rt_scene *scene, rt_ray r, int depth)
     return rt_trace_with(scene, NULL, r, depth, NULL);
 }
 
-/* A stateless integer hash (xorshift-multiply rounds), for sample jitter. */
-static uint32_t rt_hash32(uint32_t x)
-{
-    x ^= x >> 16;
-    x *= 0x21f0aaadU;
-    x ^= x >> 15;
-    x *= 0x735a2d97U;
-    x ^= x >> 15;
-    return x & 0xffffffffU;
-}
-
-/* A number in [0, 1) from 24 bits of the hash of (a, b, c). */
-static rt_real rt_random01(uint32_t a, uint32_t b, uint32_t c)
-{
-    uint32_t h = rt_hash32(a ^ rt_hash32(b ^ rt_hash32(c)));
-    return (rt_real)(h >> 8) * (rt_real)(1.0 / 16777216.0);
-}
-
-/* Offset of sample k of spp within its pixel: an m x n grid of strata
- * (m = floor(sqrt(spp)), n = ceil(spp / m)) filled row by row, jittered
- * uniformly inside each stratum by a hash of pixel, sample and seed. */
-static void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_real *ox, rt_real *oy)
-{
-    int m = 1, n, row, column;
-    uint32_t key = pixel * 0x9e3779b9U + (uint32_t)k;
-    if (spp == 1) {
-        *ox = *oy = (rt_real)0.5;
-        return;
-    }
-    while ((m + 1) * (m + 1) <= spp)
-        m++;
-    n = (spp + m - 1) / m;
-    column = k % m;
-    row = k / m;
-    *ox = ((rt_real)column + rt_random01(key, seed, 0x51ed2701U)) / (rt_real)m;
-    *oy = ((rt_real)row + rt_random01(key, seed, 0x2545f491U)) / (rt_real)n;
-}
-
 /* A radiance as a stored float; values beyond float's range saturate. */
 static float rt_to_float(rt_real v)
 {

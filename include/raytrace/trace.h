@@ -101,6 +101,16 @@ rt_vec3 rt_trace(const rt_scene *scene, rt_ray r, int depth);
 rt_vec3 rt_trace_with(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,
                       rt_render_stats *stats);
 
+/* The offset of sample k (0 .. spp - 1) of a pixel in stratified sampling,
+ * in pixel units from its top-left corner, each coordinate in [0, 1) (float
+ * rounding may give 1): spp = 1 is the centre (0.5, 0.5); otherwise sample k
+ * lies in its own stratum of area 1/spp (an m x n grid when spp = m n with
+ * m = floor(sqrt(spp)), else rows of m and m + 1 strata, each row as tall as
+ * its share of the samples), jittered uniformly inside it by a hash of pixel,
+ * k and seed. rt_render samples pixel (x, y) of a width-wide image at
+ * (x + ox, y + oy) with pixel = y width + x. spp in 1 .. RT_MAX_SPP. */
+void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_real *ox, rt_real *oy);
+
 /* Renders a committed scene into *out, which it creates (opts->width x
  * opts->height, through the scene's allocator; free it with rt_image_free).
  * opts NULL means the scene's options. stats (may be NULL) is reset, then
