@@ -1,12 +1,13 @@
 /* Spawning secondary rays without self-intersection.
  *
  * Each shape moves its hit point back onto the surface and bounds the
- * remaining error of every coordinate by hit->error (a few ulps of the
- * magnitudes involved, see shape.c). The spawned origin is the point moved
- * along the normal by that bound projected on the normal, |n|_1 * error, with
- * each coordinate then stepped one more ulp away from the surface so that
- * rounding in the addition cannot pull it back (pbrt's offset idea). Because
- * the bound scales with the coordinates, it holds at any scene scale. */
+ * remaining error of every coordinate by hit->error (the roundings that
+ * computed it, see shape.c). The spawned origin is the point moved along the
+ * normal by that bound projected on the normal, sum |n_i| error_i, the
+ * farthest the surface can be along the normal, with each coordinate then
+ * stepped one more ulp away from the surface so that rounding in the addition
+ * cannot pull it back (pbrt-v4's OffsetRayOrigin). Because the bound scales
+ * with the coordinates, it holds at any scene scale. */
 #include <string.h>
 #include "raytrace/ray.h"
 
@@ -46,14 +47,16 @@ static rt_real rt_step_away(rt_real v, rt_real direction)
 rt_ray rt_ray_spawn(const rt_hit *hit, rt_vec3 dir)
 {
     rt_vec3 n = hit->normal;
-    rt_real d = (rt_rfabs(n.x) + rt_rfabs(n.y) + rt_rfabs(n.z)) * hit->error;
+    rt_real d = rt_vec3_dot(rt_vec3_abs(n), hit->error);
     rt_vec3 off, o;
     if (rt_vec3_dot(dir, n) < 0)
         n = rt_vec3_neg(n);
     off = rt_vec3_scale(n, d);
     o = rt_vec3_add(hit->point, off);
-    o.x = rt_step_away(o.x, off.x);
-    o.y = rt_step_away(o.y, off.y);
-    o.z = rt_step_away(o.z, off.z);
+    /* by the normal's signs, not the offset's: a point computed exactly has
+     * a zero bound, and must still leave the surface */
+    o.x = rt_step_away(o.x, n.x);
+    o.y = rt_step_away(o.y, n.y);
+    o.z = rt_step_away(o.z, n.z);
     return rt_ray_make(o, dir);
 }

@@ -12,9 +12,16 @@
  * The cylinder solves the same problem in the plane across its axis.
  *
  * A finished hit point is moved back onto the surface (radially for the
- * quadrics, along the normal for planes and caps), which leaves each
- * coordinate within a few ulps of the magnitudes involved; hit->error bounds
- * that with RT_HIT_ERROR_ULPS epsilons, for rt_ray_spawn. */
+ * quadrics, along the normal for planes and caps). hit->error then bounds,
+ * coordinate by coordinate, two things added together (pbrt-v4's
+ * per-coordinate error bounds, gamma(n) = n u / (1 - n u) for a chain of n
+ * roundings, u = RT_REAL_EPSILON / 2, each of x costing u |x|):
+ *   - how far the point may be from a point of the exact surface, following
+ *     the roundings of the very operations that computed it;
+ *   - how far off this shape's own query sees a ray origin near the point
+ *     (it rounds o - centre, |f|^2 - r^2, n.(p - o), ...), so that an origin
+ *     moved off the surface by the sum is also off it for the query.
+ * rt_ray_spawn moves the origin by the sum projected on the normal. */
 #include "shape_internal.h"
 
 /* Roots for a direction d of any length. */
@@ -24,12 +31,23 @@ static int rt_quadric_roots_any(rt_vec3 f, rt_vec3 d, rt_real r2, rt_real t[2])
     return rt_quadric_roots(f, d, a, 1 / a, r2, t);
 }
 
-static rt_real rt_hit_error(rt_real magnitude)
+/* The bound on n successive roundings, relative: gamma(n) in Higham's and
+ * pbrt's notation. */
+static rt_real gamma_bound(int n)
 {
-    return RT_HIT_ERROR_ULPS * RT_REAL_EPSILON * magnitude;
+    rt_real nu = (rt_real)n * (RT_REAL_EPSILON / 2);
+    return nu / (1 - nu);
 }
 
-static void rt_hit_set(rt_hit *hit, rt_real t, rt_vec3 point, rt_vec3 normal, rt_real error,
+/* a |x| + b |y| + c |z|, coordinate by coordinate: an error bound made of
+ * terms proportional to the magnitudes that were rounded. */
+static rt_vec3 error_sum3(rt_real a, rt_vec3 x, rt_real b, rt_vec3 y, rt_real c, rt_vec3 z)
+{
+    x = rt_vec3_abs(x), y = rt_vec3_abs(y), z = rt_vec3_abs(z);
+    return rt_vec3_make(a * x.x + b * y.x + c * z.x, a * x.y + b * y.y + c * z.y, a * x.z + b * y.z + c * z.z);
+}
+
+static void rt_hit_set(rt_hit *hit, rt_real t, rt_vec3 point, rt_vec3 normal, rt_vec3 error,
                        uint32_t material, rt_shape_kind kind, rt_vec3 dir)
 {
     hit->t = t;
@@ -61,8 +79,12 @@ void rt_sphere_finish(const rt_sphere *s, rt_ray r, rt_real t, rt_hit *hit)
     rt_real len = rt_vec3_length(v);
     rt_vec3 n = len > 0 ? rt_vec3_scale(v, 1 / len) : rt_vec3_make(0, 0, 1);
     rt_vec3 p = rt_vec3_add_scaled(s->center, n, s->radius);
-    rt_hit_set(hit, t, p, n, rt_hit_error(rt_vec3_max_abs(s->center) + s->radius), s->material,
-               RT_SHAPE_SPHERE, r.direction);
+    /* The point, against centre + radius v/|v| (on the sphere): |v| and 1/|v|
+     * round n by gamma(5), the product by the radius adds one, the sum with
+     * the centre one on |p|. The query rounds o - centre and |f|^2 - r^2 by
+     * gamma(6) r^2, gamma(3) r as a distance: gamma(10) on radius n in all. */
+    rt_vec3 e = error_sum3(gamma_bound(10), rt_vec3_scale(n, s->radius), gamma_bound(1), p, 0, p);
+    rt_hit_set(hit, t, p, n, e, s->material, RT_SHAPE_SPHERE, r.direction);
 }
 
 bool rt_sphere_intersect(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)
@@ -91,10 +113,17 @@ bool rt_plane_nearest(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_max,
 
 void rt_plane_finish(const rt_plane *p, rt_ray r, rt_real t, rt_hit *hit)
 {
-    rt_vec3 q = rt_ray_at(r, t);
-    q = rt_vec3_add_scaled(q, p->normal, -rt_vec3_dot(p->normal, rt_vec3_sub(q, p->point)));
-    rt_hit_set(hit, t, q, p->normal, rt_hit_error(rt_vec3_max_abs(q) + rt_vec3_max_abs(p->point)),
-               p->material, RT_SHAPE_PLANE, r.direction);
+    rt_vec3 q = rt_ray_at(r, t), n = p->normal, d = rt_vec3_sub(q, p->point), e;
+    rt_real s = rt_vec3_dot(n, d), spread;
+    q = rt_vec3_add_scaled(q, n, -s);
+    /* The point, against the exact projection of the first q onto the
+     * plane: s is off by gamma(4) sum |n_j d_j| (and a normal 8 eps from unit
+     * length scales it by up to gamma(33)), n s rounds once, the final sum
+     * once on |q|. The query's n.(point - o) is off by gamma(4) of the same
+     * spread: gamma(9) on it in all. */
+    spread = rt_vec3_dot(rt_vec3_abs(n), rt_vec3_abs(d));
+    e = error_sum3(gamma_bound(1), q, gamma_bound(9) * spread + gamma_bound(34) * rt_rfabs(s), n, 0, n);
+    rt_hit_set(hit, t, q, n, e, p->material, RT_SHAPE_PLANE, r.direction);
 }
 
 bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)
@@ -179,30 +208,68 @@ bool rt_cylinder_nearest(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real 
     return found;
 }
 
+/* What rounding can do to a point b + a h + e of the cylinder, h in
+ * [0, height] and |e| <= radius, coordinate by coordinate, before the
+ * point is known: the margin at the rims is made of it. */
+static rt_vec3 rt_cylinder_error_apriori(const rt_cylinder *c)
+{
+    rt_vec3 e = error_sum3(gamma_bound(3), c->base, 0, c->base, 0, c->base);
+    return rt_vec3_add(e, rt_vec3_splat(gamma_bound(9) * (c->height + c->radius)));
+}
+
 void rt_cylinder_finish(const rt_cylinder *c, rt_ray r, rt_real t, int part, rt_hit *hit)
 {
-    rt_vec3 f = rt_vec3_sub(rt_ray_at(r, t), c->base);
-    rt_real h = rt_vec3_dot(f, c->axis);
-    rt_vec3 v = rt_across(f, c->axis);
-    rt_real error = rt_hit_error(rt_vec3_max_abs(c->base) + c->height + c->radius);
+    rt_vec3 a = c->axis, f = rt_vec3_sub(rt_ray_at(r, t), c->base);
+    rt_real h = rt_vec3_dot(f, a), h_raw = h;
+    rt_vec3 v = rt_across(f, a);
     /* A point at a rim is kept this far inside the other face, so that a ray
-     * spawned off one face cannot start, after rounding, beyond the other. */
-    rt_real margin = 2 * error * (rt_rfabs(c->axis.x) + rt_rfabs(c->axis.y) + rt_rfabs(c->axis.z));
-    rt_vec3 n, p;
+     * spawned off one face cannot start, after rounding, beyond the other:
+     * twice what rounding can move a point in any direction. */
+    rt_vec3 apriori = rt_cylinder_error_apriori(c);
+    rt_real margin = 2 * (apriori.x + apriori.y + apriori.z);
+    rt_vec3 n, p, radial, e;
     if (part == RT_CYLINDER_SIDE) {
-        rt_real len = rt_vec3_length(v), lo = margin < c->height / 2 ? margin : c->height / 2;
+        rt_real len = rt_vec3_length(v), lo = margin < c->height / 2 ? margin : c->height / 2, tilt;
         h = h < lo ? lo : h > c->height - lo ? c->height - lo : h;
-        n = len > 0 ? rt_vec3_scale(v, 1 / len) : rt_vec3_normalize(rt_across(rt_vec3_make(1, 0, 0), c->axis));
-        p = rt_vec3_add(rt_vec3_add_scaled(c->base, c->axis, h), rt_vec3_scale(n, c->radius));
+        n = len > 0 ? rt_vec3_scale(v, 1 / len) : rt_vec3_normalize(rt_across(rt_vec3_make(1, 0, 0), a));
+        radial = rt_vec3_scale(n, c->radius);
+        /* v is perpendicular to the axis only to rounding, sin = tilt, which
+         * leaves base + a h + radius v/|v| short of the surface by up to
+         * radius tilt^2 (second order, but not for a needle) */
+        tilt = len > 0 ? gamma_bound(34) *
+                             (rt_vec3_dot(rt_vec3_abs(a), rt_vec3_add(rt_vec3_abs(f), rt_vec3_abs(v))) +
+                              rt_rfabs(h_raw)) / len
+                       : 0;
+        p = rt_vec3_add(rt_vec3_add_scaled(c->base, a, h), radial);
+        /* radius n as for the sphere, the query's |f_across|^2 - r^2 included;
+         * and the caps' test takes points up to 8 eps (r + |f|_max) beyond
+         * the rim (rt_cylinder_nearest), which a ray leaving near it must
+         * clear */
+        e = rt_vec3_add_scaled(error_sum3(gamma_bound(11), radial, 0, n, 0, n), rt_vec3_abs(n),
+                               c->radius * tilt * tilt + gamma_bound(17) * (c->radius + rt_vec3_max_abs(f)));
     } else {
         rt_real len = rt_vec3_length(v), rmax = c->radius > margin ? c->radius - margin : 0;
         if (len > rmax)
             v = rt_vec3_scale(v, rmax / len);
         h = part == RT_CYLINDER_TOP_CAP ? c->height : 0;
-        n = part == RT_CYLINDER_TOP_CAP ? c->axis : rt_vec3_neg(c->axis);
-        p = rt_vec3_add(rt_vec3_add_scaled(c->base, c->axis, h), rt_across(v, c->axis));
+        n = part == RT_CYLINDER_TOP_CAP ? a : rt_vec3_neg(a);
+        radial = rt_across(v, a);
+        p = rt_vec3_add(rt_vec3_add_scaled(c->base, a, h), radial);
+        /* against base + a h + radial less its part along the axis, which is
+         * on the cap's plane: that part is at most gamma(37) of the sums; and
+         * the side's test takes points up to 8 eps (height + |h|) beyond the
+         * rim, which a ray leaving near it must clear */
+        e = rt_vec3_scale(rt_vec3_abs(a),
+                          gamma_bound(37) * rt_vec3_dot(rt_vec3_abs(a), rt_vec3_add(rt_vec3_abs(v), rt_vec3_abs(radial))) +
+                              gamma_bound(17) * (c->height + rt_rfabs(h_raw)));
     }
-    rt_hit_set(hit, t, p, n, error, c->material, RT_SHAPE_CYLINDER, r.direction);
+    /* base + a h rounds twice, the final sum once more; and the query sees
+     * an origin here through its offset from the base, f, and f.a, to within
+     * gamma(2) |f| and gamma(6) |a| (|f|.|a|) */
+    e = rt_vec3_add(e, error_sum3(gamma_bound(1), c->base, gamma_bound(2) * h, a, gamma_bound(1), p));
+    e = rt_vec3_add(e, error_sum3(gamma_bound(2), f, gamma_bound(6) * rt_vec3_dot(rt_vec3_abs(f), rt_vec3_abs(a)), a,
+                                  0, a));
+    rt_hit_set(hit, t, p, n, e, c->material, RT_SHAPE_CYLINDER, r.direction);
 }
 
 bool rt_cylinder_intersect(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)

@@ -48,10 +48,6 @@ static inline bool rt_roots_nearest(int n, const rt_real root[2], rt_real t_min,
     return false;
 }
 
-/* Each coordinate of a finished hit point is within RT_HIT_ERROR_ULPS
- * machine epsilons of the magnitudes it was computed from (see shape.c). */
-#define RT_HIT_ERROR_ULPS 16
-
 /* Which part of a cylinder was hit. */
 enum { RT_CYLINDER_SIDE = 0, RT_CYLINDER_BASE_CAP = 1, RT_CYLINDER_TOP_CAP = 2 };
 

@@ -520,11 +520,12 @@ static bool shape_hit(const shape *sh, int path, rt_ray r, rt_hit *h)
     return rt_plane_intersect(&sh->p, r, 0, RT_INFINITY, h);
 }
 
-/* The hit's error scale as rt_hit_error computes it, and rt_ray_spawn's
- * offset along the normal. */
+/* rt_ray_spawn's offset along the normal: the hit's per-coordinate error
+ * bound projected on the normal, sum |n_i| error_i. */
 static ld spawn_offset(const rt_hit *h)
 {
-    rt_real d = (rt_rfabs(h->normal.x) + rt_rfabs(h->normal.y) + rt_rfabs(h->normal.z)) * h->error;
+    rt_real d = rt_rfabs(h->normal.x) * h->error.x + rt_rfabs(h->normal.y) * h->error.y +
+                rt_rfabs(h->normal.z) * h->error.z;
     return d;
 }
 
@@ -990,7 +991,8 @@ static void spawn_example(const char *what, const shape *sh, int path, const rt_
     printf("\n    hit t=%a", (double)h->t);
     print_vec("point", h->point);
     print_vec("normal", h->normal);
-    printf(" error=%a\n    spawn dir", (double)h->error);
+    print_vec("error", h->error);
+    printf("\n    spawn dir");
     print_vec("", dir);
     print_vec("origin", sr.origin);
     if (found)
@@ -1133,7 +1135,7 @@ static void spawn_run(const config *cfg, uint64_t seed)
                     if (!(fabsl(fd) <= spawn_offset(&h[path]))) {
                         s->error_bound++;
                         if (example_wanted(EX_ERROR_BOUND)) {
-                            printf("  %s: hit point %.3Lg from the surface, |n|_1 error %.3Lg:", kind_name[kind],
+                            printf("  %s: hit point %.3Lg from the surface, |n|.error %.3Lg:", kind_name[kind],
                                    fd, spawn_offset(&h[path]));
                             print_shape(&sh);
                             print_ray(r);
@@ -1162,7 +1164,7 @@ static void spawn_run(const config *cfg, uint64_t seed)
         }
         row("spawned origins not beyond the surface", kind_name[kind], s->out_rays + s->in_rays,
             (double)s->wrong_side, 0, ROW_BOUND);
-        row("hit points farther than |n|_1 error from surface", kind_name[kind], s->hits, (double)s->error_bound,
+        row("hit points farther than |n|.error from surface", kind_name[kind], s->hits, (double)s->error_bound,
             0, ROW_BOUND);
         row("hit point distance from surface / offset: max", kind_name[kind], s->hits, s->error_used, 0,
             ROW_INFO);
@@ -1177,7 +1179,7 @@ static void spawn_run(const config *cfg, uint64_t seed)
 
 /* Rays are aimed at a surface point (for cylinders a fifth of them at a rim,
  * along the edge's bisector) at angles of at least MISS_MIN_ANGLE from the
- * tangent plane, from k = 2 ... 1000 spawn offsets (|n|_1 hit.error) off
+ * tangent plane, from k = 2 ... 1000 spawn offsets (|n|.hit.error) off
  * the surface, or, for a quarter of them, from up to 1e7 times the shape's
  * size away. A ray counts if its exact chord's midpoint lies at least
  * MISS_DEPTH_EPS eps (|shape|_max + |origin|_max) inside the solid, so that
@@ -1532,7 +1534,7 @@ static long degenerate_hits(rng *g, long n, long *queries)
             (*queries)++;
             if (shape_hit(&sh, path, r, &h) &&
                 !(rt_real_is_finite(h.t) && rt_vec3_is_finite(h.normal) &&
-                  ((rt_vec3_is_finite(h.point) && rt_real_is_finite(h.error)) || !point_representable(r, h.t)))) {
+                  ((rt_vec3_is_finite(h.point) && rt_vec3_is_finite(h.error)) || !point_representable(r, h.t)))) {
                 bad++;
                 if (example_wanted(EX_NONFINITE)) {
                     printf("  %s: non-finite hit t=%g from a degenerate ray:", kind_name[kind], (double)h.t);
@@ -1699,19 +1701,53 @@ static rt_scene *scene_transform(const rt_scene *src, rt_real s, rt_vec3 shift)
  * Translated by 1e5, positions lose 1e5 eps absolute. In double (2e-11, far
  * below the 0.18 ... 0.4 features) RMSE <= 2e8 eps (measured 2e7 eps) and the
  * flip estimate, SCALE_FLIP_EPS 1e5 eps N, allows no pixel. In float 1e5 eps
- * = 0.012 is a few percent of a feature and the spawn offset, 16 eps |p|
- * |n|_1 ~ 0.4, is as large as the spheres, so reflections near the contacts
- * are cut: a separate, empirical bound of RMSE <= 3e6 eps (0.36; measured
- * 0.18) and 40% of the pixels (measured 25%). The regime is told by whether
- * 1e5 eps resolves the features to better than 1e-6 of their size. */
+ * = 0.012 is a few percent of a feature: hit points, normals and the camera's
+ * rays all move by up to an ulp of 1e5 (0.0078), and shadow rays start 2 or
+ * 3 ulps off their surface. A separate, empirical bound: RMSE <= 6e5 eps
+ * (0.072; measured 0.039) and 20% of the pixels (measured 15%). (Until
+ * 2026-12-15 the spawn offset was 16 eps (|q| + |p|) |n|_1, 0.38 here,
+ * which started shadow rays inside spheres 0.15 above the floor: RMSE 0.18,
+ * 25% of the pixels.) The regime is told by whether 1e5 eps resolves the
+ * features to better than 1e-6 of their size.
+ * A ray that passes a silhouette within a few eps of tangency hits or misses
+ * by rounding, at every scale alike, and its pixel jumps (by more than
+ * SCALE_JUMP; continuous changes are below 1e-5): scaled renders count those
+ * pixels apart and take the RMSE over the rest. A pixel's rays pass that
+ * close to one of the seed's silhouettes with probability about
+ * (silhouette pixels / N) x (a few eps x the silhouettes' radii in pixels),
+ * below SCALE_TIP_EPS eps: at most floor(SCALE_TIP_EPS eps N) pixels (0 in
+ * double; 9 in float, measured 0 or 1). */
+#define SCALE_JUMP 1e-3
+#define SCALE_TIP_EPS 1000.0
 #define SCALE_RMSE_EPS 100.0
 #define SCALE_FLIP_EPS 4590.0
 #define SHIFT_FINE (1e5 * (double)RT_REAL_EPSILON < 1e-7)
-#define SHIFT_RMSE_EPS (SHIFT_FINE ? 2e8 : 3e6)
+#define SHIFT_RMSE_EPS (SHIFT_FINE ? 2e8 : 6e5)
+#define SHIFT_PIXELS_COARSE 0.2
 
 static double flip_bound(long pixels, double change_eps)
 {
     return floor(SCALE_FLIP_EPS * change_eps * (double)RT_REAL_EPSILON * (double)pixels);
+}
+
+/* Pixels whose largest channel differs between a and b by more than
+ * SCALE_JUMP, and the RMSE over the other pixels' channels. */
+static long image_jumps(const rt_image *a, const rt_image *b, double *rmse_rest)
+{
+    long i, n = (long)a->width * a->height, jumps = 0, rest = 0;
+    double se = 0;
+    for (i = 0; i < n; i++) {
+        const float *p = a->pixels + 3 * i, *q = b->pixels + 3 * i;
+        double d0 = fabs((double)p[0] - q[0]), d1 = fabs((double)p[1] - q[1]), d2 = fabs((double)p[2] - q[2]);
+        if (!(d0 <= SCALE_JUMP && d1 <= SCALE_JUMP && d2 <= SCALE_JUMP)) {
+            jumps++;
+            continue;
+        }
+        se += d0 * d0 + d1 * d1 + d2 * d2;
+        rest++;
+    }
+    *rmse_rest = rest ? sqrt(se / (3.0 * rest)) : 0;
+    return jumps;
 }
 
 static void scale_run(const config *cfg, const rt_scene *seed_scene)
@@ -1736,15 +1772,16 @@ static void scale_run(const config *cfg, const rt_scene *seed_scene)
         rt_vec3 offset = shift ? rt_vec3_splat((rt_real)1e5) : rt_vec3_splat(0);
         rt_scene *sc = scene_transform(seed_scene, s, offset);
         rt_image_diff diff;
-        char what[2][64];
+        char what[3][64];
         double rmse_bound = (shift ? SHIFT_RMSE_EPS : SCALE_RMSE_EPS) * (double)RT_REAL_EPSILON;
-        double pix_bound = !shift ? flip_bound(pixels, 1) : SHIFT_FINE ? flip_bound(pixels, 1e5) : 0.4 * pixels;
+        double pix_bound = !shift ? flip_bound(pixels, 1) : SHIFT_FINE ? flip_bound(pixels, 1e5) : SHIFT_PIXELS_COARSE * pixels;
         if (shift) {
             snprintf(what[0], sizeof what[0], "seed scene translated by 1e5: RMSE vs scale 1");
             snprintf(what[1], sizeof what[1], "seed scene translated by 1e5: differing 8-bit px");
         } else {
-            snprintf(what[0], sizeof what[0], "seed scene scaled by %g: RMSE vs scale 1", scales[i]);
+            snprintf(what[0], sizeof what[0], "seed scene scaled by %g: RMSE of untipped px", scales[i]);
             snprintf(what[1], sizeof what[1], "seed scene scaled by %g: differing 8-bit px", scales[i]);
+            snprintf(what[2], sizeof what[2], "seed scene scaled by %g: px tipped at silhouettes", scales[i]);
         }
         if (!sc || rt_render(sc, &opts, &img, NULL) != RT_OK) {
             row(what[0], "scene", 0, 1, 0, ROW_BOUND);
@@ -1753,7 +1790,15 @@ static void scale_run(const config *cfg, const rt_scene *seed_scene)
         }
         if (rt_image_compare(&ref, &img, opts.encoding, &diff) != RT_OK)
             diff.rmse = HUGE_VAL, diff.differing_8bit = pixels;
-        row(what[0], "scene", pixels, diff.rmse, rmse_bound, ROW_BOUND);
+        if (shift) {
+            row(what[0], "scene", pixels, diff.rmse, rmse_bound, ROW_BOUND);
+        } else {
+            double rmse_rest;
+            long jumps = image_jumps(&ref, &img, &rmse_rest);
+            row(what[0], "scene", pixels - jumps, rmse_rest, rmse_bound, ROW_BOUND);
+            row(what[2], "scene", pixels, (double)jumps,
+                floor(SCALE_TIP_EPS * (double)RT_REAL_EPSILON * (double)pixels), ROW_BOUND);
+        }
         row(what[1], "scene", pixels, (double)diff.differing_8bit, pix_bound, ROW_BOUND);
         rt_image_free(&img);
         rt_scene_destroy(sc);

@@ -393,7 +393,7 @@ static void test_cylinder_ray_through_the_rim_edge_hits_at_the_edge(void)
      * finished point is kept a few error bounds inside the other face */
     CHECK(rt_cylinder_intersect(&c, ray(v3(-2, 3, 0), v3(1, -1, 0)), 0, RT_INFINITY, &h));
     CHECK_NEAR(h.t, 1, 16 * EPS);
-    CHECK_VEC_NEAR(h.point, v3(-1, 2, 0), 4 * h.error);
+    CHECK_VEC_NEAR(h.point, v3(-1, 2, 0), 4 * rt_vec3_max_abs(h.error));
 }
 
 /* As for the sphere: across the axis the ray from (-1000, 1, z) along x

@@ -28,8 +28,9 @@ typedef struct rt_hit {
     rt_real t;          /* ray parameter of the hit */
     rt_vec3 point;      /* the hit point, moved onto the surface */
     rt_vec3 normal;     /* unit outward geometric normal */
-    rt_real error;      /* bound on each coordinate's distance from the true
-                           surface point (see rt_ray_spawn) */
+    rt_vec3 error;      /* per coordinate, a bound on the distance of point
+                           from a point of the exact surface: the rounding
+                           that computed it (see rt_ray_spawn) */
     uint32_t material;  /* material index, as given to the shape */
     uint32_t shape;     /* index of the shape within its kind, in a scene */
     rt_shape_kind kind; /* what was hit */
@@ -51,9 +52,10 @@ static inline rt_vec3 rt_ray_at(rt_ray r, rt_real t)
 }
 
 /* A ray leaving hit->point in direction dir. The origin is pushed off the
- * surface, to the side dir points to, by more than hit->error along the
- * normal, and each moved coordinate is rounded away from the surface, so a
- * query with t_min = 0 cannot find the surface it left. */
+ * surface, to the side dir points to, by hit->error projected on the normal,
+ * sum |n_i| error_i, and each moved coordinate is then rounded one more ulp
+ * away from the surface, so a query with t_min = 0 cannot find the surface
+ * it left. */
 rt_ray rt_ray_spawn(const rt_hit *hit, rt_vec3 dir);
 
 #endif
