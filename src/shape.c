@@ -211,58 +211,71 @@ bool rt_cylinder_nearest(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real 
 /* What rounding can do to a point b + a h + e of the cylinder, h in
  * [0, height] and |e| <= radius, coordinate by coordinate, before the
  * point is known: the margin at the rims is made of it. */
-static rt_vec3 rt_cylinder_error_apriori(const rt_cylinder *c)
+static rt_vec3 cylinder_error_apriori(const rt_cylinder *c)
 {
     rt_vec3 e = error_sum3(gamma_bound(3), c->base, 0, c->base, 0, c->base);
     return rt_vec3_add(e, rt_vec3_splat(gamma_bound(9) * (c->height + c->radius)));
 }
 
+/* A side point at height h (kept margin inside the caps) with its normal
+ * and error bound; f is the unprojected point less the base, v its part
+ * across the axis, h_raw = f.a. */
+static rt_vec3 cylinder_side_point(const rt_cylinder *c, rt_vec3 f, rt_vec3 v, rt_real h_raw, rt_real margin,
+                                   rt_vec3 *n, rt_vec3 *p, rt_real *h)
+{
+    rt_vec3 a = c->axis, radial;
+    rt_real len = rt_vec3_length(v), lo = margin < c->height / 2 ? margin : c->height / 2, tilt;
+    *h = h_raw < lo ? lo : h_raw > c->height - lo ? c->height - lo : h_raw;
+    *n = len > 0 ? rt_vec3_scale(v, 1 / len) : rt_vec3_normalize(rt_across(rt_vec3_make(1, 0, 0), a));
+    radial = rt_vec3_scale(*n, c->radius);
+    *p = rt_vec3_add(rt_vec3_add_scaled(c->base, a, *h), radial);
+    /* v is perpendicular to the axis only to rounding, sin = tilt, which
+     * leaves base + a h + radius v/|v| short of the surface by up to
+     * radius tilt^2 (second order, but not for a needle) */
+    tilt = len > 0 ? gamma_bound(34) *
+                         (rt_vec3_dot(rt_vec3_abs(a), rt_vec3_add(rt_vec3_abs(f), rt_vec3_abs(v))) + rt_rfabs(h_raw)) /
+                         len
+                   : 0;
+    /* radius n as for the sphere, the query's |f_across|^2 - r^2 included;
+     * and the caps' test takes points up to 4 eps (r + |f|_max) beyond the
+     * rim (rt_cylinder_nearest), which a ray leaving near it must clear:
+     * twice that */
+    return rt_vec3_add_scaled(error_sum3(gamma_bound(11), radial, 0, *n, 0, *n), rt_vec3_abs(*n),
+                              c->radius * tilt * tilt + gamma_bound(17) * (c->radius + rt_vec3_max_abs(f)));
+}
+
+/* A cap point (kept margin inside the rim) with its normal and error bound. */
+static rt_vec3 cylinder_cap_point(const rt_cylinder *c, int part, rt_vec3 v, rt_real h_raw, rt_real margin,
+                                  rt_vec3 *n, rt_vec3 *p, rt_real *h)
+{
+    rt_vec3 a = c->axis, radial;
+    rt_real len = rt_vec3_length(v), rmax = c->radius > margin ? c->radius - margin : 0, spread;
+    if (len > rmax)
+        v = rt_vec3_scale(v, rmax / len);
+    *h = part == RT_CYLINDER_TOP_CAP ? c->height : 0;
+    *n = part == RT_CYLINDER_TOP_CAP ? a : rt_vec3_neg(a);
+    radial = rt_across(v, a);
+    *p = rt_vec3_add(rt_vec3_add_scaled(c->base, a, *h), radial);
+    /* against base + a h + radial less its part along the axis, which is on
+     * the cap's plane: that part is at most gamma(37) of the sums; and the
+     * side's test takes points up to 8 eps (height + |h|) beyond the rim,
+     * which a ray leaving near it must clear */
+    spread = rt_vec3_dot(rt_vec3_abs(a), rt_vec3_add(rt_vec3_abs(v), rt_vec3_abs(radial)));
+    return rt_vec3_scale(rt_vec3_abs(a), gamma_bound(37) * spread + gamma_bound(17) * (c->height + rt_rfabs(h_raw)));
+}
+
 void rt_cylinder_finish(const rt_cylinder *c, rt_ray r, rt_real t, int part, rt_hit *hit)
 {
     rt_vec3 a = c->axis, f = rt_vec3_sub(rt_ray_at(r, t), c->base);
-    rt_real h = rt_vec3_dot(f, a), h_raw = h;
+    rt_real h_raw = rt_vec3_dot(f, a), h;
     rt_vec3 v = rt_across(f, a);
     /* A point at a rim is kept this far inside the other face, so that a ray
      * spawned off one face cannot start, after rounding, beyond the other:
      * twice what rounding can move a point in any direction. */
-    rt_vec3 apriori = rt_cylinder_error_apriori(c);
+    rt_vec3 apriori = cylinder_error_apriori(c), n, p, e;
     rt_real margin = 2 * (apriori.x + apriori.y + apriori.z);
-    rt_vec3 n, p, radial, e;
-    if (part == RT_CYLINDER_SIDE) {
-        rt_real len = rt_vec3_length(v), lo = margin < c->height / 2 ? margin : c->height / 2, tilt;
-        h = h < lo ? lo : h > c->height - lo ? c->height - lo : h;
-        n = len > 0 ? rt_vec3_scale(v, 1 / len) : rt_vec3_normalize(rt_across(rt_vec3_make(1, 0, 0), a));
-        radial = rt_vec3_scale(n, c->radius);
-        /* v is perpendicular to the axis only to rounding, sin = tilt, which
-         * leaves base + a h + radius v/|v| short of the surface by up to
-         * radius tilt^2 (second order, but not for a needle) */
-        tilt = len > 0 ? gamma_bound(34) *
-                             (rt_vec3_dot(rt_vec3_abs(a), rt_vec3_add(rt_vec3_abs(f), rt_vec3_abs(v))) +
-                              rt_rfabs(h_raw)) / len
-                       : 0;
-        p = rt_vec3_add(rt_vec3_add_scaled(c->base, a, h), radial);
-        /* radius n as for the sphere, the query's |f_across|^2 - r^2 included;
-         * and the caps' test takes points up to 8 eps (r + |f|_max) beyond
-         * the rim (rt_cylinder_nearest), which a ray leaving near it must
-         * clear */
-        e = rt_vec3_add_scaled(error_sum3(gamma_bound(11), radial, 0, n, 0, n), rt_vec3_abs(n),
-                               c->radius * tilt * tilt + gamma_bound(17) * (c->radius + rt_vec3_max_abs(f)));
-    } else {
-        rt_real len = rt_vec3_length(v), rmax = c->radius > margin ? c->radius - margin : 0;
-        if (len > rmax)
-            v = rt_vec3_scale(v, rmax / len);
-        h = part == RT_CYLINDER_TOP_CAP ? c->height : 0;
-        n = part == RT_CYLINDER_TOP_CAP ? a : rt_vec3_neg(a);
-        radial = rt_across(v, a);
-        p = rt_vec3_add(rt_vec3_add_scaled(c->base, a, h), radial);
-        /* against base + a h + radial less its part along the axis, which is
-         * on the cap's plane: that part is at most gamma(37) of the sums; and
-         * the side's test takes points up to 8 eps (height + |h|) beyond the
-         * rim, which a ray leaving near it must clear */
-        e = rt_vec3_scale(rt_vec3_abs(a),
-                          gamma_bound(37) * rt_vec3_dot(rt_vec3_abs(a), rt_vec3_add(rt_vec3_abs(v), rt_vec3_abs(radial))) +
-                              gamma_bound(17) * (c->height + rt_rfabs(h_raw)));
-    }
+    e = part == RT_CYLINDER_SIDE ? cylinder_side_point(c, f, v, h_raw, margin, &n, &p, &h)
+                                 : cylinder_cap_point(c, part, v, h_raw, margin, &n, &p, &h);
     /* base + a h rounds twice, the final sum once more; and the query sees
      * an origin here through its offset from the base, f, and f.a, to within
      * gamma(2) |f| and gamma(6) |a| (|f|.|a|) */
