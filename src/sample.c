@@ -32,13 +32,16 @@ static rt_real random01(uint32_t a, uint32_t b, uint32_t c)
 
 void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_real *ox, rt_real *oy)
 {
-    int m = 1, q, r, wide, count, row, before;
+    int m, q, r, wide, count, row, before;
     uint32_t key = pixel * 0x9e3779b9U + (uint32_t)k;
     rt_real u, v;
     if (spp <= 1) {
         *ox = *oy = (rt_real)0.5;
         return;
     }
+    m = (int)rt_rsqrt((rt_real)spp); /* floor(sqrt(spp)), made exact below */
+    while (m * m > spp)
+        m--;
     while ((m + 1) * (m + 1) <= spp)
         m++;
     q = spp / m;
