@@ -90,6 +90,40 @@ static void test_every_spp_to_256_has_equal_strata_and_mean_offset_at_the_centre
     CHECK(bad_mean == 0);
 }
 
+/* Above 256, counts without a full grid (the last row of the old layout
+ * partly filled), 257 ... 65535: the mean offset of 32 pixels' samples is
+ * the pixel centre within 1e-3. Strata of side ~1/m give a pixel's mean a
+ * standard deviation of about 1 / (m sqrt(12 spp)), 1.1e-3 at spp 257 and
+ * less beyond, so 32 pixels put 1e-3 at 5 of them or more; the old layout
+ * was off by 0.027 at 257 and still by 0.0016 at 59834. */
+static void test_counts_above_256_have_their_mean_offset_at_the_centre(void)
+{
+    int i, bad = 0, tried = 0;
+    for (i = 0; i < 24; i++) {
+        int spp = 257 + i * 2837, m, k;
+        uint32_t p;
+        double mx = 0, my = 0;
+        for (m = 1; (m + 1) * (m + 1) <= spp; m++)
+            ;
+        if (spp % m == 0)
+            continue;
+        tried++;
+        for (p = 0; p < 32; p++)
+            for (k = 0; k < spp; k++) {
+                rt_real ox, oy;
+                rt_sample_offset(k, spp, p * 40503U, 1, &ox, &oy);
+                mx += ox;
+                my += oy;
+            }
+        mx /= 32.0 * spp;
+        my /= 32.0 * spp;
+        if (!(fabs(mx - 0.5) <= 1e-3 && fabs(my - 0.5) <= 1e-3) && bad++ < 4)
+            printf("  spp %d: mean offset (%.5f, %.5f)\n", spp, mx, my);
+    }
+    CHECK(tried == 24);
+    CHECK(bad == 0);
+}
+
 static void test_one_sample_is_the_pixel_centre(void)
 {
     rt_real ox, oy;
@@ -268,6 +302,7 @@ int main(void)
     RUN(test_one_sample_is_the_pixel_centre);
     RUN(test_full_grids_put_sample_k_at_column_plus_jitter_over_m);
     RUN(test_every_spp_to_256_has_equal_strata_and_mean_offset_at_the_centre);
+    RUN(test_counts_above_256_have_their_mean_offset_at_the_centre);
     RUN(test_edge_error_between_squares_is_within_1_1_of_the_square_below);
     return check_summary("test_sample");
 }
