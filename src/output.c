@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
+#include "hash_internal.h"
 #include "raytrace/output.h"
 
 #if RT_OUTPUT_POSIX
@@ -44,17 +45,6 @@ static size_t dir_length(const char *path)
     return slash ? (size_t)(slash - path) + 1 : 0;
 }
 
-/* A 32-bit mix of x (an integer hash), to spread the temporary names. */
-static uint32_t mix(uint32_t x)
-{
-    x ^= x >> 16;
-    x *= 0x7feb352dU;
-    x ^= x >> 15;
-    x *= 0x846ca68bU;
-    x ^= x >> 16;
-    return x & 0xffffffffU;
-}
-
 /* Writes the name of temporary number `attempt` for o->target into o->temp:
  * ".NAME.tmp.XXXXXX" beside it, with NAME shortened so the whole name stays
  * within name_max bytes. Six characters of 36 from the process, the clock, the
@@ -64,12 +54,12 @@ static void temp_name(rt_output *o, uint32_t salt, int attempt, long name_max)
 {
     static const char digits[] = "abcdefghijklmnopqrstuvwxyz0123456789";
     size_t dlen = dir_length(o->target), blen = strlen(o->target + dlen), room;
-    uint32_t h = mix(salt ^ mix((uint32_t)attempt ^ mix((uint32_t)clock())));
+    uint32_t h = rti_hash32(salt ^ rti_hash32((uint32_t)attempt ^ rti_hash32((uint32_t)clock())));
     char suffix[7];
     int i;
     for (i = 0; i < 6; i++) {
         suffix[i] = digits[h % 36];
-        h = h / 36 ^ mix(h + (uint32_t)i);
+        h = h / 36 ^ rti_hash32(h + (uint32_t)i);
     }
     suffix[6] = '\0';
     room = name_max > 12 ? (size_t)name_max - 12 : 1; /* "." ".tmp." and six */
@@ -225,7 +215,8 @@ static rt_status check(rt_output *o, const char *path, long *name_max)
 /* Creates the temporary exclusively: never over an existing file or link. */
 static int create_temp(rt_output *o, long name_max)
 {
-    uint32_t salt = mix((uint32_t)getpid()) ^ mix((uint32_t)time(NULL)) ^ mix((uint32_t)(uintptr_t)o);
+    uint32_t salt = rti_hash32((uint32_t)getpid()) ^ rti_hash32((uint32_t)time(NULL)) ^
+                    rti_hash32((uint32_t)(uintptr_t)o);
     int attempt, fd = -1;
     for (attempt = 0; attempt < MAX_TEMP_TRIES && fd < 0; attempt++) {
         temp_name(o, salt, attempt, name_max);
@@ -310,7 +301,7 @@ rt_status rt_output_open(rt_output *o, const char *path)
 {
     long name_max;
     rt_status st = check(o, path, &name_max);
-    uint32_t salt = mix((uint32_t)time(NULL)) ^ mix((uint32_t)(uintptr_t)o);
+    uint32_t salt = rti_hash32((uint32_t)time(NULL)) ^ rti_hash32((uint32_t)(uintptr_t)o);
     int attempt;
     if (st != RT_OK)
         return st;

@@ -10,23 +10,13 @@
  * 1/(m+1) across, m/spp or (m+1)/spp down), so no count has a stratum
  * stretched across the pixel. A full grid is computed by the grid formula
  * itself, which keeps its samples, and so its images, bit for bit. */
+#include "hash_internal.h"
 #include "raytrace/trace.h"
-
-/* A stateless integer hash (xorshift-multiply rounds), for sample jitter. */
-static uint32_t hash32(uint32_t x)
-{
-    x ^= x >> 16;
-    x *= 0x21f0aaadU;
-    x ^= x >> 15;
-    x *= 0x735a2d97U;
-    x ^= x >> 15;
-    return x & 0xffffffffU;
-}
 
 /* A number in [0, 1) from 24 bits of the hash of (a, b, c). */
 static rt_real random01(uint32_t a, uint32_t b, uint32_t c)
 {
-    uint32_t h = hash32(a ^ hash32(b ^ hash32(c)));
+    uint32_t h = rti_hash32(a ^ rti_hash32(b ^ rti_hash32(c)));
     return (rt_real)(h >> 8) * (rt_real)(1.0 / 16777216.0);
 }
 

@@ -70,24 +70,33 @@ static void test_cancel_stops_a_pixel_of_2_to_the_64_branches(void)
     rt_scene_destroy(s);
 }
 
-static void test_cancel_is_asked_once_every_RT_CANCEL_POLL_RAYS_rays(void)
+/* The seed scene, and its options at w x h with cancel counting into *c. */
+static rt_scene *seed(int w, int h, counter *c, rt_render_options *o)
 {
     rt_scene *s = NULL;
     rt_error err;
+    CHECK(rt_scene_load("examples/scenes/seed.scene", &s, &err) == RT_OK);
+    if (!s)
+        return NULL;
+    *o = *rt_scene_options(s);
+    o->width = w;
+    o->height = h;
+    o->cancel = count_calls;
+    o->cancel_ud = c;
+    return s;
+}
+
+static void test_cancel_is_asked_once_every_RT_CANCEL_POLL_RAYS_rays(void)
+{
     counter c = { 0, 0 };
     rt_render_options o;
+    rt_scene *s = seed(96, 72, &c, &o);
     rt_image img;
     rt_render_stats st;
     uint64_t rays;
-    CHECK(rt_scene_load("examples/scenes/seed.scene", &s, &err) == RT_OK);
     if (!s)
         return;
-    o = *rt_scene_options(s);
-    o.width = 96;
-    o.height = 72;
     o.spp = 4;
-    o.cancel = count_calls;
-    o.cancel_ud = &c;
     CHECK(rt_render(s, &o, &img, &st) == RT_OK);
     rays = st.primary_rays + st.reflected_rays + st.refracted_rays + st.shadow_rays;
     CHECK(rays > 10 * (uint64_t)RT_CANCEL_POLL_RAYS);
@@ -98,21 +107,16 @@ static void test_cancel_is_asked_once_every_RT_CANCEL_POLL_RAYS_rays(void)
 
 static void test_a_render_with_a_cancel_that_never_stops_is_bit_identical(void)
 {
-    rt_scene *s = NULL;
-    rt_error err;
     counter c = { 0, 0 };
     rt_render_options o;
+    rt_scene *s = seed(64, 48, &c, &o);
     rt_image a, b;
-    CHECK(rt_scene_load("examples/scenes/seed.scene", &s, &err) == RT_OK);
     if (!s)
         return;
-    o = *rt_scene_options(s);
-    o.width = 64;
-    o.height = 48;
+    CHECK(rt_render(s, &o, &b, NULL) == RT_OK);
+    o.cancel = NULL;
     CHECK(rt_render(s, &o, &a, NULL) == RT_OK);
     o.cancel = count_calls;
-    o.cancel_ud = &c;
-    CHECK(rt_render(s, &o, &b, NULL) == RT_OK);
     CHECK(a.pixels && b.pixels && memcmp(a.pixels, b.pixels, 64 * 48 * 3 * sizeof(float)) == 0);
     o.aa = RT_AA_ADAPTIVE;
     c.stop_at = 3;
