@@ -267,6 +267,15 @@ run compare --max-input 2G "$d/one.pfm" "$d/one.pfm"
 if [ $run2 -eq 0 ] && [ $rc -eq 0 ]; then pass "--max-input takes K and G suffixes"
 else fail "--max-input takes K and G suffixes" "status $run2, $rc"; fi
 
+# a scene file without end stops at the limit, leaving no output
+rm -f "$T/endless.ppm"
+limit $RUN "$CLI" --max-input 1M -o "$T/endless.ppm" /dev/zero >"$T/out" 2>"$T/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "/dev/zero: larger than the input limit of 1048576 bytes (--max-input)" "$T/err" &&
+    [ ! -e "$T/endless.ppm" ]; then
+    pass "a scene of /dev/zero stops at --max-input 1M with exit 2 and no output"
+else fail "a scene of /dev/zero stops at --max-input 1M with exit 2 and no output" "status $rc, $(head -n 1 "$T/err")"; fi
+
 # --- messages escape what they echo ------------------------------------------------
 
 ESC=$(printf '\033')
