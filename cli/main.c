@@ -6,6 +6,7 @@
  * scene error. Everything is checked (arguments, scene, output paths) before
  * the first frame is rendered, so those errors never leave a file behind. */
 #define _POSIX_C_SOURCE 200809L
+#define _FILE_OFFSET_BITS 64 /* 32-bit hosts: stat files with 64-bit inodes */
 #include <errno.h>
 #include <inttypes.h>
 #include <stdio.h>

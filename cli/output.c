@@ -1,5 +1,6 @@
 /* Frames through the library's rt_output, standard output, and the signal flag (see output.h). */
 #define _POSIX_C_SOURCE 200809L
+#define _FILE_OFFSET_BITS 64 /* 32-bit hosts: stat files with 64-bit inodes */
 #include <errno.h>
 #include <signal.h>
 #include <stdio.h>

@@ -9,6 +9,7 @@
 #endif
 #if RT_OUTPUT_POSIX
 #define _XOPEN_SOURCE 700 /* POSIX.1-2008 with S_ISVTX */
+#define _FILE_OFFSET_BITS 64 /* 32-bit hosts: stat files with 64-bit inodes */
 #endif
 
 #include <errno.h>
