@@ -39,8 +39,9 @@ void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_real *ox
     u = random01(key, seed, 0x51ed2701U);
     v = random01(key, seed, 0x2545f491U);
     if (r == 0) {
-        *ox = ((rt_real)(k % m) + u) / (rt_real)m;
-        *oy = ((rt_real)(k / m) + v) / (rt_real)q;
+        row = k / m; /* the grid's row; k % m its column */
+        *ox = ((rt_real)(k - row * m) + u) / (rt_real)m;
+        *oy = ((rt_real)row + v) / (rt_real)q;
         return;
     }
     wide = r * (m + 1); /* samples in the rows of m + 1 */
