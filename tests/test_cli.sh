@@ -494,6 +494,8 @@ if mkfifo "$d/f.ppm" 2>/dev/null; then
     cat "$d/f.ppm" >"$T/fifo.got" &
     reader=$!
     run -W 8 -H 6 -o "$d/f.ppm"
+    # if the CLI never wrote, the reader still waits for a writer: be one
+    [ $rc -eq 0 ] || : >"$d/f.ppm"
     wait $reader
     if [ $rc -eq 0 ] && [ -p "$d/f.ppm" ] && is_p6 "$T/fifo.got" 8 6 && only_files "$d" f.ppm; then
         pass "-o a FIFO writes the image to its reader and leaves the FIFO"
@@ -652,16 +654,21 @@ awk 'BEGIN { print "camera eye 0 0 -5 lookat 0 0 0 up 0 1 0 fov 60";
 stops TERM 143 1000 "reading and committing 600000 spheres" "$big" -W 8 -H 6 -o "$d/big.ppm"
 rm -f "$big"
 
-# nohup: an ignored SIGHUP stays ignored and the render completes
+# nohup: an ignored SIGHUP stays ignored and the run completes. The output is
+# a FIFO with no reader yet, so the CLI is surely still running (waiting to
+# open it) when the SIGHUP comes; then a reader takes the image.
 fresh nohup
-(trap '' HUP; exec $RUN "$CLI_ABS" -W 640 -H 480 --spp 36 -o "$d/n.ppm" >/dev/null 2>&1) &
-pid=$!
-sleep 0.3
-kill -HUP $pid 2>/dev/null
-{ wait $pid; } 2>/dev/null
-rc=$?
-if [ $rc -eq 0 ] && is_p6 "$d/n.ppm" 640 480; then pass "an ignored SIGHUP (nohup) stays ignored: the render completes"
-else fail "an ignored SIGHUP (nohup) stays ignored: the render completes" "status $rc"; fi
+if mkfifo "$d/n.ppm" 2>/dev/null; then
+    (trap '' HUP; exec $RUN "$CLI_ABS" -W 8 -H 6 -o "$d/n.ppm" >/dev/null 2>&1) &
+    pid=$!
+    sleep 0.5
+    kill -HUP $pid 2>/dev/null
+    limit cat "$d/n.ppm" >"$T/nohup.ppm"
+    { wait $pid; } 2>/dev/null
+    rc=$?
+    if [ $rc -eq 0 ] && is_p6 "$T/nohup.ppm" 8 6; then pass "an ignored SIGHUP (nohup) stays ignored: the run completes"
+    else fail "an ignored SIGHUP (nohup) stays ignored: the run completes" "status $rc"; fi
+else skip "an ignored SIGHUP (nohup) stays ignored" "mkfifo failed"; fi
 
 # --- example scenes -------------------------------------------------------------
 
