@@ -40,9 +40,9 @@ void rt_cli_signals_install(void)
     sigemptyset(&sa.sa_mask);
     for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
         sigaddset(&sa.sa_mask, sigs[i]);
-    /* nothing waits on a slow device, so restarting calls loses nothing; the
-     * flag is polled after every row and before every rename */
-    sa.sa_flags = SA_RESTART;
+    /* no SA_RESTART: a call that waits (opening a FIFO nobody reads, writing
+     * to a full pipe) returns EINTR on a signal, so the signal stops it */
+    sa.sa_flags = 0;
     for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
         struct sigaction old;
         /* nohup's ignored SIGHUP stays ignored: the render outlives the
@@ -132,6 +132,8 @@ static rt_cli_write_result rt_cli_write_stdout(const rt_image *img, rt_cli_forma
                                                char *err, size_t n)
 {
     if (rt_cli_write_image(img, stdout, fmt, enc) != RT_OK || fflush(stdout) != 0 || ferror(stdout)) {
+        if (rt_cli_signal != 0)
+            return RT_CLI_WRITE_INTERRUPTED;
         snprintf(err, n, "writing to standard output: %s", strerror(errno));
         return RT_CLI_WRITE_FAILED;
     }
@@ -146,7 +148,13 @@ rt_cli_write_result rt_cli_output_write(const rt_image *img, const char *path, r
     if (strcmp(path, "-") == 0)
         return rt_cli_write_stdout(img, fmt, enc, err, n);
     rt_cli_tmp_active = 0;
-    if ((st = rt_output_open(&o, path)) != RT_OK) {
+    /* an open interrupted by no signal of ours (an emulator's, one ignored)
+     * is tried again; one interrupted by ours stops */
+    while ((st = rt_output_open(&o, path)) != RT_OK && o.sys_errno == EINTR && rt_cli_signal == 0)
+        ;
+    if (st != RT_OK) {
+        if (rt_cli_signal != 0)
+            return RT_CLI_WRITE_INTERRUPTED;
         rt_cli_output_error(path, &o, st, err, n);
         return RT_CLI_WRITE_FAILED;
     }
@@ -157,7 +165,7 @@ rt_cli_write_result rt_cli_output_write(const rt_image *img, const char *path, r
         int saved = errno;
         rt_output_discard(&o);
         rt_cli_tmp_active = 0;
-        if (st == RT_OK)
+        if (rt_cli_signal != 0)
             return RT_CLI_WRITE_INTERRUPTED;
         char shown[RT_CLI_PATH_SHOWN];
         snprintf(err, n, "%s: cannot be written (%s)", rt_cli_escape(path, shown, sizeof shown), strerror(saved));
@@ -165,6 +173,8 @@ rt_cli_write_result rt_cli_output_write(const rt_image *img, const char *path, r
     }
     st = rt_output_commit(&o);
     rt_cli_tmp_active = 0;
+    if (st != RT_OK && rt_cli_signal != 0)
+        return RT_CLI_WRITE_INTERRUPTED;
     if (st != RT_OK) {
         rt_cli_output_error(path, &o, st, err, n);
         return RT_CLI_WRITE_FAILED;

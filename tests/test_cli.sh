@@ -637,6 +637,11 @@ stops() {
 fresh stop
 stops INT 130 1000 "a 65536 x 2 image at 65536 spp" -W 65536 -H 2 --spp 65536 -o "$d/wide.ppm"
 stops TERM 143 1000 "a billion frames" -W 64 -H 48 --frames 1000000000 -o "$d/f%d.ppm"
+rm -f "$T/unread.ppm"
+if mkfifo "$T/unread.ppm" 2>/dev/null; then
+    stops INT 130 1000 "a run waiting for a reader of its FIFO" -W 8 -H 6 -o "$T/unread.ppm"
+    rm -f "$T/unread.ppm"
+fi
 nested=$T/nested.scene
 {
     echo "camera eye 0 0 100 lookat 0 0 0 up 0 1 0 fov 1"
