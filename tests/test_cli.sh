@@ -449,28 +449,6 @@ run --version
 if [ $rc -eq 0 ] && grep -q "^raytrace-cli $version" "$T/out"; then pass "--version exits 0 and prints $version"
 else fail "--version exits 0 and prints $version" "status $rc, $(cat "$T/out")"; fi
 
-# --- interrupting -------------------------------------------------------------
-
-# interrupt SIG STATUS: a big render stopped by SIG dies of it (shell status
-# STATUS) and leaves neither the output nor a temporary file
-interrupt() {
-    fresh "int-$1"
-    $RUN "$CLI" -W 2000 -H 2000 --spp 16 -o "$d/big.ppm" >/dev/null 2>"$T/int.err" &
-    pid=$!
-    sleep 1
-    kill -"$1" $pid
-    # a watchdog, in case the signal is ignored; it ends soon after the render
-    (i=0
-     while [ $i -lt 30 ] && kill -0 $pid 2>/dev/null; do sleep 1; i=$((i + 1)); done
-     if kill -0 $pid 2>/dev/null; then kill -KILL $pid; fi) >/dev/null 2>&1 &
-    { wait $pid; } 2>/dev/null
-    rc=$?
-    if [ $rc -eq "$2" ] && is_empty_dir "$d"; then pass "SIG$1 stops a render: status $rc, no output, no temporary"
-    else fail "SIG$1 stops a render: status $2, no output, no temporary" "status $rc, left $(ls -A "$d" | tr '\n' ' ')"; fi
-}
-interrupt INT 130
-interrupt TERM 143
-
 # --- the output path: nothing of the user's is lost ---------------------------
 
 # size_p6 W H: the byte size of a W x H binary PPM with maxval 255
@@ -600,7 +578,7 @@ done
 if [ $bad -eq 0 ]; then pass "30 pairs of concurrent writers of one path each leave one complete image"
 else fail "30 pairs of concurrent writers of one path each leave one complete image" "$bad of 30 pairs failed"; fi
 
-# --- stopping: every run ends promptly on a signal -------------------------
+# --- interrupting: every run ends promptly on a signal -----------------------
 
 # now_ms: milliseconds since the epoch (GNU date)
 now_ms() { echo $(($(date +%s%N) / 1000000)); }
@@ -635,6 +613,8 @@ stops() {
 }
 
 fresh stop
+stops INT 130 1000 "a 2000 x 2000 render at 16 spp" -W 2000 -H 2000 --spp 16 -o "$d/big.ppm"
+stops TERM 143 1000 "a 2000 x 2000 render at 16 spp" -W 2000 -H 2000 --spp 16 -o "$d/big.ppm"
 stops INT 130 1000 "a 65536 x 2 image at 65536 spp" -W 65536 -H 2 --spp 65536 -o "$d/wide.ppm"
 stops TERM 143 1000 "a billion frames" -W 64 -H 48 --frames 1000000000 -o "$d/f%d.ppm"
 rm -f "$T/unread.ppm"
