@@ -209,9 +209,8 @@ static int rt_cli_render_options(const rt_cli_run *r, rt_render_options *ro)
 /* --stats: the whole run (all frames) on stdout, one "name: value" a line. */
 static int rt_cli_stats_print(const rt_cli_run *r, const rt_render_options *ro)
 {
-    static const char *const kind[RT_SHAPE_KIND_COUNT] = { "sphere", "plane", "cylinder" };
     const rt_render_stats *s = &r->total;
-    uint64_t rays = s->primary_rays + s->shadow_rays + s->reflected_rays + s->refracted_rays;
+    uint64_t rays = s->primary_rays + s->shadow_rays + s->reflected_rays + s->refracted_rays, tests = 0;
     int i;
     printf("frames: %d\nwidth: %d\nheight: %d\nspp: %d\nmax_depth: %d\n", r->o->frames, ro->width,
            ro->height, ro->spp, ro->max_depth);
@@ -223,13 +222,15 @@ static int rt_cli_stats_print(const rt_cli_run *r, const rt_render_options *ro)
     printf("refracted_rays: %" PRIu64 "\n", s->refracted_rays);
     printf("total_rays: %" PRIu64 "\n", rays);
     for (i = 0; i < RT_SHAPE_KIND_COUNT; i++) {
-        printf("%s_tests: %" PRIu64 "\n", kind[i], s->tests[i]);
-        printf("%s_hits: %" PRIu64 "\n", kind[i], s->hits[i]);
+        const char *kind = rt_shape_kind_name((rt_shape_kind)i);
+        printf("%s_tests: %" PRIu64 "\n", kind, s->tests[i]);
+        printf("%s_hits: %" PRIu64 "\n", kind, s->hits[i]);
+        tests += s->tests[i];
     }
     printf("nodes_visited: %" PRIu64 "\n", s->nodes_visited);
     printf("nodes_per_ray: %.2f\n", rays ? (double)s->nodes_visited / (double)rays : 0.0);
     printf("tests_per_ray: %.2f\n",
-           rays ? (double)(s->tests[0] + s->tests[1] + s->tests[2]) / (double)rays : 0.0);
+           rays ? (double)tests / (double)rays : 0.0);
     printf("shadow_skipped_facing: %" PRIu64 "\n", s->shadow_skipped_facing);
     printf("shadow_skipped_dark: %" PRIu64 "\n", s->shadow_skipped_dark);
     printf("shadow_skipped_material: %" PRIu64 "\n", s->shadow_skipped_material);

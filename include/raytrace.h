@@ -11,6 +11,7 @@
 #include "raytrace/vec3.h"
 #include "raytrace/status.h"
 #include "raytrace/alloc.h"
+#include "raytrace/shape_kinds.h"
 #include "raytrace/ray.h"
 #include "raytrace/material.h"
 #include "raytrace/shape.h"
@@ -19,6 +20,7 @@
 #include "raytrace/scene.h"
 #include "raytrace/image.h"
 #include "raytrace/output.h"
+#include "raytrace/stats.h"
 #include "raytrace/trace.h"
 #include "raytrace/scene_file.h"
 

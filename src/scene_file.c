@@ -105,6 +105,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "alloc_internal.h"
+#include "scene_internal.h"
 #include "raytrace/image.h"
 #include "raytrace/scene_file.h"
 #include "raytrace/trace.h"
@@ -117,11 +118,6 @@
 /* Lines parsed between two calls of the cancel callback (about a millisecond). */
 #define RT_CANCEL_LINES 4096
 
-typedef struct rt_token {
-    const char *s;
-    size_t len;
-    int column;
-} rt_token;
 
 /* A defined material name: its bytes live in the caller's buffer. */
 typedef struct rt_name {
@@ -179,7 +175,7 @@ static int rt_column(const rt_parser *p, const char *c)
 
 /* The next token of the current line; false at the end of the line or at a
  * comment. */
-static bool rt_next(rt_parser *p, rt_token *t)
+static bool rt_next(rt_parser *p, rti_token *t)
 {
     while (p->cur < p->end && rt_is_space((unsigned char)*p->cur))
         p->cur++;
@@ -195,7 +191,7 @@ static bool rt_next(rt_parser *p, rt_token *t)
     return true;
 }
 
-static bool rt_peek(rt_parser *p, rt_token *t)
+static bool rt_peek(rt_parser *p, rti_token *t)
 {
     const char *save = p->cur;
     bool found = rt_next(p, t);
@@ -203,7 +199,7 @@ static bool rt_peek(rt_parser *p, rt_token *t)
     return found;
 }
 
-static bool rt_token_is(const rt_token *t, const char *word)
+static bool rt_token_is(const rti_token *t, const char *word)
 {
     size_t n = strlen(word);
     return t->len == n && memcmp(t->s, word, n) == 0;
@@ -282,7 +278,7 @@ const char *rt_text_escape(const char *s, size_t n, char *buf, size_t size)
 /* The token in single quotes, escaped by rt_text_escape: at most its first
  * RT_QUOTE_MAX bytes (and the rest of a UTF-8 character cut there), then
  * "..." if there is more. */
-static const char *rt_quote(const rt_token *t, char *buf)
+static const char *rt_quote(const rti_token *t, char *buf)
 {
     size_t cut = t->len < RT_QUOTE_MAX ? t->len : RT_QUOTE_MAX, o;
     while (cut < t->len && cut < RT_QUOTE_MAX + 3 && ((unsigned char)t->s[cut] & 0xC0) == 0x80)
@@ -359,7 +355,7 @@ static rt_status rt_cancelled(rt_error *err)
 
 /* A failure of rt_scene_add_* after the parser's own checks passed: only
  * values at the edge of the floating-point range get here. */
-static rt_status rt_added(rt_parser *p, rt_status st, const rt_token *kw, const char *what)
+static rt_status rt_added(rt_parser *p, rt_status st, const rti_token *kw, const char *what)
 {
     if (st == RT_OK)
         return RT_OK;
@@ -451,7 +447,7 @@ static bool rt_number_syntax(const char *s, size_t n)
 /* Reads the token as a number into *out. strtod sees a NUL-terminated copy
  * whose syntax was checked first, with '.' replaced by the locale's decimal
  * point (strtod follows LC_NUMERIC; the format does not). */
-static rt_number_kind rt_number_scan(const rt_token *t, rt_real *out)
+static rt_number_kind rt_number_scan(const rti_token *t, rt_real *out)
 {
     char buf[RT_NUMBER_MAX + 1];
     char *end, *dot;
@@ -478,7 +474,7 @@ static rt_number_kind rt_number_scan(const rt_token *t, rt_real *out)
     return RT_NUMBER_OK;
 }
 
-static rt_status rt_number_error(rt_parser *p, const rt_token *t, rt_number_kind kind, const char *key)
+static rt_status rt_number_error(rt_parser *p, const rti_token *t, rt_number_kind kind, const char *key)
 {
     char q[RT_QUOTE_SIZE];
     rt_quote(t, q);
@@ -497,31 +493,6 @@ static rt_status rt_number_error(rt_parser *p, const rt_token *t, rt_number_kind
 
 /* ---- keys and values ---- */
 
-typedef enum rt_value_kind {
-    RT_VALUE_VEC3, /* three numbers */
-    RT_VALUE_IOR,  /* one or three numbers */
-    RT_VALUE_REAL, /* one number */
-    RT_VALUE_INT,  /* a decimal integer */
-    RT_VALUE_NAME, /* a material name */
-    RT_VALUE_WORD  /* one of key->words */
-} rt_value_kind;
-
-typedef struct rt_key {
-    const char *name;
-    rt_value_kind kind;
-    bool required;
-    const char *const *words; /* RT_VALUE_WORD: the choices, NULL-terminated */
-} rt_key;
-
-typedef struct rt_value {
-    bool set;
-    rt_token key;    /* the key as written */
-    rt_token tok[3]; /* the value's tokens */
-    rt_vec3 v;       /* numbers; a single one is in v.x (and copied to y, z) */
-    long i;          /* RT_VALUE_INT: the integer, saturated; RT_VALUE_WORD: its index */
-} rt_value;
-
-#define RT_KEYS_MAX 5
 
 /* "a, b or c" from a NULL-terminated list. */
 static const char *rt_words_join(const char *const *words, const char *last_sep, char *buf, size_t n)
@@ -537,11 +508,11 @@ static const char *rt_words_join(const char *const *words, const char *last_sep,
 }
 
 /* Reads lo..hi numbers (1..1, 3..3 or 1..3) for key into v->v and v->tok. */
-static rt_status rt_numbers_parse(rt_parser *p, const char *key, int lo, int hi, rt_value *v)
+static rt_status rt_numbers_parse(rt_parser *p, const char *key, int lo, int hi, rti_value *v)
 {
     const char *what = hi == 1 ? "a number" : lo == 3 ? "3 numbers" : "1 or 3 numbers";
     rt_real x[3] = {0, 0, 0};
-    rt_token t;
+    rti_token t;
     bool more = false;
     int n;
     for (n = 0; n < hi; n++) {
@@ -568,10 +539,10 @@ static rt_status rt_numbers_parse(rt_parser *p, const char *key, int lo, int hi,
     return RT_OK;
 }
 
-static rt_status rt_int_parse(rt_parser *p, const char *key, rt_value *v)
+static rt_status rt_int_parse(rt_parser *p, const char *key, rti_value *v)
 {
     char q[RT_QUOTE_SIZE];
-    rt_token t;
+    rti_token t;
     size_t i = 0;
     long x = 0;
     rt_real r;
@@ -593,7 +564,7 @@ static rt_status rt_int_parse(rt_parser *p, const char *key, rt_value *v)
     return rt_fail(p, t.column, "expected an integer for '%s', found %s", key, rt_quote(&t, q));
 }
 
-static bool rt_name_syntax(const rt_token *t)
+static bool rt_name_syntax(const rti_token *t)
 {
     size_t i;
     unsigned char c = (unsigned char)t->s[0];
@@ -607,7 +578,7 @@ static bool rt_name_syntax(const rt_token *t)
     return true;
 }
 
-static rt_status rt_name_check(rt_parser *p, const rt_token *t)
+static rt_status rt_name_check(rt_parser *p, const rti_token *t)
 {
     char q[RT_QUOTE_SIZE];
     if (rt_name_syntax(t))
@@ -617,27 +588,27 @@ static rt_status rt_name_check(rt_parser *p, const rt_token *t)
                    rt_quote(t, q));
 }
 
-static rt_status rt_value_parse(rt_parser *p, const rt_key *key, rt_value *v)
+static rt_status rt_value_parse(rt_parser *p, const rti_key *key, rti_value *v)
 {
     char q[RT_QUOTE_SIZE], list[128];
-    rt_token t;
+    rti_token t;
     long i;
     switch (key->kind) {
-    case RT_VALUE_VEC3:
+    case RTI_VALUE_VEC3:
         return rt_numbers_parse(p, key->name, 3, 3, v);
-    case RT_VALUE_IOR:
+    case RTI_VALUE_IOR:
         return rt_numbers_parse(p, key->name, 1, 3, v);
-    case RT_VALUE_REAL:
+    case RTI_VALUE_REAL:
         return rt_numbers_parse(p, key->name, 1, 1, v);
-    case RT_VALUE_INT:
+    case RTI_VALUE_INT:
         return rt_int_parse(p, key->name, v);
-    case RT_VALUE_NAME:
+    case RTI_VALUE_NAME:
         if (!rt_next(p, &t))
             return rt_fail(p, v->key.column, "expected a material name for '%s', found end of line",
                            key->name);
         v->tok[0] = v->tok[1] = v->tok[2] = t;
         return rt_name_check(p, &t);
-    case RT_VALUE_WORD:
+    case RTI_VALUE_WORD:
         rt_words_join(key->words, " or ", list, sizeof list);
         if (!rt_next(p, &t))
             return rt_fail(p, v->key.column, "expected %s for '%s', found end of line", list, key->name);
@@ -655,12 +626,12 @@ static rt_status rt_value_parse(rt_parser *p, const rt_key *key, rt_value *v)
 /* Reads `key value...` pairs to the end of the line into vals[k] (one per
  * keys[k]) and checks that every required key was given. label names the
  * statement in messages; kw is its keyword. */
-static rt_status rt_keys_parse(rt_parser *p, const char *label, const rt_token *kw, const rt_key *keys,
-                               size_t nkeys, rt_value *vals)
+static rt_status rt_keys_parse(rt_parser *p, const char *label, const rti_token *kw, const rti_key *keys,
+                               size_t nkeys, rti_value *vals)
 {
-    const char *names[RT_KEYS_MAX + 1];
-    const rt_key *last = NULL;
-    rt_token t;
+    const char *names[RTI_KEYS_MAX + 1];
+    const rti_key *last = NULL;
+    rti_token t;
     size_t k;
     rt_status st;
     for (k = 0; k < nkeys; k++) {
@@ -697,7 +668,7 @@ static rt_status rt_keys_parse(rt_parser *p, const char *label, const rt_token *
 
 /* ---- checks on values ---- */
 
-static const char *rt_component_text(const rt_token *t, char *buf)
+static const char *rt_component_text(const rti_token *t, char *buf)
 {
     size_t n = t->len < RT_QUOTE_MAX ? t->len : RT_QUOTE_MAX;
     memcpy(buf, t->s, n); /* a number: printable by construction */
@@ -707,7 +678,7 @@ static const char *rt_component_text(const rt_token *t, char *buf)
 
 /* Every component >= 0 (or > 0 if strict); else an error at the first that
  * is not. what names the value ("kd", "ambient"). */
-static rt_status rt_components_check(rt_parser *p, const rt_value *v, const char *what, bool strict)
+static rt_status rt_components_check(rt_parser *p, const rti_value *v, const char *what, bool strict)
 {
     rt_real c[3];
     int k;
@@ -746,7 +717,7 @@ static const char *rt_limit_text(rt_real x, char *buf, size_t n)
 /* The first `count` components of v (3, or 1 for a single number) in
  * [lo, hi]; else an error at the first that is not, naming the range (and
  * note, if not empty, after it). The caller has checked the sign. */
-static rt_status rt_range_check(rt_parser *p, const rt_value *v, int count, const char *what, rt_real lo,
+static rt_status rt_range_check(rt_parser *p, const rti_value *v, int count, const char *what, rt_real lo,
                                 rt_real hi, const char *note)
 {
     rt_real c[3];
@@ -764,7 +735,7 @@ static rt_status rt_range_check(rt_parser *p, const rt_value *v, int count, cons
     return RT_OK;
 }
 
-static rt_status rt_positive_check(rt_parser *p, const rt_value *v, const char *what)
+static rt_status rt_positive_check(rt_parser *p, const rti_value *v, const char *what)
 {
     char b[RT_QUOTE_SIZE];
     if (v->v.x > 0)
@@ -772,29 +743,11 @@ static rt_status rt_positive_check(rt_parser *p, const rt_value *v, const char *
     return rt_fail(p, v->tok[0].column, "%s must be > 0, found %s", what, rt_component_text(&v->tok[0], b));
 }
 
-/* A radius > 0 in [RT_RADIUS_MIN, RT_RADIUS_MAX], where its square, which
- * the shapes' quadratics need, is a positive finite rt_real. */
-static rt_status rt_radius_check(rt_parser *p, const rt_value *v)
-{
-    rt_status st = rt_positive_check(p, v, "radius");
-    if (st != RT_OK)
-        return st;
-    return rt_range_check(p, v, 1, "radius", RT_RADIUS_MIN, RT_RADIUS_MAX, "");
-}
-
-static rt_status rt_nonzero_check(rt_parser *p, const rt_value *v, const char *what)
+static rt_status rt_nonzero_check(rt_parser *p, const rti_value *v, const char *what)
 {
     if (rt_vec3_max_abs(v->v) > 0)
         return RT_OK;
     return rt_fail(p, v->tok[0].column, "%s must not be zero-length", what);
-}
-
-/* v / |v| for any non-zero finite v: dividing by the largest component
- * first keeps tiny and huge vectors from underflowing or overflowing. */
-static rt_vec3 rt_unit(rt_vec3 v)
-{
-    rt_real m = rt_vec3_max_abs(v);
-    return rt_vec3_normalize(rt_vec3_make(v.x / m, v.y / m, v.z / m));
 }
 
 /* ---- material names ---- */
@@ -816,7 +769,7 @@ static rt_name *rt_names_slot(rt_name *table, size_t cap, const char *s, size_t 
     return &table[i];
 }
 
-static const rt_name *rt_names_find(const rt_parser *p, const rt_token *t)
+static const rt_name *rt_names_find(const rt_parser *p, const rti_token *t)
 {
     rt_name *slot;
     if (!p->names_cap)
@@ -826,7 +779,7 @@ static const rt_name *rt_names_find(const rt_parser *p, const rt_token *t)
 }
 
 /* Keeps the table at most half full, so probes stay short. */
-static rt_status rt_names_add(rt_parser *p, const rt_token *t, uint32_t material)
+static rt_status rt_names_add(rt_parser *p, const rti_token *t, uint32_t material)
 {
     rt_name *slot;
     if ((p->names_count + 1) * 2 > p->names_cap) {
@@ -855,30 +808,20 @@ static rt_status rt_names_add(rt_parser *p, const rt_token *t, uint32_t material
     return RT_OK;
 }
 
-static rt_status rt_material_lookup(rt_parser *p, const rt_value *v, uint32_t *id)
-{
-    char q[RT_QUOTE_SIZE];
-    const rt_name *name = rt_names_find(p, &v->tok[0]);
-    if (!name)
-        return rt_fail(p, v->tok[0].column, "undefined material %s", rt_quote(&v->tok[0], q));
-    *id = name->material;
-    return RT_OK;
-}
-
 /* ---- statements ---- */
 
 static const char *const rt_fresnel_words[] = {"schlick", "exact", NULL};
 static const char *const rt_encoding_words[] = {"srgb", "linear", NULL};
 
 enum { RT_CAMERA_EYE, RT_CAMERA_LOOKAT, RT_CAMERA_UP, RT_CAMERA_FOV };
-static const rt_key rt_camera_keys[] = {{"eye", RT_VALUE_VEC3, true, NULL},
-                                        {"lookat", RT_VALUE_VEC3, true, NULL},
-                                        {"up", RT_VALUE_VEC3, true, NULL},
-                                        {"fov", RT_VALUE_REAL, true, NULL}};
+static const rti_key rt_camera_keys[] = {{"eye", RTI_VALUE_VEC3, true, NULL},
+                                        {"lookat", RTI_VALUE_VEC3, true, NULL},
+                                        {"up", RTI_VALUE_VEC3, true, NULL},
+                                        {"fov", RTI_VALUE_REAL, true, NULL}};
 
-static rt_status rt_statement_camera(rt_parser *p, const rt_token *kw)
+static rt_status rt_statement_camera(rt_parser *p, const rti_token *kw)
 {
-    rt_value v[4];
+    rti_value v[4];
     rt_camera cam;
     rt_vec3 eye, lookat, up, d;
     rt_real fov, dist;
@@ -911,7 +854,7 @@ static rt_status rt_statement_camera(rt_parser *p, const rt_token *kw)
                        rt_limit_text(RT_RADIUS_MAX, h, sizeof h), rt_limit_text(dist, f, sizeof f));
     }
     if (!rt_real_is_finite(rt_vec3_length2(up)) || !(rt_vec3_length2(up) > 0))
-        up = rt_unit(up);
+        up = rti_unit(up);
     if (rt_camera_set(&cam, eye, lookat, up, fov) != RT_OK)
         return rt_fail(p, v[RT_CAMERA_UP].tok[0].column, "up is parallel to the view direction");
     rt_scene_set_camera(p->scene, &cam);
@@ -919,13 +862,13 @@ static rt_status rt_statement_camera(rt_parser *p, const rt_token *kw)
 }
 
 enum { RT_IMAGE_WIDTH, RT_IMAGE_HEIGHT, RT_IMAGE_ENCODING };
-static const rt_key rt_image_keys[] = {{"width", RT_VALUE_INT, true, NULL},
-                                       {"height", RT_VALUE_INT, true, NULL},
-                                       {"encoding", RT_VALUE_WORD, false, rt_encoding_words}};
+static const rti_key rt_image_keys[] = {{"width", RTI_VALUE_INT, true, NULL},
+                                       {"height", RTI_VALUE_INT, true, NULL},
+                                       {"encoding", RTI_VALUE_WORD, false, rt_encoding_words}};
 
-static rt_status rt_statement_image(rt_parser *p, const rt_token *kw)
+static rt_status rt_statement_image(rt_parser *p, const rti_token *kw)
 {
-    rt_value v[3];
+    rti_value v[3];
     long w, h;
     int column;
     char bw[RT_QUOTE_SIZE], bh[RT_QUOTE_SIZE];
@@ -954,11 +897,11 @@ static rt_status rt_statement_image(rt_parser *p, const rt_token *kw)
 }
 
 enum { RT_RENDER_DEPTH, RT_RENDER_SPP, RT_RENDER_FRESNEL };
-static const rt_key rt_render_keys[] = {{"depth", RT_VALUE_INT, false, NULL},
-                                        {"spp", RT_VALUE_INT, false, NULL},
-                                        {"fresnel", RT_VALUE_WORD, false, rt_fresnel_words}};
+static const rti_key rt_render_keys[] = {{"depth", RTI_VALUE_INT, false, NULL},
+                                        {"spp", RTI_VALUE_INT, false, NULL},
+                                        {"fresnel", RTI_VALUE_WORD, false, rt_fresnel_words}};
 
-static rt_status rt_int_range_check(rt_parser *p, const rt_value *v, const char *what, long lo, long hi)
+static rt_status rt_int_range_check(rt_parser *p, const rti_value *v, const char *what, long lo, long hi)
 {
     char b[RT_QUOTE_SIZE];
     if (v->i >= lo && v->i <= hi)
@@ -967,9 +910,9 @@ static rt_status rt_int_range_check(rt_parser *p, const rt_value *v, const char 
                    rt_component_text(&v->tok[0], b));
 }
 
-static rt_status rt_statement_render(rt_parser *p, const rt_token *kw)
+static rt_status rt_statement_render(rt_parser *p, const rti_token *kw)
 {
-    rt_value v[3];
+    rti_value v[3];
     rt_status st = rt_keys_parse(p, "render", kw, rt_render_keys, 3, v);
     if (st != RT_OK)
         return st;
@@ -991,12 +934,12 @@ static rt_status rt_statement_render(rt_parser *p, const rt_token *kw)
 }
 
 /* ambient R G B / background R G B */
-static rt_status rt_statement_colour(rt_parser *p, const rt_token *kw, bool background)
+static rt_status rt_statement_colour(rt_parser *p, const rti_token *kw, bool background)
 {
     const char *what = background ? "background" : "ambient";
     char q[RT_QUOTE_SIZE];
-    rt_value v;
-    rt_token t;
+    rti_value v;
+    rti_token t;
     rt_status st;
     memset(&v, 0, sizeof v);
     v.key = *kw;
@@ -1011,17 +954,17 @@ static rt_status rt_statement_colour(rt_parser *p, const rt_token *kw, bool back
 }
 
 enum { RT_LIGHT_DIR, RT_LIGHT_RADIANCE };
-static const rt_key rt_directional_keys[] = {{"direction", RT_VALUE_VEC3, true, NULL},
-                                             {"radiance", RT_VALUE_VEC3, true, NULL}};
+static const rti_key rt_directional_keys[] = {{"direction", RTI_VALUE_VEC3, true, NULL},
+                                             {"radiance", RTI_VALUE_VEC3, true, NULL}};
 enum { RT_LIGHT_POSITION, RT_LIGHT_INTENSITY };
-static const rt_key rt_point_keys[] = {{"position", RT_VALUE_VEC3, true, NULL},
-                                       {"intensity", RT_VALUE_VEC3, true, NULL}};
+static const rti_key rt_point_keys[] = {{"position", RTI_VALUE_VEC3, true, NULL},
+                                       {"intensity", RTI_VALUE_VEC3, true, NULL}};
 
-static rt_status rt_statement_light(rt_parser *p, const rt_token *kw)
+static rt_status rt_statement_light(rt_parser *p, const rti_token *kw)
 {
     char q[RT_QUOTE_SIZE];
-    rt_value v[2];
-    rt_token type;
+    rti_value v[2];
+    rti_token type;
     rt_light light;
     rt_status st;
     if (!rt_next(p, &type))
@@ -1031,7 +974,7 @@ static rt_status rt_statement_light(rt_parser *p, const rt_token *kw)
             (st = rt_nonzero_check(p, &v[RT_LIGHT_DIR], "direction")) != RT_OK ||
             (st = rt_components_check(p, &v[RT_LIGHT_RADIANCE], "radiance", false)) != RT_OK)
             return st;
-        light = rt_light_directional(rt_unit(v[RT_LIGHT_DIR].v), v[RT_LIGHT_RADIANCE].v);
+        light = rt_light_directional(rti_unit(v[RT_LIGHT_DIR].v), v[RT_LIGHT_RADIANCE].v);
     } else if (rt_token_is(&type, "point")) {
         if ((st = rt_keys_parse(p, "point light", kw, rt_point_keys, 2, v)) != RT_OK ||
             (st = rt_components_check(p, &v[RT_LIGHT_INTENSITY], "intensity", false)) != RT_OK)
@@ -1045,18 +988,18 @@ static rt_status rt_statement_light(rt_parser *p, const rt_token *kw)
 }
 
 enum { RT_ROUGH_KD, RT_ROUGH_KS, RT_ROUGH_SHININESS, RT_ROUGH_KA };
-static const rt_key rt_rough_keys[] = {{"kd", RT_VALUE_VEC3, true, NULL},
-                                       {"ks", RT_VALUE_VEC3, true, NULL},
-                                       {"shininess", RT_VALUE_REAL, true, NULL},
-                                       {"ka", RT_VALUE_VEC3, false, NULL}};
+static const rti_key rt_rough_keys[] = {{"kd", RTI_VALUE_VEC3, true, NULL},
+                                       {"ks", RTI_VALUE_VEC3, true, NULL},
+                                       {"shininess", RTI_VALUE_REAL, true, NULL},
+                                       {"ka", RTI_VALUE_VEC3, false, NULL}};
 enum { RT_METAL_N, RT_METAL_KAPPA };
-static const rt_key rt_reflective_keys[] = {{"n", RT_VALUE_VEC3, true, NULL},
-                                            {"kappa", RT_VALUE_VEC3, true, NULL}};
-static const rt_key rt_refractive_keys[] = {{"n", RT_VALUE_IOR, true, NULL}};
+static const rti_key rt_reflective_keys[] = {{"n", RTI_VALUE_VEC3, true, NULL},
+                                            {"kappa", RTI_VALUE_VEC3, true, NULL}};
+static const rti_key rt_refractive_keys[] = {{"n", RTI_VALUE_IOR, true, NULL}};
 
-static rt_status rt_material_rough_parse(rt_parser *p, const rt_token *kw, rt_material *m)
+static rt_status rt_material_rough_parse(rt_parser *p, const rti_token *kw, rt_material *m)
 {
-    rt_value v[4];
+    rti_value v[4];
     rt_status st;
     if ((st = rt_keys_parse(p, "rough material", kw, rt_rough_keys, 4, v)) != RT_OK ||
         (st = rt_components_check(p, &v[RT_ROUGH_KD], "kd", false)) != RT_OK ||
@@ -1083,10 +1026,10 @@ static rt_status rt_material_rough_parse(rt_parser *p, const rt_token *kw, rt_ma
     return RT_OK;
 }
 
-static rt_status rt_material_kind_parse(rt_parser *p, const rt_token *kw, const rt_token *kind, rt_material *m)
+static rt_status rt_material_kind_parse(rt_parser *p, const rti_token *kw, const rti_token *kind, rt_material *m)
 {
     char q[RT_QUOTE_SIZE];
-    rt_value v[2];
+    rti_value v[2];
     rt_status st;
     if (rt_token_is(kind, "rough"))
         return rt_material_rough_parse(p, kw, m);
@@ -1112,10 +1055,10 @@ static rt_status rt_material_kind_parse(rt_parser *p, const rt_token *kw, const 
                    rt_quote(kind, q));
 }
 
-static rt_status rt_statement_material(rt_parser *p, const rt_token *kw)
+static rt_status rt_statement_material(rt_parser *p, const rti_token *kw)
 {
     char q[RT_QUOTE_SIZE];
-    rt_token name, kind;
+    rti_token name, kind;
     const rt_name *old;
     rt_material m;
     uint32_t id;
@@ -1137,74 +1080,77 @@ static rt_status rt_statement_material(rt_parser *p, const rt_token *kw)
     return rt_names_add(p, &name, id) == RT_OK ? RT_OK : rt_out_of_memory(p->err);
 }
 
-enum { RT_SPHERE_CENTER, RT_SPHERE_RADIUS, RT_SPHERE_MATERIAL };
-static const rt_key rt_sphere_keys[] = {{"center", RT_VALUE_VEC3, true, NULL},
-                                        {"radius", RT_VALUE_REAL, true, NULL},
-                                        {"material", RT_VALUE_NAME, true, NULL}};
-
-static rt_status rt_statement_sphere(rt_parser *p, const rt_token *kw)
+/* The offending token of a refusal: the refused component of the value of
+ * the key it names, or the keyword if no key has that name. */
+static const rti_token *refused_token(const rti_refusal *why, const rti_key *keys, size_t n,
+                                      const rti_value *v, const rti_token *kw)
 {
-    rt_value v[3];
-    rt_sphere s;
-    rt_status st;
-    if ((st = rt_keys_parse(p, "sphere", kw, rt_sphere_keys, 3, v)) != RT_OK ||
-        (st = rt_radius_check(p, &v[RT_SPHERE_RADIUS])) != RT_OK ||
-        (st = rt_material_lookup(p, &v[RT_SPHERE_MATERIAL], &s.material)) != RT_OK)
-        return st;
-    s.center = v[RT_SPHERE_CENTER].v;
-    s.radius = v[RT_SPHERE_RADIUS].v.x;
-    p->objects++;
-    return rt_added(p, rt_scene_add_sphere(p->scene, s), kw, "sphere");
+    size_t k;
+    for (k = 0; k < n; k++)
+        if (v[k].set && strcmp(keys[k].name, why->field) == 0)
+            return &v[k].tok[why->component];
+    return kw;
 }
 
-enum { RT_PLANE_POINT, RT_PLANE_NORMAL, RT_PLANE_MATERIAL };
-static const rt_key rt_plane_keys[] = {{"point", RT_VALUE_VEC3, true, NULL},
-                                       {"normal", RT_VALUE_VEC3, true, NULL},
-                                       {"material", RT_VALUE_NAME, true, NULL}};
-
-static rt_status rt_statement_plane(rt_parser *p, const rt_token *kw)
+/* The message for a value the scene refused, at its token. */
+static rt_status refused(rt_parser *p, const rti_refusal *why, const rti_key *keys, size_t n, const rti_value *v,
+                         const rti_token *kw)
 {
-    rt_value v[3];
-    rt_plane pl;
-    rt_status st;
-    if ((st = rt_keys_parse(p, "plane", kw, rt_plane_keys, 3, v)) != RT_OK ||
-        (st = rt_nonzero_check(p, &v[RT_PLANE_NORMAL], "normal")) != RT_OK ||
-        (st = rt_material_lookup(p, &v[RT_PLANE_MATERIAL], &pl.material)) != RT_OK)
-        return st;
-    pl.point = v[RT_PLANE_POINT].v;
-    pl.normal = rt_unit(v[RT_PLANE_NORMAL].v);
-    p->objects++;
-    return rt_added(p, rt_scene_add_plane(p->scene, pl), kw, "plane");
+    const rti_token *t = refused_token(why, keys, n, v, kw);
+    const char *every = why->vector ? " in every component" : "";
+    char b[RT_QUOTE_SIZE], l[32], h[32];
+    switch (why->rule) {
+    case RTI_RULE_POSITIVE:
+    case RTI_RULE_NONNEGATIVE:
+        return rt_fail(p, t->column, "%s must be %s%s, found %s", why->field,
+                       why->rule == RTI_RULE_POSITIVE ? "> 0" : ">= 0", every, rt_component_text(t, b));
+    case RTI_RULE_RANGE:
+        return rt_fail(p, t->column, "%s must be in [%s, %s]%s%s, found %s", why->field,
+                       rt_limit_text(why->lo, l, sizeof l), rt_limit_text(why->hi, h, sizeof h), every, why->note,
+                       rt_component_text(t, b));
+    case RTI_RULE_NONZERO:
+        return rt_fail(p, t->column, "%s must not be zero-length", why->field);
+    case RTI_RULE_MATERIAL:
+        return rt_fail(p, t->column, "undefined material %s", rt_quote(t, b));
+    case RTI_RULE_FINITE:
+        break;
+    }
+    return rt_fail(p, t->column, "%s must be finite", why->field);
 }
 
-enum { RT_CYL_BASE, RT_CYL_AXIS, RT_CYL_RADIUS, RT_CYL_HEIGHT, RT_CYL_MATERIAL };
-static const rt_key rt_cylinder_keys[] = {{"base", RT_VALUE_VEC3, true, NULL},
-                                          {"axis", RT_VALUE_VEC3, true, NULL},
-                                          {"radius", RT_VALUE_REAL, true, NULL},
-                                          {"height", RT_VALUE_REAL, true, NULL},
-                                          {"material", RT_VALUE_NAME, true, NULL}};
-
-static rt_status rt_statement_cylinder(rt_parser *p, const rt_token *kw)
+/* A material name's value: the index of the material, or UINT32_MAX (which
+ * the scene refuses) if no material has that name. */
+static void material_resolve(const rt_parser *p, rti_value *v)
 {
-    rt_value v[5];
-    rt_cylinder c;
+    const rt_name *name = rt_names_find(p, &v->tok[0]);
+    v->id = name ? name->material : UINT32_MAX;
+}
+
+/* A shape statement: the kind's keys, then the scene's checks. */
+static rt_status rt_statement_shape(rt_parser *p, const rti_token *kw, rt_shape_kind kind)
+{
+    const rti_shape_class *c = rti_shape_classes[kind];
+    rti_value v[RTI_KEYS_MAX];
+    rti_any_shape shape;
+    rti_refusal why;
     rt_status st;
-    if ((st = rt_keys_parse(p, "cylinder", kw, rt_cylinder_keys, 5, v)) != RT_OK ||
-        (st = rt_nonzero_check(p, &v[RT_CYL_AXIS], "axis")) != RT_OK ||
-        (st = rt_radius_check(p, &v[RT_CYL_RADIUS])) != RT_OK ||
-        (st = rt_positive_check(p, &v[RT_CYL_HEIGHT], "height")) != RT_OK ||
-        (st = rt_material_lookup(p, &v[RT_CYL_MATERIAL], &c.material)) != RT_OK)
+    size_t k;
+    if ((st = rt_keys_parse(p, c->name, kw, c->keys, c->n_keys, v)) != RT_OK)
         return st;
-    c.base = v[RT_CYL_BASE].v;
-    c.axis = rt_unit(v[RT_CYL_AXIS].v);
-    c.radius = v[RT_CYL_RADIUS].v.x;
-    c.height = v[RT_CYL_HEIGHT].v.x;
+    for (k = 0; k < c->n_keys; k++)
+        if (c->keys[k].kind == RTI_VALUE_NAME)
+            material_resolve(p, &v[k]);
+    memset(&shape, 0, sizeof shape); /* padding too: equal shapes compare equal */
+    c->from_values(shape.bytes, v);
     p->objects++;
-    return rt_added(p, rt_scene_add_cylinder(p->scene, c), kw, "cylinder");
+    st = rti_scene_add_shape(p->scene, kind, shape.bytes, &why);
+    if (st == RT_ERR_INVALID_ARGUMENT)
+        return refused(p, &why, c->keys, c->n_keys, v, kw);
+    return rt_added(p, st, kw, c->name);
 }
 
 /* Statements allowed once: the index into first_line, or -1. */
-static int rt_once_index(const rt_token *kw)
+static int rt_once_index(const rti_token *kw)
 {
     static const char *const once[RT_ONCE_COUNT] = {"camera", "image", "render", "ambient", "background"};
     int i;
@@ -1214,13 +1160,25 @@ static int rt_once_index(const rt_token *kw)
     return -1;
 }
 
+/* The shape keywords, "a, b or c". */
+static const char *shape_words(char *buf, size_t n)
+{
+    const char *names[RT_SHAPE_KIND_COUNT + 1];
+    int k;
+    for (k = 0; k < RT_SHAPE_KIND_COUNT; k++)
+        names[k] = rti_shape_classes[k]->name;
+    names[RT_SHAPE_KIND_COUNT] = NULL;
+    return rt_words_join(names, " or ", buf, n);
+}
+
 /* Checks the line's bytes (outside its comment), then parses its statement. */
 static rt_status rt_line_parse(rt_parser *p)
 {
     char q[RT_QUOTE_SIZE];
+    char words[128];
     const char *c;
-    rt_token kw;
-    int once;
+    rti_token kw;
+    int once, k;
     for (c = p->cur; c < p->end && *c != '#'; c++) {
         unsigned char b = (unsigned char)*c;
         if ((b < 0x20 && !rt_is_space(b)) || b == 0x7f)
@@ -1247,16 +1205,12 @@ static rt_status rt_line_parse(rt_parser *p)
         return rt_statement_light(p, &kw);
     if (rt_token_is(&kw, "material"))
         return rt_statement_material(p, &kw);
-    if (rt_token_is(&kw, "sphere"))
-        return rt_statement_sphere(p, &kw);
-    if (rt_token_is(&kw, "plane"))
-        return rt_statement_plane(p, &kw);
-    if (rt_token_is(&kw, "cylinder"))
-        return rt_statement_cylinder(p, &kw);
+    for (k = 0; k < RT_SHAPE_KIND_COUNT; k++)
+        if (rt_token_is(&kw, rti_shape_classes[k]->name))
+            return rt_statement_shape(p, &kw, (rt_shape_kind)k);
     return rt_fail(p, kw.column,
-                   "unknown keyword %s (expected camera, image, render, ambient, background, light, "
-                   "material, sphere, plane or cylinder)",
-                   rt_quote(&kw, q));
+                   "unknown keyword %s (expected camera, image, render, ambient, background, light, material, %s)",
+                   rt_quote(&kw, q), shape_words(words, sizeof words));
 }
 
 static rt_status rt_lines_parse(rt_parser *p, const char *data, size_t size)
@@ -1286,7 +1240,10 @@ static rt_status rt_parser_finish(rt_parser *p)
 {
     rt_status st;
     if (!p->objects)
-        return rt_fail_file(p, "no objects: the scene needs at least one sphere, plane or cylinder");
+    {
+        char words[128];
+        return rt_fail_file(p, "no objects: the scene needs at least one %s", shape_words(words, sizeof words));
+    }
     if (!p->first_line[RT_ONCE_CAMERA])
         return rt_fail_file(p, "no camera: the scene needs a camera statement");
     st = rt_scene_set_options(p->scene, &p->opts);

@@ -1,46 +1,46 @@
-/* The scene's layout, shared by scene.c and trace.c. */
-#ifndef RT_SCENE_INTERNAL_H
-#define RT_SCENE_INTERNAL_H
+/* The scene's layout, shared by scene.c, the shape kinds and the tracer. */
+#ifndef RTI_SCENE_INTERNAL_H
+#define RTI_SCENE_INTERNAL_H
 
 #include "raytrace/scene.h"
 #include "raytrace/trace.h"
-#include "bvh_internal.h"
+#include "accel_internal.h"
 
-/* A sphere as the hot loop reads it. */
-typedef struct rt_sphere_packed {
-    rt_real cx, cy, cz, r2;
-} rt_sphere_packed;
+/* A growable array of one kind's shapes, in the order they were added. */
+typedef struct rti_shape_array {
+    void *data;
+    size_t count, cap;
+} rti_shape_array;
 
 struct rt_scene {
     rt_allocator alloc;
     rt_material *materials;
     size_t n_materials, cap_materials;
-    rt_sphere *spheres;
-    size_t n_spheres, cap_spheres;
-    rt_plane *planes;
-    size_t n_planes, cap_planes;
-    rt_cylinder *cylinders;
-    size_t n_cylinders, cap_cylinders;
+    rti_shape_array shapes[RT_SHAPE_KIND_COUNT];
     rt_light *lights;
     size_t n_lights, cap_lights;
     rt_camera camera;
     rt_vec3 ambient, background;
     bool background_set;
     rt_render_options options;
-    rt_accel accel;
+    rt_accel accel_mode;
     bool committed;
-    /* built by rt_scene_commit: per bounded kind, a hierarchy (or a single
-     * leaf) and the shapes in its leaf order */
-    rt_bvh sphere_bvh, cylinder_bvh;
-    rt_sphere_packed *sphere_data;
-    rt_cylinder *cylinder_data;
+    rti_accel accel; /* built by rt_scene_commit */
 };
+
+/* Copies the shape of the given kind in, after its class's prepare (which
+ * normalises and checks it) and a check of its material index; on a refusal
+ * *why (may be NULL) says what, and the scene is unchanged. */
+rt_status rti_scene_add_shape(rt_scene *scene, rt_shape_kind kind, const void *shape, rti_refusal *why);
+
+/* The shapes of one kind, in the order added; *count receives the number. */
+const void *rti_scene_shapes(const rt_scene *scene, rt_shape_kind kind, size_t *count);
 
 /* rt_scene_intersect / rt_scene_occluded adding their work to *stats
  * (which may be NULL). */
-bool rt_scene_intersect_counted(const rt_scene *scene, rt_ray r, rt_real t_min, rt_real t_max,
-                                rt_hit *hit, rt_render_stats *stats);
-bool rt_scene_occluded_counted(const rt_scene *scene, rt_ray r, rt_real t_min, rt_real t_max,
-                               rt_render_stats *stats);
+bool rti_scene_intersect(const rt_scene *scene, const rt_ray *r, rt_real t_min, rt_real t_max, rt_hit *hit,
+                         rt_render_stats *stats);
+bool rti_scene_occluded(const rt_scene *scene, const rt_ray *r, rt_real t_min, rt_real t_max,
+                        rt_render_stats *stats);
 
 #endif

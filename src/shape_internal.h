@@ -1,16 +1,87 @@
-/* The shapes' intersection split in two, for the scene's loops: *_nearest
- * finds the nearest t in (t_min, t_max) and nothing else, *_finish fills the
- * hit for that t (called once per query, for the winner only). */
-#ifndef RT_SHAPE_INTERNAL_H
-#define RT_SHAPE_INTERNAL_H
+/* What a shape kind gives the rest of the library: one record of functions
+ * and facts (rti_shape_class), defined in the kind's own file
+ * src/shape_<name>.c and listed, from RT_SHAPE_KINDS, in rti_shape_classes.
+ *
+ * Intersection is split in two, as the acceleration structure needs it: a
+ * kind's leaf finds the nearest t in (t_min, t_max) over a run of shapes
+ * and nothing else; finish fills the hit for the winner only (once per
+ * query). Models: Embree's user geometry (bounds, intersect and occluded
+ * callbacks), pbrt-v4's Shape (BasicIntersect, then the interaction). */
+#ifndef RTI_SHAPE_INTERNAL_H
+#define RTI_SHAPE_INTERNAL_H
 
 #include "raytrace/shape.h"
+#include "check_internal.h"
+#include "statement_internal.h"
+
+typedef struct rti_box {
+    rt_vec3 lo, hi;
+} rti_box;
+
+/* One query of a ray against the shapes: the ray, prepared; the interval,
+ * shrunk by every closer hit; and where the nearest hit so far is. */
+typedef struct rti_query {
+    rt_vec3 o, d;
+    rt_real a, inv_a;     /* d.d and its inverse */
+    rt_real t_min, t_max;
+    bool any;             /* stop at the first hit (shadow rays) */
+    uint32_t index;       /* leaf position of the nearest hit so far */
+    int part;             /* which part of that shape was hit (the kind's own numbering) */
+    /* set for box tests on first use (accel.c) */
+    bool has_inv;
+    rt_real org[3];       /* o per axis */
+    rt_real inv[3];       /* 1 / d per axis; +-RT_REAL_MAX where that overflows */
+    int near[3], far[3];  /* box rows where the ray enters and leaves each slab */
+} rti_query;
+
+typedef struct rti_shape_class {
+    const char *name;    /* the scene-file keyword; names the kind in messages */
+    size_t size;         /* of the public struct (rt_sphere, ...) */
+    size_t packed_size;  /* of one shape in the layout the leaf reads */
+    size_t material_offset; /* of the uint32_t material index in the public struct */
+    bool bounded;        /* has a box, so the acceleration structure holds it */
+    /* Normalises the directions of a shape given to the scene and checks it:
+     * false, and why, if a value breaks a rule (the scene's only check). */
+    bool (*prepare)(void *shape, rti_refusal *why);
+    /* The public check: a shape as stored, directions unit already. */
+    rt_status (*check)(const void *shape);
+    rti_box (*box)(const void *shape); /* bounded kinds */
+    void (*pack)(void *packed, const void *shape);
+    /* Tests packed shapes first .. first + count - 1 against q in order:
+     * each closer hit sets q->t_max, q->index and q->part; returns the
+     * number of hits (stopping at the first if q->any). */
+    int (*leaf)(const void *packed, rti_query *q, uint32_t first, uint32_t count);
+    /* The hit at t on part `part` of the shape (as given, not packed). */
+    void (*finish)(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit);
+    /* The scene-file statement: its keys, and the shape they make (a
+     * material name's value holds the material index in id). */
+    const rti_key *keys;
+    size_t n_keys;
+    void (*from_values)(void *shape, const rti_value *values);
+} rti_shape_class;
+
+#define RTI_SHAPE_CLASS_DECLARE_(KIND, name) extern const rti_shape_class rti_shape_##name;
+RT_SHAPE_KINDS(RTI_SHAPE_CLASS_DECLARE_)
+#undef RTI_SHAPE_CLASS_DECLARE_
+
+/* Every kind's record, indexed by rt_shape_kind. */
+extern const rti_shape_class *const rti_shape_classes[RT_SHAPE_KIND_COUNT];
+
+/* The largest public shape struct, for callers that hold one of any kind. */
+#define RTI_SHAPE_MAX_BYTES 128
+
+/* Storage for one shape of any kind, aligned for any of them. */
+typedef union rti_any_shape {
+    rt_real align_real;
+    uint64_t align_u64;
+    void *align_ptr;
+    unsigned char bytes[RTI_SHAPE_MAX_BYTES];
+} rti_any_shape;
 
 /* Roots of |f + t d|^2 = r2, given a = d.d and inv_a = 1 / a: returns 2
  * (ascending in t[0], t[1]) or 0 (see shape.c for the formulation). Shared by
- * every sphere and cylinder test so all paths give the same bits. */
-static inline int rt_quadric_roots(rt_vec3 f, rt_vec3 d, rt_real a, rt_real inv_a, rt_real r2,
-                                   rt_real t[2])
+ * every quadric and by the guard sphere, so all paths give the same bits. */
+static inline int rti_quadric_roots(rt_vec3 f, rt_vec3 d, rt_real a, rt_real inv_a, rt_real r2, rt_real t[2])
 {
     rt_real b = -rt_vec3_dot(f, d);
     rt_vec3 l = rt_vec3_add_scaled(f, d, b * inv_a);
@@ -34,8 +105,15 @@ static inline int rt_quadric_roots(rt_vec3 f, rt_vec3 d, rt_real a, rt_real inv_
     return 2;
 }
 
+/* Roots for a direction d of any length. */
+static inline int rti_quadric_roots_any(rt_vec3 f, rt_vec3 d, rt_real r2, rt_real t[2])
+{
+    rt_real a = rt_vec3_dot(d, d);
+    return rti_quadric_roots(f, d, a, 1 / a, r2, t);
+}
+
 /* The nearest of the two roots inside (t_min, t_max). */
-static inline bool rt_roots_nearest(int n, const rt_real root[2], rt_real t_min, rt_real t_max, rt_real *t)
+static inline bool rti_roots_nearest(int n, const rt_real root[2], rt_real t_min, rt_real t_max, rt_real *t)
 {
     if (n && root[0] > t_min && root[0] < t_max) {
         *t = root[0];
@@ -48,17 +126,38 @@ static inline bool rt_roots_nearest(int n, const rt_real root[2], rt_real t_min,
     return false;
 }
 
-/* Which part of a cylinder was hit. */
-enum { RT_CYLINDER_SIDE = 0, RT_CYLINDER_BASE_CAP = 1, RT_CYLINDER_TOP_CAP = 2 };
+/* The bound on n successive roundings, relative: gamma(n) in Higham's and
+ * pbrt's notation. */
+static inline rt_real rti_gamma(int n)
+{
+    rt_real nu = (rt_real)n * (RT_REAL_EPSILON / 2);
+    return nu / (1 - nu);
+}
 
-bool rt_sphere_nearest(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, rt_real *t);
-void rt_sphere_finish(const rt_sphere *s, rt_ray r, rt_real t, rt_hit *hit);
+/* a |x| + b |y| + c |z|, coordinate by coordinate: an error bound made of
+ * terms proportional to the magnitudes that were rounded. */
+static inline rt_vec3 rti_error_sum3(rt_real a, rt_vec3 x, rt_real b, rt_vec3 y, rt_real c, rt_vec3 z)
+{
+    x = rt_vec3_abs(x), y = rt_vec3_abs(y), z = rt_vec3_abs(z);
+    return rt_vec3_make(a * x.x + b * y.x + c * z.x, a * x.y + b * y.y + c * z.y, a * x.z + b * y.z + c * z.z);
+}
 
-bool rt_plane_nearest(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_max, rt_real *t);
-void rt_plane_finish(const rt_plane *p, rt_ray r, rt_real t, rt_hit *hit);
+/* Fills the hit (shape index 0: the scene sets it). */
+static inline void rti_hit_set(rt_hit *hit, rt_real t, rt_vec3 point, rt_vec3 normal, rt_vec3 error,
+                               uint32_t material, rt_shape_kind kind, rt_vec3 dir)
+{
+    hit->t = t;
+    hit->point = point;
+    hit->normal = normal;
+    hit->error = error;
+    hit->material = material;
+    hit->shape = 0;
+    hit->kind = kind;
+    hit->outside = rt_vec3_dot(dir, normal) < 0;
+}
 
-bool rt_cylinder_nearest(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real t_max, rt_real *t,
-                         int *part);
-void rt_cylinder_finish(const rt_cylinder *c, rt_ray r, rt_real t, int part, rt_hit *hit);
+/* The box from lo to hi, widened by a few ulps so rounding in its
+ * computation cannot cut the shape off. */
+rti_box rti_box_around(rt_vec3 lo, rt_vec3 hi);
 
 #endif

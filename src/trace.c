@@ -77,26 +77,6 @@ rt_status rt_render_options_check(const rt_render_options *o)
     return RT_OK;
 }
 
-void rt_render_stats_add(rt_render_stats *sum, const rt_render_stats *add)
-{
-    int i;
-    sum->primary_rays += add->primary_rays;
-    sum->shadow_rays += add->shadow_rays;
-    sum->reflected_rays += add->reflected_rays;
-    sum->refracted_rays += add->refracted_rays;
-    for (i = 0; i < RT_SHAPE_KIND_COUNT; i++) {
-        sum->tests[i] += add->tests[i];
-        sum->hits[i] += add->hits[i];
-    }
-    sum->nodes_visited += add->nodes_visited;
-    sum->shadow_skipped_facing += add->shadow_skipped_facing;
-    sum->shadow_skipped_dark += add->shadow_skipped_dark;
-    sum->shadow_skipped_material += add->shadow_skipped_material;
-    sum->cutoff_branches += add->cutoff_branches;
-    if (add->deepest > sum->deepest)
-        sum->deepest = add->deepest;
-}
-
 static rt_vec3 rt_trace_ray(const rt_tracer *tr, rt_ray r, int depth, rt_real weight);
 
 static bool rt_vec3_is_zero(rt_vec3 v)
@@ -133,6 +113,7 @@ static rt_vec3 rt_shade_rough(const rt_tracer *tr, const rt_material *m, const r
     for (i = 0; i < s->n_lights; i++) {
         rt_vec3 l, le, h, spec;
         rt_real dist, ndl, nh;
+        rt_ray shadow;
         if (!rt_light_sample(&s->lights[i], hit->point, &l, &dist, &le) || rt_vec3_is_zero(le)) {
             if (stats)
                 stats->shadow_skipped_dark++;
@@ -148,7 +129,8 @@ static rt_vec3 rt_shade_rough(const rt_tracer *tr, const rt_material *m, const r
             stats->shadow_rays++;
         if (rt_poll_stop(tr->poll))
             return c;
-        if (rt_scene_occluded_counted(s, rt_ray_spawn(hit, l), 0, dist, stats))
+        shadow = rt_ray_spawn(hit, l);
+        if (rti_scene_occluded(s, &shadow, 0, dist, stats))
             continue;
         spec = rt_vec3_splat(0);
         if (specular) {
@@ -234,7 +216,7 @@ static rt_vec3 rt_trace_ray(const rt_tracer *tr, rt_ray r, int depth, rt_real we
         return s->ambient;
     if (tr->stats && depth > tr->stats->deepest)
         tr->stats->deepest = depth;
-    if (!rt_scene_intersect_counted(s, r, 0, RT_INFINITY, &hit, tr->stats))
+    if (!rti_scene_intersect(s, &r, 0, RT_INFINITY, &hit, tr->stats))
         return s->background;
     n = hit.outside ? hit.normal : rt_vec3_neg(hit.normal);
     m = &s->materials[hit.material];

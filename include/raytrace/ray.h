@@ -9,20 +9,13 @@
 #define RAYTRACE_RAY_H
 
 #include <stdint.h>
+#include "shape_kinds.h"
 #include "vec3.h"
 
 typedef struct rt_ray {
     rt_vec3 origin;
     rt_vec3 direction;
 } rt_ray;
-
-/* The kinds of shape a hit can come from. */
-typedef enum rt_shape_kind {
-    RT_SHAPE_SPHERE = 0,
-    RT_SHAPE_PLANE = 1,
-    RT_SHAPE_CYLINDER = 2,
-    RT_SHAPE_KIND_COUNT = 3
-} rt_shape_kind;
 
 typedef struct rt_hit {
     rt_real t;          /* ray parameter of the hit */

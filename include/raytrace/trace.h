@@ -21,6 +21,7 @@
 #include <stdint.h>
 #include "image.h"
 #include "scene.h"
+#include "stats.h"
 
 typedef enum rt_fresnel_mode {
     RT_FRESNEL_SCHLICK, /* F0 + (1 - F0)(1 - cos)^5: the seed's model */
@@ -80,22 +81,6 @@ typedef struct rt_render_options {
  * costs well under 10 microseconds even in a 10^6-shape scene, so a cancel
  * is seen within milliseconds. */
 #define RT_CANCEL_POLL_RAYS 256
-
-/* What a render did; every field counts for one rt_render call. */
-typedef struct rt_render_stats {
-    uint64_t primary_rays, shadow_rays, reflected_rays, refracted_rays;
-    uint64_t tests[RT_SHAPE_KIND_COUNT]; /* ray-shape tests, per kind */
-    uint64_t hits[RT_SHAPE_KIND_COUNT];  /* tests that found a hit in range */
-    uint64_t nodes_visited;              /* bounding boxes tested */
-    uint64_t shadow_skipped_facing;      /* not cast: light behind the surface (n.l <= 0) */
-    uint64_t shadow_skipped_dark;        /* not cast: the light delivers no radiance */
-    uint64_t shadow_skipped_material;    /* not cast: the material has kd = ks = 0 */
-    uint64_t cutoff_branches;            /* secondary rays not traced: weight < cutoff */
-    int deepest;                         /* deepest recursion level traced */
-} rt_render_stats;
-
-/* Adds the counts of *add to *sum (deepest: the larger). */
-void rt_render_stats_add(rt_render_stats *sum, const rt_render_stats *add);
 
 /* Fills *opts with the defaults above. */
 void rt_render_options_default(rt_render_options *opts);

@@ -1,0 +1,291 @@
+/* The per-kind structures a commit builds, and the queries through them.
+ *
+ * Each bounded kind is searched through its hierarchy (a small kind's is
+ * one leaf behind its guard sphere), then each unbounded kind in a loop. A
+ * kind's leaf function tests a run of its shapes in order, shrinking
+ * q->t_max with every closer hit: one call per leaf, never one per shape. */
+#include <string.h>
+#include "accel_internal.h"
+#include "alloc_internal.h"
+
+/* 1 / d, or the largest finite value of d's sign where that overflows (so a
+ * slab test never multiplies 0 by infinity). */
+static rt_real inverse(rt_real d)
+{
+    rt_real v = 1 / d;
+    return rt_real_is_finite(v) ? v : rt_rcopysign(RT_REAL_MAX, d);
+}
+
+void rti_query_init(rti_query *q, const rt_ray *r, rt_real t_min, rt_real t_max, bool any)
+{
+    q->o = r->origin;
+    q->d = r->direction;
+    q->a = rt_vec3_dot(r->direction, r->direction);
+    q->inv_a = 1 / q->a;
+    q->t_min = t_min;
+    q->t_max = t_max;
+    q->any = any;
+    q->index = 0;
+    q->part = 0;
+    q->has_inv = false;
+}
+
+/* Fills q->org, q->inv, q->near and q->far for box tests. */
+static void query_init_inv(rti_query *q)
+{
+    int axis;
+    q->org[0] = q->o.x;
+    q->org[1] = q->o.y;
+    q->org[2] = q->o.z;
+    q->inv[0] = inverse(q->d.x);
+    q->inv[1] = inverse(q->d.y);
+    q->inv[2] = inverse(q->d.z);
+    for (axis = 0; axis < 3; axis++) {
+        bool neg = q->inv[axis] < 0;
+        q->near[axis] = neg ? 3 + axis : axis;
+        q->far[axis] = neg ? axis : 3 + axis;
+    }
+    q->has_inv = true;
+}
+
+/* ---- building ---- */
+
+/* The hierarchy (or single leaf) of one bounded kind, and its shapes packed
+ * in leaf order. */
+static rt_status build_bounded(rti_kind_accel *k, const rti_shape_class *c, const rt_allocator *a,
+                               const char *shapes, size_t n, const rti_accel_request *req)
+{
+    rti_box *boxes = rt_mem_alloc(a, n * sizeof *boxes);
+    rt_status st;
+    size_t i;
+    if (!boxes)
+        return RT_ERR_NO_MEMORY;
+    for (i = 0; i < n; i++)
+        boxes[i] = c->box(shapes + i * c->size);
+    st = rti_bvh_build(&k->bvh, a, boxes, n, n < req->bvh_min, req->cancel, req->cancel_ud);
+    rt_mem_free(a, boxes, n * sizeof *boxes);
+    if (st != RT_OK)
+        return st;
+    k->packed = rt_mem_alloc(a, n * c->packed_size);
+    if (!k->packed)
+        return RT_ERR_NO_MEMORY;
+    k->count = n;
+    for (i = 0; i < n; i++)
+        c->pack((char *)k->packed + i * c->packed_size, shapes + k->bvh.order[i] * c->size);
+    return RT_OK;
+}
+
+/* An unbounded kind: its shapes packed in their given order. */
+static rt_status build_unbounded(rti_kind_accel *k, const rti_shape_class *c, const rt_allocator *a,
+                                 const char *shapes, size_t n)
+{
+    size_t i;
+    k->packed = rt_mem_alloc(a, n * c->packed_size);
+    if (!k->packed)
+        return RT_ERR_NO_MEMORY;
+    k->count = n;
+    for (i = 0; i < n; i++)
+        c->pack((char *)k->packed + i * c->packed_size, shapes + i * c->size);
+    return RT_OK;
+}
+
+rt_status rti_accel_build(rti_accel *acc, const rt_allocator *a, const void *const shapes[RT_SHAPE_KIND_COUNT],
+                          const size_t count[RT_SHAPE_KIND_COUNT], const rti_accel_request *req)
+{
+    rt_status st = RT_OK;
+    int pass, k;
+    memset(acc, 0, sizeof *acc);
+    for (pass = 0; pass < 2; pass++) /* the bounded kinds, then the unbounded */
+        for (k = 0; k < RT_SHAPE_KIND_COUNT && st == RT_OK; k++) {
+            const rti_shape_class *c = rti_shape_classes[k];
+            if (count[k] == 0 || c->bounded != (pass == 0))
+                continue;
+            st = c->bounded ? build_bounded(&acc->kinds[k], c, a, shapes[k], count[k], req)
+                            : build_unbounded(&acc->kinds[k], c, a, shapes[k], count[k]);
+            acc->order[acc->n_order++] = (unsigned char)k;
+        }
+    if (st != RT_OK)
+        rti_accel_free(acc, a);
+    return st;
+}
+
+void rti_accel_free(rti_accel *acc, const rt_allocator *a)
+{
+    int k;
+    for (k = 0; k < RT_SHAPE_KIND_COUNT; k++) {
+        rt_mem_free(a, acc->kinds[k].packed, acc->kinds[k].count * rti_shape_classes[k]->packed_size);
+        rti_bvh_free(&acc->kinds[k].bvh, a);
+    }
+    memset(acc, 0, sizeof *acc);
+}
+
+/* ---- box tests ---- */
+
+/* Narrows t_near and t_far of each child by one slab, the near planes first
+ * (so an inverted box gives t_near > t_far); far distances are widened by a
+ * few ulps so rounding cannot cut a shape off. */
+static inline void slab(const float *near, const float *far, rt_real o, rt_real inv, rt_real t_near[RTI_BVH_WIDTH],
+                        rt_real t_far[RTI_BVH_WIDTH])
+{
+    static const rt_real widen = 1 + 4 * RT_REAL_EPSILON;
+    int i;
+    for (i = 0; i < RTI_BVH_WIDTH; i++) {
+        rt_real t0 = ((rt_real)near[i] - o) * inv, t1 = ((rt_real)far[i] - o) * inv * widen;
+        t_near[i] = t0 > t_near[i] ? t0 : t_near[i];
+        t_far[i] = t1 < t_far[i] ? t1 : t_far[i];
+    }
+}
+
+/* Tests the ray against the node's child boxes within (t_min, t_max):
+ * entry[i] is where it enters child i's box, or RT_INFINITY if it misses it
+ * (a box entered only at infinity holds no hit either). An inverted box is
+ * always missed; with finite inverses no slab gives NaN, and a ray lying in
+ * a slab's plane counts as inside it. */
+static inline void node_hit(const rti_bvh_node *n, const rti_query *q, rt_real entry[RTI_BVH_WIDTH])
+{
+    rt_real t_near[RTI_BVH_WIDTH], t_far[RTI_BVH_WIDTH];
+    int i;
+    for (i = 0; i < RTI_BVH_WIDTH; i++) {
+        t_near[i] = q->t_min;
+        t_far[i] = q->t_max;
+    }
+    slab(n->box[q->near[0]], n->box[q->far[0]], q->org[0], q->inv[0], t_near, t_far);
+    slab(n->box[q->near[1]], n->box[q->far[1]], q->org[1], q->inv[1], t_near, t_far);
+    slab(n->box[q->near[2]], n->box[q->far[2]], q->org[2], q->inv[2], t_near, t_far);
+    for (i = 0; i < RTI_BVH_WIDTH; i++)
+        entry[i] = t_near[i] <= t_far[i] ? t_near[i] : RT_INFINITY;
+}
+
+/* True if the ray may meet the guard sphere of a single leaf within
+ * (t_min, t_max). For t_min >= 0 a miss needs no root: the line passes the
+ * sphere by, or it starts outside moving away; otherwise the roots decide. */
+static bool guard_hit(const rti_bvh *bvh, const rti_query *q)
+{
+    rt_vec3 f = rt_vec3_sub(q->o, bvh->guard_center);
+    rt_real b = -rt_vec3_dot(f, q->d), root[2];
+    rt_vec3 l = rt_vec3_add_scaled(f, q->d, b * q->inv_a);
+    if (!(bvh->guard_r2 - rt_vec3_dot(l, l) >= 0))
+        return false;
+    if (q->t_min >= 0)
+        return b > 0 || rt_vec3_dot(f, f) <= bvh->guard_r2;
+    if (!rti_quadric_roots(f, q->d, q->a, q->inv_a, bvh->guard_r2, root))
+        return false;
+    return root[1] >= q->t_min && root[0] <= q->t_max;
+}
+
+/* ---- queries ---- */
+
+/* What one kind's search tested and found. */
+typedef struct counts {
+    uint64_t boxes, tests;
+    int hits;
+} counts;
+
+/* Ordered traversal: of a node's children hit, the nearest is visited next
+ * and the others stay on the stack with their entry distances, to be skipped
+ * if a hit found meanwhile is closer. */
+static void traverse(const rti_kind_accel *k, const rti_shape_class *c, rti_query *q, counts *n)
+{
+    typedef struct entry {
+        uint32_t child, count; /* as in rti_bvh_node */
+        rt_real entry;
+    } entry;
+    entry stack[(RTI_BVH_WIDTH - 1) * RTI_BVH_MAX_DEPTH + 1], cur;
+    int sp = 0;
+    if (!q->has_inv)
+        query_init_inv(q);
+    cur.child = 0;
+    cur.count = 0;
+    for (;;) {
+        if (cur.count) {
+            n->tests += cur.count;
+            n->hits += c->leaf(k->packed, q, cur.child, cur.count);
+            if (n->hits && q->any)
+                break;
+        } else {
+            const rti_bvh_node *node = &k->bvh.nodes[cur.child];
+            rt_real dist[RTI_BVH_WIDTH];
+            int base = sp, i, j;
+            node_hit(node, q, dist);
+            n->boxes += RTI_BVH_WIDTH;
+            /* push the children hit, kept sorted nearest on top (equal
+             * entries in child order), and take the top one */
+            for (i = 0; i < RTI_BVH_WIDTH; i++) {
+                if (!(dist[i] < RT_INFINITY))
+                    continue;
+                /* stack[0 .. sp) is always written; cppcheck cannot follow sp */
+                /* cppcheck-suppress uninitvar */
+                for (j = sp; j > base && stack[j - 1].entry <= dist[i]; j--)
+                    stack[j] = stack[j - 1];
+                stack[j].child = node->child[i];
+                stack[j].count = node->count[i];
+                stack[j].entry = dist[i];
+                sp++;
+            }
+            if (sp > base) {
+                cur = stack[--sp];
+                continue;
+            }
+        }
+        while (sp > 0 && stack[sp - 1].entry > q->t_max)
+            sp--;
+        if (sp == 0)
+            break;
+        cur = stack[--sp];
+    }
+}
+
+/* One bounded kind: a single leaf behind its guard sphere, or the hierarchy. */
+static void search_bounded(const rti_kind_accel *k, const rti_shape_class *c, rti_query *q, counts *n)
+{
+    if (k->bvh.n_nodes == 0) {
+        n->boxes = 1;
+        if (guard_hit(&k->bvh, q)) {
+            n->tests = k->count;
+            n->hits = c->leaf(k->packed, q, 0, (uint32_t)k->count);
+        }
+    } else {
+        traverse(k, c, q, n);
+    }
+}
+
+/* One unbounded kind: all its shapes in one run (an any-hit search counts
+ * those up to the hit). */
+static void search_unbounded(const rti_kind_accel *k, const rti_shape_class *c, rti_query *q, counts *n)
+{
+    n->hits = c->leaf(k->packed, q, 0, (uint32_t)k->count);
+    n->tests = q->any && n->hits ? (uint64_t)q->index + 1 : k->count;
+}
+
+/* Searches kind `kind`; true if it found a hit. */
+static bool search(const rti_kind_accel *k, rt_shape_kind kind, rti_query *q, rt_render_stats *stats)
+{
+    const rti_shape_class *c = rti_shape_classes[kind];
+    counts n = {0, 0, 0};
+    if (c->bounded)
+        search_bounded(k, c, q, &n);
+    else
+        search_unbounded(k, c, q, &n);
+    if (stats) {
+        stats->nodes_visited += c->bounded ? n.boxes : 0;
+        stats->tests[kind] += n.tests;
+        stats->hits[kind] += (uint64_t)n.hits;
+    }
+    return n.hits > 0;
+}
+
+bool rti_accel_query(const rti_accel *acc, rti_query *q, rt_shape_kind *kind, rt_render_stats *stats)
+{
+    bool found = false;
+    int i;
+    for (i = 0; i < acc->n_order; i++) {
+        rt_shape_kind k = (rt_shape_kind)acc->order[i];
+        if (!search(&acc->kinds[k], k, q, stats))
+            continue;
+        *kind = k;
+        found = true;
+        if (q->any)
+            return true;
+    }
+    return found;
+}

@@ -1,0 +1,98 @@
+/* The acceleration module: for each bounded kind a 4-wide bounding volume
+ * hierarchy, or a single leaf behind a guard sphere, built at commit
+ * (accel_build.c); the queries that search every kind through it
+ * (accel.c). Unbounded kinds are a plain loop. Models: Embree's
+ * kernels/bvh (builders apart from the node intersectors), pbrt-v4's
+ * BVHAggregate. */
+#ifndef RTI_ACCEL_INTERNAL_H
+#define RTI_ACCEL_INTERNAL_H
+
+#include "raytrace/alloc.h"
+#include "raytrace/ray.h"
+#include "raytrace/stats.h"
+#include "raytrace/status.h"
+#include "shape_internal.h"
+
+/* A node has RTI_BVH_WIDTH children, their boxes stored axis by axis so one
+ * loop tests all of them. Child i is a leaf of count[i] > 0 primitives from
+ * child[i] on in the hierarchy's primitive order, an inner node (count[i] ==
+ * 0, child[i] its index) or, when child[i] is 0 too (the root is nobody's
+ * child), empty: its box is inverted (lo = +inf, hi = -inf) so no ray meets
+ * it. Nodes are stored depth first. Boxes are floats rounded outwards,
+ * whatever rt_real is: 128 bytes a node, two cache lines. */
+#define RTI_BVH_WIDTH 4
+
+typedef struct rti_bvh_node {
+    float box[6][RTI_BVH_WIDTH]; /* rows: lo x, y, z, then hi x, y, z */
+    uint32_t child[RTI_BVH_WIDTH];
+    uint32_t count[RTI_BVH_WIDTH];
+} rti_bvh_node;
+
+/* A hierarchy, or (n_nodes == 0, n_prims > 0) a single leaf of all the
+ * primitives, in their given order, behind the guard sphere. */
+typedef struct rti_bvh {
+    rti_bvh_node *nodes;
+    size_t n_nodes;
+    uint32_t *order; /* primitive at each leaf position */
+    size_t n_prims;
+    /* a sphere around all the boxes (centre, squared radius), which needs no
+     * division to test */
+    rt_vec3 guard_center;
+    rt_real guard_r2;
+} rti_bvh;
+
+/* Deepest binary tree the builder makes; the hierarchy has at most as many
+ * levels, so traversal stacks hold (RTI_BVH_WIDTH - 1) entries a level. */
+#define RTI_BVH_MAX_DEPTH 64
+
+/* Builds the hierarchy over n boxes (n >= 1) with binned SAH, or, with
+ * single_leaf, one leaf holding them all in their given order. cancel (may be
+ * NULL) is asked once a node; if it asks to stop, the build returns
+ * RT_ERR_CANCELLED and keeps nothing. */
+rt_status rti_bvh_build(rti_bvh *bvh, const rt_allocator *a, const rti_box *boxes, size_t n, bool single_leaf,
+                        rt_cancel_fn cancel, void *cancel_ud);
+void rti_bvh_free(rti_bvh *bvh, const rt_allocator *a);
+
+/* How the shapes of one kind are searched: a bounded kind through its
+ * hierarchy (or single leaf); an unbounded one in a loop. packed holds the
+ * shapes in leaf order, in the kind's packed layout; order maps a leaf
+ * position back to the shape's index. */
+typedef struct rti_kind_accel {
+    rti_bvh bvh;
+    void *packed;
+    size_t count;
+} rti_kind_accel;
+
+/* Every kind's structure, and the kinds that have shapes in query order:
+ * the bounded ones, then the unbounded, each in list order. */
+typedef struct rti_accel {
+    rti_kind_accel kinds[RT_SHAPE_KIND_COUNT];
+    unsigned char order[RT_SHAPE_KIND_COUNT];
+    int n_order;
+} rti_accel;
+
+/* What rt_scene_commit asks for: a kind of at least bvh_min shapes gets a
+ * hierarchy, a smaller one a single leaf. */
+typedef struct rti_accel_request {
+    size_t bvh_min;
+    rt_cancel_fn cancel; /* may be NULL */
+    void *cancel_ud;
+} rti_accel_request;
+
+/* Builds acc->kinds[k] over the count[k] shapes at shapes[k] of every kind;
+ * on failure nothing is kept. */
+rt_status rti_accel_build(rti_accel *acc, const rt_allocator *a,
+                          const void *const shapes[RT_SHAPE_KIND_COUNT], const size_t count[RT_SHAPE_KIND_COUNT],
+                          const rti_accel_request *req);
+void rti_accel_free(rti_accel *acc, const rt_allocator *a);
+
+/* The nearest hit with t_min < t < t_max (any hit if any): the hit's kind,
+ * leaf position and part go to *kind and q. Counts are added to *stats
+ * (may be NULL). */
+bool rti_accel_query(const rti_accel *acc, rti_query *q, rt_shape_kind *kind,
+                     rt_render_stats *stats);
+
+/* Prepares q for the ray over (t_min, t_max). */
+void rti_query_init(rti_query *q, const rt_ray *r, rt_real t_min, rt_real t_max, bool any);
+
+#endif

@@ -1,0 +1,64 @@
+/* Validation: the library's one set of rules for the values callers give.
+ *
+ * The scene API checks everything it is given with these, and when it
+ * refuses a value it says why in an rti_refusal: which value (by its
+ * scene-file key), which component, and the rule broken. The scene-file
+ * parser has no rules of its own: it turns a refusal into a message at the
+ * offending token. */
+#ifndef RTI_CHECK_INTERNAL_H
+#define RTI_CHECK_INTERNAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "raytrace/status.h"
+#include "raytrace/vec3.h"
+
+typedef enum rti_rule {
+    RTI_RULE_FINITE,      /* a finite number */
+    RTI_RULE_POSITIVE,    /* > 0 */
+    RTI_RULE_NONNEGATIVE, /* >= 0 */
+    RTI_RULE_RANGE,       /* in [lo, hi] */
+    RTI_RULE_NONZERO,     /* a direction: not zero-length */
+    RTI_RULE_MATERIAL     /* the index of a material of the scene */
+} rti_rule;
+
+typedef struct rti_refusal {
+    const char *field; /* the value's scene-file key ("radius", "kd") */
+    int component;     /* 0..2 within a vector; 0 for a number */
+    bool vector;       /* the value is a vector ("in every component") */
+    rti_rule rule;
+    rt_real lo, hi;    /* RTI_RULE_RANGE */
+    const char *note;  /* said after the rule, or "" */
+} rti_refusal;
+
+/* Each check returns true if the value passes; otherwise it describes the
+ * first failing component in *why (which may be NULL) and returns false. */
+bool rti_check_finite(rt_vec3 v, const char *field, rti_refusal *why);
+bool rti_check_positive(rt_real x, const char *field, rti_refusal *why);
+bool rti_check_range(rt_real x, rt_real lo, rt_real hi, const char *field, rti_refusal *why);
+bool rti_check_each_nonnegative(rt_vec3 v, const char *field, rti_refusal *why);
+bool rti_check_each_positive(rt_vec3 v, const char *field, rti_refusal *why);
+bool rti_check_each_range(rt_vec3 v, rt_real lo, rt_real hi, const char *field, const char *note,
+                          rti_refusal *why);
+
+/* A direction: finite and not zero-length. */
+bool rti_check_direction(rt_vec3 v, const char *field, rti_refusal *why);
+
+/* A radius in [RT_RADIUS_MIN, RT_RADIUS_MAX] (> 0 checked first). */
+bool rti_check_radius(rt_real r, const char *field, rti_refusal *why);
+
+/* A material index below count. */
+bool rti_check_material(uint32_t material, size_t count, rti_refusal *why);
+
+/* v / |v| for any non-zero finite v: dividing by the largest component
+ * first keeps tiny and huge vectors from underflowing or overflowing. */
+rt_vec3 rti_unit(rt_vec3 v);
+
+/* A direction as the scene stores it: rti_unit, normalised once more (the
+ * bits every stored direction has had, which renders depend on). */
+rt_vec3 rti_direction(rt_vec3 v);
+
+/* True if v is finite and of unit length to within rounding. */
+bool rti_is_unit(rt_vec3 v);
+
+#endif

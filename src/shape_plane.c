@@ -1,0 +1,109 @@
+/* The plane kind: normal . (p - point) = 0, unbounded. */
+#include <stddef.h>
+#include "scene_internal.h"
+
+static bool nearest(const rt_plane *p, const rt_ray *r, rt_real t_min, rt_real t_max, rt_real *t)
+{
+    rt_real denom = rt_vec3_dot(p->normal, r->direction);
+    rt_real tt;
+    if (denom == 0)
+        return false;
+    tt = rt_vec3_dot(p->normal, rt_vec3_sub(p->point, r->origin)) / denom;
+    if (!(tt > t_min && tt < t_max))
+        return false;
+    *t = tt;
+    return true;
+}
+
+static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
+{
+    const rt_plane *p = shape;
+    rt_vec3 q = rt_ray_at(*r, t), n = p->normal, d = rt_vec3_sub(q, p->point), e;
+    rt_real s = rt_vec3_dot(n, d), spread;
+    q = rt_vec3_add_scaled(q, n, -s);
+    /* The point, against the exact projection of the first q onto the
+     * plane: s is off by gamma(4) sum |n_j d_j| (and a normal 8 eps from unit
+     * length scales it by up to gamma(33)), n s rounds once, the final sum
+     * once on |q|. The query's n.(point - o) is off by gamma(4) of the same
+     * spread: gamma(9) on it in all. */
+    spread = rt_vec3_dot(rt_vec3_abs(n), rt_vec3_abs(d));
+    e = rti_error_sum3(rti_gamma(1), q, rti_gamma(9) * spread + rti_gamma(34) * rt_rfabs(s), n, 0, n);
+    (void)part;
+    rti_hit_set(hit, t, q, n, e, p->material, RT_SHAPE_PLANE, r->direction);
+}
+
+bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)
+{
+    rt_real t;
+    if (!nearest(p, &r, t_min, t_max, &t))
+        return false;
+    finish(p, &r, t, 0, hit);
+    return true;
+}
+
+static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
+{
+    const rt_plane *planes = data;
+    rt_ray r = rt_ray_make(q->o, q->d);
+    uint32_t i;
+    int hits = 0;
+    rt_real t;
+    for (i = first; i < first + count; i++)
+        if (nearest(&planes[i], &r, q->t_min, q->t_max, &t)) {
+            q->t_max = t;
+            q->index = i;
+            hits++;
+            if (q->any)
+                break;
+        }
+    return hits;
+}
+
+static void pack(void *to, const void *shape)
+{
+    *(rt_plane *)to = *(const rt_plane *)shape;
+}
+
+static bool prepare(void *shape, rti_refusal *why)
+{
+    rt_plane *p = shape;
+    if (!rti_check_finite(p->point, "point", why) || !rti_check_direction(p->normal, "normal", why))
+        return false;
+    p->normal = rti_direction(p->normal);
+    return true;
+}
+
+rt_status rt_plane_check(const rt_plane *p)
+{
+    return rt_vec3_is_finite(p->point) && rti_is_unit(p->normal) ? RT_OK : RT_ERR_INVALID_ARGUMENT;
+}
+
+static rt_status check(const void *shape)
+{
+    return rt_plane_check(shape);
+}
+
+enum { POINT, NORMAL, MATERIAL };
+static const rti_key keys[] = {{"point", RTI_VALUE_VEC3, true, NULL},
+                               {"normal", RTI_VALUE_VEC3, true, NULL},
+                               {"material", RTI_VALUE_NAME, true, NULL}};
+
+static void from_values(void *shape, const rti_value *v)
+{
+    *(rt_plane *)shape = rt_plane_make(v[POINT].v, v[NORMAL].v, v[MATERIAL].id);
+}
+
+const rti_shape_class rti_shape_plane = {
+    "plane", sizeof(rt_plane), sizeof(rt_plane), offsetof(rt_plane, material), false,
+    prepare, check, NULL, pack, leaf, finish, keys, sizeof keys / sizeof keys[0], from_values,
+};
+
+rt_status rt_scene_add_plane(rt_scene *scene, rt_plane plane)
+{
+    return rti_scene_add_shape(scene, RT_SHAPE_PLANE, &plane, NULL);
+}
+
+const rt_plane *rt_scene_planes(const rt_scene *scene, size_t *count)
+{
+    return rti_scene_shapes(scene, RT_SHAPE_PLANE, count);
+}

@@ -1,0 +1,127 @@
+/* The sphere kind: |p - center| = radius. */
+#include <stddef.h>
+#include "scene_internal.h"
+
+/* A sphere as the leaf reads it. */
+typedef struct packed {
+    rt_real cx, cy, cz, r2;
+} packed;
+
+int rt_sphere_roots(const rt_sphere *s, rt_ray r, rt_real t[2])
+{
+    return rti_quadric_roots_any(rt_vec3_sub(r.origin, s->center), r.direction, s->radius * s->radius, t);
+}
+
+static bool nearest(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, rt_real *t)
+{
+    rt_real root[2];
+    return rti_roots_nearest(rt_sphere_roots(s, r, root), root, t_min, t_max, t);
+}
+
+static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
+{
+    const rt_sphere *s = shape;
+    rt_vec3 v = rt_vec3_sub(rt_ray_at(*r, t), s->center);
+    rt_real len = rt_vec3_length(v);
+    rt_vec3 n = len > 0 ? rt_vec3_scale(v, 1 / len) : rt_vec3_make(0, 0, 1);
+    rt_vec3 p = rt_vec3_add_scaled(s->center, n, s->radius);
+    /* The point, against centre + radius v/|v| (on the sphere): |v| and 1/|v|
+     * round n by gamma(5), the product by the radius adds one, the sum with
+     * the centre one on |p|. The query rounds o - centre and |f|^2 - r^2 by
+     * gamma(6) r^2, gamma(3) r as a distance: gamma(10) on radius n in all. */
+    rt_vec3 e = rti_error_sum3(rti_gamma(10), rt_vec3_scale(n, s->radius), rti_gamma(1), p, 0, p);
+    (void)part;
+    rti_hit_set(hit, t, p, n, e, s->material, RT_SHAPE_SPHERE, r->direction);
+}
+
+bool rt_sphere_intersect(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)
+{
+    rt_real t;
+    if (!nearest(s, r, t_min, t_max, &t))
+        return false;
+    finish(s, &r, t, 0, hit);
+    return true;
+}
+
+static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
+{
+    const packed *spheres = data;
+    uint32_t i;
+    int hits = 0;
+    for (i = first; i < first + count; i++) {
+        const packed *p = &spheres[i];
+        rt_vec3 d = rt_vec3_make(q->o.x - p->cx, q->o.y - p->cy, q->o.z - p->cz);
+        rt_real root[2], t;
+        int n = rti_quadric_roots(d, q->d, q->a, q->inv_a, p->r2, root);
+        if (rti_roots_nearest(n, root, q->t_min, q->t_max, &t)) {
+            q->t_max = t;
+            q->index = i;
+            hits++;
+            if (q->any)
+                break;
+        }
+    }
+    return hits;
+}
+
+static void pack(void *to, const void *shape)
+{
+    const rt_sphere *s = shape;
+    packed *p = to;
+    p->cx = s->center.x;
+    p->cy = s->center.y;
+    p->cz = s->center.z;
+    p->r2 = s->radius * s->radius;
+}
+
+static rti_box box(const void *shape)
+{
+    const rt_sphere *s = shape;
+    rt_vec3 r = rt_vec3_splat(s->radius);
+    return rti_box_around(rt_vec3_sub(s->center, r), rt_vec3_add(s->center, r));
+}
+
+static bool valid(const rt_sphere *s, rti_refusal *why)
+{
+    return rti_check_finite(s->center, "center", why) && rti_check_radius(s->radius, "radius", why);
+}
+
+static bool prepare(void *shape, rti_refusal *why)
+{
+    return valid(shape, why);
+}
+
+rt_status rt_sphere_check(const rt_sphere *s)
+{
+    return valid(s, NULL) ? RT_OK : RT_ERR_INVALID_ARGUMENT;
+}
+
+static rt_status check(const void *shape)
+{
+    return rt_sphere_check(shape);
+}
+
+enum { CENTER, RADIUS, MATERIAL };
+static const rti_key keys[] = {{"center", RTI_VALUE_VEC3, true, NULL},
+                               {"radius", RTI_VALUE_REAL, true, NULL},
+                               {"material", RTI_VALUE_NAME, true, NULL}};
+
+static void from_values(void *shape, const rti_value *v)
+{
+    *(rt_sphere *)shape = rt_sphere_make(v[CENTER].v, v[RADIUS].v.x, v[MATERIAL].id);
+}
+
+const rti_shape_class rti_shape_sphere = {
+    "sphere", sizeof(rt_sphere), sizeof(packed), offsetof(rt_sphere, material), true,
+    prepare, check, box, pack, leaf, finish, keys, sizeof keys / sizeof keys[0], from_values,
+};
+
+rt_status rt_scene_add_sphere(rt_scene *scene, rt_sphere sphere)
+{
+    return rti_scene_add_shape(scene, RT_SHAPE_SPHERE, &sphere, NULL);
+}
+
+const rt_sphere *rt_scene_spheres(const rt_scene *scene, size_t *count)
+{
+    return rti_scene_shapes(scene, RT_SHAPE_SPHERE, count);
+}
