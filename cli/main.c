@@ -43,6 +43,7 @@ static int rt_cli_stdout_done(void)
 typedef struct rt_cli_run {
     const rt_cli_options *o;
     rt_scene *scene;
+    rt_render_job job; /* the scene file's, then the command line's on top */
     char *path;      /* the current frame's output path */
     size_t path_size;
     struct stat scene_st;
@@ -135,9 +136,9 @@ static int rt_cli_load_scene(rt_cli_run *r)
     lo.cancel = rt_cli_cancel;
     lo.max_bytes = r->o->max_input; /* 0: the library's default */
     if (r->o->scene)
-        st = rt_scene_load_with(r->o->scene, &lo, &r->scene, &e);
+        st = rt_scene_load_with(r->o->scene, &lo, &r->scene, &r->job, &e);
     else
-        st = rt_scene_parse(rt_cli_seed_scene, RT_CLI_SEED_NAME, &r->scene, &e);
+        st = rt_scene_parse(rt_cli_seed_scene, RT_CLI_SEED_NAME, &r->scene, &r->job, &e);
     if (st == RT_OK)
         return 0;
     r->scene = NULL;
@@ -163,12 +164,12 @@ static int rt_cli_load_scene(rt_cli_run *r)
     return 2;
 }
 
-/* The scene's render settings with the command line's on top. */
-static int rt_cli_render_options(const rt_cli_run *r, rt_render_options *ro)
+/* The command line's render settings over the scene file's. */
+static int rt_cli_render_options(rt_cli_run *r)
 {
     const rt_cli_options *o = r->o;
+    rt_render_options *ro = &r->job.options;
     rt_status st;
-    *ro = *rt_scene_options(r->scene);
     if (o->width > 0)
         ro->width = o->width;
     if (o->height > 0)
@@ -180,7 +181,7 @@ static int rt_cli_render_options(const rt_cli_run *r, rt_render_options *ro)
     if (o->fresnel >= 0)
         ro->fresnel = (rt_fresnel_mode)o->fresnel;
     if (o->encoding >= 0)
-        ro->encoding = (rt_encoding)o->encoding;
+        r->job.encoding = (rt_encoding)o->encoding;
     if (o->aa >= 0)
         ro->aa = (rt_aa_mode)o->aa;
     if (o->aa_depth >= 0)
@@ -189,7 +190,6 @@ static int rt_cli_render_options(const rt_cli_run *r, rt_render_options *ro)
         ro->aa_threshold = (rt_real)o->aa_threshold;
     if (o->have_cutoff)
         ro->cutoff = (rt_real)o->cutoff;
-    ro->camera = NULL;
     ro->progress = NULL;
     ro->progress_ud = NULL;
     ro->cancel = rt_cli_cancel;
@@ -257,11 +257,11 @@ static int rt_cli_interrupted(rt_cli_run *r, int frame)
 
 /* Renders and writes frame k; 0 on success, else the exit status (-1 for a
  * signal). */
-static int rt_cli_frame(rt_cli_run *r, rt_render_options *ro, const rt_camera *cam0, rt_real dt,
-                        int k)
+static int rt_cli_frame(rt_cli_run *r, rt_real dt, int k)
 {
     const rt_cli_options *o = r->o;
-    rt_camera cam = *cam0;
+    rt_render_job job = r->job;
+    rt_render_options *ro = &job.options;
     rt_cli_progress prog;
     rt_render_stats fs;
     rt_image img;
@@ -272,18 +272,14 @@ static int rt_cli_frame(rt_cli_run *r, rt_render_options *ro, const rt_camera *c
     /* from the initial camera each time, so frames do not accumulate
      * rounding; frame 0 is the scene's camera exactly */
     if (k > 0)
-        rt_camera_animate(&cam, (rt_real)k * dt);
-    ro->camera = &cam;
+        rt_camera_animate(&job.camera, (rt_real)k * dt);
     rt_cli_progress_begin(&prog, !o->quiet && isatty(2), k, o->frames, ro->width, ro->spp, &fs);
     ro->progress = rt_cli_progress_update;
     ro->progress_ud = &prog;
     t0 = rt_cli_now();
-    st = rt_render(r->scene, ro, &img, &fs);
+    st = rt_render(r->scene, &job, &img, &fs);
     r->seconds += rt_cli_now() - t0;
     rt_cli_progress_end(&prog);
-    ro->camera = NULL;
-    ro->progress = NULL;
-    ro->progress_ud = NULL;
     if (st == RT_ERR_CANCELLED)
         return -1;
     if (st != RT_OK) {
@@ -292,7 +288,7 @@ static int rt_cli_frame(rt_cli_run *r, rt_render_options *ro, const rt_camera *c
     }
     rt_render_stats_add(&r->total, &fs);
     rt_cli_frame_path(r, k);
-    wr = rt_cli_output_write(&img, r->path, o->format, ro->encoding, err, sizeof err);
+    wr = rt_cli_output_write(&img, r->path, o->format, job.encoding, err, sizeof err);
     rt_image_free(&img);
     if (wr == RT_CLI_WRITE_INTERRUPTED)
         return -1;
@@ -306,8 +302,6 @@ static int rt_cli_frame(rt_cli_run *r, rt_render_options *ro, const rt_camera *c
 static int rt_cli_render(const rt_cli_options *o)
 {
     rt_cli_run r;
-    rt_render_options ro;
-    rt_camera cam0;
     rt_real dt;
     int rc, k;
     memset(&r, 0, sizeof r);
@@ -315,13 +309,12 @@ static int rt_cli_render(const rt_cli_options *o)
     /* from here on a signal stops the run cleanly */
     rt_cli_signals_install();
     if ((rc = rt_cli_check_scene(&r)) != 0 || (rc = rt_cli_check_outputs(&r)) != 0 ||
-        (rc = rt_cli_load_scene(&r)) != 0 || (rc = rt_cli_render_options(&r, &ro)) != 0) {
+        (rc = rt_cli_load_scene(&r)) != 0 || (rc = rt_cli_render_options(&r)) != 0) {
         if (rt_cli_signal_pending())
             return rt_cli_interrupted(&r, 0);
         rt_cli_run_free(&r);
         return rc;
     }
-    cam0 = *rt_scene_camera(r.scene);
     dt = o->have_dt ? (rt_real)o->dt : 2 * RT_PI / (rt_real)o->frames;
     for (k = 0; k < o->frames; k++) {
         if (rt_cli_signal_pending())
@@ -330,7 +323,7 @@ static int rt_cli_render(const rt_cli_options *o)
             rt_cli_run_free(&r);
             return rc;
         }
-        rc = rt_cli_frame(&r, &ro, &cam0, dt, k);
+        rc = rt_cli_frame(&r, dt, k);
         if (rc < 0)
             return rt_cli_interrupted(&r, k);
         if (rc > 0) {
@@ -338,7 +331,7 @@ static int rt_cli_render(const rt_cli_options *o)
             return rc;
         }
     }
-    rc = o->stats ? rt_cli_stats_print(&r, &ro) : 0;
+    rc = o->stats ? rt_cli_stats_print(&r, &r.job.options) : 0;
     rt_cli_run_free(&r);
     return rc;
 }

@@ -18,8 +18,7 @@ int main(int argc, char **argv)
     rt_sphere a = {{-0.6, 0, 0}, 0.5, 0}, b = {{0.6, 0, 0.3}, 0.5, 1};
     rt_plane floor = {{0, -0.5, 0}, {0, 1, 0}, 2};
     rt_scene *scene = NULL;
-    rt_camera cam;
-    rt_render_options opts;
+    rt_render_job job; /* how to look at the scene: camera and options */
     rt_image img;
     int status = 1;
     img.pixels = NULL;
@@ -32,13 +31,12 @@ int main(int argc, char **argv)
     TRY(rt_scene_add_plane(scene, floor));
     TRY(rt_scene_add_light(scene, rt_light_directional(rt_vec3_make(1, 1, 1), rt_vec3_splat(2))));
     TRY(rt_scene_set_ambient(scene, rt_vec3_splat(0.3)));
-    TRY(rt_camera_set(&cam, rt_vec3_make(0, 0.5, 3), rt_vec3_splat(0), rt_vec3_make(0, 1, 0), 45));
-    rt_scene_set_camera(scene, &cam);
     TRY(rt_scene_commit(scene));
-    rt_render_options_default(&opts);
-    opts.width = 320;
-    opts.height = 240;
-    TRY(rt_render(scene, &opts, &img, NULL));
+    rt_render_job_default(&job);
+    TRY(rt_camera_set(&job.camera, rt_vec3_make(0, 0.5, 3), rt_vec3_splat(0), rt_vec3_make(0, 1, 0), 45));
+    job.options.width = 320;
+    job.options.height = 240;
+    TRY(rt_render(scene, &job, &img, NULL));
     TRY(rt_image_write_ppm(&img, path, RT_ENCODING_SRGB));
     status = 0;
 done:

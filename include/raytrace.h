@@ -21,7 +21,9 @@
 #include "raytrace/image.h"
 #include "raytrace/output.h"
 #include "raytrace/stats.h"
+#include "raytrace/render_options.h"
 #include "raytrace/trace.h"
+#include "raytrace/render.h"
 #include "raytrace/scene_file.h"
 
 #endif

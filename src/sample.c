@@ -11,7 +11,7 @@
  * stretched across the pixel. A full grid is computed by the grid formula
  * itself, which keeps its samples, and so its images, bit for bit. */
 #include "hash_internal.h"
-#include "raytrace/trace.h"
+#include "raytrace/render.h"
 
 /* A number in [0, 1) from 24 bits of the hash of (a, b, c). */
 static rt_real random01(uint32_t a, uint32_t b, uint32_t c)

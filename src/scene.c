@@ -13,8 +13,6 @@ rt_status rt_scene_create(rt_scene **out, const rt_allocator *alloc)
     memset(s, 0, sizeof *s);
     s->alloc = a;
     s->ambient = s->background = rt_vec3_splat(0);
-    rt_render_options_default(&s->options);
-    (void)rt_camera_set(&s->camera, rt_vec3_make(0, 0, 1), rt_vec3_splat(0), rt_vec3_make(0, 1, 0), 45);
     *out = s;
     return RT_OK;
 }
@@ -118,29 +116,8 @@ rt_status rt_scene_set_background(rt_scene *s, rt_vec3 bg)
     return RT_OK;
 }
 
-void rt_scene_set_camera(rt_scene *s, const rt_camera *cam)
-{
-    s->camera = *cam;
-}
-
-rt_status rt_scene_set_options(rt_scene *s, const rt_render_options *opts)
-{
-    rt_status st = rt_render_options_check(opts);
-    if (st != RT_OK)
-        return st;
-    s->options = *opts;
-    s->options.camera = NULL;
-    s->options.progress = NULL;
-    s->options.progress_ud = NULL;
-    s->options.cancel = NULL;
-    s->options.cancel_ud = NULL;
-    return RT_OK;
-}
-
 rt_vec3 rt_scene_ambient(const rt_scene *s) { return s->ambient; }
 rt_vec3 rt_scene_background(const rt_scene *s) { return s->background; }
-const rt_camera *rt_scene_camera(const rt_scene *s) { return &s->camera; }
-const rt_render_options *rt_scene_options(const rt_scene *s) { return &s->options; }
 
 const rt_material *rt_scene_materials(const rt_scene *s, size_t *count)
 {

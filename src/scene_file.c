@@ -107,8 +107,8 @@
 #include "alloc_internal.h"
 #include "scene_internal.h"
 #include "raytrace/image.h"
+#include "raytrace/render.h"
 #include "raytrace/scene_file.h"
-#include "raytrace/trace.h"
 
 #define RT_NUMBER_MAX 256 /* longest number token accepted */
 #define RT_QUOTE_MAX 40   /* token bytes shown in a message */
@@ -136,7 +136,7 @@ typedef struct rt_parser {
     rt_allocator alloc;
     rt_scene *scene;
     rt_error *err;
-    rt_render_options opts;
+    rt_render_job job; /* the camera, image and render statements */
     int first_line[RT_ONCE_COUNT]; /* 0: not seen yet */
     rt_name *names;                /* open-addressing hash table */
     size_t names_cap, names_count;
@@ -857,7 +857,7 @@ static rt_status rt_statement_camera(rt_parser *p, const rti_token *kw)
         up = rti_unit(up);
     if (rt_camera_set(&cam, eye, lookat, up, fov) != RT_OK)
         return rt_fail(p, v[RT_CAMERA_UP].tok[0].column, "up is parallel to the view direction");
-    rt_scene_set_camera(p->scene, &cam);
+    p->job.camera = cam;
     return RT_OK;
 }
 
@@ -889,10 +889,10 @@ static rt_status rt_statement_image(rt_parser *p, const rti_token *kw)
     if (w > RT_IMAGE_MAX_SIDE || h > RT_IMAGE_MAX_SIDE || (double)w * (double)h > (double)RT_IMAGE_MAX_PIXELS)
         return rt_fail(p, column, "image %s x %s is too large (at most %d per side and %ld pixels in all)",
                        bw, bh, RT_IMAGE_MAX_SIDE, (long)RT_IMAGE_MAX_PIXELS);
-    p->opts.width = (int)w;
-    p->opts.height = (int)h;
+    p->job.options.width = (int)w;
+    p->job.options.height = (int)h;
     if (v[RT_IMAGE_ENCODING].set)
-        p->opts.encoding = v[RT_IMAGE_ENCODING].i == 0 ? RT_ENCODING_SRGB : RT_ENCODING_LINEAR;
+        p->job.encoding = v[RT_IMAGE_ENCODING].i == 0 ? RT_ENCODING_SRGB : RT_ENCODING_LINEAR;
     return RT_OK;
 }
 
@@ -921,15 +921,15 @@ static rt_status rt_statement_render(rt_parser *p, const rti_token *kw)
     if (v[RT_RENDER_DEPTH].set) {
         if ((st = rt_int_range_check(p, &v[RT_RENDER_DEPTH], "depth", 0, RT_MAX_DEPTH_LIMIT)) != RT_OK)
             return st;
-        p->opts.max_depth = (int)v[RT_RENDER_DEPTH].i;
+        p->job.options.max_depth = (int)v[RT_RENDER_DEPTH].i;
     }
     if (v[RT_RENDER_SPP].set) {
         if ((st = rt_int_range_check(p, &v[RT_RENDER_SPP], "spp", 1, RT_MAX_SPP)) != RT_OK)
             return st;
-        p->opts.spp = (int)v[RT_RENDER_SPP].i;
+        p->job.options.spp = (int)v[RT_RENDER_SPP].i;
     }
     if (v[RT_RENDER_FRESNEL].set)
-        p->opts.fresnel = v[RT_RENDER_FRESNEL].i == 0 ? RT_FRESNEL_SCHLICK : RT_FRESNEL_EXACT;
+        p->job.options.fresnel = v[RT_RENDER_FRESNEL].i == 0 ? RT_FRESNEL_SCHLICK : RT_FRESNEL_EXACT;
     return RT_OK;
 }
 
@@ -1246,7 +1246,7 @@ static rt_status rt_parser_finish(rt_parser *p)
     }
     if (!p->first_line[RT_ONCE_CAMERA])
         return rt_fail_file(p, "no camera: the scene needs a camera statement");
-    st = rt_scene_set_options(p->scene, &p->opts);
+    st = rt_render_options_check(&p->job.options);
     if (st != RT_OK)
         return rt_fail_file(p, "invalid image or render settings (%s)", rt_status_string(st));
     st = rt_scene_commit_with(p->scene, p->cancel, p->cancel_ud);
@@ -1261,7 +1261,7 @@ static rt_status rt_parser_finish(rt_parser *p)
 
 /* rt_scene_parse_buffer with the allocator and cancel of opts (not NULL). */
 static rt_status rt_buffer_parse(const char *data, size_t size, const char *name, const rt_load_options *opts,
-                                 rt_scene **out, rt_error *err)
+                                 rt_scene **out, rt_render_job *job, rt_error *err)
 {
     rt_error scratch;
     rt_parser p;
@@ -1288,7 +1288,7 @@ static rt_status rt_buffer_parse(const char *data, size_t size, const char *name
     p.objects = 0;
     if (rt_scene_create(&p.scene, &p.alloc) != RT_OK)
         return rt_out_of_memory(err);
-    p.opts = *rt_scene_options(p.scene);
+    rt_render_job_default(&p.job);
     st = rt_lines_parse(&p, data ? data : "", size);
     if (st == RT_OK)
         st = rt_parser_finish(&p);
@@ -1298,19 +1298,21 @@ static rt_status rt_buffer_parse(const char *data, size_t size, const char *name
         return st;
     }
     *out = p.scene;
+    if (job)
+        *job = p.job;
     return RT_OK;
 }
 
 rt_status rt_scene_parse_buffer(const char *data, size_t size, const char *name, const rt_allocator *alloc,
-                                rt_scene **out, rt_error *err)
+                                rt_scene **out, rt_render_job *job, rt_error *err)
 {
     rt_load_options opts;
     memset(&opts, 0, sizeof opts);
     opts.alloc = alloc;
-    return rt_buffer_parse(data, size, name, &opts, out, err);
+    return rt_buffer_parse(data, size, name, &opts, out, job, err);
 }
 
-rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_error *err)
+rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_render_job *job, rt_error *err)
 {
     if (!text) {
         if (err)
@@ -1319,7 +1321,7 @@ rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_
             *out = NULL;
         return RT_ERR_INVALID_ARGUMENT;
     }
-    return rt_scene_parse_buffer(text, strlen(text), name, NULL, out, err);
+    return rt_scene_parse_buffer(text, strlen(text), name, NULL, out, job, err);
 }
 
 /* Reads the whole stream into a buffer from the allocator, doubling it as
@@ -1361,7 +1363,8 @@ static rt_status rt_file_read_all(FILE *f, const rt_load_options *opts, const rt
     }
 }
 
-rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_scene **out, rt_error *err)
+rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_scene **out, rt_render_job *job,
+                             rt_error *err)
 {
     rt_load_options defaults;
     rt_allocator a;
@@ -1394,15 +1397,15 @@ rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_s
     if (st == RT_OK) {
         rt_load_options with_alloc = *opts;
         with_alloc.alloc = &a;
-        st = rt_buffer_parse(data, len, path, &with_alloc, out, err);
+        st = rt_buffer_parse(data, len, path, &with_alloc, out, job, err);
     }
     rt_mem_free(&a, data, cap);
     return st;
 }
 
-rt_status rt_scene_load(const char *path, rt_scene **out, rt_error *err)
+rt_status rt_scene_load(const char *path, rt_scene **out, rt_render_job *job, rt_error *err)
 {
-    return rt_scene_load_with(path, NULL, out, err);
+    return rt_scene_load_with(path, NULL, out, job, err);
 }
 
 void rt_error_format(const rt_error *err, char *buf, size_t n)

@@ -3,7 +3,7 @@
 #define RTI_SCENE_INTERNAL_H
 
 #include "raytrace/scene.h"
-#include "raytrace/trace.h"
+#include "raytrace/stats.h"
 #include "accel_internal.h"
 
 /* A growable array of one kind's shapes, in the order they were added. */
@@ -19,10 +19,8 @@ struct rt_scene {
     rti_shape_array shapes[RT_SHAPE_KIND_COUNT];
     rt_light *lights;
     size_t n_lights, cap_lights;
-    rt_camera camera;
     rt_vec3 ambient, background;
     bool background_set;
-    rt_render_options options;
     rt_accel accel_mode;
     bool committed;
     rti_accel accel; /* built by rt_scene_commit */

@@ -1,4 +1,6 @@
-/* rt_scene: shapes, materials, lights, camera and the scene's render settings.
+/* rt_scene: the world to render: shapes, materials, lights, ambient and
+ * background radiance. How to look at it (camera, options) is a render job
+ * (render.h).
  *
  * Build a scene with the rt_scene_add_* calls (each copies its argument),
  * then rt_scene_commit() it: commit checks the scene and prepares it for
@@ -11,19 +13,17 @@
 
 #include <stddef.h>
 #include "alloc.h"
-#include "camera.h"
 #include "light.h"
 #include "material.h"
 #include "shape.h"
 
 typedef struct rt_scene rt_scene;
-struct rt_render_options;
 
-/* How rt_scene_commit organises the bounded shapes (spheres, cylinders) of
- * each kind: a bounding volume hierarchy, or a plain loop behind one bounding
- * sphere. AUTO uses the hierarchy for a kind with at least RT_ACCEL_BVH_MIN
- * shapes: `make bench` measures the two break even at about 14 spheres, the
- * hierarchy 5% faster from 24. Planes are always a loop. */
+/* How rt_scene_commit organises the shapes of each bounded kind (spheres,
+ * cylinders): a bounding volume hierarchy, or a plain loop behind one
+ * bounding sphere. AUTO uses the hierarchy for a kind with at least
+ * RT_ACCEL_BVH_MIN shapes (`make bench` measures where the two break even).
+ * Unbounded kinds (planes) are always a loop. */
 typedef enum rt_accel {
     RT_ACCEL_AUTO,
     RT_ACCEL_FLAT,
@@ -32,10 +32,8 @@ typedef enum rt_accel {
 
 #define RT_ACCEL_BVH_MIN 16
 
-/* Creates an empty scene: ambient and background black, the default render
- * options, and a camera at (0, 0, 1) looking at the origin with up (0, 1, 0)
- * and a 45 degree field of view. alloc may be NULL (realloc/free); the scene
- * keeps a copy and uses it for all its memory. */
+/* Creates an empty scene, ambient and background black. alloc may be NULL
+ * (realloc/free); the scene keeps a copy and uses it for all its memory. */
 rt_status rt_scene_create(rt_scene **out, const rt_allocator *alloc);
 
 /* Frees the scene and everything it owns; NULL is allowed. */
@@ -63,17 +61,8 @@ rt_status rt_scene_set_ambient(rt_scene *scene, rt_vec3 la);
  * the ambient radiance, as in the seed program. */
 rt_status rt_scene_set_background(rt_scene *scene, rt_vec3 bg);
 
-/* Replaces the scene's camera with a copy of *cam (set with rt_camera_set). */
-void rt_scene_set_camera(rt_scene *scene, const rt_camera *cam);
-
-/* Replaces the scene's render options (rt_render_options_check must pass;
- * the camera, progress and cancel pointers are not kept). */
-rt_status rt_scene_set_options(rt_scene *scene, const struct rt_render_options *opts);
-
 rt_vec3 rt_scene_ambient(const rt_scene *scene);
 rt_vec3 rt_scene_background(const rt_scene *scene);
-const rt_camera *rt_scene_camera(const rt_scene *scene);
-const struct rt_render_options *rt_scene_options(const rt_scene *scene);
 
 /* Read access to what the scene holds; *count receives the number. */
 const rt_material *rt_scene_materials(const rt_scene *scene, size_t *count);

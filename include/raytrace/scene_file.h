@@ -1,8 +1,10 @@
 /* Scene files: the library's line-based text format (see README, "Scene files").
  *
  * Each function builds, checks and commits a new scene and hands it to the
- * caller only on success; on failure *out is NULL and *err (which may be NULL)
- * says where and what, as FILE:LINE:COLUMN and a message naming what was
+ * caller only on success, with the render job the file describes (its
+ * camera, image and render statements over rt_render_job_default) in *job
+ * if job is not NULL. On failure *out is NULL, *job untouched, and *err
+ * (which may be NULL) says where and what, as FILE:LINE:COLUMN and a message naming what was
  * expected and what was found. Problems of the whole file ("no objects",
  * "no camera") have line 0. RT_ERR_PARSE: the text is wrong; RT_ERR_IO: the
  * file cannot be read; RT_ERR_NO_MEMORY; RT_ERR_INVALID_ARGUMENT: a NULL out,
@@ -11,15 +13,17 @@
 #define RAYTRACE_SCENE_FILE_H
 
 #include <stddef.h>
+#include "render.h"
 #include "scene.h"
 
 /* Parses NUL-terminated text; name is used in error messages. */
-rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_error *err);
+rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_render_job *job, rt_error *err);
 
 /* Parses size bytes (which may hold anything, NUL included), allocating
  * through alloc (NULL: the default). */
 rt_status rt_scene_parse_buffer(const char *data, size_t size, const char *name,
-                                const rt_allocator *alloc, rt_scene **out, rt_error *err);
+                                const rt_allocator *alloc, rt_scene **out, rt_render_job *job,
+                                rt_error *err);
 
 /* The largest scene file read by default: 1 GiB, some 15 million spheres of
  * the bench scenes' 70-byte lines, far beyond any hand-made or generated
@@ -41,9 +45,9 @@ typedef struct rt_load_options {
 /* Reads and parses the file at path. RT_ERR_IO if it cannot be read,
  * RT_ERR_INPUT_TOO_LARGE beyond the size limit, RT_ERR_CANCELLED if opts->cancel
  * asked to stop (err says which in each case). opts may be NULL. */
-rt_status rt_scene_load(const char *path, rt_scene **out, rt_error *err);
+rt_status rt_scene_load(const char *path, rt_scene **out, rt_render_job *job, rt_error *err);
 rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_scene **out,
-                             rt_error *err);
+                             rt_render_job *job, rt_error *err);
 
 /* Writes "FILE:LINE:COLUMN: message" (or "FILE: message" without a line)
  * into buf of size n, always NUL-terminated. FILE is the name as the caller
