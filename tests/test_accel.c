@@ -43,7 +43,7 @@ static rt_scene *make_scene(uint32_t seed, int n_spheres, int n_cylinders, int l
                                 : rt_vec3_make((rt_real)pow(2, i), 0, 0);
         sp.radius = (rt_real)(layout == 4 ? 0.4 * pow(2, i) : 0.05 + 0.5 * rng01());
         sp.material = id;
-        CHECK(rt_scene_add_sphere(s, sp) == RT_OK);
+        CHECK_STATUS(rt_scene_add_sphere(s, sp), RT_OK);
     }
     for (i = 0; i < n_cylinders; i++) {
         rt_cylinder c;
@@ -54,10 +54,10 @@ static rt_scene *make_scene(uint32_t seed, int n_spheres, int n_cylinders, int l
         c.radius = (rt_real)(0.05 + 0.3 * rng01());
         c.height = (rt_real)(0.1 + 2 * rng01());
         c.material = id;
-        CHECK(rt_scene_add_cylinder(s, c) == RT_OK);
+        CHECK_STATUS(rt_scene_add_cylinder(s, c), RT_OK);
     }
     rt_scene_set_accel(s, accel);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     return s;
 }
 
@@ -157,7 +157,7 @@ static void test_bvh_builds_with_a_sphere_at_the_edge_of_the_range(void)
     rt_hit h;
     uint32_t id;
     int i;
-    CHECK(rt_scene_create(&bvh, NULL) == RT_OK);
+    CHECK_STATUS(rt_scene_create(&bvh, NULL), RT_OK);
     rt_scene_add_material(bvh, &m, &id);
     for (i = 0; i < 40; i++) {
         rt_sphere sp;
@@ -166,10 +166,10 @@ static void test_bvh_builds_with_a_sphere_at_the_edge_of_the_range(void)
             sp.center.x = -RT_REAL_MAX / 2;
         sp.radius = (rt_real)0.25;
         sp.material = id;
-        CHECK(rt_scene_add_sphere(bvh, sp) == RT_OK);
+        CHECK_STATUS(rt_scene_add_sphere(bvh, sp), RT_OK);
     }
     rt_scene_set_accel(bvh, RT_ACCEL_BVH);
-    CHECK(rt_scene_commit(bvh) == RT_OK);
+    CHECK_STATUS(rt_scene_commit(bvh), RT_OK);
     CHECK(rt_scene_intersect(bvh, rt_ray_make(rt_vec3_make(-4, 0, 5), rt_vec3_make(0, 0, -1)), 0, RT_INFINITY, &h));
     CHECK_NEAR(h.t, 4.75, 64 * RT_REAL_EPSILON);
     rt_scene_destroy(bvh);
@@ -187,7 +187,7 @@ static void test_bvh_visits_fewer_boxes_than_shapes_per_ray(void)
     o.height = 24;
     rt_camera_set(&cam, rt_vec3_make(0, 0, 30), rt_vec3_splat(0), rt_vec3_make(0, 1, 0), 40);
     o.camera = &cam;
-    CHECK(rt_render(s, &o, &img, &st) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
     /* a flat loop would test all 10000 spheres for every camera ray */
     CHECK(st.tests[RT_SHAPE_SPHERE] < st.primary_rays * 200);
     CHECK(st.nodes_visited > 0);

@@ -98,7 +98,7 @@ static void test_every_failed_allocation_of_a_whole_job_is_reported_and_leaks_no
             leaks++;
         }
         if (c.calls < k) { /* no allocation failed: the job is done */
-            CHECK(st == RT_OK);
+            CHECK_STATUS(st, RT_OK);
             break;
         }
         if (st != RT_ERR_NO_MEMORY) {
@@ -124,14 +124,14 @@ static void test_a_failed_commit_leaves_the_scene_intact_and_committable(void)
     memset(&c, 0, sizeof c);
     a.fn = counting_alloc;
     a.ud = &c;
-    CHECK(rt_scene_create(&s, &a) == RT_OK);
-    CHECK(rt_scene_add_material(s, &m, &id) == RT_OK);
+    CHECK_STATUS(rt_scene_create(&s, &a), RT_OK);
+    CHECK_STATUS(rt_scene_add_material(s, &m, &id), RT_OK);
     for (i = 0; i < 100; i++) {
         rt_sphere sp;
         sp.center = rt_vec3_make((rt_real)i, 0, 0);
         sp.radius = (rt_real)0.4;
         sp.material = id;
-        CHECK(rt_scene_add_sphere(s, sp) == RT_OK);
+        CHECK_STATUS(rt_scene_add_sphere(s, sp), RT_OK);
     }
     for (k = 1;; k++) { /* fail the k-th allocation of the commit */
         rt_hit h;
@@ -169,8 +169,8 @@ static void test_a_failed_add_leaves_the_scene_unchanged(void)
     memset(&c, 0, sizeof c);
     a.fn = counting_alloc;
     a.ud = &c;
-    CHECK(rt_scene_create(&s, &a) == RT_OK);
-    CHECK(rt_scene_add_material(s, &m, &id) == RT_OK);
+    CHECK_STATUS(rt_scene_create(&s, &a), RT_OK);
+    CHECK_STATUS(rt_scene_add_material(s, &m, &id), RT_OK);
     for (i = 0; i < 40; i++) {
         rt_sphere sp;
         rt_status st;

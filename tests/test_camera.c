@@ -15,7 +15,7 @@ static rt_camera seed_camera(void)
 {
     rt_camera cam;
     rt_status st = rt_camera_set(&cam, v3(0, 0.4, 3), v3(0, -0.1, 0), v3(0, 1, 0), 45);
-    CHECK(st == RT_OK);
+    CHECK_STATUS(st, RT_OK);
     return cam;
 }
 
@@ -47,7 +47,7 @@ static void test_row_0_is_the_top_along_the_true_up(void)
     rt_vec3 eye = v3(2, 1, 3), lookat = v3(-0.5, 0.2, 0), up = v3(0.1, 1, 0.2), f, rt, tu;
     rt_camera cam;
     rt_ray top, bottom, left, right;
-    CHECK(rt_camera_set(&cam, eye, lookat, up, 60) == RT_OK);
+    CHECK_STATUS(rt_camera_set(&cam, eye, lookat, up, 60), RT_OK);
     hand_frame(eye, lookat, up, &f, &rt, &tu);
     top = rt_camera_ray(&cam, 20, 0.5, 40, 30);
     bottom = rt_camera_ray(&cam, 20, 29.5, 40, 30);
@@ -95,7 +95,7 @@ static void test_horizontal_extent_follows_aspect_and_vertical_does_not(void)
 static void test_camera_basis_is_orthonormal_with_w_backwards(void)
 {
     rt_camera cam;
-    CHECK(rt_camera_set(&cam, v3(2, 1, 3), v3(-0.5, 0.2, 0), v3(0.1, 1, 0.2), 60) == RT_OK);
+    CHECK_STATUS(rt_camera_set(&cam, v3(2, 1, 3), v3(-0.5, 0.2, 0), v3(0.1, 1, 0.2), 60), RT_OK);
     CHECK_NEAR(rt_vec3_length(cam.u), 1, 4 * EPS);
     CHECK_NEAR(rt_vec3_length(cam.v), 1, 4 * EPS);
     CHECK_NEAR(rt_vec3_length(cam.w), 1, 4 * EPS);
@@ -112,20 +112,20 @@ static void test_rt_camera_set_rejects_degenerate_placements_and_keeps_the_camer
     rt_real nan = zero / zero;
     rt_camera cam = seed_camera(), before = cam;
     rt_vec3 eye = v3(0, 0.4, 3), at = v3(0, -0.1, 0), up = v3(0, 1, 0);
-    CHECK(rt_camera_set(&cam, v3(0, 5, 0), v3(0, 1, 0), up, 45) == RT_ERR_INVALID_ARGUMENT);  /* up parallel */
-    CHECK(rt_camera_set(&cam, v3(0, -5, 0), v3(0, 1, 0), up, 45) == RT_ERR_INVALID_ARGUMENT); /* anti-parallel */
-    CHECK(rt_camera_set(&cam, v3(1, 2, 3), v3(1, 2, 3), up, 45) == RT_ERR_INVALID_ARGUMENT);  /* eye == lookat */
-    CHECK(rt_camera_set(&cam, eye, at, v3(0, 0, 0), 45) == RT_ERR_INVALID_ARGUMENT);          /* zero up */
-    CHECK(rt_camera_set(&cam, eye, at, up, 0) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_camera_set(&cam, eye, at, up, 180) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_camera_set(&cam, eye, at, up, -30) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_camera_set(&cam, eye, at, up, nan) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_camera_set(&cam, v3(nan, 0, 0), at, up, 45) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_camera_set(&cam, eye, v3(0, 1 / zero, 0), up, 45) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_camera_set(&cam, v3(0, 5, 0), v3(0, 1, 0), up, 45), RT_ERR_INVALID_ARGUMENT);  /* up parallel */
+    CHECK_STATUS(rt_camera_set(&cam, v3(0, -5, 0), v3(0, 1, 0), up, 45), RT_ERR_INVALID_ARGUMENT); /* anti-parallel */
+    CHECK_STATUS(rt_camera_set(&cam, v3(1, 2, 3), v3(1, 2, 3), up, 45), RT_ERR_INVALID_ARGUMENT);  /* eye == lookat */
+    CHECK_STATUS(rt_camera_set(&cam, eye, at, v3(0, 0, 0), 45), RT_ERR_INVALID_ARGUMENT);          /* zero up */
+    CHECK_STATUS(rt_camera_set(&cam, eye, at, up, 0), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_camera_set(&cam, eye, at, up, 180), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_camera_set(&cam, eye, at, up, -30), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_camera_set(&cam, eye, at, up, nan), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_camera_set(&cam, v3(nan, 0, 0), at, up, 45), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_camera_set(&cam, eye, v3(0, 1 / zero, 0), up, 45), RT_ERR_INVALID_ARGUMENT);
     CHECK(memcmp(&cam, &before, sizeof cam) == 0);
     /* nearly but not quite parallel is fine, and so is a non-unit up */
-    CHECK(rt_camera_set(&cam, v3(0.01, 5, 0), v3(0, 1, 0), v3(0, 7, 0), 45) == RT_OK);
-    CHECK(rt_camera_set(&cam, eye, at, up, 179) == RT_OK);
+    CHECK_STATUS(rt_camera_set(&cam, v3(0.01, 5, 0), v3(0, 1, 0), v3(0, 7, 0), 45), RT_OK);
+    CHECK_STATUS(rt_camera_set(&cam, eye, at, up, 179), RT_OK);
 }
 
 static void test_orbit_returns_to_start_after_one_period(void)
@@ -167,7 +167,7 @@ static void test_one_animate_step_matches_the_seed_formula(void)
         long double dx = (long double)eye.x - at.x, dy = (long double)eye.y - at.y, dz = (long double)eye.z - at.z;
         long double c = cosl(dts[i]), s = sinl(dts[i]);
         rt_real tol = 16 * EPS * (rt_vec3_length(rt_vec3_sub(eye, at)) + rt_vec3_length(at));
-        CHECK(rt_camera_set(&cam, eye, at, v3(0, 1, 0), 45) == RT_OK);
+        CHECK_STATUS(rt_camera_set(&cam, eye, at, v3(0, 1, 0), 45), RT_OK);
         rt_camera_animate(&cam, dts[i]);
         CHECK_NEAR(cam.eye.x, at.x + dx * c + dz * s, tol);
         CHECK_NEAR(cam.eye.y, at.y + dy, tol);
@@ -181,7 +181,7 @@ static void test_orbit_about_a_tilted_up_keeps_height_and_radius(void)
     rt_camera cam;
     rt_real h0, r0;
     int i;
-    CHECK(rt_camera_set(&cam, v3(4, 1, 2), at, v3(0.3, 1, -0.2), 50) == RT_OK);
+    CHECK_STATUS(rt_camera_set(&cam, v3(4, 1, 2), at, v3(0.3, 1, -0.2), 50), RT_OK);
     h0 = rt_vec3_dot(rt_vec3_sub(cam.eye, at), up);
     r0 = rt_vec3_length(rt_vec3_add_scaled(rt_vec3_sub(cam.eye, at), up, -h0));
     for (i = 0; i < 7; i++) {

@@ -31,13 +31,13 @@ static rt_scene *nested_glass(int n)
     rt_camera cam;
     uint32_t id;
     int i;
-    CHECK(rt_scene_create(&s, NULL) == RT_OK);
-    CHECK(rt_scene_add_material(s, &glass, &id) == RT_OK);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK_STATUS(rt_scene_add_material(s, &glass, &id), RT_OK);
     for (i = 1; i <= n; i++)
-        CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), (rt_real)i, id)) == RT_OK);
+        CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), (rt_real)i, id)), RT_OK);
     rt_camera_set(&cam, v3(0, 0, 100), v3(0, 0, 0), v3(0, 1, 0), 1);
     rt_scene_set_camera(s, &cam);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     return s;
 }
 
@@ -60,7 +60,7 @@ static void test_cancel_stops_a_pixel_of_2_to_the_64_branches(void)
     rt_render_options o = deep_options(&c);
     rt_image img;
     rt_render_stats st;
-    CHECK(rt_render(s, &o, &img, &st) == RT_ERR_CANCELLED);
+    CHECK_STATUS(rt_render(s, &o, &img, &st), RT_ERR_CANCELLED);
     CHECK(img.pixels == NULL);
     /* asked until it said stop, never again; the rays traced are those of
      * the four polls and the unwinding is free */
@@ -75,7 +75,7 @@ static rt_scene *seed(int w, int h, counter *c, rt_render_options *o)
 {
     rt_scene *s = NULL;
     rt_error err;
-    CHECK(rt_scene_load("examples/scenes/seed.scene", &s, &err) == RT_OK);
+    CHECK_STATUS(rt_scene_load("examples/scenes/seed.scene", &s, &err), RT_OK);
     if (!s)
         return NULL;
     *o = *rt_scene_options(s);
@@ -97,7 +97,7 @@ static void test_cancel_is_asked_once_every_RT_CANCEL_POLL_RAYS_rays(void)
     if (!s)
         return;
     o.spp = 4;
-    CHECK(rt_render(s, &o, &img, &st) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
     rays = st.primary_rays + st.reflected_rays + st.refracted_rays + st.shadow_rays;
     CHECK(rays > 10 * (uint64_t)RT_CANCEL_POLL_RAYS);
     CHECK((uint64_t)c.calls == rays / RT_CANCEL_POLL_RAYS);
@@ -113,16 +113,17 @@ static void test_a_render_with_a_cancel_that_never_stops_is_bit_identical(void)
     rt_image a, b;
     if (!s)
         return;
-    CHECK(rt_render(s, &o, &b, NULL) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &b, NULL), RT_OK);
     o.cancel = NULL;
-    CHECK(rt_render(s, &o, &a, NULL) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &a, NULL), RT_OK);
     o.cancel = count_calls;
-    CHECK(a.pixels && b.pixels && memcmp(a.pixels, b.pixels, 64 * 48 * 3 * sizeof(float)) == 0);
+    CHECK_IMAGE_SAME(&a, &b);
     o.aa = RT_AA_ADAPTIVE;
     c.stop_at = 3;
     c.calls = 0;
     rt_image_free(&b);
-    CHECK(rt_render(s, &o, &b, NULL) == RT_ERR_CANCELLED && b.pixels == NULL && c.calls == 3);
+    CHECK_STATUS(rt_render(s, &o, &b, NULL), RT_ERR_CANCELLED);
+    CHECK(b.pixels == NULL && c.calls == 3);
     rt_image_free(&a);
     rt_scene_destroy(s);
 }
@@ -133,7 +134,7 @@ static void test_trace_with_cancels_and_returns_black(void)
     counter c = { 0, 2 };
     rt_render_options o = deep_options(&c);
     rt_vec3 out = v3(1, 1, 1);
-    CHECK(rt_trace_with(s, &o, rt_ray_make(v3(0, 0, 100), v3(0, 0, -1)), 0, NULL, &out) == RT_ERR_CANCELLED);
+    CHECK_STATUS(rt_trace_with(s, &o, rt_ray_make(v3(0, 0, 100), v3(0, 0, -1)), 0, NULL, &out), RT_ERR_CANCELLED);
     CHECK(out.x == 0 && out.y == 0 && out.z == 0 && c.calls == 2);
     rt_scene_destroy(s);
 }
@@ -144,12 +145,12 @@ static rt_scene *two_mirrors(void)
     rt_scene *s = NULL;
     rt_material m = rt_material_reflective(v3(0.2, 0.2, 0.2), v3(3, 3, 3));
     uint32_t id;
-    CHECK(rt_scene_create(&s, NULL) == RT_OK);
-    CHECK(rt_scene_add_material(s, &m, &id) == RT_OK);
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, -1), v3(0, 0, 1), id)) == RT_OK);
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 1), v3(0, 0, -1), id)) == RT_OK);
-    CHECK(rt_scene_set_ambient(s, v3(0.5, 0.5, 0.5)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK_STATUS(rt_scene_add_material(s, &m, &id), RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, -1), v3(0, 0, 1), id)), RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 1), v3(0, 0, -1), id)), RT_OK);
+    CHECK_STATUS(rt_scene_set_ambient(s, v3(0.5, 0.5, 0.5)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     return s;
 }
 
@@ -163,28 +164,28 @@ static void test_every_trace_entry_point_checks_depth_and_options(void)
     /* the depth is checked: no recursion ten million levels deep */
     c = rt_trace(s, r, -10000000);
     CHECK(c.x == 0 && c.y == 0 && c.z == 0);
-    CHECK(rt_trace_with(s, NULL, r, -1, NULL, &c) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_trace_with(s, NULL, r, RT_MAX_DEPTH_LIMIT + 1, NULL, &c) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_trace_with(NULL, NULL, r, 0, NULL, &c) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_trace_with(s, NULL, r, 0, NULL, NULL) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_trace_with(s, NULL, r, -1, NULL, &c), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_trace_with(s, NULL, r, RT_MAX_DEPTH_LIMIT + 1, NULL, &c), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_trace_with(NULL, NULL, r, 0, NULL, &c), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_trace_with(s, NULL, r, 0, NULL, NULL), RT_ERR_INVALID_ARGUMENT);
     /* so are the options: a max_depth of 1e8 is refused, not followed */
     rt_render_options_default(&o);
     o.max_depth = 100000000;
-    CHECK(rt_trace_with(s, &o, r, 0, NULL, &c) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_trace_with(s, &o, r, 0, NULL, &c), RT_ERR_INVALID_ARGUMENT);
     o.max_depth = RT_MAX_DEPTH_LIMIT;
     o.spp = 0;
-    CHECK(rt_trace_with(s, &o, r, 0, NULL, &c) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_trace_with(s, &o, r, 0, NULL, &c), RT_ERR_INVALID_ARGUMENT);
     /* at the limit the ray reflects RT_MAX_DEPTH_LIMIT times between the
      * mirrors, the stack depth bounded by the limit, and then counts as La */
     o.spp = 1;
     o.cutoff = 0;
     memset(&st, 0, sizeof st);
-    CHECK(rt_trace_with(s, &o, r, 0, &st, &c) == RT_OK);
+    CHECK_STATUS(rt_trace_with(s, &o, r, 0, &st, &c), RT_OK);
     CHECK(st.deepest == RT_MAX_DEPTH_LIMIT && st.reflected_rays == RT_MAX_DEPTH_LIMIT);
     CHECK(rt_vec3_is_finite(c) && c.x >= 0);
     /* an uncommitted scene is refused */
-    CHECK(rt_scene_add_plane(s, plane(v3(0, -5, 0), v3(0, 1, 0), 0)) == RT_OK);
-    CHECK(rt_trace_with(s, NULL, r, 0, NULL, &c) == RT_ERR_NOT_COMMITTED);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, -5, 0), v3(0, 1, 0), 0)), RT_OK);
+    CHECK_STATUS(rt_trace_with(s, NULL, r, 0, NULL, &c), RT_ERR_NOT_COMMITTED);
     rt_scene_destroy(s);
 }
 
@@ -195,10 +196,10 @@ static rt_scene *grid(int n)
     rt_material m = rt_material_rough(v3(0.5, 0.5, 0.5), v3(0, 0, 0), 1);
     uint32_t id;
     int i;
-    CHECK(rt_scene_create(&s, NULL) == RT_OK);
-    CHECK(rt_scene_add_material(s, &m, &id) == RT_OK);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK_STATUS(rt_scene_add_material(s, &m, &id), RT_OK);
     for (i = 0; i < n; i++)
-        CHECK(rt_scene_add_sphere(s, sphere(v3(i % 50, (i / 50) % 50, i / 2500), (rt_real)0.4, id)) == RT_OK);
+        CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(i % 50, (i / 50) % 50, i / 2500), (rt_real)0.4, id)), RT_OK);
     return s;
 }
 
@@ -208,21 +209,22 @@ static void test_commit_with_cancel_stops_and_leaves_the_scene_intact(void)
     counter c = { 0, 10 };
     rt_image a, b;
     rt_render_options o;
-    CHECK(rt_scene_commit_with(s, count_calls, &c) == RT_ERR_CANCELLED);
+    CHECK_STATUS(rt_scene_commit_with(s, count_calls, &c), RT_ERR_CANCELLED);
     CHECK(c.calls == 10 && !rt_scene_is_committed(s));
-    CHECK(rt_render(s, NULL, &a, NULL) == RT_ERR_NOT_COMMITTED);
+    CHECK_STATUS(rt_render(s, NULL, &a, NULL), RT_ERR_NOT_COMMITTED);
     /* asked once a node: thousands of times for 20000 spheres */
     c.calls = 0;
     c.stop_at = 0;
-    CHECK(rt_scene_commit_with(s, count_calls, &c) == RT_OK && rt_scene_is_committed(s));
+    CHECK_STATUS(rt_scene_commit_with(s, count_calls, &c), RT_OK);
+    CHECK(rt_scene_is_committed(s));
     CHECK(c.calls > 20000 / 8);
     rt_render_options_default(&o);
     o.width = 32;
     o.height = 24;
-    CHECK(rt_render(s, &o, &a, NULL) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
-    CHECK(rt_render(s, &o, &b, NULL) == RT_OK);
-    CHECK(a.pixels && b.pixels && memcmp(a.pixels, b.pixels, 32 * 24 * 3 * sizeof(float)) == 0);
+    CHECK_STATUS(rt_render(s, &o, &a, NULL), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &b, NULL), RT_OK);
+    CHECK_IMAGE_SAME(&a, &b);
     rt_image_free(&a);
     rt_image_free(&b);
     rt_scene_destroy(s);
@@ -254,10 +256,12 @@ static void test_a_scene_file_beyond_the_size_limit_is_refused_as_soon_as_it_is_
     fclose(f);
     memset(&lo, 0, sizeof lo);
     lo.max_bytes = n; /* exactly the file: accepted */
-    CHECK(rt_scene_load_with(path, &lo, &s, &e) == RT_OK && s != NULL);
+    CHECK_STATUS(rt_scene_load_with(path, &lo, &s, &e), RT_OK);
+    CHECK(s != NULL);
     rt_scene_destroy(s);
     lo.max_bytes = n - 1; /* one byte short: refused, with a message */
-    CHECK(rt_scene_load_with(path, &lo, &s, &e) == RT_ERR_INPUT_TOO_LARGE && s == NULL);
+    CHECK_STATUS(rt_scene_load_with(path, &lo, &s, &e), RT_ERR_INPUT_TOO_LARGE);
+    CHECK(s == NULL);
     CHECK(strstr(e.message, "limit") != NULL && strcmp(e.file, path) == 0);
     remove(path);
     /* an endless input stops at the limit, not when memory runs out */
@@ -265,7 +269,8 @@ static void test_a_scene_file_beyond_the_size_limit_is_refused_as_soon_as_it_is_
     if (f) {
         fclose(f);
         lo.max_bytes = 1 << 20;
-        CHECK(rt_scene_load_with("/dev/zero", &lo, &s, &e) == RT_ERR_INPUT_TOO_LARGE && s == NULL);
+        CHECK_STATUS(rt_scene_load_with("/dev/zero", &lo, &s, &e), RT_ERR_INPUT_TOO_LARGE);
+        CHECK(s == NULL);
     }
 }
 
@@ -289,7 +294,8 @@ static void test_loading_asks_cancel_while_reading_parsing_and_committing(void)
     memset(&lo, 0, sizeof lo);
     lo.cancel = count_calls;
     lo.cancel_ud = &c;
-    CHECK(rt_scene_load_with(path, &lo, &s, &e) == RT_OK && s != NULL);
+    CHECK_STATUS(rt_scene_load_with(path, &lo, &s, &e), RT_OK);
+    CHECK(s != NULL);
     rt_scene_destroy(s);
     total = c.calls;
     CHECK(total > 30000 / 4096 + 30000 / 8); /* parsing, then the hierarchy */
@@ -298,7 +304,8 @@ static void test_loading_asks_cancel_while_reading_parsing_and_committing(void)
         c.calls = 0;
         c.stop_at = stop;
         s = (rt_scene *)&s;
-        CHECK(rt_scene_load_with(path, &lo, &s, &e) == RT_ERR_CANCELLED && s == NULL && c.calls == stop);
+        CHECK_STATUS(rt_scene_load_with(path, &lo, &s, &e), RT_ERR_CANCELLED);
+        CHECK(s == NULL && c.calls == stop);
     }
     remove(path);
 }

@@ -64,7 +64,7 @@ static int code_at(int x, int y, int c)
 static bool make_coded_image(rt_image *img)
 {
     int x, y, c;
-    CHECK(rt_image_create(img, 3, 2, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_create(img, 3, 2, NULL), RT_OK);
     if (!img->pixels)
         return false;
     for (y = 0; y < 2; y++)
@@ -92,31 +92,30 @@ static void float_bytes(float v, bool le, unsigned char out[4])
         out[le ? i : 3 - i] = (unsigned char)((u >> (8 * i)) & 0xff);
 }
 
-static bool same_float(float a, float b)
-{
-    return memcmp(&a, &b, sizeof a) == 0;
-}
-
 /* ---- create ---- */
 
 static void test_image_create_gives_a_black_image_and_rejects_bad_sizes(void)
 {
     rt_image img;
     int i;
-    CHECK(rt_image_create(&img, 4, 3, NULL) == RT_OK && img.pixels);
+    CHECK_STATUS(rt_image_create(&img, 4, 3, NULL), RT_OK);
+    CHECK(img.pixels);
     CHECK(img.width == 4 && img.height == 3);
     if (img.pixels)
         for (i = 0; i < 36; i++)
-            CHECK(img.pixels[i] == 0);
+            CHECK_PIXEL(&img, i / 3 % 4, i / 12, i % 3, 0, 0);
     /* row-major from the top, three floats per pixel */
     CHECK(rt_image_at(&img, 1, 2) == img.pixels + 3 * (2 * 4 + 1));
     rt_image_free(&img);
     CHECK(img.pixels == NULL);
     rt_image_free(&img); /* twice is fine */
-    CHECK(rt_image_create(&img, 0, 3, NULL) == RT_ERR_INVALID_ARGUMENT && img.pixels == NULL);
-    CHECK(rt_image_create(&img, 3, -1, NULL) == RT_ERR_INVALID_ARGUMENT && img.pixels == NULL);
-    CHECK(rt_image_create(&img, RT_IMAGE_MAX_SIDE + 1, 1, NULL) == RT_ERR_TOO_LARGE && img.pixels == NULL);
-    CHECK(rt_image_create(&img, RT_IMAGE_MAX_SIDE, RT_IMAGE_MAX_SIDE, NULL) == RT_ERR_TOO_LARGE);
+    CHECK_STATUS(rt_image_create(&img, 0, 3, NULL), RT_ERR_INVALID_ARGUMENT);
+    CHECK(img.pixels == NULL);
+    CHECK_STATUS(rt_image_create(&img, 3, -1, NULL), RT_ERR_INVALID_ARGUMENT);
+    CHECK(img.pixels == NULL);
+    CHECK_STATUS(rt_image_create(&img, RT_IMAGE_MAX_SIDE + 1, 1, NULL), RT_ERR_TOO_LARGE);
+    CHECK(img.pixels == NULL);
+    CHECK_STATUS(rt_image_create(&img, RT_IMAGE_MAX_SIDE, RT_IMAGE_MAX_SIDE, NULL), RT_ERR_TOO_LARGE);
 }
 
 /* ---- PPM ---- */
@@ -131,7 +130,7 @@ static void test_ppm_bytes_are_p6_header_then_rgb_rows_from_the_top(void)
     int x, y, c;
     if (!make_coded_image(&img))
         return;
-    CHECK(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR) == RT_OK);
+    CHECK_STATUS(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR), RT_OK);
     n = read_bytes(path, buf, sizeof buf);
     CHECK(n == (long)strlen(header) + 18);
     if (n == (long)strlen(header) + 18) {
@@ -150,15 +149,13 @@ static void test_ppm_written_and_read_back_is_bit_exact(void)
 {
     const char *path = temp_path("roundtrip.ppm");
     rt_image img, back;
-    int i;
     if (!make_coded_image(&img))
         return;
-    CHECK(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR) == RT_OK);
-    CHECK(rt_image_read(path, &back, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR), RT_OK);
+    CHECK_STATUS(rt_image_read(path, &back, NULL), RT_OK);
     CHECK(back.width == 3 && back.height == 2);
     if (back.pixels && back.width == 3 && back.height == 2)
-        for (i = 0; i < 18; i++)
-            CHECK(same_float(back.pixels[i], img.pixels[i]));
+        CHECK_IMAGE_SAME(&back, &img);
     remove(path);
     rt_image_free(&img);
     rt_image_free(&back);
@@ -172,14 +169,14 @@ static void test_srgb_ppm_stores_the_codes_whose_decodings_were_written(void)
     unsigned char buf[64];
     int x, y, c;
     long n;
-    CHECK(rt_image_create(&img, 3, 2, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_create(&img, 3, 2, NULL), RT_OK);
     if (!img.pixels)
         return;
     for (y = 0; y < 2; y++)
         for (x = 0; x < 3; x++)
             for (c = 0; c < 3; c++)
                 rt_image_at(&img, x, y)[c] = rt_decode_8bit((unsigned char)code_at(x, y, c), RT_ENCODING_SRGB);
-    CHECK(rt_image_write_ppm(&img, path, RT_ENCODING_SRGB) == RT_OK);
+    CHECK_STATUS(rt_image_write_ppm(&img, path, RT_ENCODING_SRGB), RT_OK);
     n = read_bytes(path, buf, sizeof buf);
     CHECK(n == 11 + 18);
     if (n == 11 + 18)
@@ -197,13 +194,13 @@ static void test_ppm_clamps_to_0_1_and_writes_nan_as_0(void)
     volatile float zero = 0;
     unsigned char buf[32];
     rt_image img;
-    CHECK(rt_image_create(&img, 1, 1, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_create(&img, 1, 1, NULL), RT_OK);
     if (!img.pixels)
         return;
     img.pixels[0] = -3;
     img.pixels[1] = 7;
     img.pixels[2] = zero / zero;
-    CHECK(rt_image_write_ppm(&img, path, RT_ENCODING_SRGB) == RT_OK);
+    CHECK_STATUS(rt_image_write_ppm(&img, path, RT_ENCODING_SRGB), RT_OK);
     CHECK(read_bytes(path, buf, sizeof buf) == 11 + 3); /* "P6\n1 1\n255\n" is 11 bytes */
     CHECK(buf[11] == 0 && buf[12] == 255 && buf[13] == 0);
     remove(path);
@@ -215,7 +212,7 @@ static void test_ppm_clamps_to_0_1_and_writes_nan_as_0(void)
 static bool make_float_image(rt_image *img)
 {
     int x, y, c;
-    CHECK(rt_image_create(img, 3, 2, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_create(img, 3, 2, NULL), RT_OK);
     if (!img->pixels)
         return false;
     for (y = 0; y < 2; y++)
@@ -236,7 +233,7 @@ static void test_pfm_bytes_are_pf_header_then_little_endian_rows_from_the_bottom
     int x, y, c;
     if (!make_float_image(&img))
         return;
-    CHECK(rt_image_write_pfm(&img, path) == RT_OK);
+    CHECK_STATUS(rt_image_write_pfm(&img, path), RT_OK);
     n = read_bytes(path, buf, sizeof buf);
     CHECK(n == (long)(h + 72));
     if (n == (long)(h + 72)) {
@@ -258,11 +255,11 @@ static void test_pfm_written_and_read_back_is_bit_exact(void)
     rt_image img, back;
     if (!make_float_image(&img))
         return;
-    CHECK(rt_image_write_pfm(&img, path) == RT_OK);
-    CHECK(rt_image_read(path, &back, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_write_pfm(&img, path), RT_OK);
+    CHECK_STATUS(rt_image_read(path, &back, NULL), RT_OK);
     CHECK(back.width == 3 && back.height == 2);
     if (back.pixels && back.width == 3 && back.height == 2)
-        CHECK(memcmp(back.pixels, img.pixels, 18 * sizeof(float)) == 0);
+        CHECK_IMAGE_SAME(&back, &img);
     remove(path);
     rt_image_free(&img);
     rt_image_free(&back);
@@ -281,13 +278,13 @@ static void test_big_endian_pfm_reads_correctly(void)
         for (x = 0; x < 3; x++)
             for (c = 0; c < 3; c++)
                 float_bytes(float_at(x, 1 - y, c), false, file + h + 4 * (3 * (3 * y + x) + c));
-    CHECK(rt_image_decode(file, h + 72, &img, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_decode(file, h + 72, &img, NULL), RT_OK);
     CHECK(img.width == 3 && img.height == 2);
     if (img.pixels && img.width == 3 && img.height == 2)
         for (y = 0; y < 2; y++)
             for (x = 0; x < 3; x++)
                 for (c = 0; c < 3; c++)
-                    CHECK(same_float(rt_image_at(&img, x, y)[c], float_at(x, y, c)));
+                    CHECK_PIXEL(&img, x, y, c, float_at(x, y, c), 0);
     rt_image_free(&img);
 }
 
@@ -297,13 +294,16 @@ static void test_greyscale_pfm_fills_all_three_channels(void)
     unsigned char file[64];
     size_t h = strlen(header);
     rt_image img;
+    int c;
     memcpy(file, header, h);
     float_bytes(0.25f, true, file + h);
     float_bytes(4.0f, true, file + h + 4);
-    CHECK(rt_image_decode(file, h + 8, &img, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_decode(file, h + 8, &img, NULL), RT_OK);
     if (img.pixels) {
-        CHECK(img.pixels[0] == 0.25f && img.pixels[1] == 0.25f && img.pixels[2] == 0.25f);
-        CHECK(img.pixels[3] == 4.0f && img.pixels[4] == 4.0f && img.pixels[5] == 4.0f);
+        for (c = 0; c < 3; c++) {
+            CHECK_PIXEL(&img, 0, 0, c, 0.25f, 0);
+            CHECK_PIXEL(&img, 1, 0, c, 4.0f, 0);
+        }
     }
     rt_image_free(&img);
 }
@@ -315,7 +315,7 @@ static void test_ascii_p3_with_comments_reads_code_over_maxval(void)
     static const char file[] = "P3\n# a comment\n2 1 # another\n7\n0 1 2\n3 4\t7\n";
     rt_image img;
     int i;
-    CHECK(rt_image_decode(file, strlen(file), &img, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_decode(file, strlen(file), &img, NULL), RT_OK);
     CHECK(img.width == 2 && img.height == 1);
     if (img.pixels)
         for (i = 0; i < 6; i++)
@@ -331,7 +331,7 @@ static void test_16_bit_p6_reads_big_endian_samples(void)
     static const long want[6] = {0x0102, 0xffff, 0, 0x8000, 0x00ff, 0x1234};
     rt_image img;
     int i;
-    CHECK(rt_image_decode(file, sizeof file, &img, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_decode(file, sizeof file, &img, NULL), RT_OK);
     CHECK(img.width == 2 && img.height == 1);
     if (img.pixels)
         for (i = 0; i < 6; i++)
@@ -369,7 +369,7 @@ static void test_malformed_files_are_rejected_without_pixels(void)
     size_t i;
     for (i = 0; i < sizeof format_errors / sizeof *format_errors; i++) {
         rt_status st = decode_text(format_errors[i], &img);
-        CHECK(st == RT_ERR_FORMAT);
+        CHECK_STATUS(st, RT_ERR_FORMAT);
         if (st != RT_ERR_FORMAT)
             printf("    case %d gave %s\n", (int)i, rt_status_string(st));
         CHECK(img.pixels == NULL);
@@ -383,16 +383,20 @@ static void test_16_bit_sample_above_maxval_is_rejected(void)
     static const unsigned char file[] = {'P', '6', ' ', '1', ' ', '1', ' ', '1', '0', '0', '0', '\n',
                                          0x00, 0x01, 0x03, 0xe9, 0x00, 0x00};
     rt_image img;
-    CHECK(rt_image_decode(file, sizeof file, &img, NULL) == RT_ERR_FORMAT && img.pixels == NULL);
+    CHECK_STATUS(rt_image_decode(file, sizeof file, &img, NULL), RT_ERR_FORMAT);
+    CHECK(img.pixels == NULL);
 }
 
 static void test_huge_sizes_are_too_large_and_allocate_nothing(void)
 {
     rt_image img;
     rt_status st;
-    CHECK(decode_text("P6\n100000 1\n255\nabc", &img) == RT_ERR_TOO_LARGE && img.pixels == NULL);
-    CHECK(decode_text("P6\n60000 60000\n255\nabc", &img) == RT_ERR_TOO_LARGE && img.pixels == NULL);
-    CHECK(decode_text("PF\n1 100000\n-1\nabcdefghijkl", &img) == RT_ERR_TOO_LARGE && img.pixels == NULL);
+    CHECK_STATUS(decode_text("P6\n100000 1\n255\nabc", &img), RT_ERR_TOO_LARGE);
+    CHECK(img.pixels == NULL);
+    CHECK_STATUS(decode_text("P6\n60000 60000\n255\nabc", &img), RT_ERR_TOO_LARGE);
+    CHECK(img.pixels == NULL);
+    CHECK_STATUS(decode_text("PF\n1 100000\n-1\nabcdefghijkl", &img), RT_ERR_TOO_LARGE);
+    CHECK(img.pixels == NULL);
     st = decode_text("P6\n99999999999999999999 1\n255\nabc", &img);
     CHECK((st == RT_ERR_FORMAT || st == RT_ERR_TOO_LARGE) && img.pixels == NULL);
     st = decode_text("P3\n4294967297 4294967297\n255\n0 0 0\n", &img);
@@ -424,13 +428,16 @@ static void test_truncated_ascii_ppm_is_a_format_error_even_when_memory_is_short
     static const char big[] = "P3\n65536 2048\n255\n0 0 0\n", small[] = "P3 1 1 255 0 51 255";
     a.fn = small_alloc;
     a.ud = &largest;
-    CHECK(rt_image_decode(big, strlen(big), &img, &a) == RT_ERR_FORMAT);
+    CHECK_STATUS(rt_image_decode(big, strlen(big), &img, &a), RT_ERR_FORMAT);
     CHECK(img.pixels == NULL);
     CHECK(largest <= ((size_t)1 << 20));
     /* while a complete small one still reads through the same allocator */
-    CHECK(rt_image_decode(small, strlen(small), &img, &a) == RT_OK && img.pixels);
-    if (img.pixels)
-        CHECK(img.pixels[0] == 0 && img.pixels[2] == 1);
+    CHECK_STATUS(rt_image_decode(small, strlen(small), &img, &a), RT_OK);
+    CHECK(img.pixels);
+    if (img.pixels) {
+        CHECK_PIXEL(&img, 0, 0, 0, 0, 0);
+        CHECK_PIXEL(&img, 0, 0, 2, 1, 0);
+    }
     rt_image_free(&img);
 }
 
@@ -446,19 +453,19 @@ static void test_every_truncation_of_a_valid_file_is_rejected(void)
     paths[1] = temp_path("trunc.pfm");
     if (!make_float_image(&img))
         return;
-    CHECK(rt_image_write_ppm(&img, paths[0], RT_ENCODING_SRGB) == RT_OK);
-    CHECK(rt_image_write_pfm(&img, paths[1]) == RT_OK);
+    CHECK_STATUS(rt_image_write_ppm(&img, paths[0], RT_ENCODING_SRGB), RT_OK);
+    CHECK_STATUS(rt_image_write_pfm(&img, paths[1]), RT_OK);
     for (k = 0; k < 2; k++) {
         len = read_bytes(paths[k], buf, sizeof buf);
         CHECK(len > 0);
         for (n = 0; n < len; n++) {
             rt_status st = rt_image_decode(buf, (size_t)n, &back, NULL);
-            CHECK(st == RT_ERR_FORMAT);
+            CHECK_STATUS(st, RT_ERR_FORMAT);
             if (st != RT_ERR_FORMAT)
                 printf("    file %d cut to %ld bytes gave %s\n", k, n, rt_status_string(st));
             rt_image_free(&back);
         }
-        CHECK(rt_image_decode(buf, (size_t)len, &back, NULL) == RT_OK);
+        CHECK_STATUS(rt_image_decode(buf, (size_t)len, &back, NULL), RT_OK);
         rt_image_free(&back);
         remove(paths[k]);
     }
@@ -479,8 +486,8 @@ static void test_randomly_corrupted_files_decode_or_fail_cleanly(void)
     paths[1] = temp_path("fuzz.pfm");
     if (!make_float_image(&img))
         return;
-    CHECK(rt_image_write_ppm(&img, paths[0], RT_ENCODING_SRGB) == RT_OK);
-    CHECK(rt_image_write_pfm(&img, paths[1]) == RT_OK);
+    CHECK_STATUS(rt_image_write_ppm(&img, paths[0], RT_ENCODING_SRGB), RT_OK);
+    CHECK_STATUS(rt_image_write_pfm(&img, paths[1]), RT_OK);
     for (k = 0; k < 2; k++) {
         long len = read_bytes(paths[k], orig, sizeof orig);
         for (i = 0; i < 2000 && len > 0; i++) {
@@ -516,8 +523,8 @@ static void test_write_into_a_missing_directory_is_an_io_error_and_leaves_no_fil
     rt_image img;
     if (!make_coded_image(&img))
         return;
-    CHECK(rt_image_write_ppm(&img, ppm, RT_ENCODING_SRGB) == RT_ERR_IO);
-    CHECK(rt_image_write_pfm(&img, pfm) == RT_ERR_IO);
+    CHECK_STATUS(rt_image_write_ppm(&img, ppm, RT_ENCODING_SRGB), RT_ERR_IO);
+    CHECK_STATUS(rt_image_write_pfm(&img, pfm), RT_ERR_IO);
     CHECK(!file_exists(ppm) && !file_exists(pfm));
     sprintf(tmp, "%.500s.tmp", ppm);
     CHECK(!file_exists(tmp));
@@ -549,13 +556,13 @@ static void test_failed_write_keeps_the_previous_file(void)
     long live = 0;
     if (!make_coded_image(&img))
         return;
-    CHECK(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR) == RT_OK);
+    CHECK_STATUS(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR), RT_OK);
     /* no pixels: refused before touching the file, and nothing kept */
     memset(&empty, 0, sizeof empty);
     empty.alloc.fn = live_alloc;
     empty.alloc.ud = &live;
-    CHECK(rt_image_write_ppm(&empty, path, RT_ENCODING_LINEAR) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_image_write_pfm(&empty, path) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_image_write_ppm(&empty, path, RT_ENCODING_LINEAR), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_image_write_pfm(&empty, path), RT_ERR_INVALID_ARGUMENT);
     CHECK(live == 0);
     CHECK(read_bytes(path, buf, sizeof buf) == 11 + 18 && buf[11] == code_at(0, 0, 0));
     remove(path);
@@ -573,8 +580,8 @@ static void test_stream_writer_reports_a_failed_write_as_io_error(void)
     f = fopen(path, "rb"); /* a stream that cannot be written */
     CHECK(f != NULL);
     if (f) {
-        CHECK(rt_image_write_ppm_stream(&img, f, RT_ENCODING_SRGB) == RT_ERR_IO);
-        CHECK(rt_image_write_pfm_stream(&img, f) == RT_ERR_IO);
+        CHECK_STATUS(rt_image_write_ppm_stream(&img, f, RT_ENCODING_SRGB), RT_ERR_IO);
+        CHECK_STATUS(rt_image_write_pfm_stream(&img, f), RT_ERR_IO);
         fclose(f);
     }
     remove(path);
@@ -584,7 +591,8 @@ static void test_stream_writer_reports_a_failed_write_as_io_error(void)
 static void test_reading_a_missing_file_is_an_io_error(void)
 {
     rt_image img;
-    CHECK(rt_image_read(temp_path("does-not-exist.ppm"), &img, NULL) == RT_ERR_IO && img.pixels == NULL);
+    CHECK_STATUS(rt_image_read(temp_path("does-not-exist.ppm"), &img, NULL), RT_ERR_IO);
+    CHECK(img.pixels == NULL);
 }
 
 /* ---- encodings ---- */
@@ -634,7 +642,7 @@ static void test_image_compared_with_itself_has_zero_difference(void)
     rt_image_diff d;
     if (!make_float_image(&img))
         return;
-    CHECK(rt_image_compare(&img, &img, RT_ENCODING_SRGB, &d) == RT_OK);
+    CHECK_STATUS(rt_image_compare(&img, &img, RT_ENCODING_SRGB, &d), RT_OK);
     CHECK(d.rmse == 0 && d.max_abs == 0 && d.differing == 0 && d.differing_8bit == 0);
     CHECK(d.psnr == HUGE_VAL);
     rt_image_free(&img);
@@ -647,25 +655,26 @@ static void test_image_compare_of_a_known_difference(void)
     rt_image a, b, big;
     rt_image_diff d;
     int i;
-    CHECK(rt_image_create(&a, 2, 1, NULL) == RT_OK && rt_image_create(&b, 2, 1, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_create(&a, 2, 1, NULL), RT_OK);
+    CHECK_STATUS(rt_image_create(&b, 2, 1, NULL), RT_OK);
     if (!a.pixels || !b.pixels)
         return;
     for (i = 0; i < 6; i++)
         a.pixels[i] = b.pixels[i] = 0.25f;
     b.pixels[4] = 0.75f;
-    CHECK(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d) == RT_OK);
+    CHECK_STATUS(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d), RT_OK);
     CHECK_REL(d.rmse, 0.5 / sqrt(6.0), 4 * DBL_EPSILON);
     CHECK_REL(d.psnr, 10 * log10(24.0), 4 * DBL_EPSILON);
     CHECK(d.max_abs == 0.5 && d.differing == 1 && d.differing_8bit == 1);
     /* a difference of one float ulp changes a pixel but not its 8-bit code */
     b.pixels[4] = 0.25f;
     b.pixels[0] = nextafterf(0.25f, 1.0f);
-    CHECK(rt_image_compare(&a, &b, RT_ENCODING_SRGB, &d) == RT_OK);
+    CHECK_STATUS(rt_image_compare(&a, &b, RT_ENCODING_SRGB, &d), RT_OK);
     CHECK(d.differing == 1 && d.differing_8bit == 0);
     CHECK(d.max_abs == (double)nextafterf(0.25f, 1.0f) - 0.25);
     /* sizes must match */
-    CHECK(rt_image_create(&big, 1, 2, NULL) == RT_OK);
-    CHECK(rt_image_compare(&a, &big, RT_ENCODING_SRGB, &d) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_image_create(&big, 1, 2, NULL), RT_OK);
+    CHECK_STATUS(rt_image_compare(&a, &big, RT_ENCODING_SRGB, &d), RT_ERR_INVALID_ARGUMENT);
     rt_image_free(&a);
     rt_image_free(&b);
     rt_image_free(&big);
@@ -720,19 +729,23 @@ static void test_read_limit_accepts_max_bytes_and_refuses_one_more(void)
     a.fn = peak_alloc;
     a.ud = &c;
     CHECK(write_padded_p3(path, size - 16));
-    CHECK(rt_image_read_limited(path, &img, &a, size) == RT_OK && img.width == 1 && img.height == 1);
+    CHECK_STATUS(rt_image_read_limited(path, &img, &a, size), RT_OK);
+    CHECK(img.width == 1 && img.height == 1);
     if (img.pixels)
-        CHECK(img.pixels[2] == (float)(3 / 255.0));
+        CHECK_PIXEL(&img, 0, 0, 2, (float)(3 / 255.0), 0);
     rt_image_free(&img);
     c.peak = 0;
-    CHECK(rt_image_read_limited(path, &img, &a, size - 1) == RT_ERR_INPUT_TOO_LARGE && img.pixels == NULL);
+    CHECK_STATUS(rt_image_read_limited(path, &img, &a, size - 1), RT_ERR_INPUT_TOO_LARGE);
+    CHECK(img.pixels == NULL);
     CHECK(c.peak <= size && c.now == 0);
     c.peak = 0;
-    CHECK(rt_image_read_limited(path, &img, &a, 100) == RT_ERR_INPUT_TOO_LARGE && img.pixels == NULL);
+    CHECK_STATUS(rt_image_read_limited(path, &img, &a, 100), RT_ERR_INPUT_TOO_LARGE);
+    CHECK(img.pixels == NULL);
     CHECK(c.peak == 101 && c.now == 0);
-    CHECK(rt_image_read_limited(path, &img, &a, 0) == RT_ERR_INPUT_TOO_LARGE && c.now == 0);
+    CHECK_STATUS(rt_image_read_limited(path, &img, &a, 0), RT_ERR_INPUT_TOO_LARGE);
+    CHECK(c.now == 0);
     /* the default limit is that of the largest binary image, with room for a header */
-    CHECK(rt_image_read(path, &img, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_read(path, &img, NULL), RT_OK);
     rt_image_free(&img);
     CHECK(RT_IMAGE_READ_MAX_BYTES >= (size_t)RT_IMAGE_MAX_PIXELS * 3 * 4 + 4096);
     CHECK(remove(path) == 0);
@@ -749,13 +762,15 @@ static void test_a_file_not_starting_like_an_image_is_refused_at_once(void)
     a.fn = peak_alloc;
     a.ud = &c;
     CHECK(write_bytes(path, "P5\n1 1\n255\nx", 12));
-    CHECK(rt_image_read_limited(path, &img, &a, 1000) == RT_ERR_FORMAT && img.pixels == NULL);
+    CHECK_STATUS(rt_image_read_limited(path, &img, &a, 1000), RT_ERR_FORMAT);
+    CHECK(img.pixels == NULL);
     CHECK(remove(path) == 0);
 #if defined(__unix__) || defined(__APPLE__)
     c.peak = 0;
-    CHECK(rt_image_read_limited("/dev/zero", &img, &a, (size_t)-1) == RT_ERR_FORMAT && img.pixels == NULL);
+    CHECK_STATUS(rt_image_read_limited("/dev/zero", &img, &a, (size_t)-1), RT_ERR_FORMAT);
+    CHECK(img.pixels == NULL);
     CHECK(c.peak <= 65536 && c.now == 0);
-    CHECK(rt_image_read("/dev/zero", &img, NULL) == RT_ERR_FORMAT);
+    CHECK_STATUS(rt_image_read("/dev/zero", &img, NULL), RT_ERR_FORMAT);
 #endif
 }
 
@@ -773,22 +788,22 @@ static void test_nan_and_inf_samples_are_counted_and_never_compare_equal(void)
     if (!a.pixels || !b.pixels)
         return;
     a.pixels[4] = nan;
-    CHECK(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d) == RT_OK);
+    CHECK_STATUS(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d), RT_OK);
     CHECK(d.nonfinite_a == 1 && d.nonfinite_b == 0);
     CHECK(d.rmse == HUGE_VAL && d.max_abs == HUGE_VAL && d.psnr == -HUGE_VAL);
     CHECK(d.differing == 1);
     b.pixels[4] = nan;
     b.pixels[17] = inf;
     b.pixels[16] = -inf;
-    CHECK(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d) == RT_OK);
+    CHECK_STATUS(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d), RT_OK);
     CHECK(d.nonfinite_a == 1 && d.nonfinite_b == 3);
     CHECK(d.rmse == HUGE_VAL && d.psnr == -HUGE_VAL);
     /* an image of NaNs compared with itself: bit-identical, still no match */
-    CHECK(rt_image_compare(&a, &a, RT_ENCODING_LINEAR, &d) == RT_OK);
+    CHECK_STATUS(rt_image_compare(&a, &a, RT_ENCODING_LINEAR, &d), RT_OK);
     CHECK(d.differing == 0 && d.nonfinite_a == 1 && d.nonfinite_b == 1 && d.psnr == -HUGE_VAL);
     /* finite images count none */
     a.pixels[4] = 0.5f;
-    CHECK(rt_image_compare(&a, &a, RT_ENCODING_LINEAR, &d) == RT_OK);
+    CHECK_STATUS(rt_image_compare(&a, &a, RT_ENCODING_LINEAR, &d), RT_OK);
     CHECK(d.nonfinite_a == 0 && d.nonfinite_b == 0 && d.rmse == 0 && d.psnr == HUGE_VAL);
     rt_image_free(&a);
     rt_image_free(&b);

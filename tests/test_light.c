@@ -79,21 +79,21 @@ static void test_light_check_accepts_valid_lights_and_rejects_bad_ones(void)
     volatile rt_real zero = 0;
     rt_real nan = zero / zero;
     rt_light l = rt_light_directional(v3(0, 3, 4), v3(1, 1, 1));
-    CHECK(rt_light_check(&l) == RT_OK);
+    CHECK_STATUS(rt_light_check(&l), RT_OK);
     CHECK_NEAR(l.direction.y, 0.6, 2 * EPS);
     l = rt_light_point(v3(0, 0, 0), v3(1, 0, 1));
-    CHECK(rt_light_check(&l) == RT_OK);
+    CHECK_STATUS(rt_light_check(&l), RT_OK);
     l = rt_light_directional(v3(0, 0, 0), v3(1, 1, 1)); /* zero direction */
-    CHECK(rt_light_check(&l) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_light_check(&l), RT_ERR_INVALID_ARGUMENT);
     l = rt_light_directional(v3(0, 1, 0), v3(1, -1, 1)); /* negative radiance */
-    CHECK(rt_light_check(&l) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_light_check(&l), RT_ERR_INVALID_ARGUMENT);
     l = rt_light_point(v3(nan, 0, 0), v3(1, 1, 1));
-    CHECK(rt_light_check(&l) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_light_check(&l), RT_ERR_INVALID_ARGUMENT);
     l = rt_light_point(v3(0, 0, 0), v3(1, nan, 1));
-    CHECK(rt_light_check(&l) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_light_check(&l), RT_ERR_INVALID_ARGUMENT);
     l = rt_light_directional(v3(0, 1, 0), v3(1, 1, 1));
     l.direction = v3(0, 2, 0); /* not unit: the constructor was bypassed */
-    CHECK(rt_light_check(&l) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_light_check(&l), RT_ERR_INVALID_ARGUMENT);
 }
 
 /* 1e308 / 100 = 1e306 in double; RT_REAL_MAX / 100 in either build. */

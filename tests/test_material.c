@@ -87,7 +87,7 @@ static void test_rough_material_default_ka_is_pi_times_kd(void)
     CHECK_REL(m.ka.y, 3.14159265358979323846 * (rt_real)0.2, 4 * EPS);
     CHECK_REL(m.ka.z, 3.14159265358979323846 * (rt_real)0.1, 4 * EPS);
     CHECK(m.kd.x == (rt_real)0.3 && m.ks.y == 2 && m.shininess == 50);
-    CHECK(rt_material_check(&m) == RT_OK);
+    CHECK_STATUS(rt_material_check(&m), RT_OK);
 }
 
 static void test_rough_material_with_explicit_ka_keeps_it(void)
@@ -113,32 +113,32 @@ static void test_material_check_rejects_out_of_range_parameters(void)
     volatile rt_real zero = 0;
     rt_real nan = zero / zero;
     rt_material m = rt_material_rough(v3(-0.1, 0, 0), v3(0, 0, 0), 1);
-    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
     m = rt_material_rough(v3(0.1, 0, 0), v3(0, 0, 0), nan);
-    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
     m = rt_material_rough(v3(0.1, 0, 0), v3(0, 0, 0), -1);
-    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
     m = rt_material_refractive(0);
-    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
     m = rt_material_refractive(nan);
-    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
     m = rt_material_reflective(v3(0.2, 0.2, 0.2), v3(1, -1, 1));
-    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
     m = rt_material_reflective(v3(0.2, 0, 0.2), v3(1, 1, 1));
-    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
     m = rt_material_reflective(v3(0.2, 0.2, 0.2), v3(1, 1, 1));
-    CHECK(rt_material_check(&m) == RT_OK);
+    CHECK_STATUS(rt_material_check(&m), RT_OK);
     /* beyond the range where the Fresnel formulas stay finite */
     m = rt_material_reflective(v3(0.2, 2 * RT_IOR_MAX, 0.2), v3(1, 1, 1));
-    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
     m = rt_material_reflective(v3(0.2, RT_IOR_MIN / 2, 0.2), v3(1, 1, 1));
-    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
     m = rt_material_reflective(v3(0.2, 0.2, 0.2), v3(1, 1, 2 * RT_KAPPA_MAX));
-    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
     m = rt_material_refractive(2 * RT_IOR_MAX);
-    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
     m = rt_material_rough(v3(RT_REAL_MAX / 2, 0, 0), v3(0, 0, 0), 1); /* ka = pi kd overflows */
-    CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
 }
 
 /* ---- Schlick ---- */
@@ -380,12 +380,12 @@ static void test_fresnel_stays_in_0_1_across_the_accepted_range(void)
             f[2] = rt_fresnel_schlick(m.f0.x, cosines[c]);
             for (k = 0; k < 3; k++)
                 bad += !(f[k] >= 0 && f[k] <= 1);
-            CHECK(rt_material_check(&m) == RT_OK);
+            CHECK_STATUS(rt_material_check(&m), RT_OK);
             for (j = 0; j < 3; j++) {
                 rt_material mm = rt_material_reflective(rt_vec3_splat(ns[i]), rt_vec3_splat(ks[j]));
                 rt_real fc = rt_fresnel_conductor(cosines[c], ns[i], ks[j]);
                 rt_real fs = rt_fresnel_schlick(mm.f0.x, cosines[c]);
-                CHECK(rt_material_check(&mm) == RT_OK);
+                CHECK_STATUS(rt_material_check(&mm), RT_OK);
                 if (!(fc >= -4 * RT_REAL_EPSILON && fc <= 1 + 4 * RT_REAL_EPSILON && fs >= 0 && fs <= 1)) {
                     bad++;
                     printf("  n %g kappa %g cos %g: exact %g, schlick %g\n", (double)ns[i], (double)ks[j],

@@ -45,7 +45,7 @@ static rt_image picture(int w, int h, float tag)
 {
     rt_image img;
     size_t i;
-    CHECK(rt_image_create(&img, w, h, NULL) == RT_OK);
+    CHECK_STATUS(rt_image_create(&img, w, h, NULL), RT_OK);
     for (i = 0; img.pixels && i < (size_t)w * (size_t)h * 3; i++)
         img.pixels[i] = tag + (float)i / 1024.0f;
     return img;
@@ -131,7 +131,7 @@ static void test_a_new_file_is_written_whole_and_no_temporary_is_left(void)
 {
     rt_image img = picture(3, 2, 0.25f);
     clean_dir();
-    CHECK(rt_image_write_pfm(&img, at("new.pfm")) == RT_OK);
+    CHECK_STATUS(rt_image_write_pfm(&img, at("new.pfm")), RT_OK);
     CHECK(holds(at("new.pfm"), &img));
     CHECK(entries() == 1);
     rt_image_free(&img);
@@ -142,8 +142,10 @@ static void test_check_creates_and_changes_nothing(void)
     rt_output o;
     clean_dir();
     write_text(at("old.ppm"), "old");
-    CHECK(rt_output_check(at("new.ppm"), &o) == RT_OK && !o.exists && o.kind == RT_OUTPUT_FILE);
-    CHECK(rt_output_check(at("old.ppm"), &o) == RT_OK && o.exists);
+    CHECK_STATUS(rt_output_check(at("new.ppm"), &o), RT_OK);
+    CHECK(!o.exists && o.kind == RT_OUTPUT_FILE);
+    CHECK_STATUS(rt_output_check(at("old.ppm"), &o), RT_OK);
+    CHECK(o.exists);
     CHECK(entries() == 1 && has_text(at("old.ppm"), "old"));
 }
 
@@ -154,8 +156,8 @@ static void test_the_users_own_dot_tmp_files_are_never_touched(void)
     write_text(at("x.ppm.tmp"), "mine");
     write_text(at("victim"), "victim");
     CHECK(symlink("victim", at("y.ppm.tmp")) == 0);
-    CHECK(rt_image_write_pfm(&img, at("x.ppm")) == RT_OK);
-    CHECK(rt_image_write_pfm(&img, at("y.ppm")) == RT_OK);
+    CHECK_STATUS(rt_image_write_pfm(&img, at("x.ppm")), RT_OK);
+    CHECK_STATUS(rt_image_write_pfm(&img, at("y.ppm")), RT_OK);
     CHECK(has_text(at("x.ppm.tmp"), "mine"));
     CHECK(has_text(at("victim"), "victim"));
     CHECK(entries() == 5);
@@ -169,8 +171,9 @@ static void test_a_directory_at_the_output_path_is_refused_and_kept(void)
     struct stat st;
     clean_dir();
     CHECK(mkdir(at("d.ppm"), 0755) == 0);
-    CHECK(rt_image_write_ppm(&img, at("d.ppm"), RT_ENCODING_SRGB) == RT_ERR_IO);
-    CHECK(rt_output_check(at("d.ppm"), &o) == RT_ERR_IO && o.sys_errno == EISDIR && o.why);
+    CHECK_STATUS(rt_image_write_ppm(&img, at("d.ppm"), RT_ENCODING_SRGB), RT_ERR_IO);
+    CHECK_STATUS(rt_output_check(at("d.ppm"), &o), RT_ERR_IO);
+    CHECK(o.sys_errno == EISDIR && o.why);
     CHECK(stat(at("d.ppm"), &st) == 0 && S_ISDIR(st.st_mode));
     CHECK(entries() == 1);
     rt_image_free(&img);
@@ -186,7 +189,7 @@ static void test_a_symlink_is_followed_and_stays_a_link(void)
     write_text(at("real.pfm"), "old");
     CHECK(symlink("real.pfm", at("a.pfm")) == 0);
     CHECK(symlink("a.pfm", at("b.pfm")) == 0); /* a chain of two */
-    CHECK(rt_image_write_pfm(&img, at("b.pfm")) == RT_OK);
+    CHECK_STATUS(rt_image_write_pfm(&img, at("b.pfm")), RT_OK);
     CHECK(lstat(at("b.pfm"), &st) == 0 && S_ISLNK(st.st_mode));
     CHECK(lstat(at("a.pfm"), &st) == 0 && S_ISLNK(st.st_mode));
     n = readlink(at("b.pfm"), link, sizeof link - 1);
@@ -195,7 +198,7 @@ static void test_a_symlink_is_followed_and_stays_a_link(void)
     CHECK(entries() == 3);
     /* a dangling link creates the file it names */
     CHECK(symlink("made.pfm", at("c.pfm")) == 0);
-    CHECK(rt_image_write_pfm(&img, at("c.pfm")) == RT_OK);
+    CHECK_STATUS(rt_image_write_pfm(&img, at("c.pfm")), RT_OK);
     CHECK(lstat(at("c.pfm"), &st) == 0 && S_ISLNK(st.st_mode) && holds(at("made.pfm"), &img));
     rt_image_free(&img);
 }
@@ -210,7 +213,7 @@ static void test_an_existing_file_keeps_its_permission_bits(void)
     for (i = 0; i < sizeof modes / sizeof modes[0]; i++) {
         write_text(at("m.pfm"), "old");
         CHECK(chmod(at("m.pfm"), (mode_t)modes[i]) == 0);
-        CHECK(rt_image_write_pfm(&img, at("m.pfm")) == RT_OK);
+        CHECK_STATUS(rt_image_write_pfm(&img, at("m.pfm")), RT_OK);
         CHECK(stat(at("m.pfm"), &st) == 0 && (unsigned)(st.st_mode & 07777) == modes[i]);
         CHECK(holds(at("m.pfm"), &img));
     }
@@ -225,8 +228,9 @@ static void test_a_write_protected_file_is_refused_and_untouched(void)
     clean_dir();
     write_text(at("ro.pfm"), "keep");
     CHECK(chmod(at("ro.pfm"), 0444) == 0);
-    CHECK(rt_output_check(at("ro.pfm"), &o) == RT_ERR_IO && o.why && strstr(o.why, "write-protected"));
-    CHECK(rt_image_write_pfm(&img, at("ro.pfm")) == RT_ERR_IO);
+    CHECK_STATUS(rt_output_check(at("ro.pfm"), &o), RT_ERR_IO);
+    CHECK(o.why && strstr(o.why, "write-protected"));
+    CHECK_STATUS(rt_image_write_pfm(&img, at("ro.pfm")), RT_ERR_IO);
     CHECK(has_text(at("ro.pfm"), "keep") && stat(at("ro.pfm"), &st) == 0 && (st.st_mode & 07777) == 0444);
     CHECK(entries() == 1);
     rt_image_free(&img);
@@ -239,12 +243,13 @@ static void test_a_name_too_long_for_its_directory_is_refused_before_writing(voi
     clean_dir();
     memset(name, 'n', 256);
     strcpy(name + 256, ".ppm");
-    CHECK(rt_output_check(at(name), &o) == RT_ERR_IO && o.sys_errno == ENAMETOOLONG);
+    CHECK_STATUS(rt_output_check(at(name), &o), RT_ERR_IO);
+    CHECK(o.sys_errno == ENAMETOOLONG);
     /* a name at the limit works, its temporary shortened to fit */
     memset(name, 'n', 255);
     name[255] = '\0';
-    CHECK(rt_output_open(&o, at(name)) == RT_OK);
-    CHECK(fputs("x", o.file) >= 0 && rt_output_commit(&o) == RT_OK);
+    CHECK_STATUS(rt_output_open(&o, at(name)), RT_OK);
+    CHECK_STATUS(fputs("x", o.file) >= 0 && rt_output_commit(&o), RT_OK);
     CHECK(has_text(at(name), "x") && entries() == 1);
 }
 
@@ -262,7 +267,7 @@ static void test_a_fifo_is_written_in_place_and_kept(void)
      * FIFO's buffer, so one process can be both ends) */
     reader = open(at("f.pfm"), O_RDONLY | O_NONBLOCK);
     CHECK(reader >= 0);
-    CHECK(rt_image_write_pfm(&img, at("f.pfm")) == RT_OK);
+    CHECK_STATUS(rt_image_write_pfm(&img, at("f.pfm")), RT_OK);
     n = reader >= 0 ? read(reader, buf, sizeof buf) : -1;
     if (reader >= 0)
         close(reader);
@@ -284,8 +289,9 @@ static void test_a_full_device_fails_as_io_and_stays_a_device(void)
     rt_output o;
     if (stat("/dev/full", &st) != 0 || !S_ISCHR(st.st_mode))
         return; /* no /dev/full here */
-    CHECK(rt_output_check("/dev/full", &o) == RT_OK && o.kind == RT_OUTPUT_STREAM);
-    CHECK(rt_image_write_pfm(&img, "/dev/full") == RT_ERR_IO);
+    CHECK_STATUS(rt_output_check("/dev/full", &o), RT_OK);
+    CHECK(o.kind == RT_OUTPUT_STREAM);
+    CHECK_STATUS(rt_image_write_pfm(&img, "/dev/full"), RT_ERR_IO);
     CHECK(stat("/dev/full", &st) == 0 && S_ISCHR(st.st_mode));
     rt_image_free(&img);
 }
@@ -295,23 +301,25 @@ static void test_discard_removes_the_temporary_and_keeps_the_target(void)
     rt_output o;
     clean_dir();
     write_text(at("t.ppm"), "old");
-    CHECK(rt_output_open(&o, at("t.ppm")) == RT_OK && o.temp[0] != '\0' && o.file);
+    CHECK_STATUS(rt_output_open(&o, at("t.ppm")), RT_OK);
+    CHECK(o.temp[0] != '\0' && o.file);
     CHECK(entries() == 2); /* the target and the temporary beside it */
     CHECK(fputs("new", o.file) >= 0);
     rt_output_discard(&o);
     CHECK(entries() == 1 && has_text(at("t.ppm"), "old"));
     rt_output_discard(&o); /* twice is harmless */
-    CHECK(rt_output_commit(&o) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_output_commit(&o), RT_ERR_INVALID_ARGUMENT);
 }
 
 static void test_a_missing_directory_and_empty_paths_are_refused(void)
 {
     rt_output o;
     clean_dir();
-    CHECK(rt_output_check(at("no/such/x.ppm"), &o) == RT_ERR_IO && o.sys_errno == ENOENT);
-    CHECK(rt_output_check("", &o) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_output_check(NULL, &o) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_output_check(at("x/"), &o) == RT_ERR_IO);
+    CHECK_STATUS(rt_output_check(at("no/such/x.ppm"), &o), RT_ERR_IO);
+    CHECK(o.sys_errno == ENOENT);
+    CHECK_STATUS(rt_output_check("", &o), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_output_check(NULL, &o), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_output_check(at("x/"), &o), RT_ERR_IO);
     CHECK(entries() == 0);
 }
 
@@ -332,8 +340,9 @@ static void test_another_users_file_in_a_sticky_directory_is_refused(void)
     st = rt_output_check(at("theirs.ppm"), &o);
     err = o.sys_errno;
     CHECK(seteuid(0) == 0);
-    CHECK(st == RT_ERR_IO && err == EPERM && o.why && strstr(o.why, "sticky"));
-    CHECK(rt_output_check(at("theirs.ppm"), &o) == RT_OK); /* its owner may */
+    CHECK_STATUS(st, RT_ERR_IO);
+    CHECK(err == EPERM && o.why && strstr(o.why, "sticky"));
+    CHECK_STATUS(rt_output_check(at("theirs.ppm"), &o), RT_OK); /* its owner may */
     CHECK(has_text(at("theirs.ppm"), "root") && entries() == 1);
     CHECK(chmod(dir, 0755) == 0);
 }

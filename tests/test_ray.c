@@ -79,10 +79,10 @@ static void test_shadow_rays_under_a_sphere_floating_0_15_above_a_floor_at_1e5_s
     rt_material m = rt_material_rough(rt_vec3_splat((rt_real)0.5), rt_vec3_splat(0), 1);
     dirs[0] = rt_vec3_normalize(v3(1, 1, 1));
     dirs[1] = v3(0, 1, 0);
-    CHECK(rt_scene_create(&s, NULL) == RT_OK);
-    CHECK(rt_scene_add_material(s, &m, NULL) == RT_OK);
-    CHECK(rt_scene_add_sphere(s, sp) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK_STATUS(rt_scene_add_material(s, &m, NULL), RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sp), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     for (i = 0; i < 25; i++)
         for (j = 0; j < 25; j++)
             for (k = 0; k < 2; k++) {

@@ -8,7 +8,7 @@ static rt_scene *load_seed(void)
 {
     rt_scene *s = NULL;
     rt_error err;
-    CHECK(rt_scene_load("examples/scenes/seed.scene", &s, &err) == RT_OK);
+    CHECK_STATUS(rt_scene_load("examples/scenes/seed.scene", &s, &err), RT_OK);
     return s;
 }
 
@@ -42,9 +42,9 @@ static void test_default_cutoff_keeps_the_seed_render_byte_identical(void)
         return;
     o = seed_options(s, 640, 480);
     CHECK(o.cutoff == RT_DEFAULT_CUTOFF);
-    CHECK(rt_render(s, &o, &cut, &st_cut) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &cut, &st_cut), RT_OK);
     o.cutoff = 0;
-    CHECK(rt_render(s, &o, &uncut, &st_uncut) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &uncut, &st_uncut), RT_OK);
     CHECK(differing_8bit(&cut, &uncut, RT_ENCODING_LINEAR) == 0);
     CHECK(differing_8bit(&cut, &uncut, RT_ENCODING_SRGB) == 0);
     CHECK(st_uncut.cutoff_branches == 0);
@@ -78,9 +78,9 @@ static void test_a_cut_branch_changes_radiance_by_at_most_its_weight_times_the_r
     rt_scene_commit(s);
     rt_render_options_default(&o);
     o.cutoff = 0;
-    CHECK(rt_trace_with(s, &o, r, 0, NULL, &a) == RT_OK);
+    CHECK_STATUS(rt_trace_with(s, &o, r, 0, NULL, &a), RT_OK);
     o.cutoff = (rt_real)0.5;
-    CHECK(rt_trace_with(s, &o, r, 0, NULL, &b) == RT_OK);
+    CHECK_STATUS(rt_trace_with(s, &o, r, 0, NULL, &b), RT_OK);
     CHECK(rt_rfabs(a.x - b.x) <= (rt_real)(0.04 + 0.96 * 0.04) + 16 * RT_REAL_EPSILON);
     CHECK(a.x != b.x);
     /* the cut render: only the two refractions survive, (1 - F)^2 with F = 0.04 */
@@ -100,9 +100,9 @@ static void test_renders_are_deterministic_in_every_sampling_mode(void)
         o = seed_options(s, 48, 36);
         o.spp = mode == 1 ? 4 : 1;
         o.aa = mode == 2 ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
-        CHECK(rt_render(s, &o, &a, NULL) == RT_OK);
-        CHECK(rt_render(s, &o, &b, NULL) == RT_OK);
-        CHECK(images_identical(&a, &b));
+        CHECK_STATUS(rt_render(s, &o, &a, NULL), RT_OK);
+        CHECK_STATUS(rt_render(s, &o, &b, NULL), RT_OK);
+        CHECK_IMAGE_SAME(&a, &b);
         rt_image_free(&a);
         rt_image_free(&b);
     }
@@ -119,11 +119,11 @@ static void test_the_sample_seed_changes_the_jitter_but_not_the_picture_much(voi
         return;
     o = seed_options(s, 48, 36);
     o.spp = 16;
-    CHECK(rt_render(s, &o, &a, NULL) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &a, NULL), RT_OK);
     o.seed = 7;
-    CHECK(rt_render(s, &o, &b, NULL) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &b, NULL), RT_OK);
     CHECK(!images_identical(&a, &b));
-    CHECK(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d) == RT_OK);
+    CHECK_STATUS(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d), RT_OK);
     CHECK(d.rmse < 0.05);
     rt_image_free(&a);
     rt_image_free(&b);
@@ -142,7 +142,7 @@ static void test_stratified_render_traces_spp_primary_rays_per_pixel(void)
     for (i = 0; i < 3; i++) {
         o = seed_options(s, 20, 10);
         o.spp = spp[i];
-        CHECK(rt_render(s, &o, &img, &st) == RT_OK);
+        CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
         CHECK(st.primary_rays == (uint64_t)(20 * 10 * spp[i]));
         rt_image_free(&img);
     }
@@ -162,7 +162,7 @@ static void test_adaptive_pixel_without_subdivision_is_the_mean_of_its_corners(v
     o = seed_options(s, 32, 24);
     o.aa = RT_AA_ADAPTIVE;
     o.aa_threshold = (rt_real)1e30; /* no two corners differ by more */
-    CHECK(rt_render(s, &o, &img, &st) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
     CHECK(st.primary_rays == 33 * 25); /* every corner once, shared */
     cam = rt_scene_camera(s);
     for (c = 0; c < 3; c++) {
@@ -193,7 +193,7 @@ static void test_adaptive_threshold_zero_subdivides_every_pixel_to_full_depth(vo
         o.aa = RT_AA_ADAPTIVE;
         o.aa_threshold = 0;
         o.aa_depth = depth;
-        CHECK(rt_render(s, &o, &img, &st) == RT_OK);
+        CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
         /* a uniform-background pixel does not differ even at threshold 0 */
         CHECK(st.primary_rays <= 17 * 13 + 16 * 12 * per_pixel);
         CHECK(st.primary_rays > 17 * 13);
@@ -212,15 +212,15 @@ static void test_adaptive_sampling_is_closer_to_the_reference_than_one_sample(vo
         return;
     o = seed_options(s, 64, 48);
     o.spp = 64;
-    CHECK(rt_render(s, &o, &ref, NULL) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &ref, NULL), RT_OK);
     o.spp = 1;
-    CHECK(rt_render(s, &o, &one, NULL) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &one, NULL), RT_OK);
     o.aa = RT_AA_ADAPTIVE;
     o.aa_threshold = (rt_real)0.05;
     o.aa_depth = 3;
-    CHECK(rt_render(s, &o, &adaptive, NULL) == RT_OK);
-    CHECK(rt_image_compare(&ref, &one, RT_ENCODING_LINEAR, &d1) == RT_OK);
-    CHECK(rt_image_compare(&ref, &adaptive, RT_ENCODING_LINEAR, &da) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &adaptive, NULL), RT_OK);
+    CHECK_STATUS(rt_image_compare(&ref, &one, RT_ENCODING_LINEAR, &d1), RT_OK);
+    CHECK_STATUS(rt_image_compare(&ref, &adaptive, RT_ENCODING_LINEAR, &da), RT_OK);
     CHECK(da.rmse < d1.rmse);
     rt_image_free(&ref);
     rt_image_free(&one);
@@ -248,7 +248,7 @@ static void test_a_progress_callback_can_cancel_and_no_image_is_returned(void)
         o.aa = mode ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
         o.progress = cancel_after_three_rows;
         o.progress_ud = &rows;
-        CHECK(rt_render(s, &o, &img, NULL) == RT_ERR_CANCELLED);
+        CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_ERR_CANCELLED);
         CHECK(img.pixels == NULL);
         CHECK(rows == 3);
     }
@@ -264,13 +264,13 @@ static void test_bvh_and_flat_loop_render_identical_seed_images(void)
         return;
     o = seed_options(s, 80, 60);
     rt_scene_set_accel(s, RT_ACCEL_FLAT);
-    CHECK(rt_scene_commit(s) == RT_OK);
-    CHECK(rt_render(s, &o, &flat, NULL) == RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &flat, NULL), RT_OK);
     rt_scene_set_accel(s, RT_ACCEL_BVH);
-    CHECK(rt_render(s, &o, &bvh, NULL) == RT_ERR_NOT_COMMITTED);
-    CHECK(rt_scene_commit(s) == RT_OK);
-    CHECK(rt_render(s, &o, &bvh, NULL) == RT_OK);
-    CHECK(images_identical(&flat, &bvh));
+    CHECK_STATUS(rt_render(s, &o, &bvh, NULL), RT_ERR_NOT_COMMITTED);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &bvh, NULL), RT_OK);
+    CHECK_IMAGE_SAME(&flat, &bvh);
     rt_image_free(&flat);
     rt_image_free(&bvh);
     rt_scene_destroy(s);
@@ -301,7 +301,7 @@ static rt_render_stats render_floor(rt_vec3 light_dir, rt_vec3 radiance, rt_vec3
     o.width = 8;
     o.height = 8;
     memset(&st, 0, sizeof st);
-    CHECK(rt_render(s, &o, &img, &st) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
     rt_image_free(&img);
     rt_scene_destroy(s);
     return st;
@@ -332,10 +332,10 @@ static void test_stats_of_two_renders_add_up(void)
     if (!s)
         return;
     o = seed_options(s, 16, 12);
-    CHECK(rt_render(s, &o, &img, &a) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &img, &a), RT_OK);
     rt_image_free(&img);
     o.max_depth = 1;
-    CHECK(rt_render(s, &o, &img, &b) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &img, &b), RT_OK);
     rt_image_free(&img);
     memset(&sum, 0, sizeof sum);
     rt_render_stats_add(&sum, &a);
@@ -361,15 +361,15 @@ static void test_render_without_options_uses_the_scenes_and_refuses_bad_ones(voi
     o = *rt_scene_options(s);
     o.width = 24;
     o.height = 18;
-    CHECK(rt_scene_set_options(s, &o) == RT_OK);
-    CHECK(rt_render(s, NULL, &a, NULL) == RT_OK);
-    CHECK(rt_render(s, &o, &b, NULL) == RT_OK);
+    CHECK_STATUS(rt_scene_set_options(s, &o), RT_OK);
+    CHECK_STATUS(rt_render(s, NULL, &a, NULL), RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &b, NULL), RT_OK);
     CHECK(a.width == 24 && a.height == 18);
-    CHECK(images_identical(&a, &b));
+    CHECK_IMAGE_SAME(&a, &b);
     rt_image_free(&a);
     rt_image_free(&b);
     o.spp = 0;
-    CHECK(rt_render(s, &o, &a, &st) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_render(s, &o, &a, &st), RT_ERR_INVALID_ARGUMENT);
     CHECK(a.pixels == NULL && st.primary_rays == 0);
     rt_scene_destroy(s);
 }

@@ -228,14 +228,14 @@ static rt_scene *horizon_scene(void)
     rt_material m = rt_material_rough_ka(rt_vec3_splat(1), rt_vec3_splat(0), rt_vec3_splat(0), 1);
     uint32_t id;
     rt_camera c;
-    CHECK(rt_scene_create(&s, NULL) == RT_OK);
-    CHECK(rt_scene_add_material(s, &m, &id) == RT_OK);
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 1, 0), id)) == RT_OK);
-    CHECK(rt_scene_set_ambient(s, rt_vec3_splat(1)) == RT_OK);
-    CHECK(rt_scene_set_background(s, rt_vec3_splat(0)) == RT_OK);
-    CHECK(rt_camera_set(&c, v3(0, 1, 0), v3(0, 1, -1), v3(0, 1, 0), 30) == RT_OK);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK_STATUS(rt_scene_add_material(s, &m, &id), RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 1, 0), id)), RT_OK);
+    CHECK_STATUS(rt_scene_set_ambient(s, rt_vec3_splat(1)), RT_OK);
+    CHECK_STATUS(rt_scene_set_background(s, rt_vec3_splat(0)), RT_OK);
+    CHECK_STATUS(rt_camera_set(&c, v3(0, 1, 0), v3(0, 1, -1), v3(0, 1, 0), 30), RT_OK);
     rt_scene_set_camera(s, &c);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     return s;
 }
 
@@ -277,8 +277,8 @@ static void test_edge_error_between_squares_is_within_1_1_of_the_square_below(vo
     bool ok;
     for (v = 0; v < EDGE_VIEWS; v++) {
         double roll = (v + 0.5) * 3.14159265358979323846 / EDGE_VIEWS, pitch = 0.2 * sin(v * 2.399);
-        CHECK(rt_camera_set(&views[v], v3(0, 1, 0), v3(0, (rt_real)(1 + pitch), -1),
-                            v3((rt_real)sin(roll), (rt_real)cos(roll), 0), 30) == RT_OK);
+        CHECK_STATUS(rt_camera_set(&views[v], v3(0, 1, 0), v3(0, (rt_real)(1 + pitch), -1),
+                                   v3((rt_real)sin(roll), (rt_real)cos(roll), 0), 30), RT_OK);
     }
     for (spp = 1; spp <= EDGE_MAX_SPP; spp++) {
         rmse[spp] = edge_rmse(s, views, spp);

@@ -117,15 +117,15 @@ static rt_scene *small_scene(const rt_allocator *alloc)
 {
     rt_scene *s = NULL;
     rt_material m = rt_material_rough(v3(0.5, 0.5, 0.5), v3(0, 0, 0), 1);
-    CHECK(rt_scene_create(&s, alloc) == RT_OK);
+    CHECK_STATUS(rt_scene_create(&s, alloc), RT_OK);
     if (!s)
         return NULL;
-    CHECK(rt_scene_add_material(s, &m, NULL) == RT_OK);
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)) == RT_OK);
-    CHECK(rt_scene_add_plane(s, plane(v3(0, -1, 0), v3(0, 1, 0), 0)) == RT_OK);
-    CHECK(rt_scene_add_cylinder(s, cylinder(v3(2, -1, 0), v3(0, 1, 0), 0.5, 1, 0)) == RT_OK);
-    CHECK(rt_scene_add_light(s, rt_light_directional(v3(1, 1, 1), v3(1, 1, 1))) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_material(s, &m, NULL), RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, -1, 0), v3(0, 1, 0), 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3(2, -1, 0), v3(0, 1, 0), 0.5, 1, 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(1, 1, 1), v3(1, 1, 1))), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     return s;
 }
 
@@ -135,7 +135,8 @@ static void test_new_scene_has_the_documented_defaults(void)
     const rt_render_options *o;
     const rt_camera *cam;
     rt_vec3 la, bg;
-    CHECK(rt_scene_create(&s, NULL) == RT_OK && s);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK(s);
     if (!s)
         return;
     la = rt_scene_ambient(s);
@@ -155,19 +156,20 @@ static void test_background_follows_ambient_until_set(void)
 {
     rt_scene *s = NULL;
     rt_vec3 bg;
-    CHECK(rt_scene_create(&s, NULL) == RT_OK && s);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK(s);
     if (!s)
         return;
-    CHECK(rt_scene_set_ambient(s, v3(0.4, 0.4, 0.4)) == RT_OK);
+    CHECK_STATUS(rt_scene_set_ambient(s, v3(0.4, 0.4, 0.4)), RT_OK);
     bg = rt_scene_background(s);
     CHECK(bg.x == (rt_real)0.4 && bg.z == (rt_real)0.4);
-    CHECK(rt_scene_set_background(s, v3(0, 0.5, 1)) == RT_OK);
-    CHECK(rt_scene_set_ambient(s, v3(0.1, 0.1, 0.1)) == RT_OK);
+    CHECK_STATUS(rt_scene_set_background(s, v3(0, 0.5, 1)), RT_OK);
+    CHECK_STATUS(rt_scene_set_ambient(s, v3(0.1, 0.1, 0.1)), RT_OK);
     bg = rt_scene_background(s);
     CHECK(bg.x == 0 && bg.y == 0.5 && bg.z == 1);
     CHECK(rt_scene_ambient(s).x == (rt_real)0.1);
-    CHECK(rt_scene_set_ambient(s, v3(-0.1, 0, 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_set_background(s, v3(0, nan_value(), 0)) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_set_ambient(s, v3(-0.1, 0, 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_set_background(s, v3(0, nan_value(), 0)), RT_ERR_INVALID_ARGUMENT);
     CHECK(rt_scene_ambient(s).x == (rt_real)0.1 && rt_scene_background(s).y == 0.5);
     rt_scene_destroy(s);
 }
@@ -179,11 +181,14 @@ static void test_materials_get_consecutive_ids(void)
     uint32_t ia = 99, ib = 99;
     size_t n;
     const rt_material *ms;
-    CHECK(rt_scene_create(&s, NULL) == RT_OK && s);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK(s);
     if (!s)
         return;
-    CHECK(rt_scene_add_material(s, &a, &ia) == RT_OK && ia == 0);
-    CHECK(rt_scene_add_material(s, &b, &ib) == RT_OK && ib == 1);
+    CHECK_STATUS(rt_scene_add_material(s, &a, &ia), RT_OK);
+    CHECK(ia == 0);
+    CHECK_STATUS(rt_scene_add_material(s, &b, &ib), RT_OK);
+    CHECK(ib == 1);
     ms = rt_scene_materials(s, &n);
     CHECK(n == 2 && ms[1].kind == RT_MATERIAL_REFRACTIVE && ms[0].kd.y == (rt_real)0.2);
     rt_scene_destroy(s);
@@ -200,29 +205,29 @@ static void test_add_rejects_bad_shapes_and_leaves_the_scene_unchanged(void)
     before = counts_of(s);
     CHECK(before.committed && before.spheres == 1 && before.materials == 1);
     /* spheres: radius <= 0, NaN, infinite centre, undefined material */
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 0, 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), -1, 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), nan, 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_sphere(s, sphere(v3(nan, 0, 0), 1, 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, inf_value(), 0), 1, 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 1)) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 0, 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), -1, 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), nan, 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(nan, 0, 0), 1, 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, inf_value(), 0), 1, 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 1)), RT_ERR_INVALID_ARGUMENT);
     /* planes: zero or NaN normal, NaN point, undefined material */
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 0), 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(nan, 1, 0), 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_plane(s, plane(v3(0, nan, 0), v3(0, 1, 0), 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 1, 0), 7)) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 0), 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(nan, 1, 0), 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, nan, 0), v3(0, 1, 0), 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 1, 0), 7)), RT_ERR_INVALID_ARGUMENT);
     /* cylinders: zero axis, radius or height <= 0, NaN, undefined material */
-    CHECK(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 0, 0), 1, 1, 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 1, 0), 0, 1, 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 1, 0), -2, 1, 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 1, 0), 1, 0, 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 1, 0), 1, -1, 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 1, 0), nan, 1, 0)) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 1, 0), 1, 1, 1)) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 0, 0), 1, 1, 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 1, 0), 0, 1, 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 1, 0), -2, 1, 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 1, 0), 1, 0, 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 1, 0), 1, -1, 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 1, 0), nan, 1, 0)), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(0, 1, 0), 1, 1, 1)), RT_ERR_INVALID_ARGUMENT);
     /* materials and lights */
-    CHECK(rt_scene_add_material(s, &bad, NULL) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_light(s, rt_light_directional(v3(0, 0, 0), v3(1, 1, 1))) == RT_ERR_INVALID_ARGUMENT);
-    CHECK(rt_scene_add_light(s, rt_light_point(v3(0, 0, 0), v3(-1, 1, 1))) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_material(s, &bad, NULL), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(0, 0, 0), v3(1, 1, 1))), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_light(s, rt_light_point(v3(0, 0, 0), v3(-1, 1, 1))), RT_ERR_INVALID_ARGUMENT);
     CHECK(same_counts(counts_of(s), before));
     rt_scene_destroy(s);
 }
@@ -236,9 +241,9 @@ static void test_add_normalises_normals_axes_and_light_directions(void)
     size_t n;
     if (!s)
         return;
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 5), 0)) == RT_OK);
-    CHECK(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(3, 0, 4), 1, 1, 0)) == RT_OK);
-    CHECK(rt_scene_add_light(s, rt_light_point(v3(0, 9, 0), v3(1, 1, 1))) == RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 5), 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3(0, 0, 0), v3(3, 0, 4), 1, 1, 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_light(s, rt_light_point(v3(0, 9, 0), v3(1, 1, 1))), RT_OK);
     p = rt_scene_planes(s, &n);
     CHECK(n == 2 && p[1].normal.z == 1);
     c = rt_scene_cylinders(s, &n);
@@ -262,18 +267,20 @@ static void test_uncommitted_scene_hits_nothing_and_does_not_render(void)
         return;
     CHECK(rt_scene_is_committed(s));
     CHECK(rt_scene_intersect(s, r, 0, RT_INFINITY, &h));
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 5, 0), 1, 0)) == RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 5, 0), 1, 0)), RT_OK);
     CHECK(!rt_scene_is_committed(s));
     CHECK(!rt_scene_intersect(s, r, 0, RT_INFINITY, &h));
     CHECK(!rt_scene_occluded(s, r, 0, RT_INFINITY));
     rt_render_options_default(&o);
     o.width = 4;
     o.height = 3;
-    CHECK(rt_render(s, &o, &img, NULL) == RT_ERR_NOT_COMMITTED);
+    CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_ERR_NOT_COMMITTED);
     CHECK(img.pixels == NULL);
-    CHECK(rt_scene_commit(s) == RT_OK && rt_scene_is_committed(s));
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
+    CHECK(rt_scene_is_committed(s));
     CHECK(rt_scene_intersect(s, r, 0, RT_INFINITY, &h));
-    CHECK(rt_render(s, &o, &img, NULL) == RT_OK && img.pixels != NULL);
+    CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_OK);
+    CHECK(img.pixels != NULL);
     rt_image_free(&img);
     rt_scene_destroy(s);
 }
@@ -301,19 +308,20 @@ static void test_scene_intersect_returns_the_nearest_hit_over_all_kinds(void)
     rt_real t_min = 0;
     rt_hit h;
     int i;
-    CHECK(rt_scene_create(&s, NULL) == RT_OK && s);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK(s);
     if (!s)
         return;
     for (i = 0; i < 7; i++)
-        CHECK(rt_scene_add_material(s, &m, NULL) == RT_OK);
-    CHECK(rt_scene_add_sphere(s, sphere(v3(5, 5, 0), 1, 0)) == RT_OK);
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, -2), 1, 1)) == RT_OK);
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 2.5), 0.5, 2)) == RT_OK);
-    CHECK(rt_scene_add_cylinder(s, cylinder(v3(-5, -5, 0), v3(0, 1, 0), 1, 1, 3)) == RT_OK);
-    CHECK(rt_scene_add_cylinder(s, cylinder(v3(-1, 0, 4), v3(1, 0, 0), 0.5, 2, 4)) == RT_OK);
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, -5), v3(0, 0, 1), 5)) == RT_OK);
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 7), v3(0, 0, 1), 6)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+        CHECK_STATUS(rt_scene_add_material(s, &m, NULL), RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(5, 5, 0), 1, 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, -2), 1, 1)), RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 2.5), 0.5, 2)), RT_OK);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3(-5, -5, 0), v3(0, 1, 0), 1, 1, 3)), RT_OK);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3(-1, 0, 4), v3(1, 0, 0), 0.5, 2, 4)), RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, -5), v3(0, 0, 1), 5)), RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 7), v3(0, 0, 1), 6)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     for (i = 0; i < 8; i++) {
         bool found = rt_scene_intersect(s, r, t_min, RT_INFINITY, &h);
         CHECK(found);
@@ -337,15 +345,16 @@ static void test_scene_occluded_counts_only_blockers_inside_the_interval(void)
     rt_scene *s = NULL;
     rt_material m = rt_material_rough(v3(0.5, 0.5, 0.5), v3(0, 0, 0), 1);
     rt_ray r = rt_ray_make(v3(0, 0, 0), v3(0, 0, 1));
-    CHECK(rt_scene_create(&s, NULL) == RT_OK && s);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK(s);
     if (!s)
         return;
-    CHECK(rt_scene_add_material(s, &m, NULL) == RT_OK);
+    CHECK_STATUS(rt_scene_add_material(s, &m, NULL), RT_OK);
     /* a sphere over t in [4.5, 5.5], a cylinder over [20, 21], a plane at 30 */
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 5), 0.5, 0)) == RT_OK);
-    CHECK(rt_scene_add_cylinder(s, cylinder(v3(0, -1, 20.5), v3(0, 1, 0), 0.5, 2, 0)) == RT_OK);
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 30), v3(0, 0, -1), 0)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 5), 0.5, 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3(0, -1, 20.5), v3(0, 1, 0), 0.5, 2, 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 30), v3(0, 0, -1), 0)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     CHECK(!rt_scene_occluded(s, r, 0, 4));
     CHECK(rt_scene_occluded(s, r, 0, 5));
     CHECK(rt_scene_occluded(s, r, 0, RT_INFINITY));
@@ -366,22 +375,22 @@ static void test_set_options_rejects_invalid_options_and_keeps_the_old_ones(void
         return;
     rt_render_options_default(&o);
     o.width = 0;
-    CHECK(rt_scene_set_options(s, &o) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_set_options(s, &o), RT_ERR_INVALID_ARGUMENT);
     rt_render_options_default(&o);
     o.max_depth = -1;
-    CHECK(rt_scene_set_options(s, &o) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_set_options(s, &o), RT_ERR_INVALID_ARGUMENT);
     rt_render_options_default(&o);
     o.spp = 0;
-    CHECK(rt_scene_set_options(s, &o) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_set_options(s, &o), RT_ERR_INVALID_ARGUMENT);
     rt_render_options_default(&o);
     o.width = RT_IMAGE_MAX_SIDE;
     o.height = RT_IMAGE_MAX_SIDE;
-    CHECK(rt_scene_set_options(s, &o) == RT_ERR_TOO_LARGE);
+    CHECK_STATUS(rt_scene_set_options(s, &o), RT_ERR_TOO_LARGE);
     CHECK(rt_scene_options(s)->width == 640);
     rt_render_options_default(&o);
     o.width = 32;
     o.max_depth = 2;
-    CHECK(rt_scene_set_options(s, &o) == RT_OK);
+    CHECK_STATUS(rt_scene_set_options(s, &o), RT_OK);
     CHECK(rt_scene_options(s)->width == 32 && rt_scene_options(s)->max_depth == 2);
     rt_scene_destroy(s);
 }
@@ -398,19 +407,19 @@ static void test_counting_allocator_sees_every_allocation_freed_after_destroy(vo
         return;
     /* enough shapes to make every array grow a few times */
     for (i = 0; i < 40; i++) {
-        CHECK(rt_scene_add_sphere(s, sphere(v3((rt_real)i, 3, -4), 0.4, 0)) == RT_OK);
-        CHECK(rt_scene_add_cylinder(s, cylinder(v3((rt_real)i, -1, -6), v3(0, 1, 0), 0.3, 1, 0)) == RT_OK);
+        CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3((rt_real)i, 3, -4), 0.4, 0)), RT_OK);
+        CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(v3((rt_real)i, -1, -6), v3(0, 1, 0), 0.3, 1, 0)), RT_OK);
     }
     for (i = 0; i < 10; i++)
-        CHECK(rt_scene_add_plane(s, plane(v3(0, -2 - (rt_real)i, 0), v3(0, 1, 0), 0)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+        CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, -2 - (rt_real)i, 0), v3(0, 1, 0), 0)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     rt_render_options_default(&o);
     o.width = 8;
     o.height = 6;
-    CHECK(rt_render(s, &o, &img, NULL) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_OK);
     CHECK(c.live > 0 && c.allocations > 0);
     rt_image_free(&img);
-    CHECK(rt_scene_commit(s) == RT_OK); /* recommitting may rebuild */
+    CHECK_STATUS(rt_scene_commit(s), RT_OK); /* recommitting may rebuild */
     rt_scene_destroy(s);
     CHECK(c.live == 0);
     CHECK(c.bad_sizes == 0);
@@ -429,15 +438,17 @@ static void test_failed_allocation_leaves_the_scene_unchanged(void)
     rt_status st = RT_OK;
     int i;
     c.fail = true;
-    CHECK(rt_scene_create(&s, &a) == RT_ERR_NO_MEMORY && s == NULL);
+    CHECK_STATUS(rt_scene_create(&s, &a), RT_ERR_NO_MEMORY);
+    CHECK(s == NULL);
     c.fail = false;
-    CHECK(rt_scene_create(&s, &a) == RT_OK && s);
+    CHECK_STATUS(rt_scene_create(&s, &a), RT_OK);
+    CHECK(s);
     if (!s)
         return;
-    CHECK(rt_scene_add_material(s, &m, NULL) == RT_OK);
+    CHECK_STATUS(rt_scene_add_material(s, &m, NULL), RT_OK);
     /* one sphere with memory, then more until the array must grow while
      * memory is refused */
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 0.25, 0)) == RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 0.25, 0)), RT_OK);
     c.fail = true;
     for (i = 1; i < 100; i++) {
         before = counts_of(s);
@@ -445,7 +456,7 @@ static void test_failed_allocation_leaves_the_scene_unchanged(void)
         if (st != RT_OK)
             break;
     }
-    CHECK(st == RT_ERR_NO_MEMORY);
+    CHECK_STATUS(st, RT_ERR_NO_MEMORY);
     CHECK(same_counts(counts_of(s), before));
     sp = rt_scene_spheres(s, &n);
     CHECK(n == (size_t)i && sp[i - 1].center.x == (rt_real)(i - 1));
@@ -454,8 +465,8 @@ static void test_failed_allocation_leaves_the_scene_unchanged(void)
     CHECK(st == RT_OK || st == RT_ERR_NO_MEMORY);
     CHECK(rt_scene_is_committed(s) == (st == RT_OK));
     c.fail = false;
-    CHECK(rt_scene_add_sphere(s, sphere(v3(-1, 0, 0), 0.25, 0)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(-1, 0, 0), 0.25, 0)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     rt_scene_destroy(s);
     CHECK(c.live == 0 && c.bad_sizes == 0);
 }

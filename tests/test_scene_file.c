@@ -162,7 +162,7 @@ static void test_seed_scene_parses_to_the_seed_objects(void)
     const rt_light *li;
     const rt_camera *cam;
     const rt_render_options *o;
-    CHECK(rt_scene_load(seed_path, &s, &e) == RT_OK);
+    CHECK_STATUS(rt_scene_load(seed_path, &s, &e), RT_OK);
     if (!s)
         return;
     CHECK(rt_scene_is_committed(s));
@@ -683,16 +683,16 @@ static void test_numeric_limits_name_the_key_the_value_and_the_range(void)
     {
         rt_material m = rt_material_reflective(rt_vec3_make(1, RT_IOR_MAX * 2, 1), rt_vec3_make(0, 0, 0));
         rt_sphere sp = rt_sphere_make(rt_vec3_make(0, 0, 0), RT_RADIUS_MAX * 2, 0);
-        CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+        CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
         m = rt_material_reflective(rt_vec3_make(1, 1, 1), rt_vec3_make(0, RT_KAPPA_MAX * 2, 0));
-        CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
+        CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
         m = rt_material_refractive(RT_IOR_MIN / 2);
-        CHECK(rt_material_check(&m) == RT_ERR_INVALID_ARGUMENT);
-        CHECK(rt_sphere_check(&sp) == RT_ERR_INVALID_ARGUMENT);
+        CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
+        CHECK_STATUS(rt_sphere_check(&sp), RT_ERR_INVALID_ARGUMENT);
         sp.radius = RT_RADIUS_MIN / 2;
-        CHECK(rt_sphere_check(&sp) == RT_ERR_INVALID_ARGUMENT);
+        CHECK_STATUS(rt_sphere_check(&sp), RT_ERR_INVALID_ARGUMENT);
         sp.radius = RT_RADIUS_MIN;
-        CHECK(rt_sphere_check(&sp) == RT_OK);
+        CHECK_STATUS(rt_sphere_check(&sp), RT_OK);
     }
 #undef KD_HUGE
 #undef KD_LIMIT
@@ -818,7 +818,7 @@ static void test_many_materials_are_found_by_name(void)
     for (i = 0; i < COUNT; i++)
         len += (size_t)snprintf(text + len, cap - len, "sphere center 0 0 0 radius 1 material m%lu\n",
                                 (unsigned long)(COUNT - 1 - i));
-    CHECK(rt_scene_parse_buffer(text, len, "many", NULL, &s, &e) == RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(text, len, "many", NULL, &s, &e), RT_OK);
     if (s) {
         const rt_material *m = rt_scene_materials(s, &n);
         bool all = n == COUNT;
@@ -987,13 +987,13 @@ static void test_a_missing_file_is_an_io_error(void)
 {
     rt_scene *s = (rt_scene *)&s;
     rt_error e;
-    CHECK(rt_scene_load("tests/scenes/no-such-file.scene", &s, &e) == RT_ERR_IO);
+    CHECK_STATUS(rt_scene_load("tests/scenes/no-such-file.scene", &s, &e), RT_ERR_IO);
     CHECK(s == NULL);
     CHECK(e.line == 0 && strstr(e.message, "cannot open") != NULL);
     CHECK(strcmp(e.file, "tests/scenes/no-such-file.scene") == 0);
 #ifdef __linux__
     s = (rt_scene *)&s;
-    CHECK(rt_scene_load("tests", &s, &e) == RT_ERR_IO);
+    CHECK_STATUS(rt_scene_load("tests", &s, &e), RT_ERR_IO);
     CHECK(s == NULL && strstr(e.message, "cannot") != NULL);
 #endif
 }
@@ -1030,23 +1030,29 @@ static void test_long_names_are_truncated_in_the_error(void)
     rt_error e;
     memset(name, 'n', sizeof name - 1);
     name[sizeof name - 1] = '\0';
-    CHECK(rt_scene_parse("", name, &s, &e) == RT_ERR_PARSE);
+    CHECK_STATUS(rt_scene_parse("", name, &s, &e), RT_ERR_PARSE);
     CHECK(strlen(e.file) == sizeof e.file - 1 && strncmp(e.file, name, sizeof e.file - 1) == 0);
-    CHECK(rt_scene_parse("", NULL, &s, &e) == RT_ERR_PARSE && strlen(e.file) > 0);
+    CHECK_STATUS(rt_scene_parse("", NULL, &s, &e), RT_ERR_PARSE);
+    CHECK(strlen(e.file) > 0);
 }
 
 static void test_null_arguments_are_invalid(void)
 {
     rt_scene *s = (rt_scene *)&s;
     rt_error e;
-    CHECK(rt_scene_parse(NULL, "x", &s, &e) == RT_ERR_INVALID_ARGUMENT && s == NULL);
-    CHECK(rt_scene_parse(MINIMAL, "x", NULL, &e) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_parse(NULL, "x", &s, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK(s == NULL);
+    CHECK_STATUS(rt_scene_parse(MINIMAL, "x", NULL, &e), RT_ERR_INVALID_ARGUMENT);
     s = (rt_scene *)&s;
-    CHECK(rt_scene_parse_buffer(NULL, 3, "x", NULL, &s, &e) == RT_ERR_INVALID_ARGUMENT && s == NULL);
-    CHECK(rt_scene_load(NULL, &s, &e) == RT_ERR_INVALID_ARGUMENT && s == NULL);
+    CHECK_STATUS(rt_scene_parse_buffer(NULL, 3, "x", NULL, &s, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK(s == NULL);
+    CHECK_STATUS(rt_scene_load(NULL, &s, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK(s == NULL);
     /* err may be NULL */
-    CHECK(rt_scene_parse("", "x", &s, NULL) == RT_ERR_PARSE && s == NULL);
-    CHECK(rt_scene_parse(MINIMAL, "x", &s, NULL) == RT_OK && s != NULL);
+    CHECK_STATUS(rt_scene_parse("", "x", &s, NULL), RT_ERR_PARSE);
+    CHECK(s == NULL);
+    CHECK_STATUS(rt_scene_parse(MINIMAL, "x", &s, NULL), RT_OK);
+    CHECK(s != NULL);
     rt_scene_destroy(s);
 }
 
@@ -1086,9 +1092,9 @@ static void test_seed_without_final_newline_or_with_crlf_or_bom_parses_the_same(
             crlf[k++] = '\r';
         crlf[k++] = text[i];
     }
-    CHECK(rt_scene_parse_buffer(text, size - 1, "a", NULL, &a, &e) == RT_OK);
-    CHECK(rt_scene_parse_buffer(crlf, k, "b", NULL, &b, &e) == RT_OK);
-    CHECK(rt_scene_parse_buffer(crlf + 3, k - 3, "c", NULL, &c, &e) == RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(text, size - 1, "a", NULL, &a, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(crlf, k, "b", NULL, &b, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(crlf + 3, k - 3, "c", NULL, &c, &e), RT_OK);
     if (a && b && c) {
         size_t na, nb, nc;
         const rt_sphere *sa = rt_scene_spheres(a, &na), *sb = rt_scene_spheres(b, &nb),
@@ -1116,10 +1122,10 @@ static void test_nul_bytes_are_errors_outside_comments_and_size_bounds_the_input
     static const char tail[] = MINIMAL "garbage that is never read";
     rt_scene *s = NULL;
     rt_error e;
-    CHECK(rt_scene_parse_buffer(text, sizeof text - 1, "t", NULL, &s, &e) == RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(text, sizeof text - 1, "t", NULL, &s, &e), RT_OK);
     rt_scene_destroy(s);
     CHECK(parse_fails_at(bad, sizeof bad - 1, 4, 29, "unexpected control character \\x00"));
-    CHECK(rt_scene_parse_buffer(tail, strlen(MINIMAL), "t", NULL, &s, &e) == RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(tail, strlen(MINIMAL), "t", NULL, &s, &e), RT_OK);
     rt_scene_destroy(s);
     /* a buffer cut inside a token */
     CHECK(parse_fails_at(MINIMAL, strlen(MINIMAL) - 3, 3, 30, "expected a material name for 'material', found end of line"));
@@ -1140,7 +1146,7 @@ static void test_a_one_megabyte_line_is_read_whole(void)
     memset(text + len, ' ', BIG);
     len += BIG;
     len += (size_t)sprintf(text + len, "radius 3 material m\n");
-    CHECK(rt_scene_parse_buffer(text, len, "big", NULL, &s, &e) == RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(text, len, "big", NULL, &s, &e), RT_OK);
     if (s) {
         size_t n;
         const rt_sphere *sp = rt_scene_spheres(s, &n);
@@ -1283,7 +1289,7 @@ static void test_every_allocation_failure_is_clean(void)
             all = false;
         }
     }
-    CHECK(st == RT_OK);
+    CHECK_STATUS(st, RT_OK);
     CHECK(k > 2); /* at least the scene and one array were allocated */
     CHECK(all);
     free(text);
@@ -1310,7 +1316,7 @@ static void test_every_allocation_failure_while_loading_a_file_is_clean(void)
             all = false;
         all = all && c.bytes == 0 && c.blocks == 0;
     }
-    CHECK(st == RT_OK);
+    CHECK_STATUS(st, RT_OK);
     CHECK(all);
 }
 
@@ -1343,7 +1349,7 @@ static void test_a_failing_allocator_with_many_materials_is_clean(void)
             all = false;
         all = all && c.bytes == 0 && c.blocks == 0;
     }
-    CHECK(st == RT_OK);
+    CHECK_STATUS(st, RT_OK);
     CHECK(k > 10);
     CHECK(all);
 }
@@ -1356,10 +1362,10 @@ static void test_a_parse_error_frees_everything(void)
     rt_scene *s = (rt_scene *)&s;
     rt_error e;
     lo.alloc = &a;
-    CHECK(rt_scene_parse_buffer(MINIMAL MINIMAL, strlen(MINIMAL MINIMAL), "t", &a, &s, &e) == RT_ERR_PARSE);
+    CHECK_STATUS(rt_scene_parse_buffer(MINIMAL MINIMAL, strlen(MINIMAL MINIMAL), "t", &a, &s, &e), RT_ERR_PARSE);
     CHECK(s == NULL);
     CHECK(c.allocations > 0 && c.bytes == 0 && c.blocks == 0);
-    CHECK(rt_scene_load_with("tests/scenes/bad/zero_axis.scene", &lo, &s, &e) == RT_ERR_PARSE);
+    CHECK_STATUS(rt_scene_load_with("tests/scenes/bad/zero_axis.scene", &lo, &s, &e), RT_ERR_PARSE);
     CHECK(c.bytes == 0 && c.blocks == 0);
 }
 

@@ -503,27 +503,29 @@ static void test_shape_checks_reject_degenerate_shapes(void)
     rt_sphere s = sphere(v3(0, 0, 0), 1, 0);
     rt_plane p = plane(v3(0, 0, 0), v3(0, 0, 1), 0);
     rt_cylinder c = unit_cylinder();
-    CHECK(rt_sphere_check(&s) == RT_OK && rt_plane_check(&p) == RT_OK && rt_cylinder_check(&c) == RT_OK);
+    CHECK_STATUS(rt_sphere_check(&s), RT_OK);
+    CHECK_STATUS(rt_plane_check(&p), RT_OK);
+    CHECK_STATUS(rt_cylinder_check(&c), RT_OK);
     s.radius = 0;
-    CHECK(rt_sphere_check(&s) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_sphere_check(&s), RT_ERR_INVALID_ARGUMENT);
     s.radius = -1;
-    CHECK(rt_sphere_check(&s) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_sphere_check(&s), RT_ERR_INVALID_ARGUMENT);
     s.radius = nan;
-    CHECK(rt_sphere_check(&s) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_sphere_check(&s), RT_ERR_INVALID_ARGUMENT);
     s = sphere(v3(nan, 0, 0), 1, 0);
-    CHECK(rt_sphere_check(&s) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_sphere_check(&s), RT_ERR_INVALID_ARGUMENT);
     p.normal = v3(0, 0, 2); /* the shape functions need unit directions */
-    CHECK(rt_plane_check(&p) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_plane_check(&p), RT_ERR_INVALID_ARGUMENT);
     p.normal = v3(0, 0, 0);
-    CHECK(rt_plane_check(&p) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_plane_check(&p), RT_ERR_INVALID_ARGUMENT);
     c.axis = v3(0, 0.5, 0);
-    CHECK(rt_cylinder_check(&c) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_cylinder_check(&c), RT_ERR_INVALID_ARGUMENT);
     c = unit_cylinder();
     c.height = 0;
-    CHECK(rt_cylinder_check(&c) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_cylinder_check(&c), RT_ERR_INVALID_ARGUMENT);
     c = unit_cylinder();
     c.radius = -0.5;
-    CHECK(rt_cylinder_check(&c) == RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_cylinder_check(&c), RT_ERR_INVALID_ARGUMENT);
 }
 
 /* ---- rt_ray_spawn: random hits at many scales ---- */

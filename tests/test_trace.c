@@ -28,18 +28,19 @@ static rt_ray ray(rt_vec3 o, rt_vec3 d)
 static rt_scene *empty_scene(rt_vec3 la, rt_vec3 bg)
 {
     rt_scene *s = NULL;
-    CHECK(rt_scene_create(&s, NULL) == RT_OK && s);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK(s);
     if (!s)
         return NULL;
-    CHECK(rt_scene_set_ambient(s, la) == RT_OK);
-    CHECK(rt_scene_set_background(s, bg) == RT_OK);
+    CHECK_STATUS(rt_scene_set_ambient(s, la), RT_OK);
+    CHECK_STATUS(rt_scene_set_background(s, bg), RT_OK);
     return s;
 }
 
 static uint32_t add_material(rt_scene *s, rt_material m)
 {
     uint32_t id = 0;
-    CHECK(rt_scene_add_material(s, &m, &id) == RT_OK);
+    CHECK_STATUS(rt_scene_add_material(s, &m, &id), RT_OK);
     return id;
 }
 
@@ -51,7 +52,7 @@ static void set_max_depth(rt_scene *s, int depth, rt_fresnel_mode fresnel)
     o.max_depth = depth;
     o.fresnel = fresnel;
     o.cutoff = 0;
-    CHECK(rt_scene_set_options(s, &o) == RT_OK);
+    CHECK_STATUS(rt_scene_set_options(s, &o), RT_OK);
 }
 
 /* ---- background and depth ---- */
@@ -63,8 +64,8 @@ static void test_a_miss_returns_the_background(void)
     if (!s)
         return;
     add_material(s, rt_material_rough(v3(1, 1, 1), v3(0, 0, 0), 1));
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     c = rt_trace(s, ray(v3(0, 5, 5), v3(0, 0, -1)), 0);
     CHECK(c.x == 0.5 && c.y == 0.25 && c.z == 0.125);
     rt_scene_destroy(s);
@@ -74,11 +75,12 @@ static void test_background_defaults_to_the_ambient_radiance(void)
 {
     rt_scene *s = NULL;
     rt_vec3 c;
-    CHECK(rt_scene_create(&s, NULL) == RT_OK && s);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK(s);
     if (!s)
         return;
-    CHECK(rt_scene_set_ambient(s, v3(0.4, 0.4, 0.4)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_set_ambient(s, v3(0.4, 0.4, 0.4)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     c = rt_trace(s, ray(v3(0, 0, 0), v3(0, 0, -1)), 0);
     CHECK(c.x == (rt_real)0.4 && c.y == (rt_real)0.4 && c.z == (rt_real)0.4);
     rt_scene_destroy(s);
@@ -92,8 +94,8 @@ static void test_depth_beyond_max_depth_returns_ambient(void)
     if (!s)
         return;
     add_material(s, rt_material_rough(v3(1, 1, 1), v3(0, 0, 0), 1));
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     CHECK(rt_scene_options(s)->max_depth == 5);
     c = rt_trace(s, hit, 6);
     CHECK(c.x == (rt_real)0.1 && c.y == (rt_real)0.2 && c.z == (rt_real)0.3);
@@ -115,8 +117,8 @@ static void test_zero_or_nan_direction_returns_the_background(void)
     if (!s)
         return;
     add_material(s, rt_material_rough(v3(1, 1, 1), v3(0, 0, 0), 1));
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     c = rt_trace(s, ray(v3(0, 0, 5), v3(0, 0, 0)), 0);
     CHECK(rt_vec3_is_finite(c) && c.x == 0.5 && c.y == 0.25 && c.z == 0.125);
     c = rt_trace(s, ray(v3(0, 0, 0), v3(0, 0, 0)), 0); /* from inside, too */
@@ -143,18 +145,18 @@ static void test_diffuse_sphere_under_directional_light_is_kd_le_ndotl_plus_ka_l
     if (!s)
         return;
     add_material(s, rt_material_rough_ka(ka, kd, v3(0, 0, 0), 10));
-    CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)) == RT_OK);
-    CHECK(rt_scene_add_light(s, rt_light_directional(v3(1, 1, 1), le)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(1, 1, 1), le)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     c = rt_trace(s, ray(v3(0.6, 0, 5), v3(0, 0, -1)), 0);
     CHECK_RGB_REL(c, kd.x * le.x * ndl + ka.x * la.x, kd.y * le.y * ndl + ka.y * la.y,
                   kd.z * le.z * ndl + ka.z * la.z, 16 * EPS);
     /* the same through the centre of a 1 x 1 render looking down -z at x = 0.6 */
-    CHECK(rt_camera_set(&cam, v3(0.6, 0, 5), v3(0.6, 0, 0), v3(0, 1, 0), 30) == RT_OK);
+    CHECK_STATUS(rt_camera_set(&cam, v3(0.6, 0, 5), v3(0.6, 0, 0), v3(0, 1, 0), 30), RT_OK);
     rt_render_options_default(&o);
     o.width = o.height = 1;
     o.camera = &cam;
-    CHECK(rt_render(s, &o, &img, NULL) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_OK);
     if (img.pixels) {
         float *p = rt_image_at(&img, 0, 0);
         CHECK_RGB_REL(v3(p[0], p[1], p[2]), kd.x * le.x * ndl + ka.x * la.x, kd.y * le.y * ndl + ka.y * la.y,
@@ -180,9 +182,9 @@ static void test_specular_term_is_ks_le_ndoth_to_the_shininess(void)
         if (!s)
             return;
         add_material(s, rt_material_rough_ka(v3(0, 0, 0), kd, ks, 20));
-        CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
-        CHECK(rt_scene_add_light(s, rt_light_directional(k ? v3(0, 0, 1) : v3(1, 0, 1), le)) == RT_OK);
-        CHECK(rt_scene_commit(s) == RT_OK);
+        CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
+        CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(k ? v3(0, 0, 1) : v3(1, 0, 1), le)), RT_OK);
+        CHECK_STATUS(rt_scene_commit(s), RT_OK);
         c = rt_trace(s, r, 0);
         if (k == 0)
             CHECK_RGB_REL(c, le.x * (kd.x / s2 + ks.x), le.y * (kd.y / s2 + ks.y), le.z * (kd.z / s2 + ks.z),
@@ -201,9 +203,9 @@ static void test_light_behind_the_surface_contributes_nothing(void)
     if (!s)
         return;
     add_material(s, rt_material_rough_ka(v3(0.5, 0.5, 0.5), v3(1, 1, 1), v3(1, 1, 1), 1));
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
-    CHECK(rt_scene_add_light(s, rt_light_directional(v3(0.3, 0, -1), v3(5, 5, 5))) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(0.3, 0, -1), v3(5, 5, 5))), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     c = rt_trace(s, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
     CHECK_RGB_REL(c, 0.1, 0.1, 0.1, 4 * EPS);
     rt_scene_destroy(s);
@@ -223,11 +225,11 @@ static void test_point_in_shadow_gets_only_the_ambient_term(void)
         if (!s)
             return;
         add_material(s, rt_material_rough_ka(ka, kd, v3(0, 0, 0), 1));
-        CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)) == RT_OK);
+        CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)), RT_OK);
         if (blocked)
-            CHECK(rt_scene_add_sphere(s, sphere(v3(s2, 0, 1 + s2), 0.3, 0)) == RT_OK);
-        CHECK(rt_scene_add_light(s, rt_light_directional(v3(1, 0, 1), le)) == RT_OK);
-        CHECK(rt_scene_commit(s) == RT_OK);
+            CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(s2, 0, 1 + s2), 0.3, 0)), RT_OK);
+        CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(1, 0, 1), le)), RT_OK);
+        CHECK_STATUS(rt_scene_commit(s), RT_OK);
         c = rt_trace(s, ray(v3(0, 0, 5), v3(0, 0, -1)), 0);
         if (blocked)
             CHECK_RGB_REL(c, ka.x * la.x, ka.y * la.y, ka.z * la.z, 4 * EPS);
@@ -255,13 +257,13 @@ static void test_point_light_contribution_scales_as_inverse_square(void)
             if (!s)
                 return;
             add_material(s, rt_material_rough_ka(v3(0, 0, 0), kd, v3(0, 0, 0), 1));
-            CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
-            CHECK(rt_scene_add_light(s, rt_light_point(v3(0, 0, h), in)) == RT_OK);
+            CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
+            CHECK_STATUS(rt_scene_add_light(s, rt_light_point(v3(0, 0, h), in)), RT_OK);
             if (blocker == 1) /* beyond the light */
-                CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, h + 1), 0.5, 0)) == RT_OK);
+                CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, h + 1), 0.5, 0)), RT_OK);
             if (blocker == 2) /* between */
-                CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, h / 2), 0.25, 0)) == RT_OK);
-            CHECK(rt_scene_commit(s) == RT_OK);
+                CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, h / 2), 0.25, 0)), RT_OK);
+            CHECK_STATUS(rt_scene_commit(s), RT_OK);
             got = rt_trace(s, ray(v3(2, 0, 2), v3(-1, 0, -1)), 0);
             if (blocker == 2) {
                 CHECK(got.x == 0 && got.y == 0 && got.z == 0);
@@ -298,9 +300,9 @@ static void test_mirror_facing_the_camera_returns_f0_times_background(void)
         if (!s)
             return;
         add_material(s, rt_material_reflective(v3(gold_n[0], gold_n[1], gold_n[2]), v3(gold_k[0], gold_k[1], gold_k[2])));
-        CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
+        CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
         set_max_depth(s, 5, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
-        CHECK(rt_scene_commit(s) == RT_OK);
+        CHECK_STATUS(rt_scene_commit(s), RT_OK);
         c = rt_trace(s, ray(v3(0.25, -0.5, 3), v3(0, 0, -1)), 0);
         CHECK_RGB_REL(c, conductor_f0(0) * bg.x, conductor_f0(1) * bg.y, conductor_f0(2) * bg.z, 16 * EPS);
         rt_scene_destroy(s);
@@ -321,9 +323,9 @@ static void test_oblique_mirror_uses_the_selected_fresnel_model(void)
         if (!s)
             return;
         add_material(s, m);
-        CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
+        CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
         set_max_depth(s, 5, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
-        CHECK(rt_scene_commit(s) == RT_OK);
+        CHECK_STATUS(rt_scene_commit(s), RT_OK);
         c = rt_trace(s, r, 0);
         f = mode ? rt_fresnel_conductor_rgb(0.6, n, k) : rt_fresnel_schlick_rgb(m.f0, 0.6);
         CHECK_RGB_REL(c, f.x * bg.x, f.y * bg.y, f.z * bg.z, 16 * EPS);
@@ -339,9 +341,9 @@ static void test_mirror_at_max_depth_0_reflects_the_ambient_radiance(void)
     if (!s)
         return;
     add_material(s, rt_material_reflective(v3(gold_n[0], gold_n[1], gold_n[2]), v3(gold_k[0], gold_k[1], gold_k[2])));
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
     set_max_depth(s, 0, RT_FRESNEL_SCHLICK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     c = rt_trace(s, ray(v3(0, 0, 3), v3(0, 0, -1)), 0);
     CHECK_RGB_REL(c, conductor_f0(0) * la.x, conductor_f0(1) * la.y, conductor_f0(2) * la.z, 16 * EPS);
     rt_scene_destroy(s);
@@ -360,10 +362,10 @@ static void test_facing_mirrors_attenuate_by_f0_per_bounce_until_max_depth(void)
         if (!s)
             return;
         add_material(s, rt_material_reflective(v3(gold_n[0], gold_n[1], gold_n[2]), v3(gold_k[0], gold_k[1], gold_k[2])));
-        CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
-        CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 2), v3(0, 0, -1), 0)) == RT_OK);
+        CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
+        CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 2), v3(0, 0, -1), 0)), RT_OK);
         set_max_depth(s, depth, RT_FRESNEL_SCHLICK);
-        CHECK(rt_scene_commit(s) == RT_OK);
+        CHECK_STATUS(rt_scene_commit(s), RT_OK);
         c = rt_trace(s, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
         CHECK_RGB_REL(c, powl(conductor_f0(0), depth + 1) * la.x, powl(conductor_f0(1), depth + 1) * la.y,
                       powl(conductor_f0(2), depth + 1) * la.z, 16 * (depth + 1) * EPS);
@@ -407,9 +409,9 @@ static void test_ray_through_glass_sphere_centre_sums_the_internal_reflections(v
             if (!s)
                 return;
             add_material(s, rt_material_refractive(1.5));
-            CHECK(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)) == RT_OK);
+            CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)), RT_OK);
             set_max_depth(s, depth, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
-            CHECK(rt_scene_commit(s) == RT_OK);
+            CHECK_STATUS(rt_scene_commit(s), RT_OK);
             c = rt_trace(s, ray(v3(0, 0, 5), v3(0, 0, -1)), 0);
             CHECK_RGB_REL(c, glass_centre_radiance(depth, f, la.x, bg.x), glass_centre_radiance(depth, f, la.y, bg.y),
                           glass_centre_radiance(depth, f, la.z, bg.z), 32 * EPS);
@@ -460,10 +462,10 @@ static void test_oblique_glass_reflectance_uses_the_cosine_on_the_air_side(void)
             if (!s)
                 return;
             add_material(s, rt_material_refractive(1.5));
-            CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 1), v3(0, 0, 1), 0)) == RT_OK);
-            CHECK(rt_scene_add_plane(s, plane(v3(0, 0, -1), v3(0, 0, -1), 0)) == RT_OK);
+            CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 1), v3(0, 0, 1), 0)), RT_OK);
+            CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, -1), v3(0, 0, -1), 0)), RT_OK);
             set_max_depth(s, 1, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
-            CHECK(rt_scene_commit(s) == RT_OK);
+            CHECK_STATUS(rt_scene_commit(s), RT_OK);
             c = rt_trace(s, r, 0);
             if (leaving)
                 CHECK_RGB_REL(c, f * la.x + (1 - f) * bg.x, f * la.y + (1 - f) * bg.y, f * la.z + (1 - f) * bg.z,
@@ -489,13 +491,13 @@ static void test_total_internal_reflection_traps_the_ray_until_max_depth(void)
     if (!s)
         return;
     add_material(s, rt_material_refractive(1.5));
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 1), v3(0, 0, 1), 0)) == RT_OK);
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, -1), v3(0, 0, -1), 0)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 1), v3(0, 0, 1), 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, -1), v3(0, 0, -1), 0)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     rt_render_options_default(&o);
     memset(&st, 0, sizeof st);
-    CHECK(rt_trace_with(s, &o, ray(v3(0, 0, 0), v3(rt_rsin(RT_PI / 3), 0, rt_rcos(RT_PI / 3))), 0, &st, &c) ==
-          RT_OK);
+    CHECK_STATUS(rt_trace_with(s, &o, ray(v3(0, 0, 0), v3(rt_rsin(RT_PI / 3), 0, rt_rcos(RT_PI / 3))), 0, &st, &c),
+                 RT_OK);
     CHECK(c.x == la.x && c.y == la.y && c.z == la.z);
     CHECK(st.refracted_rays == 0);     /* never, under total internal reflection */
     CHECK(st.reflected_rays >= 5);     /* at depths 1 .. 5 (and the one at 6 returns La) */
@@ -511,7 +513,7 @@ static void test_render_stats_count_primary_shadow_and_reflected_rays(void)
 {
     rt_camera cam;
     int reflective;
-    CHECK(rt_camera_set(&cam, v3(0, 0, 1), v3(0, 0, 0), v3(0, 1, 0), 60) == RT_OK);
+    CHECK_STATUS(rt_camera_set(&cam, v3(0, 0, 1), v3(0, 0, 0), v3(0, 1, 0), 60), RT_OK);
     for (reflective = 0; reflective < 2; reflective++) {
         rt_scene *s = empty_scene(v3(0.1, 0.1, 0.1), v3(0, 0, 0));
         rt_render_options o;
@@ -522,15 +524,15 @@ static void test_render_stats_count_primary_shadow_and_reflected_rays(void)
             return;
         add_material(s, reflective ? rt_material_reflective(v3(0.2, 0.2, 0.2), v3(3, 3, 3))
                                    : rt_material_rough(v3(0.5, 0.5, 0.5), v3(0, 0, 0), 1));
-        CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
-        CHECK(rt_scene_add_light(s, rt_light_directional(v3(0, 0, 1), v3(1, 1, 1))) == RT_OK);
-        CHECK(rt_scene_commit(s) == RT_OK);
+        CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
+        CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(0, 0, 1), v3(1, 1, 1))), RT_OK);
+        CHECK_STATUS(rt_scene_commit(s), RT_OK);
         rt_render_options_default(&o);
         o.width = 8;
         o.height = 6;
         o.spp = 4;
         o.camera = &cam;
-        CHECK(rt_render(s, &o, &img, &st) == RT_OK);
+        CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
         CHECK(st.primary_rays == n);
         CHECK(st.shadow_rays == (reflective ? 0 : n));
         CHECK(st.reflected_rays == (reflective ? n : 0));
@@ -559,16 +561,16 @@ static void test_supersampled_uniform_plane_gives_the_single_sample_radiance(voi
     if (!s)
         return;
     add_material(s, rt_material_rough_ka(v3(1, 1, 1), v3(0.5, 0.25, 0.125), v3(0, 0, 0), 1));
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
-    CHECK(rt_scene_add_light(s, rt_light_directional(v3(0, 0, 1), v3(2, 2, 2))) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
-    CHECK(rt_camera_set(&cam, v3(0, 0, 1), v3(0, 0, 0), v3(0, 1, 0), 60) == RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(0, 0, 1), v3(2, 2, 2))), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
+    CHECK_STATUS(rt_camera_set(&cam, v3(0, 0, 1), v3(0, 0, 0), v3(0, 1, 0), 60), RT_OK);
     rt_render_options_default(&o);
     o.width = 5;
     o.height = 4;
     o.spp = 7;
     o.camera = &cam;
-    CHECK(rt_render(s, &o, &img, NULL) == RT_OK);
+    CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_OK);
     if (img.pixels)
         for (i = 0; i < 5 * 4; i++) {
             CHECK_REL(img.pixels[3 * i + 0], 1.1, 2 * FLT_EPSILON + 16 * EPS);
@@ -591,12 +593,12 @@ static void test_branches_below_the_cutoff_count_as_ambient(void)
     if (!s)
         return;
     add_material(s, rt_material_reflective(v3(1.5, 1.5, 1.5), v3(0, 0, 0)));
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     rt_render_options_default(&o);
     o.cutoff = 0.5;
     memset(&st, 0, sizeof st);
-    CHECK(rt_trace_with(s, &o, ray(v3(0, 0, 1), v3(0, 0, -1)), 0, &st, &c) == RT_OK);
+    CHECK_STATUS(rt_trace_with(s, &o, ray(v3(0, 0, 1), v3(0, 0, -1)), 0, &st, &c), RT_OK);
     CHECK_RGB_REL(c, 0.04 * la.x, 0.04 * la.y, 0.04 * la.z, 16 * EPS);
     CHECK(st.cutoff_branches == 1 && st.reflected_rays == 0);
     rt_scene_destroy(s);
@@ -617,13 +619,13 @@ static void test_progress_callback_can_cancel_the_render(void)
     int calls = 0;
     if (!s)
         return;
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     rt_render_options_default(&o);
     o.width = 4;
     o.height = 6;
     o.progress = cancel_after_two_rows;
     o.progress_ud = &calls;
-    CHECK(rt_render(s, &o, &img, NULL) == RT_ERR_CANCELLED);
+    CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_ERR_CANCELLED);
     CHECK(img.pixels == NULL && calls == 2);
     rt_scene_destroy(s);
 }
@@ -637,29 +639,30 @@ static rt_scene *seed_scene(rt_real scale)
     rt_scene *s = NULL;
     rt_camera cam;
     uint32_t orange, blue, gold, silver, glass;
-    CHECK(rt_scene_create(&s, NULL) == RT_OK && s);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    CHECK(s);
     if (!s)
         return NULL;
-    CHECK(rt_camera_set(&cam, rt_vec3_scale(v3(0, 0.4, 3.0), scale), rt_vec3_scale(v3(0, -0.1, 0), scale),
-                        v3(0, 1, 0), 45) == RT_OK);
+    CHECK_STATUS(rt_camera_set(&cam, rt_vec3_scale(v3(0, 0.4, 3.0), scale), rt_vec3_scale(v3(0, -0.1, 0), scale),
+                               v3(0, 1, 0), 45), RT_OK);
     rt_scene_set_camera(s, &cam);
-    CHECK(rt_scene_set_ambient(s, v3(0.4, 0.4, 0.4)) == RT_OK);
-    CHECK(rt_scene_add_light(s, rt_light_directional(v3(1, 1, 1), v3(2, 2, 2))) == RT_OK);
+    CHECK_STATUS(rt_scene_set_ambient(s, v3(0.4, 0.4, 0.4)), RT_OK);
+    CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(1, 1, 1), v3(2, 2, 2))), RT_OK);
     orange = add_material(s, rt_material_rough(v3(.3, .2, .1), v3(2, 2, 2), 50));
     blue = add_material(s, rt_material_rough(v3(.1, .2, .3), v3(1, 1, 1), 30));
     gold = add_material(s, rt_material_reflective(v3(.17, .35, 1.5), v3(3.1, 2.7, 1.9)));
     silver = add_material(s, rt_material_reflective(v3(.14, .16, .13), v3(4.1, 2.3, 3.1)));
     glass = add_material(s, rt_material_refractive(1.5));
-    CHECK(rt_scene_add_sphere(s, sphere(rt_vec3_scale(v3(-0.85, -0.15, 0.10), scale), (rt_real)0.35 * scale, orange)) ==
-          RT_OK);
-    CHECK(rt_scene_add_sphere(s, sphere(rt_vec3_scale(v3(0.15, -0.10, -0.35), scale), (rt_real)0.40 * scale, gold)) ==
-          RT_OK);
-    CHECK(rt_scene_add_sphere(s, sphere(rt_vec3_scale(v3(0.75, -0.20, 0.35), scale), (rt_real)0.30 * scale, glass)) ==
-          RT_OK);
-    CHECK(rt_scene_add_cylinder(s, cylinder(rt_vec3_scale(v3(-0.25, -0.5, -1), scale), v3(0, 1, 0),
-                                            (rt_real)0.18 * scale, (rt_real)0.7 * scale, blue)) == RT_OK);
-    CHECK(rt_scene_add_plane(s, plane(rt_vec3_scale(v3(0, -0.5, 0), scale), v3(0, 1, 0), silver)) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(rt_vec3_scale(v3(-0.85, -0.15, 0.10), scale), (rt_real)0.35 * scale, orange)),
+                 RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(rt_vec3_scale(v3(0.15, -0.10, -0.35), scale), (rt_real)0.40 * scale, gold)),
+                 RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(rt_vec3_scale(v3(0.75, -0.20, 0.35), scale), (rt_real)0.30 * scale, glass)),
+                 RT_OK);
+    CHECK_STATUS(rt_scene_add_cylinder(s, cylinder(rt_vec3_scale(v3(-0.25, -0.5, -1), scale), v3(0, 1, 0),
+                                                   (rt_real)0.18 * scale, (rt_real)0.7 * scale, blue)), RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(rt_vec3_scale(v3(0, -0.5, 0), scale), v3(0, 1, 0), silver)), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     return s;
 }
 
@@ -682,7 +685,7 @@ static void test_seed_scene_render_has_no_nan_or_inf(void)
         return;
     for (mode = 0; mode < 2; mode++) {
         rt_image img;
-        CHECK(render_small(s, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK, 1, &img) == RT_OK);
+        CHECK_STATUS(render_small(s, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK, 1, &img), RT_OK);
         if (!img.pixels)
             continue;
         for (i = 0; i < 64 * 48 * 3; i++) {
@@ -704,10 +707,10 @@ static void test_rendering_the_same_scene_twice_gives_identical_bytes(void)
         return;
     for (spp = 1; spp <= 4; spp += 3) {
         rt_image a, b;
-        CHECK(render_small(s, RT_FRESNEL_SCHLICK, spp, &a) == RT_OK);
-        CHECK(render_small(s, RT_FRESNEL_SCHLICK, spp, &b) == RT_OK);
+        CHECK_STATUS(render_small(s, RT_FRESNEL_SCHLICK, spp, &a), RT_OK);
+        CHECK_STATUS(render_small(s, RT_FRESNEL_SCHLICK, spp, &b), RT_OK);
         if (a.pixels && b.pixels)
-            CHECK(memcmp(a.pixels, b.pixels, 64 * 48 * 3 * sizeof(float)) == 0);
+            CHECK_IMAGE_SAME(&a, &b);
         rt_image_free(&a);
         rt_image_free(&b);
     }
@@ -745,7 +748,7 @@ static void test_scene_scaled_by_1e_3_and_1e3_renders_the_same_image(void)
         return;
     for (mode = 0; mode < 2; mode++) {
         rt_fresnel_mode fm = mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK;
-        CHECK(render_small(s, fm, 1, &ref) == RT_OK);
+        CHECK_STATUS(render_small(s, fm, 1, &ref), RT_OK);
         if (!ref.pixels)
             continue;
         for (k = 0; k < 2; k++) {
@@ -754,9 +757,9 @@ static void test_scene_scaled_by_1e_3_and_1e3_renders_the_same_image(void)
             rt_image_diff d;
             if (!t)
                 continue;
-            CHECK(render_small(t, fm, 1, &img) == RT_OK);
+            CHECK_STATUS(render_small(t, fm, 1, &img), RT_OK);
             if (img.pixels) {
-                CHECK(rt_image_compare(&ref, &img, RT_ENCODING_SRGB, &d) == RT_OK);
+                CHECK_STATUS(rt_image_compare(&ref, &img, RT_ENCODING_SRGB, &d), RT_OK);
                 CHECK_NEAR(d.rmse / image_rms(&ref), 0, tol);
             }
             rt_image_free(&img);
@@ -793,9 +796,9 @@ static void test_overflowing_shading_saturates_at_the_largest_real(void)
         return;
     add_material(s, rt_material_rough_ka(v3(0, 0, 0), v3(kd, RT_REAL_MAX / 2, RT_REAL_MAX / 2),
                                          v3(ks, RT_REAL_MAX * (rt_real)0.75, RT_REAL_MAX * (rt_real)0.75), 10));
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
-    CHECK(rt_scene_add_light(s, rt_light_directional(v3(0, 0, 1), v3(le, 0, 0.5))) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(0, 0, 1), v3(le, 0, 0.5))), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     c = rt_trace(s, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
     CHECK(is_finite_rgb(c));
     CHECK(c.x == RT_REAL_MAX);
@@ -818,11 +821,11 @@ static void test_saturated_radiance_stays_finite_through_mirrors_and_glass(void)
     rough = add_material(s, rt_material_rough_ka(v3(2, 2, 2), v3(1, 1, 1), v3(1, 1, 1), 10));
     mirror = add_material(s, rt_material_reflective(v3(1.5, 1.5, 1.5), v3(0, 0, 0)));
     glass = add_material(s, rt_material_refractive(1.5));
-    CHECK(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), rough)) == RT_OK);
-    CHECK(rt_scene_add_sphere(s, sphere(v3(10, 0, 1), 1, mirror)) == RT_OK);
-    CHECK(rt_scene_add_sphere(s, sphere(v3(20, 0, 1), 1, glass)) == RT_OK);
-    CHECK(rt_scene_add_light(s, rt_light_point(v3(0, 0, 0.5), v3(RT_REAL_MAX / 2, 0, 0))) == RT_OK);
-    CHECK(rt_scene_commit(s) == RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), rough)), RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(10, 0, 1), 1, mirror)), RT_OK);
+    CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(20, 0, 1), 1, glass)), RT_OK);
+    CHECK_STATUS(rt_scene_add_light(s, rt_light_point(v3(0, 0, 0.5), v3(RT_REAL_MAX / 2, 0, 0))), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
     c = rt_trace(s, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
     CHECK(is_finite_rgb(c) && c.x == RT_REAL_MAX && c.y == RT_REAL_MAX && c.z == RT_REAL_MAX);
     /* straight down onto the mirror's top: it reflects the background */
@@ -849,7 +852,7 @@ static void test_a_ten_times_brighter_light_never_renders_a_darker_pixel(void)
     rt_render_options o;
     rt_real i0 = RT_REAL_MAX / 16;
     int k, j, x, bad = 0;
-    CHECK(rt_camera_set(&cam, v3(0, 0, 3), v3(0, 0, 0), v3(0, 1, 0), 60) == RT_OK);
+    CHECK_STATUS(rt_camera_set(&cam, v3(0, 0, 3), v3(0, 0, 0), v3(0, 1, 0), 60), RT_OK);
     rt_render_options_default(&o);
     o.width = W;
     o.height = 1;
@@ -863,10 +866,10 @@ static void test_a_ten_times_brighter_light_never_renders_a_darker_pixel(void)
             if (!s[j])
                 continue;
             add_material(s[j], rt_material_rough(v3(0.5, 0.5, 0.5), v3(0.5, 0.5, 0.5), 10));
-            CHECK(rt_scene_add_plane(s[j], plane(v3(0, 0, 0), v3(0, 0, 1), 0)) == RT_OK);
-            CHECK(rt_scene_add_light(s[j], rt_light_point(v3(0, 0, 0.5), v3(i, i, i))) == RT_OK);
-            CHECK(rt_scene_commit(s[j]) == RT_OK);
-            CHECK(rt_render(s[j], &o, &img[j], NULL) == RT_OK);
+            CHECK_STATUS(rt_scene_add_plane(s[j], plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
+            CHECK_STATUS(rt_scene_add_light(s[j], rt_light_point(v3(0, 0, 0.5), v3(i, i, i))), RT_OK);
+            CHECK_STATUS(rt_scene_commit(s[j]), RT_OK);
+            CHECK_STATUS(rt_render(s[j], &o, &img[j], NULL), RT_OK);
         }
         if (img[0].pixels && img[1].pixels)
             for (x = 0; x < 3 * W; x++) {
