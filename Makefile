@@ -3,8 +3,8 @@
 #   make test            build and run every test (output ends "N passed, M failed")
 #   make examples        build the example programs
 #   make install         PREFIX=/usr/local DESTDIR=
-#   make bench           run time against error: tables, CSV and SVG (tests/bench.c)
-#   make stress          numerical stability, full size (tests/stress.c)
+#   make bench           run time against error: tables, CSV and SVG (tools/bench.c)
+#   make stress          numerical stability, full size (tools/stress.c)
 #   make TARGET=s390x test   cross build (s390x, aarch64, i686), run under qemu
 #   make cross           make test for every cross target, in $(BUILD)/cross/<target>
 #   make portable        the seed scene gives the same bytes everywhere (tests/test_portable.sh)
@@ -129,9 +129,9 @@ $(LIB): $(OBJS)
 	$(AR) rcs $@ $(OBJS)
 
 # The CLI embeds examples/scenes/seed.scene, byte for byte, as a C string.
-$(BUILD)/gen/seed_scene.h: examples/scenes/seed.scene tests/embed.sh
+$(BUILD)/gen/seed_scene.h: examples/scenes/seed.scene tools/embed.sh
 	@mkdir -p $(dir $@)
-	sh tests/embed.sh rt_cli_seed_scene < examples/scenes/seed.scene > $@.tmp && mv $@.tmp $@
+	sh tools/embed.sh rt_cli_seed_scene < examples/scenes/seed.scene > $@.tmp && mv $@.tmp $@
 
 $(CLI): $(CLI_SRCS) $(wildcard cli/*.h) $(BUILD)/gen/seed_scene.h $(LIB) $(HDRS)
 	$(CC) $(CFLAGS_ALL) -I$(BUILD)/gen -o $@ $(CLI_SRCS) $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
@@ -148,10 +148,11 @@ $(BUILD)/examples/%: examples/%.c $(LIB) $(HDRS)
 
 examples: $(EXAMPLES)
 
-# Programs that are not unit tests: the benchmark and the stress test.
-$(BUILD)/tools/%: tests/%.c tests/check.h $(LIB) $(HDRS)
+# Programs that are not unit tests: the benchmark and the stress test (which
+# reports through tests/check.h).
+$(BUILD)/tools/%: tools/%.c tests/check.h $(LIB) $(HDRS)
 	@mkdir -p $(dir $@)
-	$(TEST_CC) $(TEST_CFLAGS_ALL) -c -o $@.o $<
+	$(TEST_CC) $(TEST_CFLAGS_ALL) -Itests -c -o $@.o $<
 	$(CC) $(CFLAGS_ALL) -o $@ $@.o $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
 
 tools: $(BUILD)/tools/stress $(BUILD)/tools/bench
@@ -164,7 +165,7 @@ stress: $(BUILD)/tools/stress
 
 bench: $(BUILD)/tools/bench $(CLI)
 	$(MAKE) --no-print-directory REAL=float BUILD=$(BUILD)/float $(BUILD)/float/tools/bench
-	BUILD="$(BUILD)" sh tests/bench.sh
+	BUILD="$(BUILD)" sh tools/bench.sh
 
 # Each test program (and the end-to-end script tests/test_cli.sh) prints
 # "N passed, M failed"; tests/run.sh adds them up and

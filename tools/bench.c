@@ -1,7 +1,7 @@
 /* bench.c: `make bench`, run time against error (not part of `make test`).
  *
  * One run measures this binary's precision (rt_real: double, or float with
- * make REAL=float); tests/bench.sh runs both binaries, merges their CSVs, draws
+ * make REAL=float); tools/bench.sh runs both binaries, merges their CSVs, draws
  * the chart with --chart, adds Embree and POV-Ray and writes summary.md.
  *
  *   bench [--quick] [--out DIR] [--shared DIR] [--sections LIST] [--cloud-max N]

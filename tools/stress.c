@@ -26,7 +26,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#include "check.h"
+#include "check.h" /* tests/check.h */
 #include "raytrace.h"
 
 #ifdef RT_REAL_FLOAT

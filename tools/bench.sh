@@ -1,8 +1,8 @@
 #!/bin/sh
 # bench.sh: what `make bench` runs after building both benchmark binaries.
 #
-#   BUILD=build sh tests/bench.sh          full run (a few minutes; references cached)
-#   BUILD=build BENCH_QUICK=1 sh tests/bench.sh   quick run for CI (small images,
+#   BUILD=build sh tools/bench.sh          full run (a few minutes; references cached)
+#   BUILD=build BENCH_QUICK=1 sh tools/bench.sh   quick run for CI (small images,
 #                                          3 repeats, no 1e5/1e6, no Embree/POV-Ray)
 #
 # Runs $BUILD/tools/bench (double) and $BUILD/float/tools/bench (float) one
@@ -137,7 +137,7 @@ else
             echo
             echo "Embree: \`embree_spheres -n N -r 5\` (rtcIntersect1 / rtcOccluded1; median of 5 passes; its wall clock"
             echo "and its thread CPU time). Ours: the same kernel through rt_scene_intersect / rt_scene_occluded in"
-            echo "tests/bench.c (median of 5 samples; wall clock and process CPU time), both precisions, same run."
+            echo "tools/bench.c (median of 5 samples; wall clock and process CPU time), both precisions, same run."
             echo "Mrays/s; ratio = ours / Embree (above 1: we are faster). Shadow rays: one per primary hit."
             echo
             echo "| N | clock | Embree primary | Embree shadow | double primary | double shadow | float primary | float shadow | ratio primary (double) | ratio shadow (double) | ratio primary (float) | ratio shadow (float) |"
