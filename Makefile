@@ -168,19 +168,19 @@ bench: $(BUILD)/tools/bench $(CLI)
 	BUILD="$(BUILD)" sh tools/bench.sh
 
 # Each test program (and the end-to-end script tests/test_cli.sh) prints
-# "N passed, M failed"; tests/run.sh adds them up and
-# fails if any program failed or crashed.
+# "N passed, M failed" (tests/check.h, tools/summary.sh); tests/run.sh adds
+# them up and fails if any program failed or crashed.
 test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress
 	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS) $(BUILD)/tools/stress tests/test_examples.sh \
 	    tests/test_cli.sh
 
 # Every cross target, each in its own build directory; with -j2 two run at
 # once. Each target's output is kept in $(BUILD)/cross/<target>.log and shown
-# when it is done; the last line adds up their "N passed, M failed".
+# when it is done; the last line adds up their "N passed, M failed"
+# (tools/summary.sh).
 CROSS_RUNS = $(CROSS_TARGETS:%=cross-%)
 cross: $(CROSS_RUNS)
-	@awk 'FNR == 1 { P += p; F += f; p = f = 0 } /^[0-9]+ passed, [0-9]+ failed$$/ { p = $$1; f = $$3 } \
-	    END { P += p; F += f; print P " passed, " F " failed" }' $(CROSS_TARGETS:%=$(BUILD)/cross/%.log)
+	@sh -c '. tools/summary.sh && summary_total "$$@"' sh $(CROSS_TARGETS:%=$(BUILD)/cross/%.log)
 
 $(CROSS_RUNS): cross-%:
 	@mkdir -p $(BUILD)/cross

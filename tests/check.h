@@ -1,6 +1,7 @@
 /* check.h: the test harness. Each tests/test_*.c is its own program: it calls
  * RUN(test_fn) for each test and returns check_summary(), which prints
- * "N passed, M failed" (counting test functions) and gives the exit status.
+ * "N passed, M failed" (counting test functions; the line tools/summary.sh
+ * prints and reads) and gives the exit status.
  * A check that fails prints file:line, the expression and the values:
  * CHECK_STATUS names both statuses, CHECK_IMAGE_SAME and CHECK_PIXEL say
  * which pixel and channel differ and by how much. */

@@ -6,6 +6,8 @@
 # "N passed, M failed"; exits non-zero if any check failed.
 
 cd "$(dirname "$0")/.." || exit 1
+# shellcheck source=tools/summary.sh
+. tools/summary.sh
 BUILD=${BUILD:-build}
 CLI=$BUILD/raytrace-cli
 T=$BUILD/cli-test
@@ -665,5 +667,5 @@ for f in examples/scenes/*.scene; do
     else fail "example $name renders at 80x60" "status $rc, $(head -n 1 "$T/err")"; fi
 done
 
-echo "$passed passed, $failed failed"
+summary_print "$passed" "$failed"
 [ $failed -eq 0 ]

@@ -1,6 +1,8 @@
 #!/bin/sh
 # test_examples.sh: runs every example program once (through $RUN) and checks
 # it wrote a P6 image. Uses $BUILD (default build).
+# shellcheck source=tools/summary.sh
+. "$(dirname "$0")/../tools/summary.sh"
 BUILD=${BUILD:-build}
 out="$BUILD/examples-test"
 rm -rf "$out" && mkdir -p "$out" || exit 1
@@ -20,5 +22,5 @@ for prog in "$BUILD"/examples/*; do
     fi
 done
 [ $((passed + failed)) -gt 0 ] || { echo "FAIL no example programs in $BUILD/examples"; failed=1; }
-echo "$passed passed, $failed failed"
+summary_print "$passed" "$failed"
 [ "$failed" -eq 0 ]

@@ -22,6 +22,8 @@
 # exits non-zero on a failure.
 
 cd "$(dirname "$0")/.." || exit 1
+# shellcheck source=tools/summary.sh
+. tools/summary.sh
 BUILD=${BUILD:-build}
 MAKE=${MAKE:-make}
 PFM_TOLERANCE=${PFM_TOLERANCE:-9.5367431640625e-07}
@@ -81,7 +83,7 @@ cli=$base/$REF/raytrace-cli
 case " $built " in
 *" $REF "*) ;;
 *)
-    echo "$passed passed, $failed failed"
+    summary_print "$passed" "$failed"
     exit 1
     ;;
 esac
@@ -127,5 +129,5 @@ for v in $built; do
 done
 rm -f "$cmpout"
 
-echo "$passed passed, $failed failed"
+summary_print "$passed" "$failed"
 [ "$failed" -eq 0 ]

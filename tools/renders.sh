@@ -15,6 +15,8 @@ set -u
 W=${RENDERS_WIDTH:-320}
 H=${RENDERS_HEIGHT:-240}
 here=$(cd "$(dirname "$0")/.." && pwd)
+# shellcheck source=tools/summary.sh
+. "$here/tools/summary.sh"
 
 scenes() {
     echo seed
@@ -60,7 +62,7 @@ compare() {
     for fb in "$b"/*; do
         [ -e "$a/$(basename "$fb")" ] || { echo "only in $b: $(basename "$fb")"; failed=$((failed + 1)); }
     done
-    echo "$passed passed, $failed failed"
+    summary_print "$passed" "$failed"
     [ "$failed" -eq 0 ]
 }
 

@@ -17,6 +17,8 @@
 # Prints one line per check with libFuzzer's final numbers and ends with
 # "N passed, M failed".
 cd "$(dirname "$0")/../.." || exit 1
+# shellcheck source=tools/summary.sh
+. tools/summary.sh
 BUILD=${BUILD:-build/fuzz}
 FUZZ_SECONDS=${FUZZ_SECONDS:-60}
 FUZZ_JOBS=${FUZZ_JOBS:-2}
@@ -107,5 +109,5 @@ while [ $# -gt 0 ]; do
     done
 done
 
-echo "$passed passed, $failed failed"
+summary_print "$passed" "$failed"
 [ "$failed" -eq 0 ]
