@@ -38,6 +38,13 @@ bool rti_check_positive(rt_real x, const char *field, rti_refusal *why)
     return x > 0 || refuse(why, field, 0, false, RTI_RULE_POSITIVE, 0, 0, "");
 }
 
+bool rti_check_nonnegative(rt_real x, const char *field, rti_refusal *why)
+{
+    if (!rt_real_is_finite(x))
+        return refuse(why, field, 0, false, RTI_RULE_FINITE, 0, 0, "");
+    return x >= 0 || refuse(why, field, 0, false, RTI_RULE_NONNEGATIVE, 0, 0, "");
+}
+
 bool rti_check_range(rt_real x, rt_real lo, rt_real hi, const char *field, rti_refusal *why)
 {
     return (x >= lo && x <= hi) || refuse(why, field, 0, false, RTI_RULE_RANGE, lo, hi, "");

@@ -35,6 +35,7 @@ typedef struct rti_refusal {
  * first failing component in *why (which may be NULL) and returns false. */
 bool rti_check_finite(rt_vec3 v, const char *field, rti_refusal *why);
 bool rti_check_positive(rt_real x, const char *field, rti_refusal *why);
+bool rti_check_nonnegative(rt_real x, const char *field, rti_refusal *why);
 bool rti_check_range(rt_real x, rt_real lo, rt_real hi, const char *field, rti_refusal *why);
 bool rti_check_each_nonnegative(rt_vec3 v, const char *field, rti_refusal *why);
 bool rti_check_each_positive(rt_vec3 v, const char *field, rti_refusal *why);

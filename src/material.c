@@ -1,22 +1,23 @@
 /* Material constructors and the Fresnel equations. */
-#include "raytrace/material.h"
+#include <string.h>
+#include "material_internal.h"
 
-static rt_material rt_material_zero(rt_material_kind kind)
+/* A material of the kind with every parameter zero. */
+static rt_material zero(rt_material_kind kind)
 {
     rt_material m;
+    memset(&m, 0, sizeof m);
     m.kind = kind;
-    m.ka = m.kd = m.ks = m.n = m.kappa = m.f0 = rt_vec3_splat(0);
-    m.shininess = 0;
     return m;
 }
 
 rt_material rt_material_rough_ka(rt_vec3 ka, rt_vec3 kd, rt_vec3 ks, rt_real shininess)
 {
-    rt_material m = rt_material_zero(RT_MATERIAL_ROUGH);
-    m.ka = ka;
-    m.kd = kd;
-    m.ks = ks;
-    m.shininess = shininess;
+    rt_material m = zero(RT_MATERIAL_ROUGH);
+    m.as.rough.ka = ka;
+    m.as.rough.kd = kd;
+    m.as.rough.ks = ks;
+    m.as.rough.shininess = shininess;
     return m;
 }
 
@@ -25,27 +26,35 @@ rt_material rt_material_rough(rt_vec3 kd, rt_vec3 ks, rt_real shininess)
     return rt_material_rough_ka(rt_vec3_scale(kd, RT_PI), kd, ks, shininess);
 }
 
-static rt_real rt_conductor_f0(rt_real n, rt_real k)
+static rt_real conductor_f0(rt_real n, rt_real k)
 {
     return ((n - 1) * (n - 1) + k * k) / ((n + 1) * (n + 1) + k * k);
 }
 
 rt_material rt_material_reflective(rt_vec3 n, rt_vec3 kappa)
 {
-    rt_material m = rt_material_zero(RT_MATERIAL_REFLECTIVE);
-    m.n = n;
-    m.kappa = kappa;
-    m.f0 = rt_vec3_make(rt_conductor_f0(n.x, kappa.x), rt_conductor_f0(n.y, kappa.y),
-                        rt_conductor_f0(n.z, kappa.z));
+    rt_material m = zero(RT_MATERIAL_REFLECTIVE);
+    m.as.reflective.n = n;
+    m.as.reflective.kappa = kappa;
+    m.as.reflective.f0 = rt_vec3_make(conductor_f0(n.x, kappa.x), conductor_f0(n.y, kappa.y),
+                                      conductor_f0(n.z, kappa.z));
     return m;
 }
 
 rt_material rt_material_refractive(rt_real n)
 {
-    rt_material m = rt_material_zero(RT_MATERIAL_REFRACTIVE);
-    m.n = rt_vec3_splat(n);
-    m.f0 = rt_vec3_splat(rt_conductor_f0(n, 0));
+    rt_material m = zero(RT_MATERIAL_REFRACTIVE);
+    m.as.refractive.n = n;
+    m.as.refractive.f0 = conductor_f0(n, 0);
     return m;
+}
+
+const char *rt_material_kind_name(rt_material_kind kind)
+{
+#define KIND_NAME(KIND, name) #name,
+    static const char *const names[RT_MATERIAL_KIND_COUNT] = {RT_MATERIAL_KINDS(KIND_NAME)};
+#undef KIND_NAME
+    return (unsigned)kind < RT_MATERIAL_KIND_COUNT ? names[kind] : "unknown";
 }
 
 rt_real rt_fresnel_schlick(rt_real f0, rt_real cos_theta)
@@ -108,31 +117,97 @@ rt_vec3 rt_fresnel_conductor_rgb(rt_real cos_i, rt_vec3 n, rt_vec3 kappa)
                         rt_fresnel_conductor(cos_i, n.z, kappa.z));
 }
 
-static bool rt_nonneg(rt_vec3 v)
+/* ---- checks ---- */
+
+/* A rough material's ka = pi kd (rt_material_rough) is finite only for
+ * kd <= RT_REAL_MAX / pi: a ka that overflowed that way is kd's fault. */
+static bool rough_valid(const rt_rough *r, rti_refusal *why)
 {
-    return rt_vec3_is_finite(v) && v.x >= 0 && v.y >= 0 && v.z >= 0;
+    rt_vec3 pi_kd = rt_vec3_scale(r->kd, RT_PI);
+    bool derived = !rt_vec3_is_finite(r->ka) && r->ka.x == pi_kd.x && r->ka.y == pi_kd.y && r->ka.z == pi_kd.z;
+    if (!rti_check_each_nonnegative(r->kd, "kd", why) || !rti_check_each_nonnegative(r->ks, "ks", why))
+        return false;
+    if (derived && !rti_check_each_range(r->kd, 0, RT_REAL_MAX / RT_PI, "kd", " when ka is not given (ka = pi kd)",
+                                         why))
+        return false;
+    return rti_check_nonnegative(r->shininess, "shininess", why) && rti_check_each_nonnegative(r->ka, "ka", why);
 }
 
-/* Every component in [lo, hi] (so not NaN). */
-static bool rt_within(rt_vec3 v, rt_real lo, rt_real hi)
+static bool reflective_valid(const rt_reflective *r, rti_refusal *why)
 {
-    return v.x >= lo && v.x <= hi && v.y >= lo && v.y <= hi && v.z >= lo && v.z <= hi;
+    return rti_check_each_positive(r->n, "n", why) &&
+           rti_check_each_range(r->n, RT_IOR_MIN, RT_IOR_MAX, "n", "", why) &&
+           rti_check_each_nonnegative(r->kappa, "kappa", why) &&
+           rti_check_each_range(r->kappa, 0, RT_KAPPA_MAX, "kappa", "", why) &&
+           rti_check_each_nonnegative(r->f0, "f0", why);
+}
+
+static bool refractive_valid(const rt_refractive *r, rti_refusal *why)
+{
+    return rti_check_positive(r->n, "n", why) && rti_check_range(r->n, RT_IOR_MIN, RT_IOR_MAX, "n", why) &&
+           rti_check_nonnegative(r->f0, "f0", why);
+}
+
+bool rti_material_valid(const rt_material *m, rti_refusal *why)
+{
+    switch (m->kind) {
+    case RT_MATERIAL_ROUGH:
+        return rough_valid(&m->as.rough, why);
+    case RT_MATERIAL_REFLECTIVE:
+        return reflective_valid(&m->as.reflective, why);
+    case RT_MATERIAL_REFRACTIVE:
+        return refractive_valid(&m->as.refractive, why);
+    case RT_MATERIAL_KIND_COUNT:
+        break;
+    }
+    if (why) {
+        why->field = "kind";
+        why->component = 0;
+        why->vector = false;
+        why->rule = RTI_RULE_RANGE;
+        why->lo = 0;
+        why->hi = RT_MATERIAL_KIND_COUNT - 1;
+        why->note = "";
+    }
+    return false;
 }
 
 rt_status rt_material_check(const rt_material *m)
 {
-    bool ok = false;
-    switch (m->kind) {
-    case RT_MATERIAL_ROUGH:
-        ok = rt_nonneg(m->ka) && rt_nonneg(m->kd) && rt_nonneg(m->ks) &&
-             rt_real_is_finite(m->shininess) && m->shininess >= 0;
-        break;
-    case RT_MATERIAL_REFLECTIVE:
-        ok = rt_within(m->n, RT_IOR_MIN, RT_IOR_MAX) && rt_within(m->kappa, 0, RT_KAPPA_MAX);
-        break;
-    case RT_MATERIAL_REFRACTIVE:
-        ok = rt_within(m->n, RT_IOR_MIN, RT_IOR_MAX);
-        break;
-    }
-    return ok && rt_nonneg(m->f0) ? RT_OK : RT_ERR_INVALID_ARGUMENT;
+    return rti_material_valid(m, NULL) ? RT_OK : RT_ERR_INVALID_ARGUMENT;
 }
+
+/* ---- scene-file keys ---- */
+
+enum { ROUGH_KD, ROUGH_KS, ROUGH_SHININESS, ROUGH_KA };
+static const rti_key rough_keys[] = {{"kd", RTI_VALUE_VEC3, true, NULL},
+                                     {"ks", RTI_VALUE_VEC3, true, NULL},
+                                     {"shininess", RTI_VALUE_REAL, true, NULL},
+                                     {"ka", RTI_VALUE_VEC3, false, NULL}};
+
+static rt_material rough_from_values(const rti_value *v)
+{
+    if (v[ROUGH_KA].set)
+        return rt_material_rough_ka(v[ROUGH_KA].v, v[ROUGH_KD].v, v[ROUGH_KS].v, v[ROUGH_SHININESS].v.x);
+    return rt_material_rough(v[ROUGH_KD].v, v[ROUGH_KS].v, v[ROUGH_SHININESS].v.x);
+}
+
+enum { METAL_N, METAL_KAPPA };
+static const rti_key reflective_keys[] = {{"n", RTI_VALUE_VEC3, true, NULL}, {"kappa", RTI_VALUE_VEC3, true, NULL}};
+
+static rt_material reflective_from_values(const rti_value *v)
+{
+    return rt_material_reflective(v[METAL_N].v, v[METAL_KAPPA].v);
+}
+
+/* n N, or n R G B of which R is the index (G and B are read and ignored) */
+static const rti_key refractive_keys[] = {{"n", RTI_VALUE_IOR, true, NULL}};
+
+static rt_material refractive_from_values(const rti_value *v)
+{
+    return rt_material_refractive(v[0].v.x);
+}
+
+#define CLASS_ENTRY(KIND, name) {name##_keys, sizeof name##_keys / sizeof name##_keys[0], name##_from_values},
+const rti_material_class rti_material_classes[RT_MATERIAL_KIND_COUNT] = {RT_MATERIAL_KINDS(CLASS_ENTRY)};
+#undef CLASS_ENTRY

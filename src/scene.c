@@ -1,6 +1,7 @@
 /* Building, committing and querying scenes. */
 #include <string.h>
 #include "alloc_internal.h"
+#include "material_internal.h"
 #include "scene_internal.h"
 
 rt_status rt_scene_create(rt_scene **out, const rt_allocator *alloc)
@@ -53,9 +54,16 @@ static rt_status push(rt_scene *s, void **data, size_t *count, size_t *cap, size
 
 rt_status rt_scene_add_material(rt_scene *s, const rt_material *m, uint32_t *id)
 {
+    return rti_scene_add_material(s, m, id, NULL);
+}
+
+rt_status rti_scene_add_material(rt_scene *s, const rt_material *m, uint32_t *id, rti_refusal *why)
+{
     rt_status st;
-    if (rt_material_check(m) != RT_OK || s->n_materials >= UINT32_MAX)
+    if (!rti_material_valid(m, why))
         return RT_ERR_INVALID_ARGUMENT;
+    if (s->n_materials >= UINT32_MAX - 1) /* UINT32_MAX is never an index */
+        return RT_ERR_TOO_LARGE;
     st = push(s, (void **)&s->materials, &s->n_materials, &s->cap_materials, sizeof *m, m);
     if (st == RT_OK && id)
         *id = (uint32_t)(s->n_materials - 1);

@@ -105,6 +105,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "alloc_internal.h"
+#include "material_internal.h"
 #include "scene_internal.h"
 #include "raytrace/image.h"
 #include "raytrace/render.h"
@@ -714,40 +715,51 @@ static const char *rt_limit_text(rt_real x, char *buf, size_t n)
     return buf;
 }
 
-/* The first `count` components of v (3, or 1 for a single number) in
- * [lo, hi]; else an error at the first that is not, naming the range (and
- * note, if not empty, after it). The caller has checked the sign. */
-static rt_status rt_range_check(rt_parser *p, const rti_value *v, int count, const char *what, rt_real lo,
-                                rt_real hi, const char *note)
-{
-    rt_real c[3];
-    int k;
-    c[0] = v->v.x;
-    c[1] = v->v.y;
-    c[2] = v->v.z;
-    for (k = 0; k < count; k++)
-        if (!(c[k] >= lo && c[k] <= hi)) {
-            char b[RT_QUOTE_SIZE], l[32], h[32];
-            return rt_fail(p, v->tok[k].column, "%s must be in [%s, %s]%s%s, found %s", what,
-                           rt_limit_text(lo, l, sizeof l), rt_limit_text(hi, h, sizeof h),
-                           count > 1 ? " in every component" : "", note, rt_component_text(&v->tok[k], b));
-        }
-    return RT_OK;
-}
-
-static rt_status rt_positive_check(rt_parser *p, const rti_value *v, const char *what)
-{
-    char b[RT_QUOTE_SIZE];
-    if (v->v.x > 0)
-        return RT_OK;
-    return rt_fail(p, v->tok[0].column, "%s must be > 0, found %s", what, rt_component_text(&v->tok[0], b));
-}
-
 static rt_status rt_nonzero_check(rt_parser *p, const rti_value *v, const char *what)
 {
     if (rt_vec3_max_abs(v->v) > 0)
         return RT_OK;
     return rt_fail(p, v->tok[0].column, "%s must not be zero-length", what);
+}
+
+/* ---- refusals ---- */
+
+/* The offending token of a refusal: the refused component of the value of
+ * the key it names, or the keyword if no key has that name. */
+static const rti_token *refused_token(const rti_refusal *why, const rti_key *keys, size_t n,
+                                      const rti_value *v, const rti_token *kw)
+{
+    size_t k;
+    for (k = 0; k < n; k++)
+        if (v[k].set && strcmp(keys[k].name, why->field) == 0)
+            return &v[k].tok[why->component];
+    return kw;
+}
+
+/* The message for a value the scene refused, at its token. */
+static rt_status refused(rt_parser *p, const rti_refusal *why, const rti_key *keys, size_t n, const rti_value *v,
+                         const rti_token *kw)
+{
+    const rti_token *t = refused_token(why, keys, n, v, kw);
+    const char *every = why->vector ? " in every component" : "";
+    char b[RT_QUOTE_SIZE], l[32], h[32];
+    switch (why->rule) {
+    case RTI_RULE_POSITIVE:
+    case RTI_RULE_NONNEGATIVE:
+        return rt_fail(p, t->column, "%s must be %s%s, found %s", why->field,
+                       why->rule == RTI_RULE_POSITIVE ? "> 0" : ">= 0", every, rt_component_text(t, b));
+    case RTI_RULE_RANGE:
+        return rt_fail(p, t->column, "%s must be in [%s, %s]%s%s, found %s", why->field,
+                       rt_limit_text(why->lo, l, sizeof l), rt_limit_text(why->hi, h, sizeof h), every, why->note,
+                       rt_component_text(t, b));
+    case RTI_RULE_NONZERO:
+        return rt_fail(p, t->column, "%s must not be zero-length", why->field);
+    case RTI_RULE_MATERIAL:
+        return rt_fail(p, t->column, "undefined material %s", rt_quote(t, b));
+    case RTI_RULE_FINITE:
+        break;
+    }
+    return rt_fail(p, t->column, "%s must be finite", why->field);
 }
 
 /* ---- material names ---- */
@@ -987,80 +999,49 @@ static rt_status rt_statement_light(rt_parser *p, const rti_token *kw)
     return rt_added(p, rt_scene_add_light(p->scene, light), kw, "light");
 }
 
-enum { RT_ROUGH_KD, RT_ROUGH_KS, RT_ROUGH_SHININESS, RT_ROUGH_KA };
-static const rti_key rt_rough_keys[] = {{"kd", RTI_VALUE_VEC3, true, NULL},
-                                       {"ks", RTI_VALUE_VEC3, true, NULL},
-                                       {"shininess", RTI_VALUE_REAL, true, NULL},
-                                       {"ka", RTI_VALUE_VEC3, false, NULL}};
-enum { RT_METAL_N, RT_METAL_KAPPA };
-static const rti_key rt_reflective_keys[] = {{"n", RTI_VALUE_VEC3, true, NULL},
-                                            {"kappa", RTI_VALUE_VEC3, true, NULL}};
-static const rti_key rt_refractive_keys[] = {{"n", RTI_VALUE_IOR, true, NULL}};
-
-static rt_status rt_material_rough_parse(rt_parser *p, const rti_token *kw, rt_material *m)
+/* The material kinds' words, "a, b or c". */
+static const char *material_words(char *buf, size_t n)
 {
-    rti_value v[4];
-    rt_status st;
-    if ((st = rt_keys_parse(p, "rough material", kw, rt_rough_keys, 4, v)) != RT_OK ||
-        (st = rt_components_check(p, &v[RT_ROUGH_KD], "kd", false)) != RT_OK ||
-        (st = rt_components_check(p, &v[RT_ROUGH_KS], "ks", false)) != RT_OK)
-        return st;
-    /* the default ka = pi kd must be finite */
-    if (!v[RT_ROUGH_KA].set &&
-        (st = rt_range_check(p, &v[RT_ROUGH_KD], 3, "kd", 0, RT_REAL_MAX / RT_PI,
-                             " when ka is not given (ka = pi kd)")) != RT_OK)
-        return st;
-    if (!(v[RT_ROUGH_SHININESS].v.x >= 0)) {
-        char b[RT_QUOTE_SIZE];
-        return rt_fail(p, v[RT_ROUGH_SHININESS].tok[0].column, "shininess must be >= 0, found %s",
-                       rt_component_text(&v[RT_ROUGH_SHININESS].tok[0], b));
-    }
-    if (v[RT_ROUGH_KA].set) {
-        if ((st = rt_components_check(p, &v[RT_ROUGH_KA], "ka", false)) != RT_OK)
-            return st;
-        *m = rt_material_rough_ka(v[RT_ROUGH_KA].v, v[RT_ROUGH_KD].v, v[RT_ROUGH_KS].v,
-                                  v[RT_ROUGH_SHININESS].v.x);
-    } else {
-        *m = rt_material_rough(v[RT_ROUGH_KD].v, v[RT_ROUGH_KS].v, v[RT_ROUGH_SHININESS].v.x);
-    }
-    return RT_OK;
+    const char *names[RT_MATERIAL_KIND_COUNT + 1];
+    int k;
+    for (k = 0; k < RT_MATERIAL_KIND_COUNT; k++)
+        names[k] = rt_material_kind_name((rt_material_kind)k);
+    names[RT_MATERIAL_KIND_COUNT] = NULL;
+    return rt_words_join(names, " or ", buf, n);
 }
 
-static rt_status rt_material_kind_parse(rt_parser *p, const rti_token *kw, const rti_token *kind, rt_material *m)
+/* The kind's keys, the material they make, the scene's checks. */
+static rt_status material_parse(rt_parser *p, const rti_token *kw, const rti_token *kind, uint32_t *id)
 {
-    char q[RT_QUOTE_SIZE];
-    rti_value v[2];
+    char q[RT_QUOTE_SIZE], label[64], words[128];
+    const rti_material_class *c;
+    rti_value v[RTI_KEYS_MAX];
+    rti_refusal why;
+    rt_material m;
     rt_status st;
-    if (rt_token_is(kind, "rough"))
-        return rt_material_rough_parse(p, kw, m);
-    if (rt_token_is(kind, "reflective")) {
-        if ((st = rt_keys_parse(p, "reflective material", kw, rt_reflective_keys, 2, v)) != RT_OK ||
-            (st = rt_components_check(p, &v[RT_METAL_N], "n", true)) != RT_OK ||
-            (st = rt_range_check(p, &v[RT_METAL_N], 3, "n", RT_IOR_MIN, RT_IOR_MAX, "")) != RT_OK ||
-            (st = rt_components_check(p, &v[RT_METAL_KAPPA], "kappa", false)) != RT_OK ||
-            (st = rt_range_check(p, &v[RT_METAL_KAPPA], 3, "kappa", 0, RT_KAPPA_MAX, "")) != RT_OK)
-            return st;
-        *m = rt_material_reflective(v[RT_METAL_N].v, v[RT_METAL_KAPPA].v);
-        return RT_OK;
-    }
-    if (rt_token_is(kind, "refractive")) {
-        if ((st = rt_keys_parse(p, "refractive material", kw, rt_refractive_keys, 1, v)) != RT_OK ||
-            (st = rt_positive_check(p, &v[0], "n")) != RT_OK ||
-            (st = rt_range_check(p, &v[0], 1, "n", RT_IOR_MIN, RT_IOR_MAX, "")) != RT_OK)
-            return st;
-        *m = rt_material_refractive(v[0].v.x);
-        return RT_OK;
-    }
-    return rt_fail(p, kind->column, "unknown material kind %s (expected rough, reflective or refractive)",
-                   rt_quote(kind, q));
+    int k;
+    for (k = 0; k < RT_MATERIAL_KIND_COUNT && !rt_token_is(kind, rt_material_kind_name((rt_material_kind)k)); k++)
+        ;
+    if (k == RT_MATERIAL_KIND_COUNT)
+        return rt_fail(p, kind->column, "unknown material kind %s (expected %s)", rt_quote(kind, q),
+                       material_words(words, sizeof words));
+    c = &rti_material_classes[k];
+    snprintf(label, sizeof label, "%s material", rt_material_kind_name((rt_material_kind)k));
+    if ((st = rt_keys_parse(p, label, kw, c->keys, c->n_keys, v)) != RT_OK)
+        return st;
+    m = c->from_values(v);
+    st = rti_scene_add_material(p->scene, &m, id, &why);
+    if (st == RT_ERR_INVALID_ARGUMENT)
+        return refused(p, &why, c->keys, c->n_keys, v, kw);
+    return rt_added(p, st, kw, "material");
 }
 
 static rt_status rt_statement_material(rt_parser *p, const rti_token *kw)
 {
     char q[RT_QUOTE_SIZE];
+    char words[128];
     rti_token name, kind;
     const rt_name *old;
-    rt_material m;
     uint32_t id;
     rt_status st;
     if (!rt_next(p, &name))
@@ -1070,52 +1051,11 @@ static rt_status rt_statement_material(rt_parser *p, const rti_token *kw)
     if ((old = rt_names_find(p, &name)) != NULL)
         return rt_fail(p, name.column, "material %s already defined (line %d)", rt_quote(&name, q), old->line);
     if (!rt_next(p, &kind))
-        return rt_fail(p, name.column,
-                       "expected a material kind after %s (rough, reflective or refractive), found end of line",
-                       rt_quote(&name, q));
-    if ((st = rt_material_kind_parse(p, kw, &kind, &m)) != RT_OK)
-        return st;
-    if ((st = rt_added(p, rt_scene_add_material(p->scene, &m, &id), kw, "material")) != RT_OK)
+        return rt_fail(p, name.column, "expected a material kind after %s (%s), found end of line",
+                       rt_quote(&name, q), material_words(words, sizeof words));
+    if ((st = material_parse(p, kw, &kind, &id)) != RT_OK)
         return st;
     return rt_names_add(p, &name, id) == RT_OK ? RT_OK : rt_out_of_memory(p->err);
-}
-
-/* The offending token of a refusal: the refused component of the value of
- * the key it names, or the keyword if no key has that name. */
-static const rti_token *refused_token(const rti_refusal *why, const rti_key *keys, size_t n,
-                                      const rti_value *v, const rti_token *kw)
-{
-    size_t k;
-    for (k = 0; k < n; k++)
-        if (v[k].set && strcmp(keys[k].name, why->field) == 0)
-            return &v[k].tok[why->component];
-    return kw;
-}
-
-/* The message for a value the scene refused, at its token. */
-static rt_status refused(rt_parser *p, const rti_refusal *why, const rti_key *keys, size_t n, const rti_value *v,
-                         const rti_token *kw)
-{
-    const rti_token *t = refused_token(why, keys, n, v, kw);
-    const char *every = why->vector ? " in every component" : "";
-    char b[RT_QUOTE_SIZE], l[32], h[32];
-    switch (why->rule) {
-    case RTI_RULE_POSITIVE:
-    case RTI_RULE_NONNEGATIVE:
-        return rt_fail(p, t->column, "%s must be %s%s, found %s", why->field,
-                       why->rule == RTI_RULE_POSITIVE ? "> 0" : ">= 0", every, rt_component_text(t, b));
-    case RTI_RULE_RANGE:
-        return rt_fail(p, t->column, "%s must be in [%s, %s]%s%s, found %s", why->field,
-                       rt_limit_text(why->lo, l, sizeof l), rt_limit_text(why->hi, h, sizeof h), every, why->note,
-                       rt_component_text(t, b));
-    case RTI_RULE_NONZERO:
-        return rt_fail(p, t->column, "%s must not be zero-length", why->field);
-    case RTI_RULE_MATERIAL:
-        return rt_fail(p, t->column, "undefined material %s", rt_quote(t, b));
-    case RTI_RULE_FINITE:
-        break;
-    }
-    return rt_fail(p, t->column, "%s must be finite", why->field);
 }
 
 /* A material name's value: the index of the material, or UINT32_MAX (which

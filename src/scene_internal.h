@@ -26,6 +26,9 @@ struct rt_scene {
     rti_accel accel; /* built by rt_scene_commit */
 };
 
+/* rt_scene_add_material, saying why a material is refused. */
+rt_status rti_scene_add_material(rt_scene *scene, const rt_material *m, uint32_t *id, rti_refusal *why);
+
 /* Copies the shape of the given kind in, after its class's prepare (which
  * normalises and checks it) and a check of its material index; on a refusal
  * *why (may be NULL) says what, and the scene is unchanged. */

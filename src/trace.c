@@ -42,14 +42,16 @@ static rt_vec3 rt_saturate(rt_vec3 v)
  * that cannot change the result is skipped and counted: shadow rays towards
  * lights behind the surface or delivering nothing, every light for a
  * material with kd = ks = 0, and the specular power when ks = 0. */
-static rt_vec3 rt_shade_rough(const rti_tracer *tr, const rt_material *m, const rt_hit *hit,
-                              rt_vec3 n, rt_vec3 d)
+static rt_vec3 shade_rough(const rti_tracer *tr, const rt_material *mat, const rt_hit *hit, rt_vec3 n, rt_vec3 d,
+                           int depth, rt_real weight)
 {
+    const rt_rough *m = &mat->as.rough;
     const rt_scene *s = tr->scene;
     rt_render_stats *stats = tr->stats;
     rt_vec3 c = rt_vec3_mul(m->ka, s->ambient);
     bool specular = !rt_vec3_is_zero(m->ks);
     size_t i;
+    (void)depth, (void)weight;
     if (!specular && rt_vec3_is_zero(m->kd)) {
         if (stats)
             stats->shadow_skipped_material += s->n_lights;
@@ -122,9 +124,10 @@ static rt_vec3 rt_trace_branch(const rti_tracer *tr, const rt_hit *hit, rt_vec3 
     }
 }
 
-static rt_vec3 rt_shade_reflective(const rti_tracer *tr, const rt_material *m, const rt_hit *hit,
-                                   rt_vec3 n, rt_vec3 d, int depth, rt_real weight)
+static rt_vec3 shade_reflective(const rti_tracer *tr, const rt_material *mat, const rt_hit *hit, rt_vec3 n,
+                                rt_vec3 d, int depth, rt_real weight)
 {
+    const rt_reflective *m = &mat->as.reflective;
     rt_real cos_i = -rt_vec3_dot(d, n);
     rt_vec3 f = tr->opts->fresnel == RT_FRESNEL_EXACT ? rt_fresnel_conductor_rgb(cos_i, m->n, m->kappa)
                                                       : rt_fresnel_schlick_rgb(m->f0, cos_i);
@@ -132,10 +135,11 @@ static rt_vec3 rt_shade_reflective(const rti_tracer *tr, const rt_material *m, c
                                                       weight * rt_vec3_max_component(f), false)));
 }
 
-static rt_vec3 rt_shade_refractive(const rti_tracer *tr, const rt_material *m, const rt_hit *hit,
-                                   rt_vec3 n, rt_vec3 d, int depth, rt_real weight)
+static rt_vec3 shade_refractive(const rti_tracer *tr, const rt_material *mat, const rt_hit *hit, rt_vec3 n,
+                                rt_vec3 d, int depth, rt_real weight)
 {
-    rt_real ior = m->n.x;
+    const rt_refractive *m = &mat->as.refractive;
+    rt_real ior = m->n;
     rt_real eta = hit->outside ? 1 / ior : ior;
     rt_real cos_i = -rt_vec3_dot(d, n);
     rt_vec3 t, c;
@@ -146,12 +150,20 @@ static rt_vec3 rt_shade_refractive(const rti_tracer *tr, const rt_material *m, c
     else if (tr->opts->fresnel == RT_FRESNEL_EXACT)
         f = rt_fresnel_dielectric(cos_i, eta);
     else /* Schlick's cosine is the one on the less dense (outer) side */
-        f = rt_fresnel_schlick(m->f0.x, hit->outside ? cos_i : -rt_vec3_dot(t, n));
+        f = rt_fresnel_schlick(m->f0, hit->outside ? cos_i : -rt_vec3_dot(t, n));
     c = rt_vec3_scale(rt_trace_branch(tr, hit, rt_vec3_reflect(d, n), depth + 1, weight * f, false), f);
     if (refracts)
         c = rt_saturate(rt_vec3_add_scaled(c, rt_trace_branch(tr, hit, t, depth + 1, weight * (1 - f), true), 1 - f));
     return c;
 }
+
+/* The radiance a material of each kind sends back along -d from the hit,
+ * with n the normal turned against d. */
+typedef rt_vec3 (*shade_fn)(const rti_tracer *tr, const rt_material *m, const rt_hit *hit, rt_vec3 n, rt_vec3 d,
+                            int depth, rt_real weight);
+#define SHADE_ENTRY(KIND, name) shade_##name,
+static const shade_fn shade[RT_MATERIAL_KIND_COUNT] = {RT_MATERIAL_KINDS(SHADE_ENTRY)};
+#undef SHADE_ENTRY
 
 rt_vec3 rti_trace_ray(const rti_tracer *tr, const rt_ray *r, int depth, rt_real weight)
 {
@@ -167,15 +179,7 @@ rt_vec3 rti_trace_ray(const rti_tracer *tr, const rt_ray *r, int depth, rt_real 
         return s->background;
     n = hit.outside ? hit.normal : rt_vec3_neg(hit.normal);
     m = &s->materials[hit.material];
-    switch (m->kind) {
-    case RT_MATERIAL_ROUGH:
-        return rt_shade_rough(tr, m, &hit, n, r->direction);
-    case RT_MATERIAL_REFLECTIVE:
-        return rt_shade_reflective(tr, m, &hit, n, r->direction, depth, weight);
-    case RT_MATERIAL_REFRACTIVE:
-        return rt_shade_refractive(tr, m, &hit, n, r->direction, depth, weight);
-    }
-    return s->background;
+    return shade[m->kind](tr, m, &hit, n, r->direction, depth, weight);
 }
 
 rt_status rt_trace(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,

@@ -13,22 +13,48 @@
 #include "status.h"
 #include "vec3.h"
 
+/* The material kinds, one list: X(KIND, name) gives RT_MATERIAL_<KIND>, the
+ * member `name` of rt_material's union and the scene-file word. */
+#define RT_MATERIAL_KINDS(X) X(ROUGH, rough) X(REFLECTIVE, reflective) X(REFRACTIVE, refractive)
+
 typedef enum rt_material_kind {
-    RT_MATERIAL_ROUGH,
-    RT_MATERIAL_REFLECTIVE,
-    RT_MATERIAL_REFRACTIVE
+#define RT_MATERIAL_KIND_ENUM_(KIND, name) RT_MATERIAL_##KIND,
+    RT_MATERIAL_KINDS(RT_MATERIAL_KIND_ENUM_)
+#undef RT_MATERIAL_KIND_ENUM_
+    RT_MATERIAL_KIND_COUNT
 } rt_material_kind;
 
-typedef struct rt_material {
-    rt_material_kind kind;
-    /* rough */
+/* Ambient + Lambert + Blinn-Phong. */
+typedef struct rt_rough {
     rt_vec3 ka, kd, ks;
     rt_real shininess;
-    /* reflective: n and kappa per channel; refractive: n.x is the index */
+} rt_rough;
+
+/* A metal of complex index n + i kappa per channel. */
+typedef struct rt_reflective {
     rt_vec3 n, kappa;
-    /* reflectance at normal incidence, derived by the constructors */
-    rt_vec3 f0;
+    rt_vec3 f0; /* reflectance at normal incidence, derived */
+} rt_reflective;
+
+/* A dielectric (glass) of index n. */
+typedef struct rt_refractive {
+    rt_real n;
+    rt_real f0; /* ((n - 1) / (n + 1))^2, derived */
+} rt_refractive;
+
+/* A material: its kind, and the parameters of that kind only (make one
+ * with the constructors below, which derive f0). */
+typedef struct rt_material {
+    rt_material_kind kind;
+    union {
+        rt_rough rough;
+        rt_reflective reflective;
+        rt_refractive refractive;
+    } as;
 } rt_material;
+
+/* The kind's name ("rough"), or "unknown" for a value outside the list. */
+const char *rt_material_kind_name(rt_material_kind kind);
 
 /* The range of a metal's n and kappa and of a glass's index n, the same in
  * float and double. Within it every Fresnel formula stays finite: the exact
