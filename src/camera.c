@@ -1,6 +1,7 @@
 /* The pinhole camera and its orbit. */
 #include <string.h>
-#include "raytrace/camera.h"
+#include "camera_internal.h"
+#include "raytrace/shape.h"
 
 /* up counts as parallel to the view direction when the sine of the angle
  * between them is below this: the basis would then lose most of its digits. */
@@ -28,22 +29,61 @@ static bool rt_camera_basis(rt_camera *cam)
     return rt_vec3_is_finite(cam->u) && rt_vec3_is_finite(cam->v);
 }
 
-rt_status rt_camera_set(rt_camera *cam, rt_vec3 eye, rt_vec3 lookat, rt_vec3 up, rt_real fov_deg)
+/* |d| from d scaled by its largest component, which cannot overflow. */
+static rt_real distance(rt_vec3 d)
+{
+    rt_real m = rt_vec3_max_abs(d);
+    return rt_real_is_finite(m) ? m * rt_vec3_length(rt_vec3_scale(d, 1 / m)) : m;
+}
+
+/* The rules in the order the scene file reports them: fov, eye and lookat
+ * apart, up non-zero, the distance (whose square, which the basis needs,
+ * must be positive and finite), up not along the view. */
+rt_status rti_camera_set(rt_camera *cam, rt_vec3 eye, rt_vec3 lookat, rt_vec3 up, rt_real fov_deg, rti_refusal *why)
 {
     rt_camera c;
-    memset(&c, 0, sizeof c);
-    if (!rt_vec3_is_finite(eye) || !rt_vec3_is_finite(lookat) || !rt_vec3_is_finite(up) ||
-        !rt_real_is_finite(fov_deg) || !(fov_deg > 0 && fov_deg < 180))
+    rt_real dist;
+    if (!rti_check_finite(eye, "eye", why) || !rti_check_finite(lookat, "lookat", why) ||
+        !rti_check_finite(up, "up", why))
         return RT_ERR_INVALID_ARGUMENT;
+    if (!(fov_deg > 0 && fov_deg < 180)) {
+        rti_refuse(why, "fov", 0, false, RTI_RULE_OPEN_RANGE, 0, 180, "");
+        return RT_ERR_INVALID_ARGUMENT;
+    }
+    if (eye.x == lookat.x && eye.y == lookat.y && eye.z == lookat.z) {
+        rti_refuse(why, "lookat", 0, true, RTI_RULE_DIFFERENT, 0, 0, "eye");
+        return RT_ERR_INVALID_ARGUMENT;
+    }
+    if (!rti_check_direction(up, "up", why))
+        return RT_ERR_INVALID_ARGUMENT;
+    dist = distance(rt_vec3_sub(eye, lookat));
+    if (!(dist >= RT_RADIUS_MIN && dist <= RT_RADIUS_MAX)) {
+        rti_refuse(why, "lookat", 0, true, RTI_RULE_APART, RT_RADIUS_MIN, RT_RADIUS_MAX, "eye");
+        if (why)
+            why->value = dist;
+        return RT_ERR_INVALID_ARGUMENT;
+    }
+    /* a tiny or huge up only gives a direction: scaled, it cannot underflow
+     * or overflow */
+    if (!rt_real_is_finite(rt_vec3_length2(up)) || !(rt_vec3_length2(up) > 0))
+        up = rti_unit(up);
+    memset(&c, 0, sizeof c);
     c.eye = eye;
     c.lookat = lookat;
     c.up = up;
     c.fov_deg = fov_deg;
     c.tan_half = rt_rtan(fov_deg * (RT_PI / 360));
-    if (!rt_camera_basis(&c) || !rt_real_is_finite(c.tan_half))
+    if (!rt_camera_basis(&c) || !rt_real_is_finite(c.tan_half)) {
+        rti_refuse(why, "up", 0, true, RTI_RULE_PARALLEL, 0, 0, "the view direction");
         return RT_ERR_INVALID_ARGUMENT;
+    }
     *cam = c;
     return RT_OK;
+}
+
+rt_status rt_camera_set(rt_camera *cam, rt_vec3 eye, rt_vec3 lookat, rt_vec3 up, rt_real fov_deg)
+{
+    return rti_camera_set(cam, eye, lookat, up, fov_deg, NULL);
 }
 
 rt_ray rt_camera_ray(const rt_camera *cam, rt_real px, rt_real py, int width, int height)

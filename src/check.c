@@ -7,11 +7,13 @@ static rt_real component(rt_vec3 v, int k)
     return k == 0 ? v.x : k == 1 ? v.y : v.z;
 }
 
-static bool refuse(rti_refusal *why, const char *field, int k, bool vector, rti_rule rule, rt_real lo,
-                   rt_real hi, const char *note)
+bool rti_refuse(rti_refusal *why, const char *field, int k, bool vector, rti_rule rule, rt_real lo, rt_real hi,
+                const char *note)
 {
     if (why) {
         why->field = field;
+        why->label = field;
+        why->value = 0;
         why->component = k;
         why->vector = vector;
         why->rule = rule;
@@ -27,27 +29,27 @@ bool rti_check_finite(rt_vec3 v, const char *field, rti_refusal *why)
     int k;
     for (k = 0; k < 3; k++)
         if (!rt_real_is_finite(component(v, k)))
-            return refuse(why, field, k, true, RTI_RULE_FINITE, 0, 0, "");
+            return rti_refuse(why, field, k, true, RTI_RULE_FINITE, 0, 0, "");
     return true;
 }
 
 bool rti_check_positive(rt_real x, const char *field, rti_refusal *why)
 {
     if (!rt_real_is_finite(x))
-        return refuse(why, field, 0, false, RTI_RULE_FINITE, 0, 0, "");
-    return x > 0 || refuse(why, field, 0, false, RTI_RULE_POSITIVE, 0, 0, "");
+        return rti_refuse(why, field, 0, false, RTI_RULE_FINITE, 0, 0, "");
+    return x > 0 || rti_refuse(why, field, 0, false, RTI_RULE_POSITIVE, 0, 0, "");
 }
 
 bool rti_check_nonnegative(rt_real x, const char *field, rti_refusal *why)
 {
     if (!rt_real_is_finite(x))
-        return refuse(why, field, 0, false, RTI_RULE_FINITE, 0, 0, "");
-    return x >= 0 || refuse(why, field, 0, false, RTI_RULE_NONNEGATIVE, 0, 0, "");
+        return rti_refuse(why, field, 0, false, RTI_RULE_FINITE, 0, 0, "");
+    return x >= 0 || rti_refuse(why, field, 0, false, RTI_RULE_NONNEGATIVE, 0, 0, "");
 }
 
 bool rti_check_range(rt_real x, rt_real lo, rt_real hi, const char *field, rti_refusal *why)
 {
-    return (x >= lo && x <= hi) || refuse(why, field, 0, false, RTI_RULE_RANGE, lo, hi, "");
+    return (x >= lo && x <= hi) || rti_refuse(why, field, 0, false, RTI_RULE_RANGE, lo, hi, "");
 }
 
 /* Every component >= 0, or > 0 if strict. */
@@ -59,7 +61,7 @@ static bool each_signed(rt_vec3 v, bool strict, const char *field, rti_refusal *
     for (k = 0; k < 3; k++) {
         rt_real c = component(v, k);
         if (strict ? !(c > 0) : !(c >= 0))
-            return refuse(why, field, k, true, strict ? RTI_RULE_POSITIVE : RTI_RULE_NONNEGATIVE, 0, 0, "");
+            return rti_refuse(why, field, k, true, strict ? RTI_RULE_POSITIVE : RTI_RULE_NONNEGATIVE, 0, 0, "");
     }
     return true;
 }
@@ -81,7 +83,7 @@ bool rti_check_each_range(rt_vec3 v, rt_real lo, rt_real hi, const char *field, 
     for (k = 0; k < 3; k++) {
         rt_real c = component(v, k);
         if (!(c >= lo && c <= hi))
-            return refuse(why, field, k, true, RTI_RULE_RANGE, lo, hi, note);
+            return rti_refuse(why, field, k, true, RTI_RULE_RANGE, lo, hi, note);
     }
     return true;
 }
@@ -90,7 +92,7 @@ bool rti_check_direction(rt_vec3 v, const char *field, rti_refusal *why)
 {
     if (!rti_check_finite(v, field, why))
         return false;
-    return rt_vec3_max_abs(v) > 0 || refuse(why, field, 0, true, RTI_RULE_NONZERO, 0, 0, "");
+    return rt_vec3_max_abs(v) > 0 || rti_refuse(why, field, 0, true, RTI_RULE_NONZERO, 0, 0, "");
 }
 
 bool rti_check_radius(rt_real r, const char *field, rti_refusal *why)
@@ -100,7 +102,7 @@ bool rti_check_radius(rt_real r, const char *field, rti_refusal *why)
 
 bool rti_check_material(uint32_t material, size_t count, rti_refusal *why)
 {
-    return material < count || refuse(why, "material", 0, false, RTI_RULE_MATERIAL, 0, 0, "");
+    return material < count || rti_refuse(why, "material", 0, false, RTI_RULE_MATERIAL, 0, 0, "");
 }
 
 rt_vec3 rti_unit(rt_vec3 v)

@@ -19,17 +19,30 @@ typedef enum rti_rule {
     RTI_RULE_NONNEGATIVE, /* >= 0 */
     RTI_RULE_RANGE,       /* in [lo, hi] */
     RTI_RULE_NONZERO,     /* a direction: not zero-length */
-    RTI_RULE_MATERIAL     /* the index of a material of the scene */
+    RTI_RULE_MATERIAL,    /* the index of a material of the scene */
+    RTI_RULE_OPEN_RANGE,  /* in (lo, hi) */
+    RTI_RULE_INT_RANGE,   /* an integer in lo..hi */
+    RTI_RULE_AT_LEAST,    /* an integer >= lo */
+    RTI_RULE_DIFFERENT,   /* differs from the value named by note */
+    RTI_RULE_APART,       /* a distance (value) from the value named by note in [lo, hi] */
+    RTI_RULE_PARALLEL,    /* not parallel to what note names */
+    RTI_RULE_IMAGE_SIZE   /* width x height within the image limits */
 } rti_rule;
 
 typedef struct rti_refusal {
     const char *field; /* the value's scene-file key ("radius", "kd") */
+    const char *label; /* how messages name it: the field, or e.g. "image width" */
     int component;     /* 0..2 within a vector; 0 for a number */
     bool vector;       /* the value is a vector ("in every component") */
     rti_rule rule;
-    rt_real lo, hi;    /* RTI_RULE_RANGE */
+    rt_real lo, hi;    /* the rule's limits */
+    rt_real value;     /* RTI_RULE_APART: the distance found */
     const char *note;  /* said after the rule, or "" */
 } rti_refusal;
+
+/* Describes a refusal in *why (if not NULL) and returns false. */
+bool rti_refuse(rti_refusal *why, const char *field, int component, bool vector, rti_rule rule, rt_real lo,
+                rt_real hi, const char *note);
 
 /* Each check returns true if the value passes; otherwise it describes the
  * first failing component in *why (which may be NULL) and returns false. */

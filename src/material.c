@@ -160,16 +160,7 @@ bool rti_material_valid(const rt_material *m, rti_refusal *why)
     case RT_MATERIAL_KIND_COUNT:
         break;
     }
-    if (why) {
-        why->field = "kind";
-        why->component = 0;
-        why->vector = false;
-        why->rule = RTI_RULE_RANGE;
-        why->lo = 0;
-        why->hi = RT_MATERIAL_KIND_COUNT - 1;
-        why->note = "";
-    }
-    return false;
+    return rti_refuse(why, "kind", 0, false, RTI_RULE_INT_RANGE, 0, RT_MATERIAL_KIND_COUNT - 1, "");
 }
 
 rt_status rt_material_check(const rt_material *m)

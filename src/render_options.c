@@ -1,7 +1,7 @@
 /* The render options' defaults and their check. */
 #include <string.h>
 #include "raytrace/image.h"
-#include "raytrace/render_options.h"
+#include "render_options_internal.h"
 
 void rt_render_options_default(rt_render_options *o)
 {
@@ -22,17 +22,37 @@ void rt_render_options_default(rt_render_options *o)
     o->cancel_ud = NULL;
 }
 
+/* The integer field in lo..hi. */
+static bool int_in(int x, int lo, int hi, const char *field, rti_refusal *why)
+{
+    return (x >= lo && x <= hi) || rti_refuse(why, field, 0, false, RTI_RULE_INT_RANGE, lo, hi, "");
+}
+
+/* The size first (the scene file's image statement), then the rest. */
+rt_status rti_render_options_valid(const rt_render_options *o, rti_refusal *why)
+{
+    if (o->width < 1 || o->height < 1) {
+        rti_refuse(why, o->width < 1 ? "width" : "height", 0, false, RTI_RULE_AT_LEAST, 1, 0, "");
+        if (why)
+            why->label = o->width < 1 ? "image width" : "image height";
+        return RT_ERR_INVALID_ARGUMENT;
+    }
+    if (o->width > RT_IMAGE_MAX_SIDE || o->height > RT_IMAGE_MAX_SIDE || o->width > RT_IMAGE_MAX_PIXELS / o->height) {
+        rti_refuse(why, o->width > RT_IMAGE_MAX_SIDE ? "width" : o->height > RT_IMAGE_MAX_SIDE ? "height" : "image", 0,
+                   false, RTI_RULE_IMAGE_SIZE, RT_IMAGE_MAX_SIDE, (rt_real)RT_IMAGE_MAX_PIXELS, "");
+        return RT_ERR_TOO_LARGE;
+    }
+    if (!int_in(o->max_depth, 0, RT_MAX_DEPTH_LIMIT, "depth", why) || !int_in(o->spp, 1, RT_MAX_SPP, "spp", why) ||
+        !int_in((int)o->fresnel, RT_FRESNEL_SCHLICK, RT_FRESNEL_EXACT, "fresnel", why) ||
+        !int_in((int)o->aa, RT_AA_STRATIFIED, RT_AA_ADAPTIVE, "aa", why) ||
+        !int_in(o->aa_depth, 0, RT_MAX_AA_DEPTH, "aa_depth", why) ||
+        !rti_check_range(o->cutoff, 0, 1, "cutoff", why) ||
+        !rti_check_nonnegative(o->aa_threshold, "aa_threshold", why))
+        return RT_ERR_INVALID_ARGUMENT;
+    return RT_OK;
+}
+
 rt_status rt_render_options_check(const rt_render_options *o)
 {
-    if (o->width < 1 || o->height < 1 || o->spp < 1 || o->spp > RT_MAX_SPP || o->max_depth < 0 ||
-        o->max_depth > RT_MAX_DEPTH_LIMIT ||
-        (o->fresnel != RT_FRESNEL_SCHLICK && o->fresnel != RT_FRESNEL_EXACT) ||
-        !rt_real_is_finite(o->cutoff) || o->cutoff < 0 || o->cutoff > 1 ||
-        (o->aa != RT_AA_STRATIFIED && o->aa != RT_AA_ADAPTIVE) || !rt_real_is_finite(o->aa_threshold) ||
-        o->aa_threshold < 0 || o->aa_depth < 0 || o->aa_depth > RT_MAX_AA_DEPTH)
-        return RT_ERR_INVALID_ARGUMENT;
-    if (o->width > RT_IMAGE_MAX_SIDE || o->height > RT_IMAGE_MAX_SIDE ||
-        o->width > RT_IMAGE_MAX_PIXELS / o->height)
-        return RT_ERR_TOO_LARGE;
-    return RT_OK;
+    return rti_render_options_valid(o, NULL);
 }

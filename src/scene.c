@@ -91,23 +91,39 @@ const void *rti_scene_shapes(const rt_scene *s, rt_shape_kind kind, size_t *coun
     return s->shapes[kind].data;
 }
 
-rt_status rt_scene_add_light(rt_scene *s, rt_light l)
+/* A light as the scene stores it: a directional light's direction is
+ * normalised (rti_direction, then once more: the bits lights have always
+ * had), and every value checked, in the scene file's order. */
+static bool light_prepare(rt_light *l, rti_refusal *why)
 {
-    if (l.kind == RT_LIGHT_DIRECTIONAL)
-        l.direction = rt_vec3_normalize(l.direction);
-    if (rt_light_check(&l) != RT_OK)
+    if (l->kind == RT_LIGHT_DIRECTIONAL) {
+        if (!rti_check_direction(l->direction, "direction", why) ||
+            !rti_check_each_nonnegative(l->radiance, "radiance", why))
+            return false;
+        l->direction = rt_vec3_normalize(rti_direction(l->direction));
+    } else if (l->kind == RT_LIGHT_POINT) {
+        if (!rti_check_finite(l->position, "position", why) ||
+            !rti_check_each_nonnegative(l->radiance, "intensity", why))
+            return false;
+    }
+    return rt_light_check(l) == RT_OK || rti_refuse(why, "kind", 0, false, RTI_RULE_INT_RANGE, 0, 1, "");
+}
+
+rt_status rti_scene_add_light(rt_scene *s, rt_light l, rti_refusal *why)
+{
+    if (!light_prepare(&l, why))
         return RT_ERR_INVALID_ARGUMENT;
     return push(s, (void **)&s->lights, &s->n_lights, &s->cap_lights, sizeof l, &l);
 }
 
-static bool rt_is_radiance(rt_vec3 v)
+rt_status rt_scene_add_light(rt_scene *s, rt_light l)
 {
-    return rt_vec3_is_finite(v) && v.x >= 0 && v.y >= 0 && v.z >= 0;
+    return rti_scene_add_light(s, l, NULL);
 }
 
-rt_status rt_scene_set_ambient(rt_scene *s, rt_vec3 la)
+rt_status rti_scene_set_ambient(rt_scene *s, rt_vec3 la, rti_refusal *why)
 {
-    if (!rt_is_radiance(la))
+    if (!rti_check_each_nonnegative(la, "ambient", why))
         return RT_ERR_INVALID_ARGUMENT;
     s->ambient = la;
     if (!s->background_set)
@@ -115,13 +131,23 @@ rt_status rt_scene_set_ambient(rt_scene *s, rt_vec3 la)
     return RT_OK;
 }
 
-rt_status rt_scene_set_background(rt_scene *s, rt_vec3 bg)
+rt_status rti_scene_set_background(rt_scene *s, rt_vec3 bg, rti_refusal *why)
 {
-    if (!rt_is_radiance(bg))
+    if (!rti_check_each_nonnegative(bg, "background", why))
         return RT_ERR_INVALID_ARGUMENT;
     s->background = bg;
     s->background_set = true;
     return RT_OK;
+}
+
+rt_status rt_scene_set_ambient(rt_scene *s, rt_vec3 la)
+{
+    return rti_scene_set_ambient(s, la, NULL);
+}
+
+rt_status rt_scene_set_background(rt_scene *s, rt_vec3 bg)
+{
+    return rti_scene_set_background(s, bg, NULL);
 }
 
 rt_vec3 rt_scene_ambient(const rt_scene *s) { return s->ambient; }

@@ -105,7 +105,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include "alloc_internal.h"
+#include "camera_internal.h"
 #include "material_internal.h"
+#include "render_options_internal.h"
 #include "scene_internal.h"
 #include "raytrace/image.h"
 #include "raytrace/render.h"
@@ -677,24 +679,6 @@ static const char *rt_component_text(const rti_token *t, char *buf)
     return buf;
 }
 
-/* Every component >= 0 (or > 0 if strict); else an error at the first that
- * is not. what names the value ("kd", "ambient"). */
-static rt_status rt_components_check(rt_parser *p, const rti_value *v, const char *what, bool strict)
-{
-    rt_real c[3];
-    int k;
-    c[0] = v->v.x;
-    c[1] = v->v.y;
-    c[2] = v->v.z;
-    for (k = 0; k < 3; k++)
-        if (strict ? !(c[k] > 0) : !(c[k] >= 0)) {
-            char b[RT_QUOTE_SIZE];
-            return rt_fail(p, v->tok[k].column, "%s must be %s in every component, found %s", what,
-                           strict ? "> 0" : ">= 0", rt_component_text(&v->tok[k], b));
-        }
-    return RT_OK;
-}
-
 /* A limit as %.3g writes it, without an exponent's '+' and leading zeros:
  * 1e-06 is 1e-6, 5.72e+307 is 5.72e307. */
 static const char *rt_limit_text(rt_real x, char *buf, size_t n)
@@ -715,13 +699,6 @@ static const char *rt_limit_text(rt_real x, char *buf, size_t n)
     return buf;
 }
 
-static rt_status rt_nonzero_check(rt_parser *p, const rti_value *v, const char *what)
-{
-    if (rt_vec3_max_abs(v->v) > 0)
-        return RT_OK;
-    return rt_fail(p, v->tok[0].column, "%s must not be zero-length", what);
-}
-
 /* ---- refusals ---- */
 
 /* The offending token of a refusal: the refused component of the value of
@@ -736,30 +713,69 @@ static const rti_token *refused_token(const rti_refusal *why, const rti_key *key
     return kw;
 }
 
+/* The value of the key named `name` among keys, or NULL. */
+static const rti_value *value_of(const char *name, const rti_key *keys, size_t n, const rti_value *v)
+{
+    size_t k;
+    for (k = 0; k < n; k++)
+        if (v[k].set && strcmp(keys[k].name, name) == 0)
+            return &v[k];
+    return NULL;
+}
+
+/* "image W x H is too large ...", quoting the two values as written. */
+static rt_status image_too_large(rt_parser *p, const rti_token *at, const rti_key *keys, size_t n,
+                                 const rti_value *v)
+{
+    const rti_value *w = value_of("width", keys, n, v), *h = value_of("height", keys, n, v);
+    char bw[RT_QUOTE_SIZE], bh[RT_QUOTE_SIZE];
+    return rt_fail(p, at->column, "image %s x %s is too large (at most %d per side and %ld pixels in all)",
+                   w ? rt_component_text(&w->tok[0], bw) : "?", h ? rt_component_text(&h->tok[0], bh) : "?",
+                   RT_IMAGE_MAX_SIDE, (long)RT_IMAGE_MAX_PIXELS);
+}
+
 /* The message for a value the scene refused, at its token. */
 static rt_status refused(rt_parser *p, const rti_refusal *why, const rti_key *keys, size_t n, const rti_value *v,
                          const rti_token *kw)
 {
     const rti_token *t = refused_token(why, keys, n, v, kw);
-    const char *every = why->vector ? " in every component" : "";
-    char b[RT_QUOTE_SIZE], l[32], h[32];
+    const char *every = why->vector ? " in every component" : "", *what = why->label;
+    char b[RT_QUOTE_SIZE], l[32], h[32], f[32];
     switch (why->rule) {
     case RTI_RULE_POSITIVE:
     case RTI_RULE_NONNEGATIVE:
-        return rt_fail(p, t->column, "%s must be %s%s, found %s", why->field,
-                       why->rule == RTI_RULE_POSITIVE ? "> 0" : ">= 0", every, rt_component_text(t, b));
+        return rt_fail(p, t->column, "%s must be %s%s, found %s", what, why->rule == RTI_RULE_POSITIVE ? "> 0" : ">= 0",
+                       every, rt_component_text(t, b));
     case RTI_RULE_RANGE:
-        return rt_fail(p, t->column, "%s must be in [%s, %s]%s%s, found %s", why->field,
-                       rt_limit_text(why->lo, l, sizeof l), rt_limit_text(why->hi, h, sizeof h), every, why->note,
+        return rt_fail(p, t->column, "%s must be in [%s, %s]%s%s, found %s", what, rt_limit_text(why->lo, l, sizeof l),
+                       rt_limit_text(why->hi, h, sizeof h), every, why->note, rt_component_text(t, b));
+    case RTI_RULE_OPEN_RANGE:
+        return rt_fail(p, t->column, "%s must be in (%s, %s), found %s", what, rt_limit_text(why->lo, l, sizeof l),
+                       rt_limit_text(why->hi, h, sizeof h), rt_component_text(t, b));
+    case RTI_RULE_INT_RANGE:
+        return rt_fail(p, t->column, "%s must be in %ld..%ld, found %s", what, (long)why->lo, (long)why->hi,
                        rt_component_text(t, b));
+    case RTI_RULE_AT_LEAST:
+        return rt_fail(p, t->column, "%s must be >= %ld, found %s", what, (long)why->lo, rt_component_text(t, b));
     case RTI_RULE_NONZERO:
-        return rt_fail(p, t->column, "%s must not be zero-length", why->field);
+        return rt_fail(p, t->column, "%s must not be zero-length", what);
+    case RTI_RULE_DIFFERENT:
+        return rt_fail(p, t->column, "%s must differ from %s", what, why->note);
+    case RTI_RULE_APART:
+        return rt_fail(p, t->column,
+                       "%s and %s are too far apart or too close together: they must be %s to %s apart, found %s",
+                       why->note, what, rt_limit_text(why->lo, l, sizeof l), rt_limit_text(why->hi, h, sizeof h),
+                       rt_limit_text(why->value, f, sizeof f));
+    case RTI_RULE_PARALLEL:
+        return rt_fail(p, t->column, "%s is parallel to %s", what, why->note);
+    case RTI_RULE_IMAGE_SIZE:
+        return image_too_large(p, t, keys, n, v);
     case RTI_RULE_MATERIAL:
         return rt_fail(p, t->column, "undefined material %s", rt_quote(t, b));
     case RTI_RULE_FINITE:
         break;
     }
-    return rt_fail(p, t->column, "%s must be finite", why->field);
+    return rt_fail(p, t->column, "%s must be finite", what);
 }
 
 /* ---- material names ---- */
@@ -834,43 +850,13 @@ static const rti_key rt_camera_keys[] = {{"eye", RTI_VALUE_VEC3, true, NULL},
 static rt_status rt_statement_camera(rt_parser *p, const rti_token *kw)
 {
     rti_value v[4];
-    rt_camera cam;
-    rt_vec3 eye, lookat, up, d;
-    rt_real fov, dist;
-    char b[RT_QUOTE_SIZE];
+    rti_refusal why;
     rt_status st = rt_keys_parse(p, "camera", kw, rt_camera_keys, 4, v);
     if (st != RT_OK)
         return st;
-    eye = v[RT_CAMERA_EYE].v;
-    lookat = v[RT_CAMERA_LOOKAT].v;
-    up = v[RT_CAMERA_UP].v;
-    fov = v[RT_CAMERA_FOV].v.x;
-    if (!(fov > 0 && fov < 180))
-        return rt_fail(p, v[RT_CAMERA_FOV].tok[0].column, "fov must be in (0, 180), found %s",
-                       rt_component_text(&v[RT_CAMERA_FOV].tok[0], b));
-    if (eye.x == lookat.x && eye.y == lookat.y && eye.z == lookat.z)
-        return rt_fail(p, v[RT_CAMERA_LOOKAT].tok[0].column, "lookat must differ from eye");
-    if ((st = rt_nonzero_check(p, &v[RT_CAMERA_UP], "up")) != RT_OK)
-        return st;
-    d = rt_vec3_sub(eye, lookat);
-    /* |d| from d scaled by its largest component, which cannot overflow; in
-     * the radius range |d|^2, which the camera needs, is positive and finite */
-    dist = rt_vec3_max_abs(d);
-    if (rt_real_is_finite(dist))
-        dist *= rt_vec3_length(rt_vec3_scale(d, 1 / dist));
-    if (!(dist >= RT_RADIUS_MIN && dist <= RT_RADIUS_MAX)) {
-        char l[32], h[32], f[32];
-        return rt_fail(p, v[RT_CAMERA_LOOKAT].tok[0].column,
-                       "eye and lookat are too far apart or too close together: they must be %s to %s "
-                       "apart, found %s", rt_limit_text(RT_RADIUS_MIN, l, sizeof l),
-                       rt_limit_text(RT_RADIUS_MAX, h, sizeof h), rt_limit_text(dist, f, sizeof f));
-    }
-    if (!rt_real_is_finite(rt_vec3_length2(up)) || !(rt_vec3_length2(up) > 0))
-        up = rti_unit(up);
-    if (rt_camera_set(&cam, eye, lookat, up, fov) != RT_OK)
-        return rt_fail(p, v[RT_CAMERA_UP].tok[0].column, "up is parallel to the view direction");
-    p->job.camera = cam;
-    return RT_OK;
+    st = rti_camera_set(&p->job.camera, v[RT_CAMERA_EYE].v, v[RT_CAMERA_LOOKAT].v, v[RT_CAMERA_UP].v,
+                        v[RT_CAMERA_FOV].v.x, &why);
+    return st == RT_OK ? RT_OK : refused(p, &why, rt_camera_keys, 4, v, kw);
 }
 
 enum { RT_IMAGE_WIDTH, RT_IMAGE_HEIGHT, RT_IMAGE_ENCODING };
@@ -878,31 +864,23 @@ static const rti_key rt_image_keys[] = {{"width", RTI_VALUE_INT, true, NULL},
                                        {"height", RTI_VALUE_INT, true, NULL},
                                        {"encoding", RTI_VALUE_WORD, false, rt_encoding_words}};
 
+/* An integer as the options hold it (the parser saturates at 1e9). */
+static int to_int(long i)
+{
+    return i < INT_MIN ? INT_MIN : i > INT_MAX ? INT_MAX : (int)i;
+}
+
 static rt_status rt_statement_image(rt_parser *p, const rti_token *kw)
 {
     rti_value v[3];
-    long w, h;
-    int column;
-    char bw[RT_QUOTE_SIZE], bh[RT_QUOTE_SIZE];
+    rti_refusal why;
     rt_status st = rt_keys_parse(p, "image", kw, rt_image_keys, 3, v);
     if (st != RT_OK)
         return st;
-    w = v[RT_IMAGE_WIDTH].i;
-    h = v[RT_IMAGE_HEIGHT].i;
-    rt_component_text(&v[RT_IMAGE_WIDTH].tok[0], bw);
-    rt_component_text(&v[RT_IMAGE_HEIGHT].tok[0], bh);
-    if (w < 1)
-        return rt_fail(p, v[RT_IMAGE_WIDTH].tok[0].column, "image width must be >= 1, found %s", bw);
-    if (h < 1)
-        return rt_fail(p, v[RT_IMAGE_HEIGHT].tok[0].column, "image height must be >= 1, found %s", bh);
-    column = w > RT_IMAGE_MAX_SIDE ? v[RT_IMAGE_WIDTH].tok[0].column
-             : h > RT_IMAGE_MAX_SIDE ? v[RT_IMAGE_HEIGHT].tok[0].column
-                                     : kw->column;
-    if (w > RT_IMAGE_MAX_SIDE || h > RT_IMAGE_MAX_SIDE || (double)w * (double)h > (double)RT_IMAGE_MAX_PIXELS)
-        return rt_fail(p, column, "image %s x %s is too large (at most %d per side and %ld pixels in all)",
-                       bw, bh, RT_IMAGE_MAX_SIDE, (long)RT_IMAGE_MAX_PIXELS);
-    p->job.options.width = (int)w;
-    p->job.options.height = (int)h;
+    p->job.options.width = to_int(v[RT_IMAGE_WIDTH].i);
+    p->job.options.height = to_int(v[RT_IMAGE_HEIGHT].i);
+    if (rti_render_options_valid(&p->job.options, &why) != RT_OK)
+        return refused(p, &why, rt_image_keys, 3, v, kw);
     if (v[RT_IMAGE_ENCODING].set)
         p->job.encoding = v[RT_IMAGE_ENCODING].i == 0 ? RT_ENCODING_SRGB : RT_ENCODING_LINEAR;
     return RT_OK;
@@ -913,35 +891,24 @@ static const rti_key rt_render_keys[] = {{"depth", RTI_VALUE_INT, false, NULL},
                                         {"spp", RTI_VALUE_INT, false, NULL},
                                         {"fresnel", RTI_VALUE_WORD, false, rt_fresnel_words}};
 
-static rt_status rt_int_range_check(rt_parser *p, const rti_value *v, const char *what, long lo, long hi)
-{
-    char b[RT_QUOTE_SIZE];
-    if (v->i >= lo && v->i <= hi)
-        return RT_OK;
-    return rt_fail(p, v->tok[0].column, "%s must be in %ld..%ld, found %s", what, lo, hi,
-                   rt_component_text(&v->tok[0], b));
-}
 
 static rt_status rt_statement_render(rt_parser *p, const rti_token *kw)
 {
     rti_value v[3];
+    rti_refusal why;
     rt_status st = rt_keys_parse(p, "render", kw, rt_render_keys, 3, v);
     if (st != RT_OK)
         return st;
     if (!v[RT_RENDER_DEPTH].set && !v[RT_RENDER_SPP].set && !v[RT_RENDER_FRESNEL].set)
         return rt_fail(p, kw->column, "render needs at least one of depth, spp, fresnel");
-    if (v[RT_RENDER_DEPTH].set) {
-        if ((st = rt_int_range_check(p, &v[RT_RENDER_DEPTH], "depth", 0, RT_MAX_DEPTH_LIMIT)) != RT_OK)
-            return st;
-        p->job.options.max_depth = (int)v[RT_RENDER_DEPTH].i;
-    }
-    if (v[RT_RENDER_SPP].set) {
-        if ((st = rt_int_range_check(p, &v[RT_RENDER_SPP], "spp", 1, RT_MAX_SPP)) != RT_OK)
-            return st;
-        p->job.options.spp = (int)v[RT_RENDER_SPP].i;
-    }
+    if (v[RT_RENDER_DEPTH].set)
+        p->job.options.max_depth = to_int(v[RT_RENDER_DEPTH].i);
+    if (v[RT_RENDER_SPP].set)
+        p->job.options.spp = to_int(v[RT_RENDER_SPP].i);
     if (v[RT_RENDER_FRESNEL].set)
         p->job.options.fresnel = v[RT_RENDER_FRESNEL].i == 0 ? RT_FRESNEL_SCHLICK : RT_FRESNEL_EXACT;
+    if (rti_render_options_valid(&p->job.options, &why) != RT_OK)
+        return refused(p, &why, rt_render_keys, 3, v, kw);
     return RT_OK;
 }
 
@@ -950,6 +917,7 @@ static rt_status rt_statement_colour(rt_parser *p, const rti_token *kw, bool bac
 {
     const char *what = background ? "background" : "ambient";
     char q[RT_QUOTE_SIZE];
+    rti_refusal why;
     rti_value v;
     rti_token t;
     rt_status st;
@@ -959,9 +927,13 @@ static rt_status rt_statement_colour(rt_parser *p, const rti_token *kw, bool bac
         return st;
     if (rt_next(p, &t))
         return rt_fail(p, t.column, "unexpected %s after the 3 numbers of '%s'", rt_quote(&t, q), what);
-    if ((st = rt_components_check(p, &v, what, false)) != RT_OK)
-        return st;
-    st = background ? rt_scene_set_background(p->scene, v.v) : rt_scene_set_ambient(p->scene, v.v);
+    st = background ? rti_scene_set_background(p->scene, v.v, &why) : rti_scene_set_ambient(p->scene, v.v, &why);
+    if (st == RT_ERR_INVALID_ARGUMENT) {
+        rti_key key = {NULL, RTI_VALUE_VEC3, true, NULL};
+        key.name = what;
+        v.set = true;
+        return refused(p, &why, &key, 1, &v, kw);
+    }
     return rt_added(p, st, kw, what);
 }
 
@@ -975,28 +947,36 @@ static const rti_key rt_point_keys[] = {{"position", RTI_VALUE_VEC3, true, NULL}
 static rt_status rt_statement_light(rt_parser *p, const rti_token *kw)
 {
     char q[RT_QUOTE_SIZE];
+    const rti_key *keys;
     rti_value v[2];
     rti_token type;
+    rti_refusal why;
     rt_light light;
     rt_status st;
     if (!rt_next(p, &type))
         return rt_fail(p, kw->column, "expected a light type after 'light' (directional or point), found end of line");
     if (rt_token_is(&type, "directional")) {
-        if ((st = rt_keys_parse(p, "directional light", kw, rt_directional_keys, 2, v)) != RT_OK ||
-            (st = rt_nonzero_check(p, &v[RT_LIGHT_DIR], "direction")) != RT_OK ||
-            (st = rt_components_check(p, &v[RT_LIGHT_RADIANCE], "radiance", false)) != RT_OK)
+        keys = rt_directional_keys;
+        if ((st = rt_keys_parse(p, "directional light", kw, keys, 2, v)) != RT_OK)
             return st;
-        light = rt_light_directional(rti_unit(v[RT_LIGHT_DIR].v), v[RT_LIGHT_RADIANCE].v);
+        /* the direction as written: the scene checks and normalises it */
+        memset(&light, 0, sizeof light);
+        light.kind = RT_LIGHT_DIRECTIONAL;
+        light.direction = v[RT_LIGHT_DIR].v;
+        light.radiance = v[RT_LIGHT_RADIANCE].v;
     } else if (rt_token_is(&type, "point")) {
-        if ((st = rt_keys_parse(p, "point light", kw, rt_point_keys, 2, v)) != RT_OK ||
-            (st = rt_components_check(p, &v[RT_LIGHT_INTENSITY], "intensity", false)) != RT_OK)
+        keys = rt_point_keys;
+        if ((st = rt_keys_parse(p, "point light", kw, keys, 2, v)) != RT_OK)
             return st;
         light = rt_light_point(v[RT_LIGHT_POSITION].v, v[RT_LIGHT_INTENSITY].v);
     } else {
         return rt_fail(p, type.column, "unknown light type %s (expected directional or point)",
                        rt_quote(&type, q));
     }
-    return rt_added(p, rt_scene_add_light(p->scene, light), kw, "light");
+    st = rti_scene_add_light(p->scene, light, &why);
+    if (st == RT_ERR_INVALID_ARGUMENT)
+        return refused(p, &why, keys, 2, v, kw);
+    return rt_added(p, st, kw, "light");
 }
 
 /* The material kinds' words, "a, b or c". */

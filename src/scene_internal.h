@@ -29,6 +29,12 @@ struct rt_scene {
 /* rt_scene_add_material, saying why a material is refused. */
 rt_status rti_scene_add_material(rt_scene *scene, const rt_material *m, uint32_t *id, rti_refusal *why);
 
+/* rt_scene_add_light, rt_scene_set_ambient and rt_scene_set_background,
+ * saying why a value is refused. */
+rt_status rti_scene_add_light(rt_scene *scene, rt_light light, rti_refusal *why);
+rt_status rti_scene_set_ambient(rt_scene *scene, rt_vec3 la, rti_refusal *why);
+rt_status rti_scene_set_background(rt_scene *scene, rt_vec3 bg, rti_refusal *why);
+
 /* Copies the shape of the given kind in, after its class's prepare (which
  * normalises and checks it) and a check of its material index; on a refusal
  * *why (may be NULL) says what, and the scene is unchanged. */

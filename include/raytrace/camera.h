@@ -20,8 +20,10 @@ typedef struct rt_camera {
 } rt_camera;
 
 /* Places the camera. Returns RT_ERR_INVALID_ARGUMENT (leaving *cam as it was)
- * for a non-finite value, eye == lookat, a zero up, up parallel to the view
- * direction, or fov_deg outside (0, 180). */
+ * for a non-finite value, fov_deg outside (0, 180), eye == lookat, a zero up,
+ * |eye - lookat| outside [RT_RADIUS_MIN, RT_RADIUS_MAX] (shape.h), or up
+ * parallel to the view direction. Only up's direction counts: it may have
+ * any non-zero finite length. */
 rt_status rt_camera_set(rt_camera *cam, rt_vec3 eye, rt_vec3 lookat, rt_vec3 up, rt_real fov_deg);
 
 /* The primary ray through image position (px, py) of a width x height image:
