@@ -10,7 +10,7 @@
 
 
 /* Reads one image; on failure says why and returns the exit status. */
-static int rt_cli_compare_read(const char *path, size_t max_bytes, rt_image *img)
+static int compare_read(const char *path, size_t max_bytes, rt_image *img)
 {
     rt_status st = rt_image_read_limited(path, img, NULL, max_bytes);
     char shown[RT_CLI_PATH_SHOWN];
@@ -39,7 +39,7 @@ static int rt_cli_compare_read(const char *path, size_t max_bytes, rt_image *img
 }
 
 /* "name: value", with infinities spelt inf and -inf on every platform. */
-static void rt_cli_print_real(const char *name, double v, int digits)
+static void print_real(const char *name, double v, int digits)
 {
     if (isinf(v))
         printf("%s: %sinf\n", name, v < 0 ? "-" : "");
@@ -48,7 +48,7 @@ static void rt_cli_print_real(const char *name, double v, int digits)
 }
 
 /* A NaN or infinity in an image is reported, never taken for a match. */
-static int rt_cli_compare_nonfinite(const char *path, long count)
+static int compare_nonfinite(const char *path, long count)
 {
     char shown[RT_CLI_PATH_SHOWN];
     if (count == 0)
@@ -67,9 +67,9 @@ int rt_cli_compare(const rt_cli_options *opts)
     int rc;
     memset(&a, 0, sizeof a);
     memset(&b, 0, sizeof b);
-    if ((rc = rt_cli_compare_read(opts->compare[0], max_bytes, &a)) != 0)
+    if ((rc = compare_read(opts->compare[0], max_bytes, &a)) != 0)
         return rc;
-    if ((rc = rt_cli_compare_read(opts->compare[1], max_bytes, &b)) != 0) {
+    if ((rc = compare_read(opts->compare[1], max_bytes, &b)) != 0) {
         rt_image_free(&a);
         return rc;
     }
@@ -82,9 +82,9 @@ int rt_cli_compare(const rt_cli_options *opts)
         rt_image_free(&b);
         return 2;
     }
-    rt_cli_print_real("rmse", d.rmse, 9);
-    rt_cli_print_real("psnr", d.psnr, 6);
-    rt_cli_print_real("max_abs", d.max_abs, 9);
+    print_real("rmse", d.rmse, 9);
+    print_real("psnr", d.psnr, 6);
+    print_real("max_abs", d.max_abs, 9);
     printf("differing: %ld\n", d.differing);
     printf("differing_8bit: %ld\n", d.differing_8bit);
     printf("pixels: %ld\n", (long)a.width * (long)a.height);
@@ -96,6 +96,6 @@ int rt_cli_compare(const rt_cli_options *opts)
         fprintf(stderr, "raytrace-cli: compare: writing to stdout: %s\n", strerror(errno));
         return 1;
     }
-    rc = rt_cli_compare_nonfinite(opts->compare[0], d.nonfinite_a);
-    return rt_cli_compare_nonfinite(opts->compare[1], d.nonfinite_b) || rc;
+    rc = compare_nonfinite(opts->compare[0], d.nonfinite_a);
+    return compare_nonfinite(opts->compare[1], d.nonfinite_b) || rc;
 }

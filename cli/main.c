@@ -24,14 +24,14 @@
 
 #define RT_CLI_SEED_NAME "seed.scene (embedded)"
 
-static int rt_cli_usage_error(const char *msg)
+static int usage_error(const char *msg)
 {
     fprintf(stderr, "raytrace-cli: %s\nTry 'raytrace-cli --help' for more information.\n", msg);
     return 2;
 }
 
 /* Flushes what --help or --version printed: 0, or 1 with a message. */
-static int rt_cli_stdout_done(void)
+static int stdout_done(void)
 {
     if (fflush(stdout) == 0 && !ferror(stdout))
         return 0;
@@ -40,7 +40,7 @@ static int rt_cli_stdout_done(void)
 }
 
 /* Everything a render run holds, so one function can release it. */
-typedef struct rt_cli_run {
+typedef struct render_run {
     const rt_cli_options *o;
     rt_scene *scene;
     rt_render_job job; /* the scene file's, then the command line's on top */
@@ -50,16 +50,16 @@ typedef struct rt_cli_run {
     int have_scene_st;
     rt_render_stats total;
     double seconds;
-} rt_cli_run;
+} render_run;
 
-static void rt_cli_run_free(rt_cli_run *r)
+static void run_free(render_run *r)
 {
     rt_scene_destroy(r->scene);
     free(r->path);
 }
 
 /* The scene must be a readable file that is not a directory. */
-static int rt_cli_check_scene(rt_cli_run *r)
+static int check_scene(render_run *r)
 {
     const char *path = r->o->scene;
     char shown[RT_CLI_PATH_MAX + 64];
@@ -85,7 +85,7 @@ static int rt_cli_check_scene(rt_cli_run *r)
 }
 
 /* Writes frame k's output path into r->path. */
-static void rt_cli_frame_path(rt_cli_run *r, int k)
+static void frame_path(render_run *r, int k)
 {
     if (rt_cli_output_is_pattern(r->o))
         rt_cli_pattern_format(r->o->output, k, r->path, r->path_size);
@@ -94,12 +94,12 @@ static void rt_cli_frame_path(rt_cli_run *r, int k)
 }
 
 /* Checks frame k's output path (a usage error if it cannot be written). */
-static int rt_cli_check_output(rt_cli_run *r, int k)
+static int check_output(render_run *r, int k)
 {
     char err[RT_CLI_PATH_MAX + 512];
-    rt_cli_frame_path(r, k);
+    frame_path(r, k);
     if (rt_cli_output_check(r->path, r->have_scene_st ? &r->scene_st : NULL, err, sizeof err) != 0)
-        return rt_cli_usage_error(err);
+        return usage_error(err);
     return 0;
 }
 
@@ -108,24 +108,24 @@ static int rt_cli_check_output(rt_cli_run *r, int k)
  * cannot be written stops the run at once; every other frame's path is
  * checked just before that frame is rendered (a billion frames are not all
  * looked at first). */
-static int rt_cli_check_outputs(rt_cli_run *r)
+static int check_outputs(render_run *r)
 {
     int rc;
     /* the last frame number has the most digits */
     r->path_size = rt_cli_output_is_pattern(r->o) ? rt_cli_pattern_length(r->o->output, r->o->frames - 1) + 1
                                                  : strlen(r->o->output) + 1;
     if (r->path_size > RT_CLI_PATH_MAX + 1)
-        return rt_cli_usage_error("output path too long");
+        return usage_error("output path too long");
     if ((r->path = malloc(r->path_size)) == NULL) {
         fprintf(stderr, "raytrace-cli: %s\n", rt_status_string(RT_ERR_NO_MEMORY));
         return 1;
     }
-    if ((rc = rt_cli_check_output(r, 0)) != 0)
+    if ((rc = check_output(r, 0)) != 0)
         return rc;
-    return r->o->frames > 1 ? rt_cli_check_output(r, r->o->frames - 1) : 0;
+    return r->o->frames > 1 ? check_output(r, r->o->frames - 1) : 0;
 }
 
-static int rt_cli_load_scene(rt_cli_run *r)
+static int load_scene(render_run *r)
 {
     rt_error e;
     rt_status st;
@@ -165,7 +165,7 @@ static int rt_cli_load_scene(rt_cli_run *r)
 }
 
 /* The command line's render settings over the scene file's. */
-static int rt_cli_render_options(rt_cli_run *r)
+static int render_options(render_run *r)
 {
     const rt_cli_options *o = r->o;
     rt_render_options *ro = &r->job.options;
@@ -201,13 +201,13 @@ static int rt_cli_render_options(rt_cli_run *r)
                      ro->width, ro->height, (long)RT_IMAGE_MAX_PIXELS);
         else
             snprintf(msg, sizeof msg, "invalid render settings: %s", rt_status_string(st));
-        return rt_cli_usage_error(msg);
+        return usage_error(msg);
     }
     return 0;
 }
 
 /* --stats: the whole run (all frames) on stdout, one "name: value" a line. */
-static int rt_cli_stats_print(const rt_cli_run *r, const rt_render_options *ro)
+static int stats_print(const render_run *r, const rt_render_options *ro)
 {
     const rt_render_stats *s = &r->total;
     uint64_t rays = s->primary_rays + s->shadow_rays + s->reflected_rays + s->refracted_rays, tests = 0;
@@ -246,18 +246,18 @@ static int rt_cli_stats_print(const rt_cli_run *r, const rt_render_options *ro)
 }
 
 /* Stops after a signal: nothing of the unfinished frame is left. */
-static int rt_cli_interrupted(rt_cli_run *r, int frame)
+static int interrupted(render_run *r, int frame)
 {
     if (!r->o->quiet)
         fprintf(stderr, "raytrace-cli: interrupted by %s; frame %d and later not written\n",
                 rt_cli_signal_name(rt_cli_signal_pending()), frame);
-    rt_cli_run_free(r);
+    run_free(r);
     return rt_cli_signal_die();
 }
 
 /* Renders and writes frame k; 0 on success, else the exit status (-1 for a
  * signal). */
-static int rt_cli_frame(rt_cli_run *r, rt_real dt, int k)
+static int render_frame(render_run *r, rt_real dt, int k)
 {
     const rt_cli_options *o = r->o;
     rt_render_job job = r->job;
@@ -287,7 +287,7 @@ static int rt_cli_frame(rt_cli_run *r, rt_real dt, int k)
         return 1;
     }
     rt_render_stats_add(&r->total, &fs);
-    rt_cli_frame_path(r, k);
+    frame_path(r, k);
     wr = rt_cli_output_write(&img, r->path, o->format, job.encoding, err, sizeof err);
     rt_image_free(&img);
     if (wr == RT_CLI_WRITE_INTERRUPTED)
@@ -299,40 +299,40 @@ static int rt_cli_frame(rt_cli_run *r, rt_real dt, int k)
     return 0;
 }
 
-static int rt_cli_render(const rt_cli_options *o)
+static int render_all(const rt_cli_options *o)
 {
-    rt_cli_run r;
+    render_run r;
     rt_real dt;
     int rc, k;
     memset(&r, 0, sizeof r);
     r.o = o;
     /* from here on a signal stops the run cleanly */
     rt_cli_signals_install();
-    if ((rc = rt_cli_check_scene(&r)) != 0 || (rc = rt_cli_check_outputs(&r)) != 0 ||
-        (rc = rt_cli_load_scene(&r)) != 0 || (rc = rt_cli_render_options(&r)) != 0) {
+    if ((rc = check_scene(&r)) != 0 || (rc = check_outputs(&r)) != 0 ||
+        (rc = load_scene(&r)) != 0 || (rc = render_options(&r)) != 0) {
         if (rt_cli_signal_pending())
-            return rt_cli_interrupted(&r, 0);
-        rt_cli_run_free(&r);
+            return interrupted(&r, 0);
+        run_free(&r);
         return rc;
     }
     dt = o->have_dt ? (rt_real)o->dt : 2 * RT_PI / (rt_real)o->frames;
     for (k = 0; k < o->frames; k++) {
         if (rt_cli_signal_pending())
-            return rt_cli_interrupted(&r, k);
-        if (k > 0 && k < o->frames - 1 && (rc = rt_cli_check_output(&r, k)) != 0) {
-            rt_cli_run_free(&r);
+            return interrupted(&r, k);
+        if (k > 0 && k < o->frames - 1 && (rc = check_output(&r, k)) != 0) {
+            run_free(&r);
             return rc;
         }
-        rc = rt_cli_frame(&r, dt, k);
+        rc = render_frame(&r, dt, k);
         if (rc < 0)
-            return rt_cli_interrupted(&r, k);
+            return interrupted(&r, k);
         if (rc > 0) {
-            rt_cli_run_free(&r);
+            run_free(&r);
             return rc;
         }
     }
-    rc = o->stats ? rt_cli_stats_print(&r, &r.job.options) : 0;
-    rt_cli_run_free(&r);
+    rc = o->stats ? stats_print(&r, &r.job.options) : 0;
+    run_free(&r);
     return rc;
 }
 
@@ -341,19 +341,19 @@ int main(int argc, char **argv)
     rt_cli_options o;
     char err[512];
     if (rt_cli_parse_args(argc, argv, &o, err, sizeof err) != 0)
-        return rt_cli_usage_error(err);
+        return usage_error(err);
     switch (o.mode) {
     case RT_CLI_HELP:
         fputs(rt_cli_help_text(0), stdout);
         fputs(rt_cli_help_text(1), stdout);
-        return rt_cli_stdout_done();
+        return stdout_done();
     case RT_CLI_VERSION:
         printf("raytrace-cli %s (rt_real = %s)\n", RT_VERSION, RT_REAL_NAME);
-        return rt_cli_stdout_done();
+        return stdout_done();
     case RT_CLI_COMPARE:
         return rt_cli_compare(&o);
     case RT_CLI_RENDER:
         break;
     }
-    return rt_cli_render(&o);
+    return render_all(&o);
 }

@@ -21,15 +21,15 @@ enum {
     OPT_AA_THRESHOLD, OPT_AA_DEPTH, OPT_CUTOFF, OPT_MAX_INPUT
 };
 
-typedef struct rt_cli_option {
+typedef struct option {
     const char *name; /* long form, without "--" */
     char short_name;  /* 0: none */
     int has_arg;
     int id;
     int in_compare;   /* also accepted after "compare" */
-} rt_cli_option;
+} option;
 
-static const rt_cli_option rt_cli_table[] = {
+static const option rt_cli_table[] = {
     { "output", 'o', 1, OPT_OUTPUT, 0 },
     { "width", 'W', 1, OPT_WIDTH, 0 },
     { "height", 'H', 1, OPT_HEIGHT, 0 },
@@ -134,7 +134,7 @@ const char *rt_cli_help_text(int part)
     return part == 0 ? rt_cli_help_options : part == 1 ? rt_cli_help_rules : NULL;
 }
 
-static int rt_cli_fail(char *err, size_t n, const char *fmt, ...)
+static int fail(char *err, size_t n, const char *fmt, ...)
 {
     va_list ap;
     if (!err || n == 0)
@@ -147,7 +147,7 @@ static int rt_cli_fail(char *err, size_t n, const char *fmt, ...)
 
 /* A decimal integer with an optional minus sign and nothing else around it;
  * values beyond [lo, hi] (overflowing ones included) are out of range. */
-static int rt_cli_parse_int(const char *opt, const char *s, int lo, int hi, int *out, char *err,
+static int parse_int(const char *opt, const char *s, int lo, int hi, int *out, char *err,
                             size_t n)
 {
     const char *p = s;
@@ -160,7 +160,7 @@ static int rt_cli_parse_int(const char *opt, const char *s, int lo, int hi, int 
         p++;
     }
     if (*p < '0' || *p > '9')
-        return rt_cli_fail(err, n, "%s: expected an integer, found '%s'", opt, shown);
+        return fail(err, n, "%s: expected an integer, found '%s'", opt, shown);
     for (; *p >= '0' && *p <= '9'; p++) {
         v = v * 10 + (*p - '0');
         if (v > 1000000000L) {
@@ -169,37 +169,37 @@ static int rt_cli_parse_int(const char *opt, const char *s, int lo, int hi, int 
         }
     }
     if (*p != '\0')
-        return rt_cli_fail(err, n, "%s: expected an integer, found '%s'", opt, shown);
+        return fail(err, n, "%s: expected an integer, found '%s'", opt, shown);
     if (neg)
         v = -v;
     if (big || v < lo || v > hi)
-        return rt_cli_fail(err, n, "%s: expected an integer from %d to %d, found '%s'", opt, lo,
+        return fail(err, n, "%s: expected an integer from %d to %d, found '%s'", opt, lo,
                            hi, shown);
     *out = (int)v;
     return 0;
 }
 
 /* A finite number in C syntax (strtod's), with nothing around it. */
-static int rt_cli_parse_double(const char *opt, const char *s, double *out, char *err, size_t n)
+static int parse_double(const char *opt, const char *s, double *out, char *err, size_t n)
 {
     char *end, shown[RT_CLI_VALUE_SHOWN];
     double v;
     rt_cli_escape(s, shown, sizeof shown);
     /* strtod would skip leading white space; "nan" and "inf" are refused below */
     if (*s == '\0' || !(*s == '-' || *s == '+' || *s == '.' || (*s >= '0' && *s <= '9')))
-        return rt_cli_fail(err, n, "%s: expected a number, found '%s'", opt, shown);
+        return fail(err, n, "%s: expected a number, found '%s'", opt, shown);
     v = strtod(s, &end);
     if (*end != '\0')
-        return rt_cli_fail(err, n, "%s: expected a number, found '%s'", opt, shown);
+        return fail(err, n, "%s: expected a number, found '%s'", opt, shown);
     if (!isfinite(v))
-        return rt_cli_fail(err, n, "%s: expected a finite number, found '%s'", opt, shown);
+        return fail(err, n, "%s: expected a finite number, found '%s'", opt, shown);
     *out = v;
     return 0;
 }
 
 /* A byte count: decimal digits, then optionally K, M or G (KiB, MiB, GiB,
  * either case), from 1 to SIZE_MAX. */
-static int rt_cli_parse_size(const char *opt, const char *s, size_t *out, char *err, size_t n)
+static int parse_size(const char *opt, const char *s, size_t *out, char *err, size_t n)
 {
     const char *p = s;
     char shown[RT_CLI_VALUE_SHOWN];
@@ -207,7 +207,7 @@ static int rt_cli_parse_size(const char *opt, const char *s, size_t *out, char *
     int big = 0;
     rt_cli_escape(s, shown, sizeof shown);
     if (*p < '0' || *p > '9')
-        return rt_cli_fail(err, n, "%s: expected a size in bytes (such as 4096, 64K, 512M or 2G), found '%s'",
+        return fail(err, n, "%s: expected a size in bytes (such as 4096, 64K, 512M or 2G), found '%s'",
                            opt, shown);
     for (; *p >= '0' && *p <= '9'; p++) {
         big |= v > ((size_t)-1 - (size_t)(*p - '0')) / 10;
@@ -222,20 +222,20 @@ static int rt_cli_parse_size(const char *opt, const char *s, size_t *out, char *
     if (unit > 1)
         p++;
     if (*p != '\0')
-        return rt_cli_fail(err, n, "%s: expected a size in bytes (such as 4096, 64K, 512M or 2G), found '%s'",
+        return fail(err, n, "%s: expected a size in bytes (such as 4096, 64K, 512M or 2G), found '%s'",
                            opt, shown);
     if (big || v > (size_t)-1 / unit || v == 0)
-        return rt_cli_fail(err, n, "%s: expected a size from 1 to %zu bytes, found '%s'", opt,
+        return fail(err, n, "%s: expected a size from 1 to %zu bytes, found '%s'", opt,
                            (size_t)-1, shown);
     *out = v * unit;
     return 0;
 }
 
 /* "output pattern 'PATTERN': why", with the pattern escaped. */
-static int rt_cli_pattern_fail(char *err, size_t n, const char *pattern, const char *why)
+static int pattern_fail(char *err, size_t n, const char *pattern, const char *why)
 {
     char shown[RT_CLI_PATH_SHOWN];
-    return rt_cli_fail(err, n, "output pattern '%s': %s", rt_cli_escape(pattern, shown, sizeof shown),
+    return fail(err, n, "output pattern '%s': %s", rt_cli_escape(pattern, shown, sizeof shown),
                        why);
 }
 
@@ -257,13 +257,13 @@ int rt_cli_pattern_check(const char *pattern, char *err, size_t n)
             if ((width = width * 10 + (*p - '0')) > RT_CLI_MAX_PATTERN_WIDTH) {
                 char why[64];
                 snprintf(why, sizeof why, "width above %d in '%%...'", RT_CLI_MAX_PATTERN_WIDTH);
-                return rt_cli_pattern_fail(err, n, pattern, why);
+                return pattern_fail(err, n, pattern, why);
             }
         if (*p != 'd') {
             char conv[24], shown[4 * sizeof conv], why[sizeof shown + 128];
             size_t len = (size_t)(p - start + 1);
             if (*p == '\0')
-                return rt_cli_pattern_fail(err, n, pattern,
+                return pattern_fail(err, n, pattern,
                                            "lone '%' at the end (write %% for a percent sign)");
             /* the conversion up to its bad byte, cut after a few of its zeros */
             if (len > sizeof conv - 1)
@@ -273,10 +273,10 @@ int rt_cli_pattern_check(const char *pattern, char *err, size_t n)
             snprintf(why, sizeof why,
                      "'%s' is not an integer conversion (allowed: %%d, %%Nd, %%0Nd, and %%%% for a "
                      "percent sign)", rt_cli_escape(conv, shown, sizeof shown));
-            return rt_cli_pattern_fail(err, n, pattern, why);
+            return pattern_fail(err, n, pattern, why);
         }
         if (++conversions > 1)
-            return rt_cli_pattern_fail(err, n, pattern,
+            return pattern_fail(err, n, pattern,
                                        "more than one % conversion (write %% for a percent sign)");
     }
     return conversions;
@@ -284,12 +284,12 @@ int rt_cli_pattern_check(const char *pattern, char *err, size_t n)
 
 /* Walks a checked pattern, calling back with each literal run and with the
  * text of the frame number; shared by the length and format functions. */
-typedef struct rt_cli_sink {
+typedef struct sink {
     char *buf;
     size_t n, len;
-} rt_cli_sink;
+} sink;
 
-static void rt_cli_sink_put(rt_cli_sink *s, const char *text, size_t len)
+static void sink_put(sink *s, const char *text, size_t len)
 {
     size_t i;
     for (i = 0; i < len; i++, s->len++)
@@ -297,19 +297,19 @@ static void rt_cli_sink_put(rt_cli_sink *s, const char *text, size_t len)
             s->buf[s->len] = text[i];
 }
 
-static void rt_cli_pattern_expand(const char *pattern, int frame, rt_cli_sink *s)
+static void pattern_expand(const char *pattern, int frame, sink *s)
 {
     const char *p;
     for (p = pattern; *p; p++) {
         char num[RT_CLI_MAX_PATTERN_WIDTH + 16];
         int zero = 0, width = 0, len;
         if (*p != '%') {
-            rt_cli_sink_put(s, p, 1);
+            sink_put(s, p, 1);
             continue;
         }
         p++;
         if (*p == '%' || *p == '\0') {
-            rt_cli_sink_put(s, "%", 1);
+            sink_put(s, "%", 1);
             if (*p == '\0')
                 break;
             continue;
@@ -326,7 +326,7 @@ static void rt_cli_pattern_expand(const char *pattern, int frame, rt_cli_sink *s
         len = zero ? snprintf(num, sizeof num, "%0*d", width, frame)
                    : snprintf(num, sizeof num, "%*d", width, frame);
         if (len > 0)
-            rt_cli_sink_put(s, num, (size_t)len < sizeof num ? (size_t)len : sizeof num - 1);
+            sink_put(s, num, (size_t)len < sizeof num ? (size_t)len : sizeof num - 1);
         if (*p == '\0')
             break;
     }
@@ -336,21 +336,21 @@ static void rt_cli_pattern_expand(const char *pattern, int frame, rt_cli_sink *s
 
 size_t rt_cli_pattern_length(const char *pattern, int frame)
 {
-    rt_cli_sink s = { NULL, 0, 0 };
-    rt_cli_pattern_expand(pattern, frame, &s);
+    sink s = { NULL, 0, 0 };
+    pattern_expand(pattern, frame, &s);
     return s.len;
 }
 
 void rt_cli_pattern_format(const char *pattern, int frame, char *buf, size_t n)
 {
-    rt_cli_sink s;
+    sink s;
     s.buf = buf;
     s.n = n;
     s.len = 0;
-    rt_cli_pattern_expand(pattern, frame, &s);
+    pattern_expand(pattern, frame, &s);
 }
 
-static int rt_cli_ends_with_pfm(const char *s)
+static int ends_with_pfm(const char *s)
 {
     size_t len = strlen(s);
     const char *e;
@@ -362,7 +362,7 @@ static int rt_cli_ends_with_pfm(const char *s)
 }
 
 /* Applies one option; value is NULL for those without an argument. */
-static int rt_cli_apply(rt_cli_options *o, const rt_cli_option *opt, const char *value, char *err,
+static int apply(rt_cli_options *o, const option *opt, const char *value, char *err,
                         size_t n)
 {
     char name[32], shown[RT_CLI_VALUE_SHOWN];
@@ -378,35 +378,35 @@ static int rt_cli_apply(rt_cli_options *o, const rt_cli_option *opt, const char 
     }
     /* every other option takes a value */
     if (!value)
-        return rt_cli_fail(err, n, "option '%s' needs an argument", name);
+        return fail(err, n, "option '%s' needs an argument", name);
     rt_cli_escape(value, shown, sizeof shown);
     switch (opt->id) {
     case OPT_OUTPUT:
         o->output = value;
         return 0;
-    case OPT_WIDTH: return rt_cli_parse_int(name, value, 1, RT_IMAGE_MAX_SIDE, &o->width, err, n);
-    case OPT_HEIGHT: return rt_cli_parse_int(name, value, 1, RT_IMAGE_MAX_SIDE, &o->height, err, n);
-    case OPT_SPP: return rt_cli_parse_int(name, value, 1, RT_MAX_SPP, &o->spp, err, n);
-    case OPT_DEPTH: return rt_cli_parse_int(name, value, 0, RT_MAX_DEPTH_LIMIT, &o->depth, err, n);
-    case OPT_FRAMES: return rt_cli_parse_int(name, value, 1, RT_CLI_MAX_FRAMES, &o->frames, err, n);
+    case OPT_WIDTH: return parse_int(name, value, 1, RT_IMAGE_MAX_SIDE, &o->width, err, n);
+    case OPT_HEIGHT: return parse_int(name, value, 1, RT_IMAGE_MAX_SIDE, &o->height, err, n);
+    case OPT_SPP: return parse_int(name, value, 1, RT_MAX_SPP, &o->spp, err, n);
+    case OPT_DEPTH: return parse_int(name, value, 0, RT_MAX_DEPTH_LIMIT, &o->depth, err, n);
+    case OPT_FRAMES: return parse_int(name, value, 1, RT_CLI_MAX_FRAMES, &o->frames, err, n);
     case OPT_DT:
         o->have_dt = 1;
-        return rt_cli_parse_double(name, value, &o->dt, err, n);
-    case OPT_MAX_INPUT: return rt_cli_parse_size(name, value, &o->max_input, err, n);
-    case OPT_AA_DEPTH: return rt_cli_parse_int(name, value, 0, RT_MAX_AA_DEPTH, &o->aa_depth, err, n);
+        return parse_double(name, value, &o->dt, err, n);
+    case OPT_MAX_INPUT: return parse_size(name, value, &o->max_input, err, n);
+    case OPT_AA_DEPTH: return parse_int(name, value, 0, RT_MAX_AA_DEPTH, &o->aa_depth, err, n);
     case OPT_AA_THRESHOLD:
         o->have_aa_threshold = 1;
-        if (rt_cli_parse_double(name, value, &o->aa_threshold, err, n) != 0)
+        if (parse_double(name, value, &o->aa_threshold, err, n) != 0)
             return -1;
         if (!(o->aa_threshold >= 0))
-            return rt_cli_fail(err, n, "%s: expected a number >= 0, found '%s'", name, shown);
+            return fail(err, n, "%s: expected a number >= 0, found '%s'", name, shown);
         return 0;
     case OPT_CUTOFF:
         o->have_cutoff = 1;
-        if (rt_cli_parse_double(name, value, &o->cutoff, err, n) != 0)
+        if (parse_double(name, value, &o->cutoff, err, n) != 0)
             return -1;
         if (!(o->cutoff >= 0 && o->cutoff <= 1))
-            return rt_cli_fail(err, n, "%s: expected a number from 0 to 1, found '%s'", name,
+            return fail(err, n, "%s: expected a number from 0 to 1, found '%s'", name,
                                shown);
         return 0;
     case OPT_AA:
@@ -415,7 +415,7 @@ static int rt_cli_apply(rt_cli_options *o, const rt_cli_option *opt, const char 
         else if (strcmp(value, "adaptive") == 0)
             o->aa = RT_AA_ADAPTIVE;
         else
-            return rt_cli_fail(err, n, "--aa: expected stratified or adaptive, found '%s'",
+            return fail(err, n, "--aa: expected stratified or adaptive, found '%s'",
                                shown);
         return 0;
     case OPT_FRESNEL:
@@ -424,7 +424,7 @@ static int rt_cli_apply(rt_cli_options *o, const rt_cli_option *opt, const char 
         else if (strcmp(value, "exact") == 0)
             o->fresnel = RT_FRESNEL_EXACT;
         else
-            return rt_cli_fail(err, n, "--fresnel: expected schlick or exact, found '%s'", shown);
+            return fail(err, n, "--fresnel: expected schlick or exact, found '%s'", shown);
         return 0;
     case OPT_FORMAT:
         if (strcmp(value, "ppm") == 0)
@@ -432,13 +432,13 @@ static int rt_cli_apply(rt_cli_options *o, const rt_cli_option *opt, const char 
         else if (strcmp(value, "pfm") == 0)
             o->format = RT_CLI_FORMAT_PFM;
         else
-            return rt_cli_fail(err, n, "--format: expected ppm or pfm, found '%s'", shown);
+            return fail(err, n, "--format: expected ppm or pfm, found '%s'", shown);
         return 1; /* tells the caller the format was given */
     }
-    return rt_cli_fail(err, n, "internal error: unhandled option");
+    return fail(err, n, "internal error: unhandled option");
 }
 
-static const rt_cli_option *rt_cli_find_long(const char *name, size_t len)
+static const option *find_long(const char *name, size_t len)
 {
     size_t i;
     for (i = 0; i < RT_CLI_TABLE_SIZE; i++)
@@ -447,7 +447,7 @@ static const rt_cli_option *rt_cli_find_long(const char *name, size_t len)
     return NULL;
 }
 
-static const rt_cli_option *rt_cli_find_short(char c)
+static const option *find_short(char c)
 {
     size_t i;
     for (i = 0; i < RT_CLI_TABLE_SIZE; i++)
@@ -456,7 +456,7 @@ static const rt_cli_option *rt_cli_find_short(char c)
     return NULL;
 }
 
-static void rt_cli_options_default(rt_cli_options *o)
+static void options_default(rt_cli_options *o)
 {
     memset(o, 0, sizeof *o);
     o->mode = RT_CLI_RENDER;
@@ -476,13 +476,13 @@ int rt_cli_output_is_pattern(const rt_cli_options *o)
 }
 
 /* Checks what only makes sense once every option is known. */
-static int rt_cli_finish(rt_cli_options *o, int format_given, char *err, size_t n)
+static int finish(rt_cli_options *o, int format_given, char *err, size_t n)
 {
     int conv;
     if (o->mode == RT_CLI_COMPARE)
         return 0;
     if (o->output[0] == '\0')
-        return rt_cli_fail(err, n, "--output: empty path");
+        return fail(err, n, "--output: empty path");
     /* one frame's path, and "-", are literal */
     if (!rt_cli_output_is_pattern(o))
         conv = 1;
@@ -490,13 +490,13 @@ static int rt_cli_finish(rt_cli_options *o, int format_given, char *err, size_t 
         return -1;
     if (conv == 0) {
         char shown[RT_CLI_PATH_SHOWN];
-        return rt_cli_fail(err, n,
+        return fail(err, n,
                            "--frames %d needs a frame number in the output path, such as "
                            "frame%%04d.ppm (found '%s')", o->frames,
                            rt_cli_escape(o->output, shown, sizeof shown));
     }
     if (!format_given)
-        o->format = rt_cli_ends_with_pfm(o->output) ? RT_CLI_FORMAT_PFM : RT_CLI_FORMAT_PPM;
+        o->format = ends_with_pfm(o->output) ? RT_CLI_FORMAT_PFM : RT_CLI_FORMAT_PPM;
     return 0;
 }
 
@@ -504,7 +504,7 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
 {
     int i = 1, positional = 0, only_positional = 0, format_given = 0;
     const char *pos[2] = { NULL, NULL };
-    rt_cli_options_default(o);
+    options_default(o);
     if (err && n > 0)
         err[0] = '\0';
     if (argc > 1 && argv[1] && strcmp(argv[1], "compare") == 0) {
@@ -516,7 +516,7 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
         char shown[RT_CLI_PATH_SHOWN];
         if (only_positional || arg[0] != '-' || arg[1] == '\0') {
             if (positional >= (o->mode == RT_CLI_COMPARE ? 2 : 1))
-                return rt_cli_fail(err, n, o->mode == RT_CLI_COMPARE
+                return fail(err, n, o->mode == RT_CLI_COMPARE
                                                ? "compare takes two images; extra argument '%s'"
                                                : "only one scene file may be given; extra "
                                                  "argument '%s'",
@@ -531,7 +531,7 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
         if (arg[1] == '-') {
             const char *name = arg + 2, *eq = strchr(name, '=');
             size_t len = eq ? (size_t)(eq - name) : strlen(name);
-            const rt_cli_option *opt = rt_cli_find_long(name, len);
+            const option *opt = find_long(name, len);
             const char *value = eq ? eq + 1 : NULL;
             int r;
             if (!opt || (o->mode == RT_CLI_COMPARE && !opt->in_compare)) {
@@ -539,18 +539,18 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
                 len = len > 60 ? 60 : len;
                 memcpy(given, name, len);
                 given[len] = '\0';
-                return rt_cli_fail(err, n, "%sunknown option '--%s'",
+                return fail(err, n, "%sunknown option '--%s'",
                                    o->mode == RT_CLI_COMPARE ? "compare: " : "",
                                    rt_cli_escape(given, shown, sizeof shown));
             }
             if (!opt->has_arg && value)
-                return rt_cli_fail(err, n, "option '--%s' takes no argument", opt->name);
+                return fail(err, n, "option '--%s' takes no argument", opt->name);
             if (opt->has_arg && !value) {
                 if (i + 1 >= argc || !argv[i + 1])
-                    return rt_cli_fail(err, n, "option '--%s' needs an argument", opt->name);
+                    return fail(err, n, "option '--%s' needs an argument", opt->name);
                 value = argv[++i];
             }
-            if ((r = rt_cli_apply(o, opt, value, err, n)) < 0)
+            if ((r = apply(o, opt, value, err, n)) < 0)
                 return -1;
             format_given |= r;
             if (o->mode == RT_CLI_HELP || o->mode == RT_CLI_VERSION)
@@ -559,14 +559,14 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
         }
         /* one or more short options: -q, -qh, -W64, -W 64 */
         for (arg++; *arg; arg++) {
-            const rt_cli_option *opt = rt_cli_find_short(*arg);
+            const option *opt = find_short(*arg);
             const char *value = NULL;
             int r;
             if (!opt || (o->mode == RT_CLI_COMPARE && !opt->in_compare)) {
                 char given[2];
                 given[0] = *arg;
                 given[1] = '\0';
-                return rt_cli_fail(err, n, "%sunknown option '-%s'",
+                return fail(err, n, "%sunknown option '-%s'",
                                    o->mode == RT_CLI_COMPARE ? "compare: " : "",
                                    rt_cli_escape(given, shown, sizeof shown));
             }
@@ -576,9 +576,9 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
                 else if (i + 1 < argc && argv[i + 1])
                     value = argv[++i];
                 else
-                    return rt_cli_fail(err, n, "option '-%c' needs an argument", *arg);
+                    return fail(err, n, "option '-%c' needs an argument", *arg);
             }
-            if ((r = rt_cli_apply(o, opt, value, err, n)) < 0)
+            if ((r = apply(o, opt, value, err, n)) < 0)
                 return -1;
             format_given |= r;
             if (o->mode == RT_CLI_HELP || o->mode == RT_CLI_VERSION)
@@ -589,11 +589,11 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
     }
     if (o->mode == RT_CLI_COMPARE) {
         if (positional != 2)
-            return rt_cli_fail(err, n, "compare needs two images: raytrace-cli compare A B");
+            return fail(err, n, "compare needs two images: raytrace-cli compare A B");
         o->compare[0] = pos[0];
         o->compare[1] = pos[1];
     } else {
         o->scene = pos[0];
     }
-    return rt_cli_finish(o, format_given, err, n);
+    return finish(o, format_given, err, n);
 }

@@ -18,7 +18,7 @@ static volatile sig_atomic_t rt_cli_signal;
 static char rt_cli_tmp_path[RT_OUTPUT_PATH_MAX + 1];
 static volatile sig_atomic_t rt_cli_tmp_active;
 
-static void rt_cli_on_signal(int sig)
+static void on_signal(int sig)
 {
     if (rt_cli_signal != 0) {
         if (rt_cli_tmp_active)
@@ -36,7 +36,7 @@ void rt_cli_signals_install(void)
     struct sigaction sa;
     size_t i;
     memset(&sa, 0, sizeof sa);
-    sa.sa_handler = rt_cli_on_signal;
+    sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
     for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
         sigaddset(&sa.sa_mask, sigs[i]);
@@ -86,7 +86,7 @@ int rt_cli_signal_die(void)
 }
 
 /* "PATH: why (strerror)" for a path the library refused. */
-static void rt_cli_output_error(const char *path, const rt_output *o, rt_status st, char *err, size_t n)
+static void output_error(const char *path, const rt_output *o, rt_status st, char *err, size_t n)
 {
     const char *why = o->why ? o->why : rt_status_string(st);
     char shown[RT_CLI_PATH_SHOWN];
@@ -109,7 +109,7 @@ int rt_cli_output_check(const char *path, const struct stat *scene, char *err, s
         return -1;
     }
     if ((rs = rt_output_check(path, &o)) != RT_OK) {
-        rt_cli_output_error(path, &o, rs, err, n);
+        output_error(path, &o, rs, err, n);
         return -1;
     }
     if (scene && o.exists && stat(o.target, &st) == 0 && st.st_dev == scene->st_dev &&
@@ -122,16 +122,16 @@ int rt_cli_output_check(const char *path, const struct stat *scene, char *err, s
     return 0;
 }
 
-static rt_status rt_cli_write_image(const rt_image *img, FILE *f, rt_cli_format fmt, rt_encoding enc)
+static rt_status write_image(const rt_image *img, FILE *f, rt_cli_format fmt, rt_encoding enc)
 {
     return fmt == RT_CLI_FORMAT_PFM ? rt_image_write_pfm_stream(img, f) : rt_image_write_ppm_stream(img, f, enc);
 }
 
 /* "-": the image goes to standard output, after any frames before it. */
-static rt_cli_write_result rt_cli_write_stdout(const rt_image *img, rt_cli_format fmt, rt_encoding enc,
+static rt_cli_write_result write_stdout(const rt_image *img, rt_cli_format fmt, rt_encoding enc,
                                                char *err, size_t n)
 {
-    if (rt_cli_write_image(img, stdout, fmt, enc) != RT_OK || fflush(stdout) != 0 || ferror(stdout)) {
+    if (write_image(img, stdout, fmt, enc) != RT_OK || fflush(stdout) != 0 || ferror(stdout)) {
         if (rt_cli_signal != 0)
             return RT_CLI_WRITE_INTERRUPTED;
         snprintf(err, n, "writing to standard output: %s", strerror(errno));
@@ -146,7 +146,7 @@ rt_cli_write_result rt_cli_output_write(const rt_image *img, const char *path, r
     rt_output o;
     rt_status st;
     if (strcmp(path, "-") == 0)
-        return rt_cli_write_stdout(img, fmt, enc, err, n);
+        return write_stdout(img, fmt, enc, err, n);
     rt_cli_tmp_active = 0;
     /* an open interrupted by no signal of ours (an emulator's, one ignored)
      * is tried again; one interrupted by ours stops */
@@ -155,12 +155,12 @@ rt_cli_write_result rt_cli_output_write(const rt_image *img, const char *path, r
     if (st != RT_OK) {
         if (rt_cli_signal != 0)
             return RT_CLI_WRITE_INTERRUPTED;
-        rt_cli_output_error(path, &o, st, err, n);
+        output_error(path, &o, st, err, n);
         return RT_CLI_WRITE_FAILED;
     }
     memcpy(rt_cli_tmp_path, o.temp, sizeof o.temp);
     rt_cli_tmp_active = o.temp[0] != '\0';
-    st = rt_cli_write_image(img, o.file, fmt, enc);
+    st = write_image(img, o.file, fmt, enc);
     if (st != RT_OK || rt_cli_signal != 0) {
         int saved = errno;
         rt_output_discard(&o);
@@ -176,7 +176,7 @@ rt_cli_write_result rt_cli_output_write(const rt_image *img, const char *path, r
     if (st != RT_OK && rt_cli_signal != 0)
         return RT_CLI_WRITE_INTERRUPTED;
     if (st != RT_OK) {
-        rt_cli_output_error(path, &o, st, err, n);
+        output_error(path, &o, st, err, n);
         return RT_CLI_WRITE_FAILED;
     }
     return RT_CLI_WRITE_OK;

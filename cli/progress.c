@@ -31,7 +31,7 @@ void rt_cli_progress_begin(rt_cli_progress *p, int show, int frame, int frames, 
 
 /* Every ray the render has traced so far; rt_render fills its stats as it
  * goes, and if it ever stops doing so the primary rays are a lower bound. */
-static double rt_cli_rays_so_far(const rt_cli_progress *p, int rows_done)
+static double rays_so_far(const rt_cli_progress *p, int rows_done)
 {
     double primary = (double)rows_done * (double)p->width * (double)p->spp, all = 0;
     if (p->stats)
@@ -40,7 +40,7 @@ static double rt_cli_rays_so_far(const rt_cli_progress *p, int rows_done)
     return all > primary ? all : primary;
 }
 
-static void rt_cli_progress_draw(rt_cli_progress *p, int rows_done, int rows_total, double now)
+static void progress_draw(rt_cli_progress *p, int rows_done, int rows_total, double now)
 {
     char bar[RT_CLI_BAR_WIDTH + 1];
     double elapsed = now - p->start, rate = 0, left = 0;
@@ -50,7 +50,7 @@ static void rt_cli_progress_draw(rt_cli_progress *p, int rows_done, int rows_tot
         bar[i] = i < filled ? '#' : '.';
     bar[RT_CLI_BAR_WIDTH] = '\0';
     if (elapsed > 0)
-        rate = rt_cli_rays_so_far(p, rows_done) / elapsed;
+        rate = rays_so_far(p, rows_done) / elapsed;
     if (rows_done > 0)
         left = elapsed * (double)(rows_total - rows_done) / (double)rows_done;
     secs = (long)(left + 0.5);
@@ -69,7 +69,7 @@ int rt_cli_progress_update(void *ud, int rows_done, int rows_total)
     if (p->show) {
         double now = rt_cli_now();
         if (rows_done == rows_total || now - p->last_draw >= 0.1 || !p->drawn)
-            rt_cli_progress_draw(p, rows_done, rows_total, now);
+            progress_draw(p, rows_done, rows_total, now);
     }
     return 0;
 }

@@ -13,7 +13,7 @@
 static rt_real inverse(rt_real d)
 {
     rt_real v = 1 / d;
-    return rt_real_is_finite(v) ? v : rt_rcopysign(RT_REAL_MAX, d);
+    return rt_real_is_finite(v) ? v : rt_real_copysign(RT_REAL_MAX, d);
 }
 
 void rti_query_init(rti_query *q, const rt_ray *r, rt_real t_min, rt_real t_max, bool any)
@@ -55,7 +55,7 @@ static void query_init_inv(rti_query *q)
 static rt_status build_bounded(rti_kind_accel *k, const rti_shape_class *c, const rt_allocator *a,
                                const char *shapes, size_t n, const rti_accel_request *req)
 {
-    rti_box *boxes = rt_mem_alloc(a, n * sizeof *boxes);
+    rti_box *boxes = rti_mem_alloc(a, n * sizeof *boxes);
     rt_status st;
     size_t i;
     if (!boxes)
@@ -63,10 +63,10 @@ static rt_status build_bounded(rti_kind_accel *k, const rti_shape_class *c, cons
     for (i = 0; i < n; i++)
         boxes[i] = c->box(shapes + i * c->size);
     st = rti_bvh_build(&k->bvh, a, boxes, n, n < req->bvh_min, req->cancel, req->cancel_ud);
-    rt_mem_free(a, boxes, n * sizeof *boxes);
+    rti_mem_free(a, boxes, n * sizeof *boxes);
     if (st != RT_OK)
         return st;
-    k->packed = rt_mem_alloc(a, n * c->packed_size);
+    k->packed = rti_mem_alloc(a, n * c->packed_size);
     if (!k->packed)
         return RT_ERR_NO_MEMORY;
     k->count = n;
@@ -80,7 +80,7 @@ static rt_status build_unbounded(rti_kind_accel *k, const rti_shape_class *c, co
                                  const char *shapes, size_t n)
 {
     size_t i;
-    k->packed = rt_mem_alloc(a, n * c->packed_size);
+    k->packed = rti_mem_alloc(a, n * c->packed_size);
     if (!k->packed)
         return RT_ERR_NO_MEMORY;
     k->count = n;
@@ -113,7 +113,7 @@ void rti_accel_free(rti_accel *acc, const rt_allocator *a)
 {
     int k;
     for (k = 0; k < RT_SHAPE_KIND_COUNT; k++) {
-        rt_mem_free(a, acc->kinds[k].packed, acc->kinds[k].count * rti_shape_classes[k]->packed_size);
+        rti_mem_free(a, acc->kinds[k].packed, acc->kinds[k].count * rti_shape_classes[k]->packed_size);
         rti_bvh_free(&acc->kinds[k].bvh, a);
     }
     memset(acc, 0, sizeof *acc);

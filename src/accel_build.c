@@ -349,7 +349,7 @@ rt_status rti_bvh_build(rti_bvh *bvh, const rt_allocator *a, const rti_box *boxe
     if (n == 0 || n > UINT32_MAX / 2)
         return RT_ERR_INVALID_ARGUMENT;
     bvh->n_prims = n;
-    bvh->order = rt_mem_alloc(a, n * sizeof *bvh->order);
+    bvh->order = rti_mem_alloc(a, n * sizeof *bvh->order);
     if (!bvh->order) {
         rti_bvh_free(bvh, a);
         return RT_ERR_NO_MEMORY;
@@ -364,8 +364,8 @@ rt_status rti_bvh_build(rti_bvh *bvh, const rt_allocator *a, const rti_box *boxe
     b.cancel = cancel;
     b.cancel_ud = cancel_ud;
     b.cancelled = false;
-    b.centroids = rt_mem_alloc(a, n * sizeof *b.centroids);
-    b.nodes = rt_mem_alloc(a, cap * sizeof *b.nodes);
+    b.centroids = rti_mem_alloc(a, n * sizeof *b.centroids);
+    b.nodes = rti_mem_alloc(a, cap * sizeof *b.nodes);
     if (b.centroids && b.nodes) {
         for (i = 0; i < n; i++)
             /* halves first: lo + hi overflows for boxes near the largest value */
@@ -381,7 +381,7 @@ rt_status rti_bvh_build(rti_bvh *bvh, const rt_allocator *a, const rti_box *boxe
             bvh->n_nodes = 1;
             collapse(&b, 0, 0);
             i = bvh->n_nodes;
-            bvh->nodes = rt_mem_alloc(a, i * sizeof *bvh->nodes);
+            bvh->nodes = rti_mem_alloc(a, i * sizeof *bvh->nodes);
             bvh->n_nodes = 1;
             if (bvh->nodes)
                 collapse(&b, 0, 0);
@@ -391,8 +391,8 @@ rt_status rti_bvh_build(rti_bvh *bvh, const rt_allocator *a, const rti_box *boxe
     } else {
         st = RT_ERR_NO_MEMORY;
     }
-    rt_mem_free(a, b.nodes, cap * sizeof *b.nodes);
-    rt_mem_free(a, b.centroids, n * sizeof *b.centroids);
+    rti_mem_free(a, b.nodes, cap * sizeof *b.nodes);
+    rti_mem_free(a, b.centroids, n * sizeof *b.centroids);
     if (st != RT_OK)
         rti_bvh_free(bvh, a);
     return st;
@@ -400,7 +400,7 @@ rt_status rti_bvh_build(rti_bvh *bvh, const rt_allocator *a, const rti_box *boxe
 
 void rti_bvh_free(rti_bvh *bvh, const rt_allocator *a)
 {
-    rt_mem_free(a, bvh->nodes, bvh->n_nodes * sizeof *bvh->nodes);
-    rt_mem_free(a, bvh->order, bvh->n_prims * sizeof *bvh->order);
+    rti_mem_free(a, bvh->nodes, bvh->n_nodes * sizeof *bvh->nodes);
+    rti_mem_free(a, bvh->order, bvh->n_prims * sizeof *bvh->order);
     memset(bvh, 0, sizeof *bvh);
 }

@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include "alloc_internal.h"
 
-static void *rt_default_alloc(void *ud, void *ptr, size_t old_size, size_t new_size)
+static void *default_alloc(void *ud, void *ptr, size_t old_size, size_t new_size)
 {
     (void)ud;
     (void)old_size;
@@ -17,28 +17,28 @@ static void *rt_default_alloc(void *ud, void *ptr, size_t old_size, size_t new_s
 rt_allocator rt_allocator_default(void)
 {
     rt_allocator a;
-    a.fn = rt_default_alloc;
+    a.fn = default_alloc;
     a.ud = NULL;
     return a;
 }
 
-rt_allocator rt_allocator_resolve(const rt_allocator *alloc)
+rt_allocator rti_allocator_resolve(const rt_allocator *alloc)
 {
     return alloc && alloc->fn ? *alloc : rt_allocator_default();
 }
 
-void *rt_mem_alloc(const rt_allocator *a, size_t size)
+void *rti_mem_alloc(const rt_allocator *a, size_t size)
 {
     return size ? a->fn(a->ud, NULL, 0, size) : NULL;
 }
 
-void rt_mem_free(const rt_allocator *a, void *ptr, size_t size)
+void rti_mem_free(const rt_allocator *a, void *ptr, size_t size)
 {
     if (ptr)
         a->fn(a->ud, ptr, size, 0);
 }
 
-rt_status rt_array_reserve_one(const rt_allocator *a, void **data, size_t count, size_t *cap,
+rt_status rti_array_reserve_one(const rt_allocator *a, void **data, size_t count, size_t *cap,
                                size_t elem)
 {
     size_t new_cap;

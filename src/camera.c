@@ -5,10 +5,10 @@
 
 /* up counts as parallel to the view direction when the sine of the angle
  * between them is below this: the basis would then lose most of its digits. */
-#define RT_CAMERA_MIN_SINE (1024 * RT_REAL_EPSILON)
+#define CAMERA_MIN_SINE (1024 * RT_REAL_EPSILON)
 
 /* Derives u, v, w from eye, lookat and up; false if they are degenerate. */
-static bool rt_camera_basis(rt_camera *cam)
+static bool camera_basis(rt_camera *cam)
 {
     rt_vec3 d = rt_vec3_sub(cam->eye, cam->lookat);
     rt_vec3 up = rt_vec3_normalize(cam->up);
@@ -18,7 +18,7 @@ static bool rt_camera_basis(rt_camera *cam)
         return false;
     w = rt_vec3_normalize(d);
     u = rt_vec3_cross(up, w);
-    if (!(rt_vec3_length(u) > RT_CAMERA_MIN_SINE))
+    if (!(rt_vec3_length(u) > CAMERA_MIN_SINE))
         return false;
     cam->w = w;
     cam->u = rt_vec3_normalize(u);
@@ -72,8 +72,8 @@ rt_status rti_camera_set(rt_camera *cam, rt_vec3 eye, rt_vec3 lookat, rt_vec3 up
     c.lookat = lookat;
     c.up = up;
     c.fov_deg = fov_deg;
-    c.tan_half = rt_rtan(fov_deg * (RT_PI / 360));
-    if (!rt_camera_basis(&c) || !rt_real_is_finite(c.tan_half)) {
+    c.tan_half = rt_real_tan(fov_deg * (RT_PI / 360));
+    if (!camera_basis(&c) || !rt_real_is_finite(c.tan_half)) {
         rti_refuse(why, "up", 0, true, RTI_RULE_PARALLEL, 0, 0, "the view direction");
         return RT_ERR_INVALID_ARGUMENT;
     }
@@ -102,7 +102,7 @@ void rt_camera_animate(rt_camera *cam, rt_real dt)
 {
     rt_vec3 k = rt_vec3_normalize(cam->up);
     rt_vec3 d = rt_vec3_sub(cam->eye, cam->lookat);
-    rt_real c = rt_rcos(dt), s = rt_rsin(dt);
+    rt_real c = rt_real_cos(dt), s = rt_real_sin(dt);
     rt_vec3 across = rt_vec3_add_scaled(d, k, -rt_vec3_dot(d, k));
     rt_vec3 rotated = rt_vec3_add(rt_vec3_scale(across, c), rt_vec3_scale(rt_vec3_cross(k, across), s));
     rt_real len = rt_vec3_length(rotated);

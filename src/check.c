@@ -118,5 +118,5 @@ rt_vec3 rti_direction(rt_vec3 v)
 
 bool rti_is_unit(rt_vec3 v)
 {
-    return rt_vec3_is_finite(v) && rt_rfabs(rt_vec3_length(v) - 1) <= 8 * RT_REAL_EPSILON;
+    return rt_vec3_is_finite(v) && rt_real_fabs(rt_vec3_length(v) - 1) <= 8 * RT_REAL_EPSILON;
 }

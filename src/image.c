@@ -8,7 +8,7 @@
 #include "raytrace/image.h"
 #include "raytrace/output.h"
 
-static rt_status rt_image_size_check(long width, long height)
+static rt_status image_size_check(long width, long height)
 {
     if (width < 1 || height < 1)
         return RT_ERR_INVALID_ARGUMENT;
@@ -20,7 +20,7 @@ static rt_status rt_image_size_check(long width, long height)
 
 rt_status rt_image_create(rt_image *img, int width, int height, const rt_allocator *alloc)
 {
-    rt_status st = rt_image_size_check(width, height);
+    rt_status st = image_size_check(width, height);
     size_t n;
     memset(img, 0, sizeof *img);
     if (st != RT_OK)
@@ -28,8 +28,8 @@ rt_status rt_image_create(rt_image *img, int width, int height, const rt_allocat
     n = (size_t)width * (size_t)height * 3;
     if (n > (size_t)-1 / sizeof(float))
         return RT_ERR_TOO_LARGE;
-    img->alloc = rt_allocator_resolve(alloc);
-    img->pixels = rt_mem_alloc(&img->alloc, n * sizeof(float));
+    img->alloc = rti_allocator_resolve(alloc);
+    img->pixels = rti_mem_alloc(&img->alloc, n * sizeof(float));
     if (!img->pixels)
         return RT_ERR_NO_MEMORY;
     memset(img->pixels, 0, n * sizeof(float));
@@ -41,7 +41,7 @@ rt_status rt_image_create(rt_image *img, int width, int height, const rt_allocat
 void rt_image_free(rt_image *img)
 {
     if (img->pixels)
-        rt_mem_free(&img->alloc, img->pixels, (size_t)img->width * (size_t)img->height * 3 * sizeof(float));
+        rti_mem_free(&img->alloc, img->pixels, (size_t)img->width * (size_t)img->height * 3 * sizeof(float));
     img->pixels = NULL;
     img->width = img->height = 0;
 }
@@ -70,7 +70,7 @@ float rt_decode_8bit(unsigned char c, rt_encoding enc)
 
 /* ---- writing ---- */
 
-static rt_status rt_put(FILE *f, const void *data, size_t n)
+static rt_status put(FILE *f, const void *data, size_t n)
 {
     return fwrite(data, 1, n, f) == n ? RT_OK : RT_ERR_IO;
 }
@@ -88,14 +88,14 @@ rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding en
             for (x = 0; x < n; x++)
                 for (c = 0; c < 3; c++)
                     row[3 * x + c] = rt_encode_8bit(p[3 * x + c], enc);
-            if (rt_put(f, row, (size_t)n * 3) != RT_OK)
+            if (put(f, row, (size_t)n * 3) != RT_OK)
                 return RT_ERR_IO;
         }
     return RT_OK;
 }
 
 /* IEEE single floats as little-endian bytes, whatever the host's order. */
-static void rt_float_to_le(float v, unsigned char *out)
+static void float_to_le(float v, unsigned char *out)
 {
     uint32_t u;
     memcpy(&u, &v, sizeof u);
@@ -116,19 +116,19 @@ rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f)
             int n = img->width - x0 < 256 ? img->width - x0 : 256;
             const float *p = rt_image_at(img, x0, y);
             for (i = 0; i < 3 * n; i++)
-                rt_float_to_le(p[i], buf + (size_t)4 * (size_t)i);
-            if (rt_put(f, buf, (size_t)n * 12) != RT_OK)
+                float_to_le(p[i], buf + (size_t)4 * (size_t)i);
+            if (put(f, buf, (size_t)n * 12) != RT_OK)
                 return RT_ERR_IO;
         }
     return RT_OK;
 }
 
-typedef rt_status (*rt_stream_writer)(const rt_image *img, FILE *f, rt_encoding enc);
+typedef rt_status (*stream_writer)(const rt_image *img, FILE *f, rt_encoding enc);
 
 /* Writes through rt_output: a temporary beside the target, renamed into place
  * (or a FIFO or device written directly). */
-static rt_status rt_write_file(const rt_image *img, const char *path, rt_encoding enc,
-                               rt_stream_writer write)
+static rt_status write_file(const rt_image *img, const char *path, rt_encoding enc,
+                               stream_writer write)
 {
     rt_output o;
     rt_status st;
@@ -143,7 +143,7 @@ static rt_status rt_write_file(const rt_image *img, const char *path, rt_encodin
     return rt_output_commit(&o);
 }
 
-static rt_status rt_pfm_writer(const rt_image *img, FILE *f, rt_encoding enc)
+static rt_status pfm_writer(const rt_image *img, FILE *f, rt_encoding enc)
 {
     (void)enc;
     return rt_image_write_pfm_stream(img, f);
@@ -151,30 +151,30 @@ static rt_status rt_pfm_writer(const rt_image *img, FILE *f, rt_encoding enc)
 
 rt_status rt_image_write_ppm(const rt_image *img, const char *path, rt_encoding enc)
 {
-    return rt_write_file(img, path, enc, rt_image_write_ppm_stream);
+    return write_file(img, path, enc, rt_image_write_ppm_stream);
 }
 
 rt_status rt_image_write_pfm(const rt_image *img, const char *path)
 {
-    return rt_write_file(img, path, RT_ENCODING_LINEAR, rt_pfm_writer);
+    return write_file(img, path, RT_ENCODING_LINEAR, pfm_writer);
 }
 
 /* ---- reading ---- */
 
-typedef struct rt_reader {
+typedef struct reader {
     const unsigned char *p, *end;
-} rt_reader;
+} reader;
 
-static bool rt_is_space(int c)
+static bool is_pnm_space(int c)
 {
     return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
 }
 
 /* Skips white space and, for PPM, '#' comments running to the end of a line. */
-static void rt_skip_space(rt_reader *r, bool comments)
+static void skip_space(reader *r, bool comments)
 {
     while (r->p < r->end) {
-        if (rt_is_space(*r->p))
+        if (is_pnm_space(*r->p))
             r->p++;
         else if (comments && *r->p == '#')
             while (r->p < r->end && *r->p != '\n' && *r->p != '\r')
@@ -185,11 +185,11 @@ static void rt_skip_space(rt_reader *r, bool comments)
 }
 
 /* A decimal integer of at most 9 digits (enough for every limit here). */
-static bool rt_read_uint(rt_reader *r, bool comments, long *out)
+static bool read_uint(reader *r, bool comments, long *out)
 {
     long v = 0;
     int digits = 0;
-    rt_skip_space(r, comments);
+    skip_space(r, comments);
     while (r->p < r->end && *r->p >= '0' && *r->p <= '9') {
         if (++digits > 9)
             return false;
@@ -200,11 +200,11 @@ static bool rt_read_uint(rt_reader *r, bool comments, long *out)
 }
 
 /* A PFM scale: an optional sign and a decimal number; only its sign matters. */
-static bool rt_read_scale(rt_reader *r, int *sign)
+static bool read_scale(reader *r, int *sign)
 {
     const unsigned char *start;
     bool nonzero = false;
-    rt_skip_space(r, false);
+    skip_space(r, false);
     *sign = 1;
     if (r->p < r->end && (*r->p == '-' || *r->p == '+'))
         *sign = *r->p++ == '-' ? -1 : 1;
@@ -218,33 +218,33 @@ static bool rt_read_scale(rt_reader *r, int *sign)
         r->p++;
     }
     /* skip an exponent, which cannot change the sign */
-    while (r->p < r->end && !rt_is_space(*r->p))
+    while (r->p < r->end && !is_pnm_space(*r->p))
         r->p++;
     return r->p > start && nonzero;
 }
 
 /* Header end: exactly one white-space byte before the binary samples. */
-static bool rt_read_single_space(rt_reader *r)
+static bool read_single_space(reader *r)
 {
-    if (r->p >= r->end || !rt_is_space(*r->p))
+    if (r->p >= r->end || !is_pnm_space(*r->p))
         return false;
     r->p++;
     return true;
 }
 
-static rt_status rt_decode_ppm(rt_reader *r, bool ascii, rt_image *out, const rt_allocator *alloc)
+static rt_status decode_ppm(reader *r, bool ascii, rt_image *out, const rt_allocator *alloc)
 {
     long w, h, maxval, i, n, v;
     size_t bytes;
     rt_status st;
-    if (!rt_read_uint(r, true, &w) || !rt_read_uint(r, true, &h) || !rt_read_uint(r, true, &maxval) ||
+    if (!read_uint(r, true, &w) || !read_uint(r, true, &h) || !read_uint(r, true, &maxval) ||
         maxval < 1 || maxval > 65535)
         return RT_ERR_FORMAT;
-    if ((st = rt_image_size_check(w, h)) != RT_OK)
+    if ((st = image_size_check(w, h)) != RT_OK)
         return st == RT_ERR_INVALID_ARGUMENT ? RT_ERR_FORMAT : st;
     n = w * h * 3;
     bytes = maxval > 255 ? 2 : 1;
-    if (!ascii && (!rt_read_single_space(r) || (size_t)(r->end - r->p) / bytes < (size_t)n))
+    if (!ascii && (!read_single_space(r) || (size_t)(r->end - r->p) / bytes < (size_t)n))
         return RT_ERR_FORMAT;
     /* n ASCII values take a digit each and a separator between: refuse a
      * short file before allocating the pixels its header promises */
@@ -254,7 +254,7 @@ static rt_status rt_decode_ppm(rt_reader *r, bool ascii, rt_image *out, const rt
         return st;
     for (i = 0; i < n; i++) {
         if (ascii) {
-            if (!rt_read_uint(r, true, &v))
+            if (!read_uint(r, true, &v))
                 break;
         } else if (bytes == 2) {
             v = ((long)r->p[0] << 8) | r->p[1];
@@ -273,15 +273,15 @@ static rt_status rt_decode_ppm(rt_reader *r, bool ascii, rt_image *out, const rt
     return RT_OK;
 }
 
-static rt_status rt_decode_pfm(rt_reader *r, int channels, rt_image *out, const rt_allocator *alloc)
+static rt_status decode_pfm(reader *r, int channels, rt_image *out, const rt_allocator *alloc)
 {
     long w, h, x, y;
     int sign, c;
     rt_status st;
-    if (!rt_read_uint(r, false, &w) || !rt_read_uint(r, false, &h) || !rt_read_scale(r, &sign) ||
-        !rt_read_single_space(r))
+    if (!read_uint(r, false, &w) || !read_uint(r, false, &h) || !read_scale(r, &sign) ||
+        !read_single_space(r))
         return RT_ERR_FORMAT;
-    if ((st = rt_image_size_check(w, h)) != RT_OK)
+    if ((st = image_size_check(w, h)) != RT_OK)
         return st == RT_ERR_INVALID_ARGUMENT ? RT_ERR_FORMAT : st;
     if ((size_t)(r->end - r->p) / 4 / (size_t)channels / (size_t)w < (size_t)h)
         return RT_ERR_FORMAT;
@@ -304,31 +304,31 @@ static rt_status rt_decode_pfm(rt_reader *r, int channels, rt_image *out, const 
 }
 
 /* The first two bytes of a PPM or PFM file. */
-static bool rt_image_magic(const unsigned char *p)
+static bool image_magic(const unsigned char *p)
 {
     return p[0] == 'P' && (p[1] == '6' || p[1] == '3' || p[1] == 'F' || p[1] == 'f');
 }
 
 rt_status rt_image_decode(const void *data, size_t size, rt_image *out, const rt_allocator *alloc)
 {
-    rt_reader r;
+    reader r;
     memset(out, 0, sizeof *out);
     r.p = data;
     r.end = r.p + size;
-    if (size < 2 || !rt_image_magic(r.p))
+    if (size < 2 || !image_magic(r.p))
         return RT_ERR_FORMAT;
     r.p += 2;
     switch (r.p[-1]) {
-    case '6': return rt_decode_ppm(&r, false, out, alloc);
-    case '3': return rt_decode_ppm(&r, true, out, alloc);
-    case 'F': return rt_decode_pfm(&r, 3, out, alloc);
-    default: return rt_decode_pfm(&r, 1, out, alloc);
+    case '6': return decode_ppm(&r, false, out, alloc);
+    case '3': return decode_ppm(&r, true, out, alloc);
+    case 'F': return decode_pfm(&r, 3, out, alloc);
+    default: return decode_pfm(&r, 1, out, alloc);
     }
 }
 
 /* Reads the whole of f into *buf (of *cap bytes, *len used), refusing it as
  * soon as it holds more than max_bytes or does not start like an image. */
-static rt_status rt_read_all(FILE *f, const rt_allocator *a, size_t max_bytes, unsigned char **buf,
+static rt_status read_all(FILE *f, const rt_allocator *a, size_t max_bytes, unsigned char **buf,
                              size_t *len, size_t *cap)
 {
     /* one byte past the limit tells a file of exactly max_bytes from a longer one */
@@ -348,7 +348,7 @@ static rt_status rt_read_all(FILE *f, const rt_allocator *a, size_t max_bytes, u
         }
         got = fread(*buf + *len, 1, *cap - *len, f);
         /* only the first read can see the magic bytes arrive */
-        if (*len < 2 && *len + got >= 2 && !rt_image_magic(*buf))
+        if (*len < 2 && *len + got >= 2 && !image_magic(*buf))
             return RT_ERR_FORMAT;
         *len += got;
         if (*len > max_bytes)
@@ -361,7 +361,7 @@ static rt_status rt_read_all(FILE *f, const rt_allocator *a, size_t max_bytes, u
 rt_status rt_image_read_limited(const char *path, rt_image *out, const rt_allocator *alloc,
                                 size_t max_bytes)
 {
-    rt_allocator a = rt_allocator_resolve(alloc);
+    rt_allocator a = rti_allocator_resolve(alloc);
     FILE *f = fopen(path, "rb");
     unsigned char *buf = NULL;
     size_t len = 0, cap = 0;
@@ -369,11 +369,11 @@ rt_status rt_image_read_limited(const char *path, rt_image *out, const rt_alloca
     memset(out, 0, sizeof *out);
     if (!f)
         return RT_ERR_IO;
-    st = rt_read_all(f, &a, max_bytes, &buf, &len, &cap);
+    st = read_all(f, &a, max_bytes, &buf, &len, &cap);
     fclose(f);
     if (st == RT_OK)
         st = rt_image_decode(buf, len, out, &a);
-    rt_mem_free(&a, buf, cap);
+    rti_mem_free(&a, buf, cap);
     return st;
 }
 
@@ -386,7 +386,7 @@ rt_status rt_image_read(const char *path, rt_image *out, const rt_allocator *all
 
 /* The bit pattern of v: "differing" means not bit-identical (so -0 and 0,
  * or two NaNs, count as different). */
-static uint32_t rt_float_bits(float v)
+static uint32_t float_bits(float v)
 {
     uint32_t u;
     memcpy(&u, &v, sizeof u);
@@ -395,9 +395,9 @@ static uint32_t rt_float_bits(float v)
 
 /* NaN or infinite: all exponent bits set, whatever the compiler does with
  * floating-point comparisons. */
-static bool rt_float_nonfinite(float v)
+static bool float_nonfinite(float v)
 {
-    return (rt_float_bits(v) & 0x7f800000u) == 0x7f800000u;
+    return (float_bits(v) & 0x7f800000u) == 0x7f800000u;
 }
 
 rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc, rt_image_diff *out)
@@ -417,10 +417,10 @@ rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc
             if (!(d <= out->max_abs))
                 out->max_abs = d;
             sum += d * d;
-            differs = differs || rt_float_bits(va) != rt_float_bits(vb);
+            differs = differs || float_bits(va) != float_bits(vb);
             differs8 = differs8 || rt_encode_8bit(va, enc) != rt_encode_8bit(vb, enc);
-            out->nonfinite_a += rt_float_nonfinite(va);
-            out->nonfinite_b += rt_float_nonfinite(vb);
+            out->nonfinite_a += float_nonfinite(va);
+            out->nonfinite_b += float_nonfinite(vb);
         }
         out->differing += differs;
         out->differing_8bit += differs8;

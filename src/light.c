@@ -23,7 +23,7 @@ rt_light rt_light_point(rt_vec3 position, rt_vec3 intensity)
 
 /* A radiance that overflowed saturates at the largest finite rt_real, so a
  * brighter light never delivers less. */
-static rt_vec3 rt_radiance_saturate(rt_vec3 r)
+static rt_vec3 radiance_saturate(rt_vec3 r)
 {
     return rt_vec3_min(r, rt_vec3_splat(RT_REAL_MAX));
 }
@@ -31,7 +31,7 @@ static rt_vec3 rt_radiance_saturate(rt_vec3 r)
 /* A point light so near (d^2 underflows) or so far (d^2 overflows) that
  * 1 / d^2 is not finite: the distance comes from v scaled by its largest
  * component, and the radiance from dividing by d twice. */
-static bool rt_light_sample_scaled(const rt_light *light, rt_vec3 v, rt_vec3 *to_light,
+static bool light_sample_scaled(const rt_light *light, rt_vec3 v, rt_vec3 *to_light,
                                    rt_real *distance, rt_vec3 *radiance)
 {
     rt_real m = rt_vec3_max_abs(v), len, d;
@@ -43,7 +43,7 @@ static bool rt_light_sample_scaled(const rt_light *light, rt_vec3 v, rt_vec3 *to
     d = m * len;
     *to_light = rt_vec3_scale(u, 1 / len);
     *distance = d;
-    *radiance = rt_radiance_saturate(rt_vec3_make(r.x / d / d, r.y / d / d, r.z / d / d));
+    *radiance = radiance_saturate(rt_vec3_make(r.x / d / d, r.y / d / d, r.z / d / d));
     return true;
 }
 
@@ -62,11 +62,11 @@ bool rt_light_sample(const rt_light *light, rt_vec3 p, rt_vec3 *to_light, rt_rea
     d2 = rt_vec3_length2(v);
     inv = 1 / d2;
     if (!rt_real_is_finite(d2) || !rt_real_is_finite(inv))
-        return rt_light_sample_scaled(light, v, to_light, distance, radiance);
-    d = rt_rsqrt(d2);
+        return light_sample_scaled(light, v, to_light, distance, radiance);
+    d = rt_real_sqrt(d2);
     *to_light = rt_vec3_scale(v, 1 / d);
     *distance = d;
-    *radiance = rt_radiance_saturate(rt_vec3_scale(light->radiance, inv));
+    *radiance = radiance_saturate(rt_vec3_scale(light->radiance, inv));
     return true;
 }
 
@@ -77,7 +77,7 @@ rt_status rt_light_check(const rt_light *light)
     if (light->kind == RT_LIGHT_DIRECTIONAL) {
         rt_real len = rt_vec3_length(light->direction);
         ok = ok && rt_vec3_is_finite(light->direction) &&
-             rt_rfabs(len - 1) <= 8 * RT_REAL_EPSILON;
+             rt_real_fabs(len - 1) <= 8 * RT_REAL_EPSILON;
     } else {
         ok = ok && light->kind == RT_LIGHT_POINT && rt_vec3_is_finite(light->position);
     }

@@ -78,7 +78,7 @@ void rt_fresnel_dielectric_sp(rt_real cos_i, rt_real eta, rt_real *rs, rt_real *
         *rs = *rp = 1;
         return;
     }
-    cos_t = rt_rsqrt(1 - sin2_t);
+    cos_t = rt_real_sqrt(1 - sin2_t);
     /* amplitude ratios with eta = n_i / n_t, divided through by n_t */
     s = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
     p = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
@@ -99,8 +99,8 @@ rt_real rt_fresnel_conductor(rt_real cos_i, rt_real n, rt_real kappa)
 {
     rt_real cos2 = cos_i * cos_i, sin2 = 1 - cos2;
     rt_real t0 = n * n - kappa * kappa - sin2;
-    rt_real a2b2 = rt_rsqrt(t0 * t0 + 4 * n * n * kappa * kappa);
-    rt_real a = rt_rsqrt((a2b2 + t0) / 2);
+    rt_real a2b2 = rt_real_sqrt(t0 * t0 + 4 * n * n * kappa * kappa);
+    rt_real a = rt_real_sqrt((a2b2 + t0) / 2);
     rt_real t1 = a2b2 + cos2, t2 = 2 * cos_i * a;
     /* 0 / 0 only for n = 1, kappa = 0 at grazing incidence: take the
      * grazing limit of every other interface, as the dielectric does */

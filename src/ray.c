@@ -20,7 +20,7 @@ typedef uint64_t rt_real_bits;
 /* The neighbour of v one ulp towards +infinity (up) or -infinity, by stepping
  * its bit pattern: IEEE values of one sign are ordered like their patterns.
  * Infinities and NaN stay as they are. */
-static rt_real rt_next(rt_real v, bool up)
+static rt_real next_float(rt_real v, bool up)
 {
     rt_real_bits b;
     if (!rt_real_is_finite(v))
@@ -39,9 +39,9 @@ static rt_real rt_next(rt_real v, bool up)
     return v;
 }
 
-static rt_real rt_step_away(rt_real v, rt_real direction)
+static rt_real step_away(rt_real v, rt_real direction)
 {
-    return direction == 0 ? v : rt_next(v, direction > 0);
+    return direction == 0 ? v : next_float(v, direction > 0);
 }
 
 rt_ray rt_ray_spawn(const rt_hit *hit, rt_vec3 dir)
@@ -55,8 +55,8 @@ rt_ray rt_ray_spawn(const rt_hit *hit, rt_vec3 dir)
     o = rt_vec3_add(hit->point, off);
     /* by the normal's signs, not the offset's: a point computed exactly has
      * a zero bound, and must still leave the surface */
-    o.x = rt_step_away(o.x, n.x);
-    o.y = rt_step_away(o.y, n.y);
-    o.z = rt_step_away(o.z, n.z);
+    o.x = step_away(o.x, n.x);
+    o.y = step_away(o.y, n.y);
+    o.z = step_away(o.z, n.z);
     return rt_ray_make(o, dir);
 }

@@ -6,26 +6,26 @@
 #include "trace_internal.h"
 
 /* A radiance as a stored float; values beyond float's range saturate. */
-static float rt_to_float(rt_real v)
+static float to_float(rt_real v)
 {
     return v < (rt_real)FLT_MAX ? (float)v : FLT_MAX;
 }
 
 /* What one render needs besides the tracer. */
-typedef struct rt_renderer {
+typedef struct renderer {
     rti_tracer tr;
     const rt_camera *cam;
     int width, height;
-} rt_renderer;
+} renderer;
 
 /* True once the cancel callback has asked to stop. */
-static bool rt_renderer_cancelled(const rt_renderer *rr)
+static bool renderer_cancelled(const renderer *rr)
 {
     return rr->tr.poll && rr->tr.poll->cancelled;
 }
 
 /* Radiance of the primary ray through image position (px, py). */
-static rt_vec3 rt_render_sample(const rt_renderer *rr, rt_real px, rt_real py)
+static rt_vec3 render_sample(const renderer *rr, rt_real px, rt_real py)
 {
     if (rr->tr.stats)
         rr->tr.stats->primary_rays++;
@@ -33,15 +33,15 @@ static rt_vec3 rt_render_sample(const rt_renderer *rr, rt_real px, rt_real py)
     return rti_trace_ray(&rr->tr, &r, 0, 1);
 }
 
-static void rt_pixel_store(float *px, rt_vec3 c)
+static void pixel_store(float *px, rt_vec3 c)
 {
-    px[0] = rt_to_float(c.x);
-    px[1] = rt_to_float(c.y);
-    px[2] = rt_to_float(c.z);
+    px[0] = to_float(c.x);
+    px[1] = to_float(c.y);
+    px[2] = to_float(c.z);
 }
 
 /* Renders row y; false if cancelled on the way. */
-static bool rt_render_row_stratified(const rt_renderer *rr, rt_image *out, int y)
+static bool render_row_stratified(const renderer *rr, rt_image *out, int y)
 {
     const rt_render_options *o = rr->tr.opts;
     int x, k;
@@ -51,27 +51,27 @@ static bool rt_render_row_stratified(const rt_renderer *rr, rt_image *out, int y
         for (k = 0; k < o->spp; k++) {
             rt_real ox, oy;
             rt_sample_offset(k, o->spp, pixel, o->seed, &ox, &oy);
-            sum = rt_vec3_add(sum, rt_render_sample(rr, (rt_real)x + ox, (rt_real)y + oy));
+            sum = rt_vec3_add(sum, render_sample(rr, (rt_real)x + ox, (rt_real)y + oy));
         }
-        if (rt_renderer_cancelled(rr))
+        if (renderer_cancelled(rr))
             return false;
-        rt_pixel_store(rt_image_at(out, x, y), rt_vec3_scale(sum, 1 / (rt_real)o->spp));
+        pixel_store(rt_image_at(out, x, y), rt_vec3_scale(sum, 1 / (rt_real)o->spp));
     }
     return true;
 }
 
 /* True if two corner colours differ by more than the threshold in a channel. */
-static bool rt_corners_differ(rt_vec3 a, rt_vec3 b, rt_real threshold)
+static bool corners_differ(rt_vec3 a, rt_vec3 b, rt_real threshold)
 {
-    return rt_rfabs(a.x - b.x) > threshold || rt_rfabs(a.y - b.y) > threshold ||
-           rt_rfabs(a.z - b.z) > threshold;
+    return rt_real_fabs(a.x - b.x) > threshold || rt_real_fabs(a.y - b.y) > threshold ||
+           rt_real_fabs(a.z - b.z) > threshold;
 }
 
 /* The average over the square [x, x+size] x [y, y+size] with corner colours
  * c[0..3] (top-left, top-right, bottom-left, bottom-right): the mean of the
  * corners if they agree or `levels` is exhausted, else the mean of its four
  * quarters, which share the five new samples between them. */
-static rt_vec3 rt_adaptive_square(const rt_renderer *rr, rt_real x, rt_real y, rt_real size,
+static rt_vec3 adaptive_square(const renderer *rr, rt_real x, rt_real y, rt_real size,
                                   const rt_vec3 c[4], int levels)
 {
     rt_real t = rr->tr.opts->aa_threshold, h = size / 2;
@@ -79,72 +79,72 @@ static rt_vec3 rt_adaptive_square(const rt_renderer *rr, rt_real x, rt_real y, r
     int i;
     bool differ = false;
     for (i = 1; i < 4; i++)
-        differ = differ || rt_corners_differ(c[0], c[i], t);
-    differ = differ || rt_corners_differ(c[1], c[2], t) || rt_corners_differ(c[1], c[3], t) ||
-             rt_corners_differ(c[2], c[3], t);
+        differ = differ || corners_differ(c[0], c[i], t);
+    differ = differ || corners_differ(c[1], c[2], t) || corners_differ(c[1], c[3], t) ||
+             corners_differ(c[2], c[3], t);
     if (!differ || levels == 0)
         return rt_vec3_scale(rt_vec3_add(rt_vec3_add(c[0], c[1]), rt_vec3_add(c[2], c[3])), (rt_real)0.25);
-    top = rt_render_sample(rr, x + h, y);
-    left = rt_render_sample(rr, x, y + h);
-    mid = rt_render_sample(rr, x + h, y + h);
-    right = rt_render_sample(rr, x + size, y + h);
-    bottom = rt_render_sample(rr, x + h, y + size);
+    top = render_sample(rr, x + h, y);
+    left = render_sample(rr, x, y + h);
+    mid = render_sample(rr, x + h, y + h);
+    right = render_sample(rr, x + size, y + h);
+    bottom = render_sample(rr, x + h, y + size);
     q[0] = c[0], q[1] = top, q[2] = left, q[3] = mid;
-    sum = rt_adaptive_square(rr, x, y, h, q, levels - 1);
+    sum = adaptive_square(rr, x, y, h, q, levels - 1);
     q[0] = top, q[1] = c[1], q[2] = mid, q[3] = right;
-    sum = rt_vec3_add(sum, rt_adaptive_square(rr, x + h, y, h, q, levels - 1));
+    sum = rt_vec3_add(sum, adaptive_square(rr, x + h, y, h, q, levels - 1));
     q[0] = left, q[1] = mid, q[2] = c[2], q[3] = bottom;
-    sum = rt_vec3_add(sum, rt_adaptive_square(rr, x, y + h, h, q, levels - 1));
+    sum = rt_vec3_add(sum, adaptive_square(rr, x, y + h, h, q, levels - 1));
     q[0] = mid, q[1] = right, q[2] = bottom, q[3] = c[3];
-    sum = rt_vec3_add(sum, rt_adaptive_square(rr, x + h, y + h, h, q, levels - 1));
+    sum = rt_vec3_add(sum, adaptive_square(rr, x + h, y + h, h, q, levels - 1));
     return rt_vec3_scale(sum, (rt_real)0.25);
 }
 
 /* Samples the corner row at height y (width + 1 corners). */
-static void rt_corner_row(const rt_renderer *rr, rt_vec3 *row, int y)
+static void corner_row(const renderer *rr, rt_vec3 *row, int y)
 {
     int x;
     for (x = 0; x <= rr->width; x++)
-        row[x] = rt_render_sample(rr, (rt_real)x, (rt_real)y);
+        row[x] = render_sample(rr, (rt_real)x, (rt_real)y);
 }
 
 /* Adaptive sampling keeps two rows of pixel corners, so every corner is
  * traced once and shared by the (up to) four pixels that meet there. */
-static rt_status rt_render_adaptive(const rt_renderer *rr, const rt_scene *scene, rt_image *out)
+static rt_status render_adaptive(const renderer *rr, const rt_scene *scene, rt_image *out)
 {
     const rt_render_options *o = rr->tr.opts;
     size_t row_bytes = (size_t)(rr->width + 1) * sizeof(rt_vec3);
-    rt_vec3 *rows = rt_mem_alloc(&scene->alloc, 2 * row_bytes), *above, *below, *swap;
+    rt_vec3 *rows = rti_mem_alloc(&scene->alloc, 2 * row_bytes), *above, *below, *swap;
     int x, y;
     if (!rows)
         return RT_ERR_NO_MEMORY;
     above = rows;
     below = rows + rr->width + 1;
-    rt_corner_row(rr, above, 0);
+    corner_row(rr, above, 0);
     for (y = 0; y < rr->height; y++) {
-        rt_corner_row(rr, below, y + 1);
-        for (x = 0; x < rr->width && !rt_renderer_cancelled(rr); x++) {
+        corner_row(rr, below, y + 1);
+        for (x = 0; x < rr->width && !renderer_cancelled(rr); x++) {
             rt_vec3 c[4];
             c[0] = above[x], c[1] = above[x + 1], c[2] = below[x], c[3] = below[x + 1];
-            rt_pixel_store(rt_image_at(out, x, y),
-                           rt_adaptive_square(rr, (rt_real)x, (rt_real)y, 1, c, o->aa_depth));
+            pixel_store(rt_image_at(out, x, y),
+                           adaptive_square(rr, (rt_real)x, (rt_real)y, 1, c, o->aa_depth));
         }
         swap = above, above = below, below = swap;
-        if (rt_renderer_cancelled(rr) || (o->progress && o->progress(o->progress_ud, y + 1, rr->height))) {
-            rt_mem_free(&scene->alloc, rows, 2 * row_bytes);
+        if (renderer_cancelled(rr) || (o->progress && o->progress(o->progress_ud, y + 1, rr->height))) {
+            rti_mem_free(&scene->alloc, rows, 2 * row_bytes);
             return RT_ERR_CANCELLED;
         }
     }
-    rt_mem_free(&scene->alloc, rows, 2 * row_bytes);
+    rti_mem_free(&scene->alloc, rows, 2 * row_bytes);
     return RT_OK;
 }
 
-static rt_status rt_render_stratified(const rt_renderer *rr, rt_image *out)
+static rt_status render_stratified(const renderer *rr, rt_image *out)
 {
     const rt_render_options *o = rr->tr.opts;
     int y;
     for (y = 0; y < rr->height; y++) {
-        if (!rt_render_row_stratified(rr, out, y) ||
+        if (!render_row_stratified(rr, out, y) ||
             (o->progress && o->progress(o->progress_ud, y + 1, rr->height)))
             return RT_ERR_CANCELLED;
     }
@@ -162,7 +162,7 @@ void rt_render_job_default(rt_render_job *job)
 rt_status rt_render(const rt_scene *scene, const rt_render_job *job, rt_image *out, rt_render_stats *stats)
 {
     const rt_render_options *opts;
-    rt_renderer rr;
+    renderer rr;
     rti_poll poll;
     rt_status st;
     if (!out)
@@ -190,7 +190,7 @@ rt_status rt_render(const rt_scene *scene, const rt_render_job *job, rt_image *o
     rr.cam = &job->camera;
     rr.width = opts->width;
     rr.height = opts->height;
-    st = opts->aa == RT_AA_ADAPTIVE ? rt_render_adaptive(&rr, scene, out) : rt_render_stratified(&rr, out);
+    st = opts->aa == RT_AA_ADAPTIVE ? render_adaptive(&rr, scene, out) : render_stratified(&rr, out);
     if (st != RT_OK)
         rt_image_free(out);
     return st;

@@ -29,7 +29,7 @@ void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_real *ox
         *ox = *oy = (rt_real)0.5;
         return;
     }
-    m = (int)rt_rsqrt((rt_real)spp); /* floor(sqrt(spp)), made exact below */
+    m = (int)rt_real_sqrt((rt_real)spp); /* floor(sqrt(spp)), made exact below */
     while (m * m > spp)
         m--;
     while ((m + 1) * (m + 1) <= spp)

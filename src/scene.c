@@ -6,8 +6,8 @@
 
 rt_status rt_scene_create(rt_scene **out, const rt_allocator *alloc)
 {
-    rt_allocator a = rt_allocator_resolve(alloc);
-    rt_scene *s = rt_mem_alloc(&a, sizeof *s);
+    rt_allocator a = rti_allocator_resolve(alloc);
+    rt_scene *s = rti_mem_alloc(&a, sizeof *s);
     *out = NULL;
     if (!s)
         return RT_ERR_NO_MEMORY;
@@ -32,18 +32,18 @@ void rt_scene_destroy(rt_scene *s)
     if (!s)
         return;
     a = s->alloc;
-    rt_mem_free(&a, s->materials, s->cap_materials * sizeof *s->materials);
+    rti_mem_free(&a, s->materials, s->cap_materials * sizeof *s->materials);
     for (k = 0; k < RT_SHAPE_KIND_COUNT; k++)
-        rt_mem_free(&a, s->shapes[k].data, s->shapes[k].cap * rti_shape_classes[k]->size);
-    rt_mem_free(&a, s->lights, s->cap_lights * sizeof *s->lights);
+        rti_mem_free(&a, s->shapes[k].data, s->shapes[k].cap * rti_shape_classes[k]->size);
+    rti_mem_free(&a, s->lights, s->cap_lights * sizeof *s->lights);
     release_accel(s);
-    rt_mem_free(&a, s, sizeof *s);
+    rti_mem_free(&a, s, sizeof *s);
 }
 
 /* Appends one elem-byte item to a growable array of the scene. */
 static rt_status push(rt_scene *s, void **data, size_t *count, size_t *cap, size_t elem, const void *item)
 {
-    rt_status st = rt_array_reserve_one(&s->alloc, data, *count, cap, elem);
+    rt_status st = rti_array_reserve_one(&s->alloc, data, *count, cap, elem);
     if (st != RT_OK)
         return st;
     memcpy((char *)*data + *count * elem, item, elem);

@@ -113,64 +113,64 @@
 #include "raytrace/render.h"
 #include "raytrace/scene_file.h"
 
-#define RT_NUMBER_MAX 256 /* longest number token accepted */
-#define RT_QUOTE_MAX 40   /* token bytes shown in a message */
-#define RT_QUOTE_SIZE (4 * (RT_QUOTE_MAX + 3) + 8)
-#define RT_INT_SATURATE 1000000000L /* integers beyond this are kept at it */
-#define RT_READ_CHUNK 4096
+#define NUMBER_MAX 256 /* longest number token accepted */
+#define QUOTE_MAX 40   /* token bytes shown in a message */
+#define QUOTE_SIZE (4 * (QUOTE_MAX + 3) + 8)
+#define INT_SATURATE 1000000000L /* integers beyond this are kept at it */
+#define READ_CHUNK 4096
 /* Lines parsed between two calls of the cancel callback (about a millisecond). */
-#define RT_CANCEL_LINES 4096
+#define CANCEL_LINES 4096
 
 
 /* A defined material name: its bytes live in the caller's buffer. */
-typedef struct rt_name {
+typedef struct defined_name {
     const char *s;
     size_t len;
     uint32_t material;
     int line;
-} rt_name;
+} defined_name;
 
-/* Statements allowed once, indexing rt_parser.first_line. */
-enum { RT_ONCE_CAMERA, RT_ONCE_IMAGE, RT_ONCE_RENDER, RT_ONCE_AMBIENT, RT_ONCE_BACKGROUND, RT_ONCE_COUNT };
+/* Statements allowed once, indexing parser.first_line. */
+enum { ONCE_CAMERA, ONCE_IMAGE, ONCE_RENDER, ONCE_AMBIENT, ONCE_BACKGROUND, ONCE_COUNT };
 
-typedef struct rt_parser {
+typedef struct parser {
     const char *line_start, *cur, *end; /* the current line, [line_start, end) */
     int line;
     rt_allocator alloc;
     rt_scene *scene;
     rt_error *err;
     rt_render_job job; /* the camera, image and render statements */
-    int first_line[RT_ONCE_COUNT]; /* 0: not seen yet */
-    rt_name *names;                /* open-addressing hash table */
+    int first_line[ONCE_COUNT]; /* 0: not seen yet */
+    defined_name *names;                /* open-addressing hash table */
     size_t names_cap, names_count;
     size_t objects;
     rt_cancel_fn cancel; /* may be NULL */
     void *cancel_ud;
-} rt_parser;
+} parser;
 
 /* ---- bytes and tokens ---- */
 
-static bool rt_is_space(unsigned char c)
+static bool is_blank(unsigned char c)
 {
     return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
 
-static bool rt_is_digit(unsigned char c)
+static bool is_digit(unsigned char c)
 {
     return c >= '0' && c <= '9';
 }
 
-static bool rt_is_hex(unsigned char c)
+static bool is_hex(unsigned char c)
 {
-    return rt_is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
+    return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
 }
 
-static bool rt_is_alpha(unsigned char c)
+static bool is_alpha(unsigned char c)
 {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
 }
 
-static int rt_column(const rt_parser *p, const char *c)
+static int column(const parser *p, const char *c)
 {
     size_t col = (size_t)(c - p->line_start) + 1;
     return col > INT_MAX ? INT_MAX : (int)col;
@@ -178,31 +178,31 @@ static int rt_column(const rt_parser *p, const char *c)
 
 /* The next token of the current line; false at the end of the line or at a
  * comment. */
-static bool rt_next(rt_parser *p, rti_token *t)
+static bool next_token(parser *p, rti_token *t)
 {
-    while (p->cur < p->end && rt_is_space((unsigned char)*p->cur))
+    while (p->cur < p->end && is_blank((unsigned char)*p->cur))
         p->cur++;
     if (p->cur == p->end || *p->cur == '#') {
         p->cur = p->end;
         return false;
     }
     t->s = p->cur;
-    while (p->cur < p->end && !rt_is_space((unsigned char)*p->cur) && *p->cur != '#')
+    while (p->cur < p->end && !is_blank((unsigned char)*p->cur) && *p->cur != '#')
         p->cur++;
     t->len = (size_t)(p->cur - t->s);
-    t->column = rt_column(p, t->s);
+    t->column = column(p, t->s);
     return true;
 }
 
-static bool rt_peek(rt_parser *p, rti_token *t)
+static bool peek(parser *p, rti_token *t)
 {
     const char *save = p->cur;
-    bool found = rt_next(p, t);
+    bool found = next_token(p, t);
     p->cur = save;
     return found;
 }
 
-static bool rt_token_is(const rti_token *t, const char *word)
+static bool token_is(const rti_token *t, const char *word)
 {
     size_t n = strlen(word);
     return t->len == n && memcmp(t->s, word, n) == 0;
@@ -210,7 +210,7 @@ static bool rt_token_is(const rti_token *t, const char *word)
 
 /* The length of the UTF-8 character of code point U+00A0 or above that
  * starts s[0..n), or 0 if none does. */
-static size_t rt_utf8_length(const unsigned char *s, size_t n)
+static size_t utf8_length(const unsigned char *s, size_t n)
 {
     unsigned long cp;
     size_t len, i;
@@ -237,9 +237,9 @@ static size_t rt_utf8_length(const unsigned char *s, size_t n)
 
 /* How many bytes the escape of the byte or character at s[0..n) takes in and
  * gives out. */
-static size_t rt_escape_piece(const unsigned char *s, size_t n, size_t *in)
+static size_t escape_piece(const unsigned char *s, size_t n, size_t *in)
 {
-    size_t len = s[0] >= 0x20 && s[0] < 0x7f ? 1 : rt_utf8_length(s, n);
+    size_t len = s[0] >= 0x20 && s[0] < 0x7f ? 1 : utf8_length(s, n);
     *in = len ? len : 1;
     return len ? len : 4;
 }
@@ -255,9 +255,9 @@ const char *rt_text_escape(const char *s, size_t n, char *buf, size_t size)
         return buf;
     }
     for (i = 0; i < n; i += in)
-        total += rt_escape_piece(p + i, n - i, &in);
+        total += escape_piece(p + i, n - i, &in);
     for (i = 0; i < n; i += in) {
-        size_t out = rt_escape_piece(p + i, n - i, &in);
+        size_t out = escape_piece(p + i, n - i, &in);
         /* when not all fits, keep room for "..." */
         if (total > size - 1 && o + out + 3 > size - 1) {
             memcpy(buf + o, "...", 3);
@@ -279,15 +279,15 @@ const char *rt_text_escape(const char *s, size_t n, char *buf, size_t size)
 }
 
 /* The token in single quotes, escaped by rt_text_escape: at most its first
- * RT_QUOTE_MAX bytes (and the rest of a UTF-8 character cut there), then
+ * QUOTE_MAX bytes (and the rest of a UTF-8 character cut there), then
  * "..." if there is more. */
-static const char *rt_quote(const rti_token *t, char *buf)
+static const char *quote(const rti_token *t, char *buf)
 {
-    size_t cut = t->len < RT_QUOTE_MAX ? t->len : RT_QUOTE_MAX, o;
-    while (cut < t->len && cut < RT_QUOTE_MAX + 3 && ((unsigned char)t->s[cut] & 0xC0) == 0x80)
+    size_t cut = t->len < QUOTE_MAX ? t->len : QUOTE_MAX, o;
+    while (cut < t->len && cut < QUOTE_MAX + 3 && ((unsigned char)t->s[cut] & 0xC0) == 0x80)
         cut++;
     buf[0] = '\'';
-    rt_text_escape(t->s, cut, buf + 1, RT_QUOTE_SIZE - 5);
+    rt_text_escape(t->s, cut, buf + 1, QUOTE_SIZE - 5);
     o = strlen(buf);
     buf[o++] = '\'';
     if (cut < t->len) {
@@ -300,7 +300,7 @@ static const char *rt_quote(const rti_token *t, char *buf)
 
 /* ---- errors ---- */
 
-static void rt_error_init(rt_error *err, const char *name)
+static void error_init(rt_error *err, const char *name)
 {
     size_t i;
     if (!name)
@@ -313,7 +313,7 @@ static void rt_error_init(rt_error *err, const char *name)
     err->message[0] = '\0';
 }
 
-static void rt_error_vset(rt_error *err, int line, int column, const char *fmt, va_list ap)
+static void error_vset(rt_error *err, int line, int column, const char *fmt, va_list ap)
 {
     err->line = line;
     err->column = column;
@@ -321,26 +321,26 @@ static void rt_error_vset(rt_error *err, int line, int column, const char *fmt, 
 }
 
 /* Reports a problem at column of the current line; returns RT_ERR_PARSE. */
-static rt_status rt_fail(rt_parser *p, int column, const char *fmt, ...)
+static rt_status fail(parser *p, int column, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    rt_error_vset(p->err, p->line, column, fmt, ap);
+    error_vset(p->err, p->line, column, fmt, ap);
     va_end(ap);
     return RT_ERR_PARSE;
 }
 
 /* Reports a problem of the whole file (line 0). */
-static rt_status rt_fail_file(rt_parser *p, const char *fmt, ...)
+static rt_status fail_file(parser *p, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    rt_error_vset(p->err, 0, 0, fmt, ap);
+    error_vset(p->err, 0, 0, fmt, ap);
     va_end(ap);
     return RT_ERR_PARSE;
 }
 
-static rt_status rt_out_of_memory(rt_error *err)
+static rt_status out_of_memory(rt_error *err)
 {
     err->line = 0;
     err->column = 0;
@@ -348,7 +348,7 @@ static rt_status rt_out_of_memory(rt_error *err)
     return RT_ERR_NO_MEMORY;
 }
 
-static rt_status rt_cancelled(rt_error *err)
+static rt_status cancelled(rt_error *err)
 {
     err->line = 0;
     err->column = 0;
@@ -358,26 +358,26 @@ static rt_status rt_cancelled(rt_error *err)
 
 /* A failure of rt_scene_add_* after the parser's own checks passed: only
  * values at the edge of the floating-point range get here. */
-static rt_status rt_added(rt_parser *p, rt_status st, const rti_token *kw, const char *what)
+static rt_status added(parser *p, rt_status st, const rti_token *kw, const char *what)
 {
     if (st == RT_OK)
         return RT_OK;
     if (st == RT_ERR_NO_MEMORY)
-        return rt_out_of_memory(p->err);
-    return rt_fail(p, kw->column, "invalid %s: a value is too large or too small to use", what);
+        return out_of_memory(p->err);
+    return fail(p, kw->column, "invalid %s: a value is too large or too small to use", what);
 }
 
 /* ---- numbers ---- */
 
-typedef enum rt_number_kind {
-    RT_NUMBER_OK,
-    RT_NUMBER_NONE,      /* not a number at all: a word */
-    RT_NUMBER_MALFORMED,
-    RT_NUMBER_NONFINITE,
-    RT_NUMBER_RANGE
-} rt_number_kind;
+typedef enum number_kind {
+    NUMBER_OK,
+    NUMBER_NONE,      /* not a number at all: a word */
+    NUMBER_MALFORMED,
+    NUMBER_NONFINITE,
+    NUMBER_RANGE
+} number_kind;
 
-static bool rt_equal_nocase(const char *s, size_t n, const char *lit)
+static bool equal_nocase(const char *s, size_t n, const char *lit)
 {
     size_t i;
     if (strlen(lit) != n)
@@ -394,27 +394,27 @@ static bool rt_equal_nocase(const char *s, size_t n, const char *lit)
 
 /* [+-]? (inf | infinity | nan | nan(...)), any case: what strtod reads as
  * non-finite. */
-static bool rt_is_nonfinite_word(const char *s, size_t n)
+static bool is_nonfinite_word(const char *s, size_t n)
 {
     if (n && (*s == '+' || *s == '-')) {
         s++;
         n--;
     }
-    if (rt_equal_nocase(s, n, "inf") || rt_equal_nocase(s, n, "infinity") || rt_equal_nocase(s, n, "nan"))
+    if (equal_nocase(s, n, "inf") || equal_nocase(s, n, "infinity") || equal_nocase(s, n, "nan"))
         return true;
-    return n >= 5 && rt_equal_nocase(s, 4, "nan(") && s[n - 1] == ')';
+    return n >= 5 && equal_nocase(s, 4, "nan(") && s[n - 1] == ')';
 }
 
-static size_t rt_skip_digits(const char *s, size_t i, size_t n, bool hex)
+static size_t skip_digits(const char *s, size_t i, size_t n, bool hex)
 {
-    while (i < n && (hex ? rt_is_hex((unsigned char)s[i]) : rt_is_digit((unsigned char)s[i])))
+    while (i < n && (hex ? is_hex((unsigned char)s[i]) : is_digit((unsigned char)s[i])))
         i++;
     return i;
 }
 
 /* True if s[0..n) is exactly a C floating constant or integer, optionally
  * signed: so strtod is only ever asked about text it reads to the end. */
-static bool rt_number_syntax(const char *s, size_t n)
+static bool number_syntax(const char *s, size_t n)
 {
     size_t i = 0, j, digits;
     bool hex;
@@ -424,11 +424,11 @@ static bool rt_number_syntax(const char *s, size_t n)
     hex = i + 1 < n && s[i] == '0' && (s[i + 1] == 'x' || s[i + 1] == 'X');
     if (hex)
         i += 2;
-    j = rt_skip_digits(s, i, n, hex);
+    j = skip_digits(s, i, n, hex);
     digits = j - i;
     i = j;
     if (i < n && s[i] == '.') {
-        j = rt_skip_digits(s, i + 1, n, hex);
+        j = skip_digits(s, i + 1, n, hex);
         digits += j - i - 1;
         i = j;
     }
@@ -439,7 +439,7 @@ static bool rt_number_syntax(const char *s, size_t n)
         i++;
         if (i < n && (s[i] == '+' || s[i] == '-'))
             i++;
-        j = rt_skip_digits(s, i, n, false);
+        j = skip_digits(s, i, n, false);
         if (j == i)
             return false;
         i = j;
@@ -450,19 +450,19 @@ static bool rt_number_syntax(const char *s, size_t n)
 /* Reads the token as a number into *out. strtod sees a NUL-terminated copy
  * whose syntax was checked first, with '.' replaced by the locale's decimal
  * point (strtod follows LC_NUMERIC; the format does not). */
-static rt_number_kind rt_number_scan(const rti_token *t, rt_real *out)
+static number_kind number_scan(const rti_token *t, rt_real *out)
 {
-    char buf[RT_NUMBER_MAX + 1];
+    char buf[NUMBER_MAX + 1];
     char *end, *dot;
     const char *point;
     unsigned char c0 = (unsigned char)t->s[0];
     double d;
-    if (rt_is_nonfinite_word(t->s, t->len))
-        return RT_NUMBER_NONFINITE;
-    if (!rt_is_digit(c0) && c0 != '+' && c0 != '-' && c0 != '.')
-        return RT_NUMBER_NONE;
-    if (t->len > RT_NUMBER_MAX || !rt_number_syntax(t->s, t->len))
-        return RT_NUMBER_MALFORMED;
+    if (is_nonfinite_word(t->s, t->len))
+        return NUMBER_NONFINITE;
+    if (!is_digit(c0) && c0 != '+' && c0 != '-' && c0 != '.')
+        return NUMBER_NONE;
+    if (t->len > NUMBER_MAX || !number_syntax(t->s, t->len))
+        return NUMBER_MALFORMED;
     memcpy(buf, t->s, t->len);
     buf[t->len] = '\0';
     point = localeconv()->decimal_point;
@@ -470,27 +470,27 @@ static rt_number_kind rt_number_scan(const rti_token *t, rt_real *out)
         *dot = point[0];
     d = strtod(buf, &end);
     if (end != buf + t->len)
-        return RT_NUMBER_MALFORMED;
+        return NUMBER_MALFORMED;
     if (!(fabs(d) <= (double)RT_REAL_MAX))
-        return RT_NUMBER_RANGE;
+        return NUMBER_RANGE;
     *out = (rt_real)d;
-    return RT_NUMBER_OK;
+    return NUMBER_OK;
 }
 
-static rt_status rt_number_error(rt_parser *p, const rti_token *t, rt_number_kind kind, const char *key)
+static rt_status number_error(parser *p, const rti_token *t, number_kind kind, const char *key)
 {
-    char q[RT_QUOTE_SIZE];
-    rt_quote(t, q);
+    char q[QUOTE_SIZE];
+    quote(t, q);
     switch (kind) {
-    case RT_NUMBER_NONFINITE:
-        return rt_fail(p, t->column, "non-finite number %s for '%s'", q, key);
-    case RT_NUMBER_RANGE:
-        return rt_fail(p, t->column, "number %s for '%s' is out of range", q, key);
+    case NUMBER_NONFINITE:
+        return fail(p, t->column, "non-finite number %s for '%s'", q, key);
+    case NUMBER_RANGE:
+        return fail(p, t->column, "number %s for '%s' is out of range", q, key);
     default:
-        if (t->len > RT_NUMBER_MAX)
-            return rt_fail(p, t->column, "malformed number %s for '%s' (longer than %d characters)",
-                           q, key, RT_NUMBER_MAX);
-        return rt_fail(p, t->column, "malformed number %s for '%s'", q, key);
+        if (t->len > NUMBER_MAX)
+            return fail(p, t->column, "malformed number %s for '%s' (longer than %d characters)",
+                           q, key, NUMBER_MAX);
+        return fail(p, t->column, "malformed number %s for '%s'", q, key);
     }
 }
 
@@ -498,7 +498,7 @@ static rt_status rt_number_error(rt_parser *p, const rti_token *t, rt_number_kin
 
 
 /* "a, b or c" from a NULL-terminated list. */
-static const char *rt_words_join(const char *const *words, const char *last_sep, char *buf, size_t n)
+static const char *words_join(const char *const *words, const char *last_sep, char *buf, size_t n)
 {
     size_t i;
     buf[0] = '\0';
@@ -511,7 +511,7 @@ static const char *rt_words_join(const char *const *words, const char *last_sep,
 }
 
 /* Reads lo..hi numbers (1..1, 3..3 or 1..3) for key into v->v and v->tok. */
-static rt_status rt_numbers_parse(rt_parser *p, const char *key, int lo, int hi, rti_value *v)
+static rt_status numbers_parse(parser *p, const char *key, int lo, int hi, rti_value *v)
 {
     const char *what = hi == 1 ? "a number" : lo == 3 ? "3 numbers" : "1 or 3 numbers";
     rt_real x[3] = {0, 0, 0};
@@ -519,21 +519,21 @@ static rt_status rt_numbers_parse(rt_parser *p, const char *key, int lo, int hi,
     bool more = false;
     int n;
     for (n = 0; n < hi; n++) {
-        rt_number_kind kind = RT_NUMBER_NONE;
-        if (!(more = rt_peek(p, &t)) || (kind = rt_number_scan(&t, &x[n])) == RT_NUMBER_NONE)
+        number_kind kind = NUMBER_NONE;
+        if (!(more = peek(p, &t)) || (kind = number_scan(&t, &x[n])) == NUMBER_NONE)
             break;
-        if (kind != RT_NUMBER_OK)
-            return rt_number_error(p, &t, kind, key);
-        rt_next(p, &v->tok[n]);
+        if (kind != NUMBER_OK)
+            return number_error(p, &t, kind, key);
+        next_token(p, &v->tok[n]);
     }
     if (n == 0) {
-        char q[RT_QUOTE_SIZE];
+        char q[QUOTE_SIZE];
         if (!more)
-            return rt_fail(p, v->key.column, "expected %s for '%s', found end of line", what, key);
-        return rt_fail(p, t.column, "expected %s for '%s', found %s", what, key, rt_quote(&t, q));
+            return fail(p, v->key.column, "expected %s for '%s', found end of line", what, key);
+        return fail(p, t.column, "expected %s for '%s', found %s", what, key, quote(&t, q));
     }
     if (n < lo || (n > 1 && n < hi))
-        return rt_fail(p, v->key.column, "expected %s for '%s', found %d", what, key, n);
+        return fail(p, v->key.column, "expected %s for '%s', found %d", what, key, n);
     for (; n < 3; n++) {
         x[n] = x[0];
         v->tok[n] = v->tok[0];
@@ -542,86 +542,86 @@ static rt_status rt_numbers_parse(rt_parser *p, const char *key, int lo, int hi,
     return RT_OK;
 }
 
-static rt_status rt_int_parse(rt_parser *p, const char *key, rti_value *v)
+static rt_status int_parse(parser *p, const char *key, rti_value *v)
 {
-    char q[RT_QUOTE_SIZE];
+    char q[QUOTE_SIZE];
     rti_token t;
     size_t i = 0;
     long x = 0;
     rt_real r;
-    rt_number_kind kind;
-    if (!rt_next(p, &t))
-        return rt_fail(p, v->key.column, "expected an integer for '%s', found end of line", key);
+    number_kind kind;
+    if (!next_token(p, &t))
+        return fail(p, v->key.column, "expected an integer for '%s', found end of line", key);
     v->tok[0] = v->tok[1] = v->tok[2] = t;
     if (t.s[0] == '+' || t.s[0] == '-')
         i++;
-    if (i < t.len && rt_skip_digits(t.s, i, t.len, false) == t.len) {
+    if (i < t.len && skip_digits(t.s, i, t.len, false) == t.len) {
         for (; i < t.len; i++)
-            x = x >= RT_INT_SATURATE ? RT_INT_SATURATE : x * 10 + (t.s[i] - '0');
+            x = x >= INT_SATURATE ? INT_SATURATE : x * 10 + (t.s[i] - '0');
         v->i = t.s[0] == '-' ? -x : x;
         return RT_OK;
     }
-    kind = rt_number_scan(&t, &r);
-    if (kind != RT_NUMBER_OK && kind != RT_NUMBER_NONE)
-        return rt_number_error(p, &t, kind, key);
-    return rt_fail(p, t.column, "expected an integer for '%s', found %s", key, rt_quote(&t, q));
+    kind = number_scan(&t, &r);
+    if (kind != NUMBER_OK && kind != NUMBER_NONE)
+        return number_error(p, &t, kind, key);
+    return fail(p, t.column, "expected an integer for '%s', found %s", key, quote(&t, q));
 }
 
-static bool rt_name_syntax(const rti_token *t)
+static bool name_syntax(const rti_token *t)
 {
     size_t i;
     unsigned char c = (unsigned char)t->s[0];
-    if (!rt_is_alpha(c) && c != '_')
+    if (!is_alpha(c) && c != '_')
         return false;
     for (i = 1; i < t->len; i++) {
         c = (unsigned char)t->s[i];
-        if (!rt_is_alpha(c) && !rt_is_digit(c) && c != '_' && c != '-')
+        if (!is_alpha(c) && !is_digit(c) && c != '_' && c != '-')
             return false;
     }
     return true;
 }
 
-static rt_status rt_name_check(rt_parser *p, const rti_token *t)
+static rt_status name_check(parser *p, const rti_token *t)
 {
-    char q[RT_QUOTE_SIZE];
-    if (rt_name_syntax(t))
+    char q[QUOTE_SIZE];
+    if (name_syntax(t))
         return RT_OK;
-    return rt_fail(p, t->column,
+    return fail(p, t->column,
                    "invalid material name %s (a name is a letter or '_' followed by letters, digits, '_' or '-')",
-                   rt_quote(t, q));
+                   quote(t, q));
 }
 
-static rt_status rt_value_parse(rt_parser *p, const rti_key *key, rti_value *v)
+static rt_status value_parse(parser *p, const rti_key *key, rti_value *v)
 {
-    char q[RT_QUOTE_SIZE], list[128];
+    char q[QUOTE_SIZE], list[128];
     rti_token t;
     long i;
     switch (key->kind) {
     case RTI_VALUE_VEC3:
-        return rt_numbers_parse(p, key->name, 3, 3, v);
+        return numbers_parse(p, key->name, 3, 3, v);
     case RTI_VALUE_IOR:
-        return rt_numbers_parse(p, key->name, 1, 3, v);
+        return numbers_parse(p, key->name, 1, 3, v);
     case RTI_VALUE_REAL:
-        return rt_numbers_parse(p, key->name, 1, 1, v);
+        return numbers_parse(p, key->name, 1, 1, v);
     case RTI_VALUE_INT:
-        return rt_int_parse(p, key->name, v);
+        return int_parse(p, key->name, v);
     case RTI_VALUE_NAME:
-        if (!rt_next(p, &t))
-            return rt_fail(p, v->key.column, "expected a material name for '%s', found end of line",
+        if (!next_token(p, &t))
+            return fail(p, v->key.column, "expected a material name for '%s', found end of line",
                            key->name);
         v->tok[0] = v->tok[1] = v->tok[2] = t;
-        return rt_name_check(p, &t);
+        return name_check(p, &t);
     case RTI_VALUE_WORD:
-        rt_words_join(key->words, " or ", list, sizeof list);
-        if (!rt_next(p, &t))
-            return rt_fail(p, v->key.column, "expected %s for '%s', found end of line", list, key->name);
+        words_join(key->words, " or ", list, sizeof list);
+        if (!next_token(p, &t))
+            return fail(p, v->key.column, "expected %s for '%s', found end of line", list, key->name);
         v->tok[0] = v->tok[1] = v->tok[2] = t;
         for (i = 0; key->words[i]; i++)
-            if (rt_token_is(&t, key->words[i])) {
+            if (token_is(&t, key->words[i])) {
                 v->i = i;
                 return RT_OK;
             }
-        return rt_fail(p, t.column, "expected %s for '%s', found %s", list, key->name, rt_quote(&t, q));
+        return fail(p, t.column, "expected %s for '%s', found %s", list, key->name, quote(&t, q));
     }
     return RT_ERR_PARSE;
 }
@@ -629,7 +629,7 @@ static rt_status rt_value_parse(rt_parser *p, const rti_key *key, rti_value *v)
 /* Reads `key value...` pairs to the end of the line into vals[k] (one per
  * keys[k]) and checks that every required key was given. label names the
  * statement in messages; kw is its keyword. */
-static rt_status rt_keys_parse(rt_parser *p, const char *label, const rti_token *kw, const rti_key *keys,
+static rt_status keys_parse(parser *p, const char *label, const rti_token *kw, const rti_key *keys,
                                size_t nkeys, rti_value *vals)
 {
     const char *names[RTI_KEYS_MAX + 1];
@@ -642,38 +642,38 @@ static rt_status rt_keys_parse(rt_parser *p, const char *label, const rti_token 
         names[k] = keys[k].name;
     }
     names[nkeys] = NULL;
-    while (rt_next(p, &t)) {
-        char q[RT_QUOTE_SIZE], list[128];
+    while (next_token(p, &t)) {
+        char q[QUOTE_SIZE], list[128];
         rt_real x;
-        for (k = 0; k < nkeys && !rt_token_is(&t, keys[k].name); k++)
+        for (k = 0; k < nkeys && !token_is(&t, keys[k].name); k++)
             ;
         if (k == nkeys) {
-            rt_quote(&t, q);
-            if (last && rt_number_scan(&t, &x) != RT_NUMBER_NONE)
-                return rt_fail(p, t.column, "unexpected number %s after the value of '%s'", q, last->name);
-            return rt_fail(p, t.column, "unknown key %s in %s (expected %s)", q, label,
-                           rt_words_join(names, ", ", list, sizeof list));
+            quote(&t, q);
+            if (last && number_scan(&t, &x) != NUMBER_NONE)
+                return fail(p, t.column, "unexpected number %s after the value of '%s'", q, last->name);
+            return fail(p, t.column, "unknown key %s in %s (expected %s)", q, label,
+                           words_join(names, ", ", list, sizeof list));
         }
         if (vals[k].set)
-            return rt_fail(p, t.column, "duplicate key '%s' in %s (first at column %d)", keys[k].name,
+            return fail(p, t.column, "duplicate key '%s' in %s (first at column %d)", keys[k].name,
                            label, vals[k].key.column);
         vals[k].set = true;
         vals[k].key = t;
-        if ((st = rt_value_parse(p, &keys[k], &vals[k])) != RT_OK)
+        if ((st = value_parse(p, &keys[k], &vals[k])) != RT_OK)
             return st;
         last = &keys[k];
     }
     for (k = 0; k < nkeys; k++)
         if (keys[k].required && !vals[k].set)
-            return rt_fail(p, kw->column, "missing key '%s' in %s", keys[k].name, label);
+            return fail(p, kw->column, "missing key '%s' in %s", keys[k].name, label);
     return RT_OK;
 }
 
 /* ---- checks on values ---- */
 
-static const char *rt_component_text(const rti_token *t, char *buf)
+static const char *component_text(const rti_token *t, char *buf)
 {
-    size_t n = t->len < RT_QUOTE_MAX ? t->len : RT_QUOTE_MAX;
+    size_t n = t->len < QUOTE_MAX ? t->len : QUOTE_MAX;
     memcpy(buf, t->s, n); /* a number: printable by construction */
     buf[n] = '\0';
     return buf;
@@ -681,7 +681,7 @@ static const char *rt_component_text(const rti_token *t, char *buf)
 
 /* A limit as %.3g writes it, without an exponent's '+' and leading zeros:
  * 1e-06 is 1e-6, 5.72e+307 is 5.72e307. */
-static const char *rt_limit_text(rt_real x, char *buf, size_t n)
+static const char *limit_text(rt_real x, char *buf, size_t n)
 {
     char raw[32], *e, *q;
     snprintf(raw, sizeof raw, "%.3g", (double)x);
@@ -724,63 +724,63 @@ static const rti_value *value_of(const char *name, const rti_key *keys, size_t n
 }
 
 /* "image W x H is too large ...", quoting the two values as written. */
-static rt_status image_too_large(rt_parser *p, const rti_token *at, const rti_key *keys, size_t n,
+static rt_status image_too_large(parser *p, const rti_token *at, const rti_key *keys, size_t n,
                                  const rti_value *v)
 {
     const rti_value *w = value_of("width", keys, n, v), *h = value_of("height", keys, n, v);
-    char bw[RT_QUOTE_SIZE], bh[RT_QUOTE_SIZE];
-    return rt_fail(p, at->column, "image %s x %s is too large (at most %d per side and %ld pixels in all)",
-                   w ? rt_component_text(&w->tok[0], bw) : "?", h ? rt_component_text(&h->tok[0], bh) : "?",
+    char bw[QUOTE_SIZE], bh[QUOTE_SIZE];
+    return fail(p, at->column, "image %s x %s is too large (at most %d per side and %ld pixels in all)",
+                   w ? component_text(&w->tok[0], bw) : "?", h ? component_text(&h->tok[0], bh) : "?",
                    RT_IMAGE_MAX_SIDE, (long)RT_IMAGE_MAX_PIXELS);
 }
 
 /* The message for a value the scene refused, at its token. */
-static rt_status refused(rt_parser *p, const rti_refusal *why, const rti_key *keys, size_t n, const rti_value *v,
+static rt_status refused(parser *p, const rti_refusal *why, const rti_key *keys, size_t n, const rti_value *v,
                          const rti_token *kw)
 {
     const rti_token *t = refused_token(why, keys, n, v, kw);
     const char *every = why->vector ? " in every component" : "", *what = why->label;
-    char b[RT_QUOTE_SIZE], l[32], h[32], f[32];
+    char b[QUOTE_SIZE], l[32], h[32], f[32];
     switch (why->rule) {
     case RTI_RULE_POSITIVE:
     case RTI_RULE_NONNEGATIVE:
-        return rt_fail(p, t->column, "%s must be %s%s, found %s", what, why->rule == RTI_RULE_POSITIVE ? "> 0" : ">= 0",
-                       every, rt_component_text(t, b));
+        return fail(p, t->column, "%s must be %s%s, found %s", what, why->rule == RTI_RULE_POSITIVE ? "> 0" : ">= 0",
+                       every, component_text(t, b));
     case RTI_RULE_RANGE:
-        return rt_fail(p, t->column, "%s must be in [%s, %s]%s%s, found %s", what, rt_limit_text(why->lo, l, sizeof l),
-                       rt_limit_text(why->hi, h, sizeof h), every, why->note, rt_component_text(t, b));
+        return fail(p, t->column, "%s must be in [%s, %s]%s%s, found %s", what, limit_text(why->lo, l, sizeof l),
+                       limit_text(why->hi, h, sizeof h), every, why->note, component_text(t, b));
     case RTI_RULE_OPEN_RANGE:
-        return rt_fail(p, t->column, "%s must be in (%s, %s), found %s", what, rt_limit_text(why->lo, l, sizeof l),
-                       rt_limit_text(why->hi, h, sizeof h), rt_component_text(t, b));
+        return fail(p, t->column, "%s must be in (%s, %s), found %s", what, limit_text(why->lo, l, sizeof l),
+                       limit_text(why->hi, h, sizeof h), component_text(t, b));
     case RTI_RULE_INT_RANGE:
-        return rt_fail(p, t->column, "%s must be in %ld..%ld, found %s", what, (long)why->lo, (long)why->hi,
-                       rt_component_text(t, b));
+        return fail(p, t->column, "%s must be in %ld..%ld, found %s", what, (long)why->lo, (long)why->hi,
+                       component_text(t, b));
     case RTI_RULE_AT_LEAST:
-        return rt_fail(p, t->column, "%s must be >= %ld, found %s", what, (long)why->lo, rt_component_text(t, b));
+        return fail(p, t->column, "%s must be >= %ld, found %s", what, (long)why->lo, component_text(t, b));
     case RTI_RULE_NONZERO:
-        return rt_fail(p, t->column, "%s must not be zero-length", what);
+        return fail(p, t->column, "%s must not be zero-length", what);
     case RTI_RULE_DIFFERENT:
-        return rt_fail(p, t->column, "%s must differ from %s", what, why->note);
+        return fail(p, t->column, "%s must differ from %s", what, why->note);
     case RTI_RULE_APART:
-        return rt_fail(p, t->column,
+        return fail(p, t->column,
                        "%s and %s are too far apart or too close together: they must be %s to %s apart, found %s",
-                       why->note, what, rt_limit_text(why->lo, l, sizeof l), rt_limit_text(why->hi, h, sizeof h),
-                       rt_limit_text(why->value, f, sizeof f));
+                       why->note, what, limit_text(why->lo, l, sizeof l), limit_text(why->hi, h, sizeof h),
+                       limit_text(why->value, f, sizeof f));
     case RTI_RULE_PARALLEL:
-        return rt_fail(p, t->column, "%s is parallel to %s", what, why->note);
+        return fail(p, t->column, "%s is parallel to %s", what, why->note);
     case RTI_RULE_IMAGE_SIZE:
         return image_too_large(p, t, keys, n, v);
     case RTI_RULE_MATERIAL:
-        return rt_fail(p, t->column, "undefined material %s", rt_quote(t, b));
+        return fail(p, t->column, "undefined material %s", quote(t, b));
     case RTI_RULE_FINITE:
         break;
     }
-    return rt_fail(p, t->column, "%s must be finite", what);
+    return fail(p, t->column, "%s must be finite", what);
 }
 
 /* ---- material names ---- */
 
-static uint32_t rt_hash(const char *s, size_t n)
+static uint32_t hash(const char *s, size_t n)
 {
     uint32_t h = 2166136261u; /* FNV-1a */
     size_t i;
@@ -789,45 +789,45 @@ static uint32_t rt_hash(const char *s, size_t n)
     return h;
 }
 
-static rt_name *rt_names_slot(rt_name *table, size_t cap, const char *s, size_t n)
+static defined_name *names_slot(defined_name *table, size_t cap, const char *s, size_t n)
 {
-    size_t i = rt_hash(s, n) & (cap - 1);
+    size_t i = hash(s, n) & (cap - 1);
     while (table[i].s && !(table[i].len == n && memcmp(table[i].s, s, n) == 0))
         i = (i + 1) & (cap - 1);
     return &table[i];
 }
 
-static const rt_name *rt_names_find(const rt_parser *p, const rti_token *t)
+static const defined_name *names_find(const parser *p, const rti_token *t)
 {
-    rt_name *slot;
+    defined_name *slot;
     if (!p->names_cap)
         return NULL;
-    slot = rt_names_slot(p->names, p->names_cap, t->s, t->len);
+    slot = names_slot(p->names, p->names_cap, t->s, t->len);
     return slot->s ? slot : NULL;
 }
 
 /* Keeps the table at most half full, so probes stay short. */
-static rt_status rt_names_add(rt_parser *p, const rti_token *t, uint32_t material)
+static rt_status names_add(parser *p, const rti_token *t, uint32_t material)
 {
-    rt_name *slot;
+    defined_name *slot;
     if ((p->names_count + 1) * 2 > p->names_cap) {
         size_t cap = p->names_cap ? p->names_cap * 2 : 16, i;
-        rt_name *table;
+        defined_name *table;
         if (cap > SIZE_MAX / sizeof *table)
             return RT_ERR_NO_MEMORY;
-        table = rt_mem_alloc(&p->alloc, cap * sizeof *table);
+        table = rti_mem_alloc(&p->alloc, cap * sizeof *table);
         if (!table)
             return RT_ERR_NO_MEMORY;
         for (i = 0; i < cap; i++)
             table[i].s = NULL;
         for (i = 0; i < p->names_cap; i++)
             if (p->names[i].s)
-                *rt_names_slot(table, cap, p->names[i].s, p->names[i].len) = p->names[i];
-        rt_mem_free(&p->alloc, p->names, p->names_cap * sizeof *p->names);
+                *names_slot(table, cap, p->names[i].s, p->names[i].len) = p->names[i];
+        rti_mem_free(&p->alloc, p->names, p->names_cap * sizeof *p->names);
         p->names = table;
         p->names_cap = cap;
     }
-    slot = rt_names_slot(p->names, p->names_cap, t->s, t->len);
+    slot = names_slot(p->names, p->names_cap, t->s, t->len);
     slot->s = t->s;
     slot->len = t->len;
     slot->material = material;
@@ -841,25 +841,25 @@ static rt_status rt_names_add(rt_parser *p, const rti_token *t, uint32_t materia
 static const char *const rt_fresnel_words[] = {"schlick", "exact", NULL};
 static const char *const rt_encoding_words[] = {"srgb", "linear", NULL};
 
-enum { RT_CAMERA_EYE, RT_CAMERA_LOOKAT, RT_CAMERA_UP, RT_CAMERA_FOV };
+enum { CAMERA_EYE, CAMERA_LOOKAT, CAMERA_UP, CAMERA_FOV };
 static const rti_key rt_camera_keys[] = {{"eye", RTI_VALUE_VEC3, true, NULL},
                                         {"lookat", RTI_VALUE_VEC3, true, NULL},
                                         {"up", RTI_VALUE_VEC3, true, NULL},
                                         {"fov", RTI_VALUE_REAL, true, NULL}};
 
-static rt_status rt_statement_camera(rt_parser *p, const rti_token *kw)
+static rt_status statement_camera(parser *p, const rti_token *kw)
 {
     rti_value v[4];
     rti_refusal why;
-    rt_status st = rt_keys_parse(p, "camera", kw, rt_camera_keys, 4, v);
+    rt_status st = keys_parse(p, "camera", kw, rt_camera_keys, 4, v);
     if (st != RT_OK)
         return st;
-    st = rti_camera_set(&p->job.camera, v[RT_CAMERA_EYE].v, v[RT_CAMERA_LOOKAT].v, v[RT_CAMERA_UP].v,
-                        v[RT_CAMERA_FOV].v.x, &why);
+    st = rti_camera_set(&p->job.camera, v[CAMERA_EYE].v, v[CAMERA_LOOKAT].v, v[CAMERA_UP].v,
+                        v[CAMERA_FOV].v.x, &why);
     return st == RT_OK ? RT_OK : refused(p, &why, rt_camera_keys, 4, v, kw);
 }
 
-enum { RT_IMAGE_WIDTH, RT_IMAGE_HEIGHT, RT_IMAGE_ENCODING };
+enum { IMAGE_WIDTH, IMAGE_HEIGHT, IMAGE_ENCODING };
 static const rti_key rt_image_keys[] = {{"width", RTI_VALUE_INT, true, NULL},
                                        {"height", RTI_VALUE_INT, true, NULL},
                                        {"encoding", RTI_VALUE_WORD, false, rt_encoding_words}};
@@ -870,63 +870,63 @@ static int to_int(long i)
     return i < INT_MIN ? INT_MIN : i > INT_MAX ? INT_MAX : (int)i;
 }
 
-static rt_status rt_statement_image(rt_parser *p, const rti_token *kw)
+static rt_status statement_image(parser *p, const rti_token *kw)
 {
     rti_value v[3];
     rti_refusal why;
-    rt_status st = rt_keys_parse(p, "image", kw, rt_image_keys, 3, v);
+    rt_status st = keys_parse(p, "image", kw, rt_image_keys, 3, v);
     if (st != RT_OK)
         return st;
-    p->job.options.width = to_int(v[RT_IMAGE_WIDTH].i);
-    p->job.options.height = to_int(v[RT_IMAGE_HEIGHT].i);
+    p->job.options.width = to_int(v[IMAGE_WIDTH].i);
+    p->job.options.height = to_int(v[IMAGE_HEIGHT].i);
     if (rti_render_options_valid(&p->job.options, &why) != RT_OK)
         return refused(p, &why, rt_image_keys, 3, v, kw);
-    if (v[RT_IMAGE_ENCODING].set)
-        p->job.encoding = v[RT_IMAGE_ENCODING].i == 0 ? RT_ENCODING_SRGB : RT_ENCODING_LINEAR;
+    if (v[IMAGE_ENCODING].set)
+        p->job.encoding = v[IMAGE_ENCODING].i == 0 ? RT_ENCODING_SRGB : RT_ENCODING_LINEAR;
     return RT_OK;
 }
 
-enum { RT_RENDER_DEPTH, RT_RENDER_SPP, RT_RENDER_FRESNEL };
+enum { RENDER_DEPTH, RENDER_SPP, RENDER_FRESNEL };
 static const rti_key rt_render_keys[] = {{"depth", RTI_VALUE_INT, false, NULL},
                                         {"spp", RTI_VALUE_INT, false, NULL},
                                         {"fresnel", RTI_VALUE_WORD, false, rt_fresnel_words}};
 
 
-static rt_status rt_statement_render(rt_parser *p, const rti_token *kw)
+static rt_status statement_render(parser *p, const rti_token *kw)
 {
     rti_value v[3];
     rti_refusal why;
-    rt_status st = rt_keys_parse(p, "render", kw, rt_render_keys, 3, v);
+    rt_status st = keys_parse(p, "render", kw, rt_render_keys, 3, v);
     if (st != RT_OK)
         return st;
-    if (!v[RT_RENDER_DEPTH].set && !v[RT_RENDER_SPP].set && !v[RT_RENDER_FRESNEL].set)
-        return rt_fail(p, kw->column, "render needs at least one of depth, spp, fresnel");
-    if (v[RT_RENDER_DEPTH].set)
-        p->job.options.max_depth = to_int(v[RT_RENDER_DEPTH].i);
-    if (v[RT_RENDER_SPP].set)
-        p->job.options.spp = to_int(v[RT_RENDER_SPP].i);
-    if (v[RT_RENDER_FRESNEL].set)
-        p->job.options.fresnel = v[RT_RENDER_FRESNEL].i == 0 ? RT_FRESNEL_SCHLICK : RT_FRESNEL_EXACT;
+    if (!v[RENDER_DEPTH].set && !v[RENDER_SPP].set && !v[RENDER_FRESNEL].set)
+        return fail(p, kw->column, "render needs at least one of depth, spp, fresnel");
+    if (v[RENDER_DEPTH].set)
+        p->job.options.max_depth = to_int(v[RENDER_DEPTH].i);
+    if (v[RENDER_SPP].set)
+        p->job.options.spp = to_int(v[RENDER_SPP].i);
+    if (v[RENDER_FRESNEL].set)
+        p->job.options.fresnel = v[RENDER_FRESNEL].i == 0 ? RT_FRESNEL_SCHLICK : RT_FRESNEL_EXACT;
     if (rti_render_options_valid(&p->job.options, &why) != RT_OK)
         return refused(p, &why, rt_render_keys, 3, v, kw);
     return RT_OK;
 }
 
 /* ambient R G B / background R G B */
-static rt_status rt_statement_colour(rt_parser *p, const rti_token *kw, bool background)
+static rt_status statement_colour(parser *p, const rti_token *kw, bool background)
 {
     const char *what = background ? "background" : "ambient";
-    char q[RT_QUOTE_SIZE];
+    char q[QUOTE_SIZE];
     rti_refusal why;
     rti_value v;
     rti_token t;
     rt_status st;
     memset(&v, 0, sizeof v);
     v.key = *kw;
-    if ((st = rt_numbers_parse(p, what, 3, 3, &v)) != RT_OK)
+    if ((st = numbers_parse(p, what, 3, 3, &v)) != RT_OK)
         return st;
-    if (rt_next(p, &t))
-        return rt_fail(p, t.column, "unexpected %s after the 3 numbers of '%s'", rt_quote(&t, q), what);
+    if (next_token(p, &t))
+        return fail(p, t.column, "unexpected %s after the 3 numbers of '%s'", quote(&t, q), what);
     st = background ? rti_scene_set_background(p->scene, v.v, &why) : rti_scene_set_ambient(p->scene, v.v, &why);
     if (st == RT_ERR_INVALID_ARGUMENT) {
         rti_key key = {NULL, RTI_VALUE_VEC3, true, NULL};
@@ -934,49 +934,49 @@ static rt_status rt_statement_colour(rt_parser *p, const rti_token *kw, bool bac
         v.set = true;
         return refused(p, &why, &key, 1, &v, kw);
     }
-    return rt_added(p, st, kw, what);
+    return added(p, st, kw, what);
 }
 
-enum { RT_LIGHT_DIR, RT_LIGHT_RADIANCE };
+enum { LIGHT_DIR, LIGHT_RADIANCE };
 static const rti_key rt_directional_keys[] = {{"direction", RTI_VALUE_VEC3, true, NULL},
                                              {"radiance", RTI_VALUE_VEC3, true, NULL}};
-enum { RT_LIGHT_POSITION, RT_LIGHT_INTENSITY };
+enum { LIGHT_POSITION, LIGHT_INTENSITY };
 static const rti_key rt_point_keys[] = {{"position", RTI_VALUE_VEC3, true, NULL},
                                        {"intensity", RTI_VALUE_VEC3, true, NULL}};
 
-static rt_status rt_statement_light(rt_parser *p, const rti_token *kw)
+static rt_status statement_light(parser *p, const rti_token *kw)
 {
-    char q[RT_QUOTE_SIZE];
+    char q[QUOTE_SIZE];
     const rti_key *keys;
     rti_value v[2];
     rti_token type;
     rti_refusal why;
     rt_light light;
     rt_status st;
-    if (!rt_next(p, &type))
-        return rt_fail(p, kw->column, "expected a light type after 'light' (directional or point), found end of line");
-    if (rt_token_is(&type, "directional")) {
+    if (!next_token(p, &type))
+        return fail(p, kw->column, "expected a light type after 'light' (directional or point), found end of line");
+    if (token_is(&type, "directional")) {
         keys = rt_directional_keys;
-        if ((st = rt_keys_parse(p, "directional light", kw, keys, 2, v)) != RT_OK)
+        if ((st = keys_parse(p, "directional light", kw, keys, 2, v)) != RT_OK)
             return st;
         /* the direction as written: the scene checks and normalises it */
         memset(&light, 0, sizeof light);
         light.kind = RT_LIGHT_DIRECTIONAL;
-        light.direction = v[RT_LIGHT_DIR].v;
-        light.radiance = v[RT_LIGHT_RADIANCE].v;
-    } else if (rt_token_is(&type, "point")) {
+        light.direction = v[LIGHT_DIR].v;
+        light.radiance = v[LIGHT_RADIANCE].v;
+    } else if (token_is(&type, "point")) {
         keys = rt_point_keys;
-        if ((st = rt_keys_parse(p, "point light", kw, keys, 2, v)) != RT_OK)
+        if ((st = keys_parse(p, "point light", kw, keys, 2, v)) != RT_OK)
             return st;
-        light = rt_light_point(v[RT_LIGHT_POSITION].v, v[RT_LIGHT_INTENSITY].v);
+        light = rt_light_point(v[LIGHT_POSITION].v, v[LIGHT_INTENSITY].v);
     } else {
-        return rt_fail(p, type.column, "unknown light type %s (expected directional or point)",
-                       rt_quote(&type, q));
+        return fail(p, type.column, "unknown light type %s (expected directional or point)",
+                       quote(&type, q));
     }
     st = rti_scene_add_light(p->scene, light, &why);
     if (st == RT_ERR_INVALID_ARGUMENT)
         return refused(p, &why, keys, 2, v, kw);
-    return rt_added(p, st, kw, "light");
+    return added(p, st, kw, "light");
 }
 
 /* The material kinds' words, "a, b or c". */
@@ -987,67 +987,67 @@ static const char *material_words(char *buf, size_t n)
     for (k = 0; k < RT_MATERIAL_KIND_COUNT; k++)
         names[k] = rt_material_kind_name((rt_material_kind)k);
     names[RT_MATERIAL_KIND_COUNT] = NULL;
-    return rt_words_join(names, " or ", buf, n);
+    return words_join(names, " or ", buf, n);
 }
 
 /* The kind's keys, the material they make, the scene's checks. */
-static rt_status material_parse(rt_parser *p, const rti_token *kw, const rti_token *kind, uint32_t *id)
+static rt_status material_parse(parser *p, const rti_token *kw, const rti_token *kind, uint32_t *id)
 {
-    char q[RT_QUOTE_SIZE], label[64], words[128];
+    char q[QUOTE_SIZE], label[64], words[128];
     const rti_material_class *c;
     rti_value v[RTI_KEYS_MAX];
     rti_refusal why;
     rt_material m;
     rt_status st;
     int k;
-    for (k = 0; k < RT_MATERIAL_KIND_COUNT && !rt_token_is(kind, rt_material_kind_name((rt_material_kind)k)); k++)
+    for (k = 0; k < RT_MATERIAL_KIND_COUNT && !token_is(kind, rt_material_kind_name((rt_material_kind)k)); k++)
         ;
     if (k == RT_MATERIAL_KIND_COUNT)
-        return rt_fail(p, kind->column, "unknown material kind %s (expected %s)", rt_quote(kind, q),
+        return fail(p, kind->column, "unknown material kind %s (expected %s)", quote(kind, q),
                        material_words(words, sizeof words));
     c = &rti_material_classes[k];
     snprintf(label, sizeof label, "%s material", rt_material_kind_name((rt_material_kind)k));
-    if ((st = rt_keys_parse(p, label, kw, c->keys, c->n_keys, v)) != RT_OK)
+    if ((st = keys_parse(p, label, kw, c->keys, c->n_keys, v)) != RT_OK)
         return st;
     m = c->from_values(v);
     st = rti_scene_add_material(p->scene, &m, id, &why);
     if (st == RT_ERR_INVALID_ARGUMENT)
         return refused(p, &why, c->keys, c->n_keys, v, kw);
-    return rt_added(p, st, kw, "material");
+    return added(p, st, kw, "material");
 }
 
-static rt_status rt_statement_material(rt_parser *p, const rti_token *kw)
+static rt_status statement_material(parser *p, const rti_token *kw)
 {
-    char q[RT_QUOTE_SIZE];
+    char q[QUOTE_SIZE];
     char words[128];
     rti_token name, kind;
-    const rt_name *old;
+    const defined_name *old;
     uint32_t id;
     rt_status st;
-    if (!rt_next(p, &name))
-        return rt_fail(p, kw->column, "expected a material name after 'material', found end of line");
-    if ((st = rt_name_check(p, &name)) != RT_OK)
+    if (!next_token(p, &name))
+        return fail(p, kw->column, "expected a material name after 'material', found end of line");
+    if ((st = name_check(p, &name)) != RT_OK)
         return st;
-    if ((old = rt_names_find(p, &name)) != NULL)
-        return rt_fail(p, name.column, "material %s already defined (line %d)", rt_quote(&name, q), old->line);
-    if (!rt_next(p, &kind))
-        return rt_fail(p, name.column, "expected a material kind after %s (%s), found end of line",
-                       rt_quote(&name, q), material_words(words, sizeof words));
+    if ((old = names_find(p, &name)) != NULL)
+        return fail(p, name.column, "material %s already defined (line %d)", quote(&name, q), old->line);
+    if (!next_token(p, &kind))
+        return fail(p, name.column, "expected a material kind after %s (%s), found end of line",
+                       quote(&name, q), material_words(words, sizeof words));
     if ((st = material_parse(p, kw, &kind, &id)) != RT_OK)
         return st;
-    return rt_names_add(p, &name, id) == RT_OK ? RT_OK : rt_out_of_memory(p->err);
+    return names_add(p, &name, id) == RT_OK ? RT_OK : out_of_memory(p->err);
 }
 
 /* A material name's value: the index of the material, or UINT32_MAX (which
  * the scene refuses) if no material has that name. */
-static void material_resolve(const rt_parser *p, rti_value *v)
+static void material_resolve(const parser *p, rti_value *v)
 {
-    const rt_name *name = rt_names_find(p, &v->tok[0]);
+    const defined_name *name = names_find(p, &v->tok[0]);
     v->id = name ? name->material : UINT32_MAX;
 }
 
 /* A shape statement: the kind's keys, then the scene's checks. */
-static rt_status rt_statement_shape(rt_parser *p, const rti_token *kw, rt_shape_kind kind)
+static rt_status statement_shape(parser *p, const rti_token *kw, rt_shape_kind kind)
 {
     const rti_shape_class *c = rti_shape_classes[kind];
     rti_value v[RTI_KEYS_MAX];
@@ -1055,7 +1055,7 @@ static rt_status rt_statement_shape(rt_parser *p, const rti_token *kw, rt_shape_
     rti_refusal why;
     rt_status st;
     size_t k;
-    if ((st = rt_keys_parse(p, c->name, kw, c->keys, c->n_keys, v)) != RT_OK)
+    if ((st = keys_parse(p, c->name, kw, c->keys, c->n_keys, v)) != RT_OK)
         return st;
     for (k = 0; k < c->n_keys; k++)
         if (c->keys[k].kind == RTI_VALUE_NAME)
@@ -1066,16 +1066,16 @@ static rt_status rt_statement_shape(rt_parser *p, const rti_token *kw, rt_shape_
     st = rti_scene_add_shape(p->scene, kind, shape.bytes, &why);
     if (st == RT_ERR_INVALID_ARGUMENT)
         return refused(p, &why, c->keys, c->n_keys, v, kw);
-    return rt_added(p, st, kw, c->name);
+    return added(p, st, kw, c->name);
 }
 
 /* Statements allowed once: the index into first_line, or -1. */
-static int rt_once_index(const rti_token *kw)
+static int once_index(const rti_token *kw)
 {
-    static const char *const once[RT_ONCE_COUNT] = {"camera", "image", "render", "ambient", "background"};
+    static const char *const once[ONCE_COUNT] = {"camera", "image", "render", "ambient", "background"};
     int i;
-    for (i = 0; i < RT_ONCE_COUNT; i++)
-        if (rt_token_is(kw, once[i]))
+    for (i = 0; i < ONCE_COUNT; i++)
+        if (token_is(kw, once[i]))
             return i;
     return -1;
 }
@@ -1088,52 +1088,52 @@ static const char *shape_words(char *buf, size_t n)
     for (k = 0; k < RT_SHAPE_KIND_COUNT; k++)
         names[k] = rti_shape_classes[k]->name;
     names[RT_SHAPE_KIND_COUNT] = NULL;
-    return rt_words_join(names, " or ", buf, n);
+    return words_join(names, " or ", buf, n);
 }
 
 /* Checks the line's bytes (outside its comment), then parses its statement. */
-static rt_status rt_line_parse(rt_parser *p)
+static rt_status line_parse(parser *p)
 {
-    char q[RT_QUOTE_SIZE];
+    char q[QUOTE_SIZE];
     char words[128];
     const char *c;
     rti_token kw;
     int once, k;
     for (c = p->cur; c < p->end && *c != '#'; c++) {
         unsigned char b = (unsigned char)*c;
-        if ((b < 0x20 && !rt_is_space(b)) || b == 0x7f)
-            return rt_fail(p, rt_column(p, c), "unexpected control character \\x%02X (is this a text file?)", b);
+        if ((b < 0x20 && !is_blank(b)) || b == 0x7f)
+            return fail(p, column(p, c), "unexpected control character \\x%02X (is this a text file?)", b);
     }
-    if (!rt_next(p, &kw))
+    if (!next_token(p, &kw))
         return RT_OK;
-    once = rt_once_index(&kw);
+    once = once_index(&kw);
     if (once >= 0) {
         if (p->first_line[once])
-            return rt_fail(p, kw.column, "duplicate statement %s (first on line %d)", rt_quote(&kw, q),
+            return fail(p, kw.column, "duplicate statement %s (first on line %d)", quote(&kw, q),
                            p->first_line[once]);
         p->first_line[once] = p->line;
     }
     switch (once) {
-    case RT_ONCE_CAMERA: return rt_statement_camera(p, &kw);
-    case RT_ONCE_IMAGE: return rt_statement_image(p, &kw);
-    case RT_ONCE_RENDER: return rt_statement_render(p, &kw);
-    case RT_ONCE_AMBIENT: return rt_statement_colour(p, &kw, false);
-    case RT_ONCE_BACKGROUND: return rt_statement_colour(p, &kw, true);
+    case ONCE_CAMERA: return statement_camera(p, &kw);
+    case ONCE_IMAGE: return statement_image(p, &kw);
+    case ONCE_RENDER: return statement_render(p, &kw);
+    case ONCE_AMBIENT: return statement_colour(p, &kw, false);
+    case ONCE_BACKGROUND: return statement_colour(p, &kw, true);
     default: break;
     }
-    if (rt_token_is(&kw, "light"))
-        return rt_statement_light(p, &kw);
-    if (rt_token_is(&kw, "material"))
-        return rt_statement_material(p, &kw);
+    if (token_is(&kw, "light"))
+        return statement_light(p, &kw);
+    if (token_is(&kw, "material"))
+        return statement_material(p, &kw);
     for (k = 0; k < RT_SHAPE_KIND_COUNT; k++)
-        if (rt_token_is(&kw, rti_shape_classes[k]->name))
-            return rt_statement_shape(p, &kw, (rt_shape_kind)k);
-    return rt_fail(p, kw.column,
+        if (token_is(&kw, rti_shape_classes[k]->name))
+            return statement_shape(p, &kw, (rt_shape_kind)k);
+    return fail(p, kw.column,
                    "unknown keyword %s (expected camera, image, render, ambient, background, light, material, %s)",
-                   rt_quote(&kw, q), shape_words(words, sizeof words));
+                   quote(&kw, q), shape_words(words, sizeof words));
 }
 
-static rt_status rt_lines_parse(rt_parser *p, const char *data, size_t size)
+static rt_status lines_parse(parser *p, const char *data, size_t size)
 {
     size_t pos = 0;
     rt_status st;
@@ -1144,11 +1144,11 @@ static rt_status rt_lines_parse(rt_parser *p, const char *data, size_t size)
         size_t end = nl ? (size_t)(nl - data) : size;
         if (p->line < INT_MAX)
             p->line++;
-        if (p->cancel && p->line % RT_CANCEL_LINES == 0 && p->cancel(p->cancel_ud))
-            return rt_cancelled(p->err);
+        if (p->cancel && p->line % CANCEL_LINES == 0 && p->cancel(p->cancel_ud))
+            return cancelled(p->err);
         p->line_start = p->cur = data + pos;
         p->end = data + end;
-        if ((st = rt_line_parse(p)) != RT_OK)
+        if ((st = line_parse(p)) != RT_OK)
             return st;
         pos = end + 1;
     }
@@ -1156,40 +1156,40 @@ static rt_status rt_lines_parse(rt_parser *p, const char *data, size_t size)
 }
 
 /* The whole-file checks, the render options and the commit. */
-static rt_status rt_parser_finish(rt_parser *p)
+static rt_status parser_finish(parser *p)
 {
     rt_status st;
     if (!p->objects)
     {
         char words[128];
-        return rt_fail_file(p, "no objects: the scene needs at least one %s", shape_words(words, sizeof words));
+        return fail_file(p, "no objects: the scene needs at least one %s", shape_words(words, sizeof words));
     }
-    if (!p->first_line[RT_ONCE_CAMERA])
-        return rt_fail_file(p, "no camera: the scene needs a camera statement");
+    if (!p->first_line[ONCE_CAMERA])
+        return fail_file(p, "no camera: the scene needs a camera statement");
     st = rt_render_options_check(&p->job.options);
     if (st != RT_OK)
-        return rt_fail_file(p, "invalid image or render settings (%s)", rt_status_string(st));
+        return fail_file(p, "invalid image or render settings (%s)", rt_status_string(st));
     st = rt_scene_commit_with(p->scene, p->cancel, p->cancel_ud);
     if (st == RT_ERR_NO_MEMORY)
-        return rt_out_of_memory(p->err);
+        return out_of_memory(p->err);
     if (st == RT_ERR_CANCELLED)
-        return rt_cancelled(p->err);
+        return cancelled(p->err);
     if (st != RT_OK)
-        return rt_fail_file(p, "the scene cannot be prepared for tracing (%s)", rt_status_string(st));
+        return fail_file(p, "the scene cannot be prepared for tracing (%s)", rt_status_string(st));
     return RT_OK;
 }
 
 /* rt_scene_parse_buffer with the allocator and cancel of opts (not NULL). */
-static rt_status rt_buffer_parse(const char *data, size_t size, const char *name, const rt_load_options *opts,
+static rt_status buffer_parse(const char *data, size_t size, const char *name, const rt_load_options *opts,
                                  rt_scene **out, rt_render_job *job, rt_error *err)
 {
     rt_error scratch;
-    rt_parser p;
+    parser p;
     rt_status st;
     int i;
     if (!err)
         err = &scratch;
-    rt_error_init(err, name);
+    error_init(err, name);
     if (!out)
         return RT_ERR_INVALID_ARGUMENT;
     *out = NULL;
@@ -1197,22 +1197,22 @@ static rt_status rt_buffer_parse(const char *data, size_t size, const char *name
         return RT_ERR_INVALID_ARGUMENT;
     p.line_start = p.cur = p.end = NULL;
     p.line = 0;
-    p.alloc = rt_allocator_resolve(opts->alloc);
+    p.alloc = rti_allocator_resolve(opts->alloc);
     p.cancel = opts->cancel;
     p.cancel_ud = opts->cancel_ud;
     p.err = err;
-    for (i = 0; i < RT_ONCE_COUNT; i++)
+    for (i = 0; i < ONCE_COUNT; i++)
         p.first_line[i] = 0;
     p.names = NULL;
     p.names_cap = p.names_count = 0;
     p.objects = 0;
     if (rt_scene_create(&p.scene, &p.alloc) != RT_OK)
-        return rt_out_of_memory(err);
+        return out_of_memory(err);
     rt_render_job_default(&p.job);
-    st = rt_lines_parse(&p, data ? data : "", size);
+    st = lines_parse(&p, data ? data : "", size);
     if (st == RT_OK)
-        st = rt_parser_finish(&p);
-    rt_mem_free(&p.alloc, p.names, p.names_cap * sizeof *p.names);
+        st = parser_finish(&p);
+    rti_mem_free(&p.alloc, p.names, p.names_cap * sizeof *p.names);
     if (st != RT_OK) {
         rt_scene_destroy(p.scene);
         return st;
@@ -1229,14 +1229,14 @@ rt_status rt_scene_parse_buffer(const char *data, size_t size, const char *name,
     rt_load_options opts;
     memset(&opts, 0, sizeof opts);
     opts.alloc = alloc;
-    return rt_buffer_parse(data, size, name, &opts, out, job, err);
+    return buffer_parse(data, size, name, &opts, out, job, err);
 }
 
 rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_render_job *job, rt_error *err)
 {
     if (!text) {
         if (err)
-            rt_error_init(err, name);
+            error_init(err, name);
         if (out)
             *out = NULL;
         return RT_ERR_INVALID_ARGUMENT;
@@ -1247,7 +1247,7 @@ rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_
 /* Reads the whole stream into a buffer from the allocator, doubling it as
  * needed up to max + 1 bytes; *cap receives its size (for freeing), *len
  * the bytes read. Past max bytes it stops: RT_ERR_INPUT_TOO_LARGE. */
-static rt_status rt_file_read_all(FILE *f, const rt_load_options *opts, const rt_allocator *a, char **data,
+static rt_status file_read_all(FILE *f, const rt_load_options *opts, const rt_allocator *a, char **data,
                                   size_t *len, size_t *cap, rt_error *err)
 {
     size_t max = opts->max_bytes ? opts->max_bytes : RT_SCENE_MAX_BYTES;
@@ -1256,15 +1256,15 @@ static rt_status rt_file_read_all(FILE *f, const rt_load_options *opts, const rt
     for (;;) {
         size_t n;
         if (*len == *cap) {
-            size_t new_cap = *cap ? (*cap <= max / 2 ? *cap * 2 : max + 1) : RT_READ_CHUNK;
+            size_t new_cap = *cap ? (*cap <= max / 2 ? *cap * 2 : max + 1) : READ_CHUNK;
             char *p = new_cap > *cap ? a->fn(a->ud, *data, *cap, new_cap) : NULL;
             if (!p)
-                return rt_out_of_memory(err);
+                return out_of_memory(err);
             *data = p;
             *cap = new_cap;
         }
         if (opts->cancel && opts->cancel(opts->cancel_ud))
-            return rt_cancelled(err);
+            return cancelled(err);
         errno = 0;
         n = fread(*data + *len, 1, *cap - *len, f);
         *len += n;
@@ -1297,10 +1297,10 @@ rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_s
         memset(&defaults, 0, sizeof defaults);
         opts = &defaults;
     }
-    a = rt_allocator_resolve(opts->alloc);
+    a = rti_allocator_resolve(opts->alloc);
     if (!err)
         err = &scratch;
-    rt_error_init(err, path);
+    error_init(err, path);
     if (!out)
         return RT_ERR_INVALID_ARGUMENT;
     *out = NULL;
@@ -1312,14 +1312,14 @@ rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_s
         snprintf(err->message, sizeof err->message, "cannot open: %s", errno ? strerror(errno) : "unknown error");
         return RT_ERR_IO;
     }
-    st = rt_file_read_all(f, opts, &a, &data, &len, &cap, err);
+    st = file_read_all(f, opts, &a, &data, &len, &cap, err);
     fclose(f); /* read-only: nothing to lose if closing fails */
     if (st == RT_OK) {
         rt_load_options with_alloc = *opts;
         with_alloc.alloc = &a;
-        st = rt_buffer_parse(data, len, path, &with_alloc, out, job, err);
+        st = buffer_parse(data, len, path, &with_alloc, out, job, err);
     }
-    rt_mem_free(&a, data, cap);
+    rti_mem_free(&a, data, cap);
     return st;
 }
 

@@ -43,14 +43,14 @@ static bool nearest(const rt_cylinder *c, const rt_ray *ray, rt_real t_min, rt_r
     rt_vec3 dp = rt_vec3_add_scaled(r.direction, c->axis, -da);
     rt_real r2 = c->radius * c->radius;
     /* Rounding slack at the rims, so a ray through an edge hits one side of it. */
-    rt_real slack = 8 * RT_REAL_EPSILON * (c->height + rt_rfabs(fa));
+    rt_real slack = 8 * RT_REAL_EPSILON * (c->height + rt_real_fabs(fa));
     rt_real root[2], best = t_max;
     int i, found = 0;
     if (side_roots(fp, dp, rt_vec3_dot(r.direction, r.direction), r2, root)) {
         for (i = 0; i < 2; i++) {
             rt_real h = fa + root[i] * da;
             /* only an entering ray needs it; it covers the rounding of h */
-            rt_real s = i == 0 ? slack + 8 * RT_REAL_EPSILON * rt_rfabs(root[i] * da) : 0;
+            rt_real s = i == 0 ? slack + 8 * RT_REAL_EPSILON * rt_real_fabs(root[i] * da) : 0;
             if (root[i] > t_min && root[i] < best && h >= -s && h <= c->height + s) {
                 best = root[i];
                 *part = SIDE;
@@ -65,7 +65,7 @@ static bool nearest(const rt_cylinder *c, const rt_ray *ray, rt_real t_min, rt_r
             if (tc > t_min && tc < best) {
                 rt_vec3 v = rt_vec3_add_scaled(fp, dp, tc);
                 rt_real tol = 8 * RT_REAL_EPSILON *
-                              (r2 + c->radius * (rt_vec3_max_abs(f) + rt_rfabs(tc) * rt_vec3_max_abs(dp)));
+                              (r2 + c->radius * (rt_vec3_max_abs(f) + rt_real_fabs(tc) * rt_vec3_max_abs(dp)));
                 if (rt_vec3_dot(v, v) <= r2 + tol) {
                     best = tc;
                     *part = i ? TOP_CAP : BASE_CAP;
@@ -104,7 +104,7 @@ static rt_vec3 side_point(const rt_cylinder *c, rt_vec3 f, rt_vec3 v, rt_real h_
      * leaves base + a h + radius v/|v| short of the surface by up to
      * radius tilt^2 (second order, but not for a needle) */
     tilt = len > 0 ? rti_gamma(34) *
-                         (rt_vec3_dot(rt_vec3_abs(a), rt_vec3_add(rt_vec3_abs(f), rt_vec3_abs(v))) + rt_rfabs(h_raw)) /
+                         (rt_vec3_dot(rt_vec3_abs(a), rt_vec3_add(rt_vec3_abs(f), rt_vec3_abs(v))) + rt_real_fabs(h_raw)) /
                          len
                    : 0;
     /* radius n as for the sphere, the query's |f_across|^2 - r^2 included;
@@ -132,7 +132,7 @@ static rt_vec3 cap_point(const rt_cylinder *c, int part, rt_vec3 v, rt_real h_ra
      * side's test takes points up to 8 eps (height + |h|) beyond the rim,
      * which a ray leaving near it must clear */
     spread = rt_vec3_dot(rt_vec3_abs(a), rt_vec3_add(rt_vec3_abs(v), rt_vec3_abs(radial)));
-    return rt_vec3_scale(rt_vec3_abs(a), rti_gamma(37) * spread + rti_gamma(17) * (c->height + rt_rfabs(h_raw)));
+    return rt_vec3_scale(rt_vec3_abs(a), rti_gamma(37) * spread + rti_gamma(17) * (c->height + rt_real_fabs(h_raw)));
 }
 
 static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
@@ -198,9 +198,9 @@ static rti_box box(const void *shape)
     const rt_cylinder *c = shape;
     rt_vec3 top = rt_vec3_add_scaled(c->base, c->axis, c->height);
     rt_vec3 a2 = rt_vec3_mul(c->axis, c->axis);
-    rt_vec3 e = rt_vec3_make(c->radius * rt_rsqrt(a2.x < 1 ? 1 - a2.x : 0),
-                             c->radius * rt_rsqrt(a2.y < 1 ? 1 - a2.y : 0),
-                             c->radius * rt_rsqrt(a2.z < 1 ? 1 - a2.z : 0));
+    rt_vec3 e = rt_vec3_make(c->radius * rt_real_sqrt(a2.x < 1 ? 1 - a2.x : 0),
+                             c->radius * rt_real_sqrt(a2.y < 1 ? 1 - a2.y : 0),
+                             c->radius * rt_real_sqrt(a2.z < 1 ? 1 - a2.z : 0));
     return rti_box_around(rt_vec3_sub(rt_vec3_min(c->base, top), e), rt_vec3_add(rt_vec3_max(c->base, top), e));
 }
 

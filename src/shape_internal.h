@@ -90,7 +90,7 @@ static inline int rti_quadric_roots(rt_vec3 f, rt_vec3 d, rt_real a, rt_real inv
     if (!(disc >= 0) || !(a > 0))
         return 0;
     c = rt_vec3_dot(f, f) - r2;
-    q = b + rt_rcopysign(rt_rsqrt(a * disc), b);
+    q = b + rt_real_copysign(rt_real_sqrt(a * disc), b);
     if (q == 0) { /* b = 0 and disc = 0: touching at t = 0 */
         t[0] = t[1] = 0;
         return 2;

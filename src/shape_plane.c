@@ -27,7 +27,7 @@ static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_h
      * once on |q|. The query's n.(point - o) is off by gamma(4) of the same
      * spread: gamma(9) on it in all. */
     spread = rt_vec3_dot(rt_vec3_abs(n), rt_vec3_abs(d));
-    e = rti_error_sum3(rti_gamma(1), q, rti_gamma(9) * spread + rti_gamma(34) * rt_rfabs(s), n, 0, n);
+    e = rti_error_sum3(rti_gamma(1), q, rti_gamma(9) * spread + rti_gamma(34) * rt_real_fabs(s), n, 0, n);
     (void)part;
     rti_hit_set(hit, t, q, n, e, p->material, RT_SHAPE_PLANE, r->direction);
 }

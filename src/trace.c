@@ -24,7 +24,7 @@ static bool poll_stop(rti_poll *p)
     return p->cancelled;
 }
 
-static bool rt_vec3_is_zero(rt_vec3 v)
+static bool vec3_is_zero(rt_vec3 v)
 {
     return v.x == 0 && v.y == 0 && v.z == 0;
 }
@@ -33,7 +33,7 @@ static bool rt_vec3_is_zero(rt_vec3 v)
  * clamping it keeps every result finite and brighter never darker (a NaN
  * would need inf * 0, which clamping the factors first rules out). The
  * clamp changes nothing below RT_REAL_MAX. */
-static rt_vec3 rt_saturate(rt_vec3 v)
+static rt_vec3 saturate(rt_vec3 v)
 {
     return rt_vec3_min(v, rt_vec3_splat(RT_REAL_MAX));
 }
@@ -49,19 +49,19 @@ static rt_vec3 shade_rough(const rti_tracer *tr, const rt_material *mat, const r
     const rt_scene *s = tr->scene;
     rt_render_stats *stats = tr->stats;
     rt_vec3 c = rt_vec3_mul(m->ka, s->ambient);
-    bool specular = !rt_vec3_is_zero(m->ks);
+    bool specular = !vec3_is_zero(m->ks);
     size_t i;
     (void)depth, (void)weight;
-    if (!specular && rt_vec3_is_zero(m->kd)) {
+    if (!specular && vec3_is_zero(m->kd)) {
         if (stats)
             stats->shadow_skipped_material += s->n_lights;
-        return rt_saturate(c);
+        return saturate(c);
     }
     for (i = 0; i < s->n_lights; i++) {
         rt_vec3 l, le, h, spec;
         rt_real dist, ndl, nh;
         rt_ray shadow;
-        if (!rt_light_sample(&s->lights[i], hit->point, &l, &dist, &le) || rt_vec3_is_zero(le)) {
+        if (!rt_light_sample(&s->lights[i], hit->point, &l, &dist, &le) || vec3_is_zero(le)) {
             if (stats)
                 stats->shadow_skipped_dark++;
             continue;
@@ -84,14 +84,14 @@ static rt_vec3 shade_rough(const rti_tracer *tr, const rt_material *mat, const r
             h = rt_vec3_normalize(rt_vec3_sub(l, d));
             nh = rt_vec3_dot(n, h);
             if (nh > 0)
-                spec = rt_vec3_scale(m->ks, rt_rpow(nh, m->shininess));
+                spec = rt_vec3_scale(m->ks, rt_real_pow(nh, m->shininess));
         }
-        c = rt_vec3_add(c, rt_vec3_mul(le, rt_saturate(rt_vec3_add(rt_vec3_scale(m->kd, ndl), spec))));
+        c = rt_vec3_add(c, rt_vec3_mul(le, saturate(rt_vec3_add(rt_vec3_scale(m->kd, ndl), spec))));
     }
-    return rt_saturate(c);
+    return saturate(c);
 }
 
-static rt_real rt_vec3_max_component(rt_vec3 v)
+static rt_real vec3_max_component(rt_vec3 v)
 {
     rt_real m = v.x > v.y ? v.x : v.y;
     return m > v.z ? m : v.z;
@@ -101,7 +101,7 @@ static rt_real rt_vec3_max_component(rt_vec3 v)
  * refracted ray of the given weight at recursion level depth. Beyond the
  * depth limit, or below the weight cutoff, no ray is spawned or traced and
  * the branch is La (the second case counted as cut off). */
-static rt_vec3 rt_trace_branch(const rti_tracer *tr, const rt_hit *hit, rt_vec3 dir, int depth,
+static rt_vec3 trace_branch(const rti_tracer *tr, const rt_hit *hit, rt_vec3 dir, int depth,
                                rt_real weight, bool refracted)
 {
     rt_render_stats *stats = tr->stats;
@@ -131,8 +131,8 @@ static rt_vec3 shade_reflective(const rti_tracer *tr, const rt_material *mat, co
     rt_real cos_i = -rt_vec3_dot(d, n);
     rt_vec3 f = tr->opts->fresnel == RT_FRESNEL_EXACT ? rt_fresnel_conductor_rgb(cos_i, m->n, m->kappa)
                                                       : rt_fresnel_schlick_rgb(m->f0, cos_i);
-    return rt_saturate(rt_vec3_mul(f, rt_trace_branch(tr, hit, rt_vec3_reflect(d, n), depth + 1,
-                                                      weight * rt_vec3_max_component(f), false)));
+    return saturate(rt_vec3_mul(f, trace_branch(tr, hit, rt_vec3_reflect(d, n), depth + 1,
+                                                      weight * vec3_max_component(f), false)));
 }
 
 static rt_vec3 shade_refractive(const rti_tracer *tr, const rt_material *mat, const rt_hit *hit, rt_vec3 n,
@@ -151,9 +151,9 @@ static rt_vec3 shade_refractive(const rti_tracer *tr, const rt_material *mat, co
         f = rt_fresnel_dielectric(cos_i, eta);
     else /* Schlick's cosine is the one on the less dense (outer) side */
         f = rt_fresnel_schlick(m->f0, hit->outside ? cos_i : -rt_vec3_dot(t, n));
-    c = rt_vec3_scale(rt_trace_branch(tr, hit, rt_vec3_reflect(d, n), depth + 1, weight * f, false), f);
+    c = rt_vec3_scale(trace_branch(tr, hit, rt_vec3_reflect(d, n), depth + 1, weight * f, false), f);
     if (refracts)
-        c = rt_saturate(rt_vec3_add_scaled(c, rt_trace_branch(tr, hit, t, depth + 1, weight * (1 - f), true), 1 - f));
+        c = saturate(rt_vec3_add_scaled(c, trace_branch(tr, hit, t, depth + 1, weight * (1 - f), true), 1 - f));
     return c;
 }
 

@@ -17,28 +17,28 @@ typedef float rt_real;
 #define RT_REAL_MAX FLT_MAX
 #define RT_REAL_MIN FLT_MIN
 #define RT_REAL_NAME "float"
-#define rt_rsqrt(x) sqrtf(x)
-#define rt_rfabs(x) fabsf(x)
-#define rt_rpow(x, y) powf(x, y)
-#define rt_rsin(x) sinf(x)
-#define rt_rcos(x) cosf(x)
-#define rt_rtan(x) tanf(x)
-#define rt_rfloor(x) floorf(x)
-#define rt_rcopysign(x, y) copysignf(x, y)
+#define rt_real_sqrt(x) sqrtf(x)
+#define rt_real_fabs(x) fabsf(x)
+#define rt_real_pow(x, y) powf(x, y)
+#define rt_real_sin(x) sinf(x)
+#define rt_real_cos(x) cosf(x)
+#define rt_real_tan(x) tanf(x)
+#define rt_real_floor(x) floorf(x)
+#define rt_real_copysign(x, y) copysignf(x, y)
 #else
 typedef double rt_real;
 #define RT_REAL_EPSILON DBL_EPSILON
 #define RT_REAL_MAX DBL_MAX
 #define RT_REAL_MIN DBL_MIN
 #define RT_REAL_NAME "double"
-#define rt_rsqrt(x) sqrt(x)
-#define rt_rfabs(x) fabs(x)
-#define rt_rpow(x, y) pow(x, y)
-#define rt_rsin(x) sin(x)
-#define rt_rcos(x) cos(x)
-#define rt_rtan(x) tan(x)
-#define rt_rfloor(x) floor(x)
-#define rt_rcopysign(x, y) copysign(x, y)
+#define rt_real_sqrt(x) sqrt(x)
+#define rt_real_fabs(x) fabs(x)
+#define rt_real_pow(x, y) pow(x, y)
+#define rt_real_sin(x) sin(x)
+#define rt_real_cos(x) cos(x)
+#define rt_real_tan(x) tan(x)
+#define rt_real_floor(x) floor(x)
+#define rt_real_copysign(x, y) copysign(x, y)
 #endif
 
 #define RT_PI ((rt_real)3.14159265358979323846)

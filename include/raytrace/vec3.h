@@ -76,7 +76,7 @@ static inline rt_real rt_vec3_length2(rt_vec3 v)
 
 static inline rt_real rt_vec3_length(rt_vec3 v)
 {
-    return rt_rsqrt(rt_vec3_dot(v, v));
+    return rt_real_sqrt(rt_vec3_dot(v, v));
 }
 
 /* v / |v|; a zero vector is returned unchanged. */
@@ -88,7 +88,7 @@ static inline rt_vec3 rt_vec3_normalize(rt_vec3 v)
 
 static inline rt_vec3 rt_vec3_abs(rt_vec3 v)
 {
-    return rt_vec3_make(rt_rfabs(v.x), rt_rfabs(v.y), rt_rfabs(v.z));
+    return rt_vec3_make(rt_real_fabs(v.x), rt_real_fabs(v.y), rt_real_fabs(v.z));
 }
 
 static inline rt_vec3 rt_vec3_min(rt_vec3 a, rt_vec3 b)
@@ -130,7 +130,7 @@ static inline bool rt_vec3_refract(rt_vec3 d, rt_vec3 n, rt_real eta, rt_vec3 *o
     rt_real k = 1 - eta * eta * (1 - cos_i * cos_i);
     if (k < 0)
         return false;
-    *out = rt_vec3_add(rt_vec3_scale(d, eta), rt_vec3_scale(n, eta * cos_i - rt_rsqrt(k)));
+    *out = rt_vec3_add(rt_vec3_scale(d, eta), rt_vec3_scale(n, eta * cos_i - rt_real_sqrt(k)));
     return true;
 }
 
