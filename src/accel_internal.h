@@ -12,6 +12,9 @@
 #include "raytrace/stats.h"
 #include "raytrace/status.h"
 #include "shape_internal.h"
+#include "hidden_internal.h"
+
+RTI_HIDDEN_BEGIN
 
 /* A node has RTI_BVH_WIDTH children, their boxes stored axis by axis so one
  * loop tests all of them. Child i is a leaf of count[i] > 0 primitives from
@@ -94,5 +97,7 @@ bool rti_accel_query(const rti_accel *acc, rti_query *q, rt_shape_kind *kind,
 
 /* Prepares q for the ray over (t_min, t_max). */
 void rti_query_init(rti_query *q, const rt_ray *r, rt_real t_min, rt_real t_max, bool any);
+
+RTI_HIDDEN_END
 
 #endif

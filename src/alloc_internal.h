@@ -4,6 +4,9 @@
 
 #include "raytrace/alloc.h"
 #include "raytrace/status.h"
+#include "hidden_internal.h"
+
+RTI_HIDDEN_BEGIN
 
 /* The allocator to use for a caller's possibly-NULL choice. */
 rt_allocator rti_allocator_resolve(const rt_allocator *alloc);
@@ -17,5 +20,7 @@ void rti_mem_free(const rt_allocator *a, void *ptr, size_t size);
  * on RT_ERR_NO_MEMORY. */
 rt_status rti_array_reserve_one(const rt_allocator *a, void **data, size_t count, size_t *cap,
                                size_t elem);
+
+RTI_HIDDEN_END
 
 #endif

@@ -12,6 +12,9 @@
 #include <stdint.h>
 #include "raytrace/status.h"
 #include "raytrace/vec3.h"
+#include "hidden_internal.h"
+
+RTI_HIDDEN_BEGIN
 
 typedef enum rti_rule {
     RTI_RULE_FINITE,      /* a finite number */
@@ -74,5 +77,7 @@ rt_vec3 rti_direction(rt_vec3 v);
 
 /* True if v is finite and of unit length to within rounding. */
 bool rti_is_unit(rt_vec3 v);
+
+RTI_HIDDEN_END
 
 #endif

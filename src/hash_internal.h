@@ -4,6 +4,9 @@
 #define RT_HASH_INTERNAL_H
 
 #include <stdint.h>
+#include "hidden_internal.h"
+
+RTI_HIDDEN_BEGIN
 
 /* xorshift-multiply rounds: every input bit reaches every output bit. The
  * constants fix the sample positions, so changing them changes images. */
@@ -16,5 +19,7 @@ static inline uint32_t rti_hash32(uint32_t x)
     x ^= x >> 15;
     return x & 0xffffffffU;
 }
+
+RTI_HIDDEN_END
 
 #endif

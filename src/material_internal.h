@@ -6,6 +6,9 @@
 #include "raytrace/material.h"
 #include "check_internal.h"
 #include "statement_internal.h"
+#include "hidden_internal.h"
+
+RTI_HIDDEN_BEGIN
 
 typedef struct rti_material_class {
     const rti_key *keys; /* the words after `material NAME <kind>` */
@@ -19,5 +22,7 @@ extern const rti_material_class rti_material_classes[RT_MATERIAL_KIND_COUNT];
 
 /* True if the material passes rt_material_check; else false and why. */
 bool rti_material_valid(const rt_material *m, rti_refusal *why);
+
+RTI_HIDDEN_END
 
 #endif

@@ -5,6 +5,9 @@
 #include "raytrace/scene.h"
 #include "raytrace/stats.h"
 #include "accel_internal.h"
+#include "hidden_internal.h"
+
+RTI_HIDDEN_BEGIN
 
 /* A growable array of one kind's shapes, in the order they were added. */
 typedef struct rti_shape_array {
@@ -49,5 +52,7 @@ bool rti_scene_intersect(const rt_scene *scene, const rt_ray *r, rt_real t_min, 
                          rt_render_stats *stats);
 bool rti_scene_occluded(const rt_scene *scene, const rt_ray *r, rt_real t_min, rt_real t_max,
                         rt_render_stats *stats);
+
+RTI_HIDDEN_END
 
 #endif

@@ -13,6 +13,9 @@
 #include "raytrace/shape.h"
 #include "check_internal.h"
 #include "statement_internal.h"
+#include "hidden_internal.h"
+
+RTI_HIDDEN_BEGIN
 
 typedef struct rti_box {
     rt_vec3 lo, hi;
@@ -159,5 +162,7 @@ static inline void rti_hit_set(rt_hit *hit, rt_real t, rt_vec3 point, rt_vec3 no
 /* The box from lo to hi, widened by a few ulps so rounding in its
  * computation cannot cut the shape off. */
 rti_box rti_box_around(rt_vec3 lo, rt_vec3 hi);
+
+RTI_HIDDEN_END
 
 #endif

@@ -3,6 +3,9 @@
 #define RTI_TRACE_INTERNAL_H
 
 #include "raytrace/trace.h"
+#include "hidden_internal.h"
+
+RTI_HIDDEN_BEGIN
 
 /* The cancel callback and how many rays remain until it is asked again. */
 typedef struct rti_poll {
@@ -25,5 +28,7 @@ void rti_poll_init(rti_poll *p, const rt_render_options *o);
 /* Radiance along r, which has a unit direction, at recursion level depth
  * for a ray of the given weight (1 for a primary ray). */
 rt_vec3 rti_trace_ray(const rti_tracer *tr, const rt_ray *r, int depth, rt_real weight);
+
+RTI_HIDDEN_END
 
 #endif
