@@ -1,6 +1,5 @@
 /* The rules values must follow (check_internal.h). */
 #include "check_internal.h"
-#include "raytrace/shape.h"
 
 static rt_real component(rt_vec3 v, int k)
 {
@@ -93,11 +92,6 @@ bool rti_check_direction(rt_vec3 v, const char *field, rti_refusal *why)
     if (!rti_check_finite(v, field, why))
         return false;
     return rt_vec3_max_abs(v) > 0 || rti_refuse(why, field, 0, true, RTI_RULE_NONZERO, 0, 0, "");
-}
-
-bool rti_check_radius(rt_real r, const char *field, rti_refusal *why)
-{
-    return rti_check_positive(r, field, why) && rti_check_range(r, RT_RADIUS_MIN, RT_RADIUS_MAX, field, why);
 }
 
 bool rti_check_material(uint32_t material, size_t count, rti_refusal *why)

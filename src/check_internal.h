@@ -61,9 +61,6 @@ bool rti_check_each_range(rt_vec3 v, rt_real lo, rt_real hi, const char *field, 
 /* A direction: finite and not zero-length. */
 bool rti_check_direction(rt_vec3 v, const char *field, rti_refusal *why);
 
-/* A radius in [RT_RADIUS_MIN, RT_RADIUS_MAX] (> 0 checked first). */
-bool rti_check_radius(rt_real r, const char *field, rti_refusal *why);
-
 /* A material index below count. */
 bool rti_check_material(uint32_t material, size_t count, rti_refusal *why);
 

@@ -43,3 +43,8 @@ rti_box rti_box_around(rt_vec3 lo, rt_vec3 hi)
     b.hi = rt_vec3_add(hi, rt_vec3_splat(pad));
     return b;
 }
+
+bool rti_check_radius(rt_real r, const char *field, rti_refusal *why)
+{
+    return rti_check_positive(r, field, why) && rti_check_range(r, RT_RADIUS_MIN, RT_RADIUS_MAX, field, why);
+}

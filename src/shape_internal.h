@@ -159,6 +159,9 @@ static inline void rti_hit_set(rt_hit *hit, rt_real t, rt_vec3 point, rt_vec3 no
     hit->outside = rt_vec3_dot(dir, normal) < 0;
 }
 
+/* A radius in [RT_RADIUS_MIN, RT_RADIUS_MAX] (> 0 checked first). */
+bool rti_check_radius(rt_real r, const char *field, rti_refusal *why);
+
 /* The box from lo to hi, widened by a few ulps so rounding in its
  * computation cannot cut the shape off. */
 rti_box rti_box_around(rt_vec3 lo, rt_vec3 hi);

@@ -40,16 +40,12 @@ rt_status rt_scene_create(rt_scene **out, const rt_allocator *alloc);
 void rt_scene_destroy(rt_scene *scene);
 
 /* Copies the material in; its index (0, 1, 2, ... in order) goes to *id if id
- * is not NULL. RT_ERR_INVALID_ARGUMENT if rt_material_check fails. */
+ * is not NULL. RT_ERR_INVALID_ARGUMENT if rt_material_check fails,
+ * RT_ERR_TOO_LARGE beyond 2^32 - 2 materials. */
 rt_status rt_scene_add_material(rt_scene *scene, const rt_material *m, uint32_t *id);
 
-/* Copies the shape in. Directions are normalised; RT_ERR_INVALID_ARGUMENT for
- * a non-finite value, radius or height <= 0, a zero-length normal or axis, or
- * an undefined material index; RT_ERR_NO_MEMORY if the scene cannot grow.
- * On error the scene is unchanged. */
-rt_status rt_scene_add_sphere(rt_scene *scene, rt_sphere sphere);
-rt_status rt_scene_add_plane(rt_scene *scene, rt_plane plane);
-rt_status rt_scene_add_cylinder(rt_scene *scene, rt_cylinder cylinder);
+/* Shapes are added, and read back, by the calls of their kinds in shape.h
+ * (rt_scene_add_<kind>, rt_scene_<kind>s). */
 
 /* Copies the light in (a directional light's direction is normalised). */
 rt_status rt_scene_add_light(rt_scene *scene, rt_light light);
@@ -66,9 +62,6 @@ rt_vec3 rt_scene_background(const rt_scene *scene);
 
 /* Read access to what the scene holds; *count receives the number. */
 const rt_material *rt_scene_materials(const rt_scene *scene, size_t *count);
-const rt_sphere *rt_scene_spheres(const rt_scene *scene, size_t *count);
-const rt_plane *rt_scene_planes(const rt_scene *scene, size_t *count);
-const rt_cylinder *rt_scene_cylinders(const rt_scene *scene, size_t *count);
 const rt_light *rt_scene_lights(const rt_scene *scene, size_t *count);
 
 /* Chooses the organisation the next commit builds (default RT_ACCEL_AUTO). */

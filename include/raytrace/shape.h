@@ -1,43 +1,51 @@
-/* Shapes: sphere, plane and finite capped cylinder.
+/* Shapes: the kinds of RT_SHAPE_KINDS (shape_kinds.h), each with its struct,
+ * its tests and its scene calls.
  *
- * Each has rt_<shape>_intersect, the nearest hit in (t_min, t_max), and the
- * quadrics expose their roots so they can be checked against closed forms.
- * Roots come from the numerically stable quadratic: the discriminant is taken
- * from the distance between the ray's line and the centre (or axis), which
- * avoids cancellation for far or grazing rays, and the small root is c / q
- * with q = -(b + sign(b) sqrt(disc)) / 2 (see shape.c). Hit points are moved
- * back onto the surface and carry an error bound for rt_ray_spawn.
+ * Every kind has rt_<kind>_intersect, the nearest hit in (t_min, t_max),
+ * rt_<kind>_check, and rt_scene_add_<kind> / rt_scene_<kind>s to add shapes
+ * to a scene and read them back; the quadrics also expose their roots so
+ * they can be checked against closed forms. Roots come from the numerically
+ * stable quadratic: the discriminant is taken from the distance between the
+ * ray's line and the centre (or axis), which avoids cancellation for far or
+ * grazing rays, and the small root is c / q with q = -(b + sign(b) sqrt(disc))
+ * / 2 (see src/shape.c). Hit points are moved back onto the surface and carry
+ * an error bound for rt_ray_spawn.
  *
- * The shapes' own direction vectors (plane normal, cylinder axis) must be unit
- * length; rt_scene_add_* checks and normalises them. */
+ * rt_scene_add_<kind> copies the shape in, normalising its direction vectors
+ * (plane normal, cylinder axis; they may have any non-zero finite length),
+ * and returns RT_ERR_INVALID_ARGUMENT for a non-finite value, a radius
+ * outside [RT_RADIUS_MIN, RT_RADIUS_MAX], a height <= 0, a zero-length
+ * direction or an undefined material index, RT_ERR_NO_MEMORY if the scene
+ * cannot grow; on error the scene is unchanged. rt_scene_<kind>s gives the
+ * kind's shapes in the order added (*count their number). The shapes'
+ * checks take the stored form: direction vectors unit length. */
 #ifndef RAYTRACE_SHAPE_H
 #define RAYTRACE_SHAPE_H
 
+#include <stddef.h>
 #include "ray.h"
 #include "status.h"
 
+struct rt_scene;
+
+/* The radius range of spheres and cylinders: round limits inside those
+ * where radius^2, which the roots need, is still a positive finite rt_real
+ * (radius^2 from 1e-322 to 1e308 in double, 1e-44 to 1e38 in float). */
+#ifdef RT_REAL_FLOAT
+#define RT_RADIUS_MIN ((rt_real)1e-22)
+#define RT_RADIUS_MAX ((rt_real)1e19)
+#else
+#define RT_RADIUS_MIN ((rt_real)1e-161)
+#define RT_RADIUS_MAX ((rt_real)1e154)
+#endif
+
+/* ---- sphere: |p - center| = radius (src/shape_sphere.c) ---- */
+
 typedef struct rt_sphere {
     rt_vec3 center;
-    rt_real radius;    /* > 0 */
+    rt_real radius;    /* in [RT_RADIUS_MIN, RT_RADIUS_MAX] */
     uint32_t material; /* index into the scene's materials */
 } rt_sphere;
-
-/* The points p with normal . (p - point) = 0. */
-typedef struct rt_plane {
-    rt_vec3 point;
-    rt_vec3 normal; /* unit; the outward side */
-    uint32_t material;
-} rt_plane;
-
-/* A solid circular cylinder from base to base + axis * height, closed by two
- * flat caps. */
-typedef struct rt_cylinder {
-    rt_vec3 base;
-    rt_vec3 axis;   /* unit */
-    rt_real radius; /* > 0 */
-    rt_real height; /* > 0 */
-    uint32_t material;
-} rt_cylinder;
 
 static inline rt_sphere rt_sphere_make(rt_vec3 center, rt_real radius, uint32_t material)
 {
@@ -48,6 +56,30 @@ static inline rt_sphere rt_sphere_make(rt_vec3 center, rt_real radius, uint32_t 
     return s;
 }
 
+/* Roots t of |origin + t dir - center| = radius, ascending, in t[0], t[1].
+ * Returns 2 (a tangent ray gives a double root t[0] == t[1]) or 0 on a miss,
+ * a zero direction, or one whose squared length is not a normal number
+ * (|dir| outside about 1e-154 .. 1e154 in double, 1e-19 .. 1e19 in float;
+ * rt_trace normalises its rays, so renders never meet this). */
+int rt_sphere_roots(const rt_sphere *s, rt_ray r, rt_real t[2]);
+
+/* Nearest hit with t_min < t < t_max: returns true and fills *hit. */
+bool rt_sphere_intersect(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
+
+/* RT_OK if the centre is finite and the radius in range. */
+rt_status rt_sphere_check(const rt_sphere *s);
+
+rt_status rt_scene_add_sphere(struct rt_scene *scene, rt_sphere sphere);
+const rt_sphere *rt_scene_spheres(const struct rt_scene *scene, size_t *count);
+
+/* ---- plane: normal . (p - point) = 0, unbounded (src/shape_plane.c) ---- */
+
+typedef struct rt_plane {
+    rt_vec3 point;
+    rt_vec3 normal; /* the outward side; unit once in a scene */
+    uint32_t material;
+} rt_plane;
+
 static inline rt_plane rt_plane_make(rt_vec3 point, rt_vec3 normal, uint32_t material)
 {
     rt_plane p;
@@ -56,6 +88,27 @@ static inline rt_plane rt_plane_make(rt_vec3 point, rt_vec3 normal, uint32_t mat
     p.material = material;
     return p;
 }
+
+/* t = (N.P0 - N.o) / (N.d); returns false if the ray is parallel to the plane
+ * or t is outside (t_min, t_max). */
+bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
+
+/* RT_OK if the point is finite and the normal unit length to within rounding. */
+rt_status rt_plane_check(const rt_plane *p);
+
+rt_status rt_scene_add_plane(struct rt_scene *scene, rt_plane plane);
+const rt_plane *rt_scene_planes(const struct rt_scene *scene, size_t *count);
+
+/* ---- cylinder: solid, from base to base + axis height, closed by two flat
+ * caps (src/shape_cylinder.c) ---- */
+
+typedef struct rt_cylinder {
+    rt_vec3 base;
+    rt_vec3 axis;   /* unit once in a scene */
+    rt_real radius; /* in [RT_RADIUS_MIN, RT_RADIUS_MAX] */
+    rt_real height; /* > 0 */
+    uint32_t material;
+} rt_cylinder;
 
 static inline rt_cylinder rt_cylinder_make(rt_vec3 base, rt_vec3 axis, rt_real radius, rt_real height,
                                            uint32_t material)
@@ -69,20 +122,6 @@ static inline rt_cylinder rt_cylinder_make(rt_vec3 base, rt_vec3 axis, rt_real r
     return c;
 }
 
-/* Roots t of |origin + t dir - center| = radius, ascending, in t[0], t[1].
- * Returns 2 (a tangent ray gives a double root t[0] == t[1]) or 0 on a miss,
- * a zero direction, or one whose squared length is not a normal number
- * (|dir| outside about 1e-154 .. 1e154 in double, 1e-19 .. 1e19 in float;
- * rt_trace normalises its rays, so renders never meet this). */
-int rt_sphere_roots(const rt_sphere *s, rt_ray r, rt_real t[2]);
-
-/* Nearest hit with t_min < t < t_max: returns true and fills *hit. */
-bool rt_sphere_intersect(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
-
-/* t = (N.P0 - N.o) / (N.d); returns false if the ray is parallel to the plane
- * or t is outside (t_min, t_max). */
-bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
-
 /* Roots of the infinite cylinder's side (distance to the axis = radius),
  * ascending; 2 or 0 as for the sphere. A ray parallel to the axis has none. */
 int rt_cylinder_roots(const rt_cylinder *c, rt_ray r, rt_real t[2]);
@@ -90,22 +129,11 @@ int rt_cylinder_roots(const rt_cylinder *c, rt_ray r, rt_real t[2]);
 /* Nearest hit on the side (between the caps) or on either cap. */
 bool rt_cylinder_intersect(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
 
-/* The radius range of spheres and cylinders: round limits inside those
- * where radius^2, which the roots need, is still a positive finite rt_real
- * (radius^2 from 1e-322 to 1e308 in double, 1e-44 to 1e38 in float). */
-#ifdef RT_REAL_FLOAT
-#define RT_RADIUS_MIN ((rt_real)1e-22)
-#define RT_RADIUS_MAX ((rt_real)1e19)
-#else
-#define RT_RADIUS_MIN ((rt_real)1e-161)
-#define RT_RADIUS_MAX ((rt_real)1e154)
-#endif
-
-/* RT_OK if the shape is finite, its radius in [RT_RADIUS_MIN, RT_RADIUS_MAX],
- * its height > 0 and its direction unit length to within rounding; else
- * RT_ERR_INVALID_ARGUMENT. */
-rt_status rt_sphere_check(const rt_sphere *s);
-rt_status rt_plane_check(const rt_plane *p);
+/* RT_OK if the base is finite, the axis unit length to within rounding, the
+ * radius in range and the height finite and > 0. */
 rt_status rt_cylinder_check(const rt_cylinder *c);
+
+rt_status rt_scene_add_cylinder(struct rt_scene *scene, rt_cylinder cylinder);
+const rt_cylinder *rt_scene_cylinders(const struct rt_scene *scene, size_t *count);
 
 #endif
