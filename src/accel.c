@@ -267,7 +267,7 @@ static bool search(const rti_kind_accel *k, rt_shape_kind kind, rti_query *q, rt
     else
         search_unbounded(k, c, q, &n);
     if (stats) {
-        stats->nodes_visited += c->bounded ? n.boxes : 0;
+        stats->nodes_visited += n.boxes;
         stats->tests[kind] += n.tests;
         stats->hits[kind] += (uint64_t)n.hits;
     }

@@ -2,13 +2,13 @@
 #include <stddef.h>
 #include "scene_internal.h"
 
-static bool nearest(const rt_plane *p, const rt_ray *r, rt_real t_min, rt_real t_max, rt_real *t)
+static inline bool nearest(const rt_plane *p, rt_vec3 o, rt_vec3 d, rt_real t_min, rt_real t_max, rt_real *t)
 {
-    rt_real denom = rt_vec3_dot(p->normal, r->direction);
+    rt_real denom = rt_vec3_dot(p->normal, d);
     rt_real tt;
     if (denom == 0)
         return false;
-    tt = rt_vec3_dot(p->normal, rt_vec3_sub(p->point, r->origin)) / denom;
+    tt = rt_vec3_dot(p->normal, rt_vec3_sub(p->point, o)) / denom;
     if (!(tt > t_min && tt < t_max))
         return false;
     *t = tt;
@@ -35,7 +35,7 @@ static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_h
 bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)
 {
     rt_real t;
-    if (!nearest(p, &r, t_min, t_max, &t))
+    if (!nearest(p, r.origin, r.direction, t_min, t_max, &t))
         return false;
     finish(p, &r, t, 0, hit);
     return true;
@@ -44,12 +44,11 @@ bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_ma
 static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
 {
     const rt_plane *planes = data;
-    rt_ray r = rt_ray_make(q->o, q->d);
     uint32_t i;
     int hits = 0;
     rt_real t;
     for (i = first; i < first + count; i++)
-        if (nearest(&planes[i], &r, q->t_min, q->t_max, &t)) {
+        if (nearest(&planes[i], q->o, q->d, q->t_min, q->t_max, &t)) {
             q->t_max = t;
             q->index = i;
             hits++;

@@ -157,14 +157,6 @@ static rt_vec3 shade_refractive(const rti_tracer *tr, const rt_material *mat, co
     return c;
 }
 
-/* The radiance a material of each kind sends back along -d from the hit,
- * with n the normal turned against d. */
-typedef rt_vec3 (*shade_fn)(const rti_tracer *tr, const rt_material *m, const rt_hit *hit, rt_vec3 n, rt_vec3 d,
-                            int depth, rt_real weight);
-#define SHADE_ENTRY(KIND, name) shade_##name,
-static const shade_fn shade[RT_MATERIAL_KIND_COUNT] = {RT_MATERIAL_KINDS(SHADE_ENTRY)};
-#undef SHADE_ENTRY
-
 rt_vec3 rti_trace_ray(const rti_tracer *tr, const rt_ray *r, int depth, rt_real weight)
 {
     const rt_scene *s = tr->scene;
@@ -179,7 +171,18 @@ rt_vec3 rti_trace_ray(const rti_tracer *tr, const rt_ray *r, int depth, rt_real 
         return s->background;
     n = hit.outside ? hit.normal : rt_vec3_neg(hit.normal);
     m = &s->materials[hit.material];
-    return shade[m->kind](tr, m, &hit, n, r->direction, depth, weight);
+    /* shade_<kind>: the radiance the material sends back along -d, with n
+     * the normal turned against d (a switch, so each call can be inlined) */
+    switch (m->kind) {
+#define SHADE_CASE(KIND, name) \
+    case RT_MATERIAL_##KIND:   \
+        return shade_##name(tr, m, &hit, n, r->direction, depth, weight);
+        RT_MATERIAL_KINDS(SHADE_CASE)
+#undef SHADE_CASE
+    case RT_MATERIAL_KIND_COUNT:
+        break;
+    }
+    return s->background;
 }
 
 rt_status rt_trace(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,
