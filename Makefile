@@ -58,6 +58,10 @@ ifeq ($(origin CC),default)
 CC = cc
 endif
 
+# The version is kept in one place, RT_VERSION in include/raytrace.h; the CLI
+# prints it and raytrace.pc (below) carries it.
+VERSION := $(shell sed -n 's/^.define RT_VERSION "\([^"]*\)".*/\1/p' include/raytrace.h)
+
 REAL_CFLAGS_double =
 REAL_CFLAGS_float = -DRT_REAL_FLOAT
 REAL_CFLAGS = $(REAL_CFLAGS_$(REAL))
@@ -170,7 +174,7 @@ bench: $(BUILD)/tools/bench $(CLI)
 # Each test program (and the end-to-end script tests/test_cli.sh) prints
 # "N passed, M failed" (tests/check.h, tools/summary.sh); tests/run.sh adds
 # them up and fails if any program failed or crashed.
-test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress
+test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress $(BUILD)/raytrace.pc
 	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS) $(BUILD)/tools/stress tests/test_examples.sh \
 	    tests/test_cli.sh tests/test_docs.sh
 
@@ -232,17 +236,27 @@ coverage:
 	    CFLAGS="--coverage $(CFLAGS)" LDFLAGS="--coverage $(LDFLAGS)" test; st=$$?; \
 	sh tests/coverage.sh $(BUILD)/coverage/obj $(SRCS) && exit $$st
 
+# raytrace.pc, for PREFIX: make install writes it (write_pc FILE), and
+# $(BUILD)/raytrace.pc is the same for the PREFIX of the build, which
+# tests/test_docs.sh checks against raytrace-cli --version.
 REAL_PC_CFLAGS = $(REAL_CFLAGS)
+write_pc = test -n "$(VERSION)" || { echo "include/raytrace.h: no RT_VERSION" >&2; exit 1; }; \
+	printf '%s\n' 'prefix=$(PREFIX)' 'includedir=$${prefix}/include' 'libdir=$${prefix}/lib' '' \
+	  'Name: raytrace' 'Description: portable single-threaded Whitted-style ray tracer' \
+	  'Version: $(VERSION)' 'Cflags: -I$${includedir} $(REAL_PC_CFLAGS)' 'Libs: -L$${libdir} -lraytrace -lm' \
+	  > $(1)
+
+$(BUILD)/raytrace.pc: include/raytrace.h Makefile
+	@mkdir -p $(dir $@)
+	@$(call write_pc,$@.tmp) && mv $@.tmp $@
+
 install: all
 	mkdir -p $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/include/raytrace $(DESTDIR)$(PREFIX)/bin
 	cp $(LIB) $(DESTDIR)$(PREFIX)/lib/
 	cp include/raytrace.h $(DESTDIR)$(PREFIX)/include/
 	cp include/raytrace/*.h $(DESTDIR)$(PREFIX)/include/raytrace/
 	if [ -f $(CLI) ]; then cp $(CLI) $(DESTDIR)$(PREFIX)/bin/; fi
-	printf '%s\n' 'prefix=$(PREFIX)' 'includedir=$${prefix}/include' 'libdir=$${prefix}/lib' '' \
-	  'Name: raytrace' 'Description: portable single-threaded Whitted-style ray tracer' \
-	  'Version: 0.1.0' 'Cflags: -I$${includedir} $(REAL_PC_CFLAGS)' 'Libs: -L$${libdir} -lraytrace -lm' \
-	  > $(DESTDIR)$(PREFIX)/lib/pkgconfig/raytrace.pc
+	$(call write_pc,$(DESTDIR)$(PREFIX)/lib/pkgconfig/raytrace.pc)
 
 clean:
 	rm -rf $(BUILD)

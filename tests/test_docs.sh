@@ -5,7 +5,10 @@
 #   - the block under "## raytrace-cli" is `raytrace-cli --help`, exactly;
 #   - the block under "## Scene files" is the statement list of the comment
 #     that opens src/scene_file.c, exactly (without the comment's " * " and
-#     the list's own indentation).
+#     the list's own indentation);
+#   - RT_VERSION in include/raytrace.h, `raytrace-cli --version`, the Version
+#     of $BUILD/raytrace.pc (what make install writes) and every version
+#     number the README gives are one and the same.
 # Prints one line per check and ends with "N passed, M failed".
 
 cd "$(dirname "$0")/.." || exit 1
@@ -74,6 +77,40 @@ awk '
 readme_block '## Scene files' >"$T/grammar-readme.txt"
 same "the README's scene-file statements are those of src/scene_file.c's comment" \
     "$T/grammar-readme.txt" "$T/grammar-source.txt"
+
+# --- the version --------------------------------------------------------------------
+
+version=$(sed -n 's/^#define RT_VERSION "\([^"]*\)".*/\1/p' include/raytrace.h)
+if [ -n "$version" ]; then
+    pass "include/raytrace.h defines RT_VERSION ($version)"
+else
+    fail "include/raytrace.h defines RT_VERSION" "no #define RT_VERSION \"...\""
+fi
+
+cli_version=$($RUN "$CLI" --version 2>&1 | sed -n 's/^raytrace-cli \([^ ]*\).*/\1/p')
+if [ -n "$version" ] && [ "$cli_version" = "$version" ]; then
+    pass "raytrace-cli --version prints $version"
+else
+    fail "raytrace-cli --version prints RT_VERSION ($version)" "it prints '$cli_version'"
+fi
+
+pc_version=$(sed -n 's/^Version: *//p' "$BUILD/raytrace.pc" 2>/dev/null)
+if [ -n "$version" ] && [ "$pc_version" = "$version" ]; then
+    pass "raytrace.pc gives Version: $version"
+else
+    fail "raytrace.pc gives RT_VERSION ($version)" "$BUILD/raytrace.pc has '$pc_version'"
+fi
+
+# every N.N.N on a README line that speaks of the version
+grep -i 'version' README.md | grep -o '[0-9][0-9]*\.[0-9][0-9]*\.[0-9][0-9]*' >"$T/readme-versions.txt"
+n=$(wc -l <"$T/readme-versions.txt" | tr -d ' ')
+other=$(grep -vxF "$version" "$T/readme-versions.txt" | sort -u | tr '\n' ' ')
+if [ -n "$version" ] && [ "$n" -gt 0 ] && [ -z "$other" ]; then
+    pass "the README gives the version as $version, wherever it gives one ($n)"
+else
+    fail "the README gives the version as RT_VERSION ($version)" \
+        "found ${n} version numbers${other:+, other than $version: $other}"
+fi
 
 summary_print "$passed" "$failed"
 [ "$failed" -eq 0 ]
