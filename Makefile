@@ -10,6 +10,7 @@
 #   make portable        the seed scene gives the same bytes everywhere (tests/test_portable.sh)
 #   make fuzz            libFuzzer targets, FUZZ_SECONDS each (tests/fuzz/run.sh)
 #   make coverage        gcov line coverage of src/ by make test (tests/coverage.sh)
+#   make check-structure no include cycles, no undeclared exports (tools/check_*.sh)
 #   make clean
 # Variables: CC, BUILD (output directory, default build), REAL=double|float,
 #            OPT (optimisation flags, default -O2), SAN=1 (sanitizers),
@@ -38,6 +39,7 @@ endif
 # (make CC=clang cross) must not replace the cross compiler.
 override CC := $(CROSS_TRIPLE)-gcc
 override AR := $(CROSS_TRIPLE)-ar
+override NM := $(CROSS_TRIPLE)-nm
 override RUN := $(CROSS_QEMU_$(TARGET)) -L /usr/$(CROSS_TRIPLE)
 TARGET_CFLAGS = $(CROSS_CFLAGS_$(TARGET))
 BUILD ?= build/cross/$(TARGET)
@@ -51,6 +53,7 @@ SAN ?= 0
 PREFIX ?= /usr/local
 DESTDIR ?=
 AR ?= ar
+NM ?= nm
 # Prefix for running built programs (an emulator for cross builds).
 RUN ?=
 
@@ -118,7 +121,7 @@ EXAMPLES = $(EXAMPLE_SRCS:examples/%.c=$(BUILD)/examples/%)
 CLI_SRCS = $(wildcard cli/*.c)
 
 .PHONY: all lib cli test examples install clean bench stress tools cross portable fuzz fuzz-build \
-        coverage $(CROSS_RUNS)
+        coverage check-structure $(CROSS_RUNS)
 all: $(LIB) $(CLI)
 lib: $(LIB)
 cli: $(CLI)
@@ -239,6 +242,14 @@ coverage:
 # raytrace.pc, for PREFIX: make install writes it (write_pc FILE), and
 # $(BUILD)/raytrace.pc is the same for the PREFIX of the build, which
 # tests/test_docs.sh checks against raytrace-cli --version.
+# The structure of the library: no include cycle between modules (a module
+# is src/foo.c, src/foo_internal.h and include/raytrace/foo.h) or files, and
+# no global symbol in $(LIB) that include/ does not declare. Not yet part of
+# make test.
+check-structure: $(LIB)
+	@status=0; sh tools/check_includes.sh . || status=1; \
+	NM="$(NM)" sh tools/check_exports.sh $(LIB) include || status=1; exit $$status
+
 REAL_PC_CFLAGS = $(REAL_CFLAGS)
 write_pc = test -n "$(VERSION)" || { echo "include/raytrace.h: no RT_VERSION" >&2; exit 1; }; \
 	printf '%s\n' 'prefix=$(PREFIX)' 'includedir=$${prefix}/include' 'libdir=$${prefix}/lib' '' \
