@@ -10,6 +10,7 @@
 #   make portable        the seed scene gives the same bytes everywhere (tests/test_portable.sh)
 #   make fuzz            libFuzzer targets, FUZZ_SECONDS each (tests/fuzz/run.sh)
 #   make coverage        gcov line coverage of src/ by make test (tests/coverage.sh)
+#   make check-structure no include cycles, no undeclared exports (tools/check_*.sh)
 #   make clean
 # Variables: CC, BUILD (output directory, default build), REAL=double|float,
 #            OPT (optimisation flags, default -O2), SAN=1 (sanitizers),
@@ -38,6 +39,7 @@ endif
 # (make CC=clang cross) must not replace the cross compiler.
 override CC := $(CROSS_TRIPLE)-gcc
 override AR := $(CROSS_TRIPLE)-ar
+override NM := $(CROSS_TRIPLE)-nm
 override RUN := $(CROSS_QEMU_$(TARGET)) -L /usr/$(CROSS_TRIPLE)
 TARGET_CFLAGS = $(CROSS_CFLAGS_$(TARGET))
 BUILD ?= build/cross/$(TARGET)
@@ -51,12 +53,17 @@ SAN ?= 0
 PREFIX ?= /usr/local
 DESTDIR ?=
 AR ?= ar
+NM ?= nm
 # Prefix for running built programs (an emulator for cross builds).
 RUN ?=
 
 ifeq ($(origin CC),default)
 CC = cc
 endif
+
+# The version is kept in one place, RT_VERSION in include/raytrace.h; the CLI
+# prints it and raytrace.pc (below) carries it.
+VERSION := $(shell sed -n 's/^.define RT_VERSION "\([^"]*\)".*/\1/p' include/raytrace.h)
 
 REAL_CFLAGS_double =
 REAL_CFLAGS_float = -DRT_REAL_FLOAT
@@ -114,7 +121,7 @@ EXAMPLES = $(EXAMPLE_SRCS:examples/%.c=$(BUILD)/examples/%)
 CLI_SRCS = $(wildcard cli/*.c)
 
 .PHONY: all lib cli test examples install clean bench stress tools cross portable fuzz fuzz-build \
-        coverage $(CROSS_RUNS)
+        coverage check-structure $(CROSS_RUNS)
 all: $(LIB) $(CLI)
 lib: $(LIB)
 cli: $(CLI)
@@ -170,9 +177,9 @@ bench: $(BUILD)/tools/bench $(CLI)
 # Each test program (and the end-to-end script tests/test_cli.sh) prints
 # "N passed, M failed" (tests/check.h, tools/summary.sh); tests/run.sh adds
 # them up and fails if any program failed or crashed.
-test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress
+test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress $(BUILD)/raytrace.pc
 	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS) $(BUILD)/tools/stress tests/test_examples.sh \
-	    tests/test_cli.sh
+	    tests/test_cli.sh tests/test_docs.sh
 
 # Every cross target, each in its own build directory; with -j2 two run at
 # once. Each target's output is kept in $(BUILD)/cross/<target>.log and shown
@@ -232,17 +239,35 @@ coverage:
 	    CFLAGS="--coverage $(CFLAGS)" LDFLAGS="--coverage $(LDFLAGS)" test; st=$$?; \
 	sh tests/coverage.sh $(BUILD)/coverage/obj $(SRCS) && exit $$st
 
+# raytrace.pc, for PREFIX: make install writes it (write_pc FILE), and
+# $(BUILD)/raytrace.pc is the same for the PREFIX of the build, which
+# tests/test_docs.sh checks against raytrace-cli --version.
+# The structure of the library: no include cycle between modules (a module
+# is src/foo.c, src/foo_internal.h and include/raytrace/foo.h) or files, and
+# no global symbol in $(LIB) that include/ does not declare. Not yet part of
+# make test.
+check-structure: $(LIB)
+	@status=0; sh tools/check_includes.sh . || status=1; \
+	NM="$(NM)" sh tools/check_exports.sh $(LIB) include || status=1; exit $$status
+
 REAL_PC_CFLAGS = $(REAL_CFLAGS)
+write_pc = test -n "$(VERSION)" || { echo "include/raytrace.h: no RT_VERSION" >&2; exit 1; }; \
+	printf '%s\n' 'prefix=$(PREFIX)' 'includedir=$${prefix}/include' 'libdir=$${prefix}/lib' '' \
+	  'Name: raytrace' 'Description: portable single-threaded Whitted-style ray tracer' \
+	  'Version: $(VERSION)' 'Cflags: -I$${includedir} $(REAL_PC_CFLAGS)' 'Libs: -L$${libdir} -lraytrace -lm' \
+	  > $(1)
+
+$(BUILD)/raytrace.pc: include/raytrace.h Makefile
+	@mkdir -p $(dir $@)
+	@$(call write_pc,$@.tmp) && mv $@.tmp $@
+
 install: all
 	mkdir -p $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/include/raytrace $(DESTDIR)$(PREFIX)/bin
 	cp $(LIB) $(DESTDIR)$(PREFIX)/lib/
 	cp include/raytrace.h $(DESTDIR)$(PREFIX)/include/
 	cp include/raytrace/*.h $(DESTDIR)$(PREFIX)/include/raytrace/
 	if [ -f $(CLI) ]; then cp $(CLI) $(DESTDIR)$(PREFIX)/bin/; fi
-	printf '%s\n' 'prefix=$(PREFIX)' 'includedir=$${prefix}/include' 'libdir=$${prefix}/lib' '' \
-	  'Name: raytrace' 'Description: portable single-threaded Whitted-style ray tracer' \
-	  'Version: 0.1.0' 'Cflags: -I$${includedir} $(REAL_PC_CFLAGS)' 'Libs: -L$${libdir} -lraytrace -lm' \
-	  > $(DESTDIR)$(PREFIX)/lib/pkgconfig/raytrace.pc
+	$(call write_pc,$(DESTDIR)$(PREFIX)/lib/pkgconfig/raytrace.pc)
 
 clean:
 	rm -rf $(BUILD)
