@@ -10,7 +10,8 @@
 #   make portable        the seed scene gives the same bytes everywhere (tests/test_portable.sh)
 #   make fuzz            libFuzzer targets, FUZZ_SECONDS each (tests/fuzz/run.sh)
 #   make coverage        gcov line coverage of src/ by make test (tests/coverage.sh)
-#   make check-structure no include cycles, no undeclared exports (tools/check_*.sh)
+#   make check-structure no include cycles, no undeclared exports, each shape kind in
+#                        its own file (tools/check_*.sh)
 #   make clean
 # Variables: CC, BUILD (output directory, default build), REAL=double|float,
 #            OPT (optimisation flags, default -O2), SAN=1 (sanitizers),
@@ -179,7 +180,7 @@ bench: $(BUILD)/tools/bench $(CLI)
 # them up and fails if any program failed or crashed.
 test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress $(BUILD)/raytrace.pc
 	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS) $(BUILD)/tools/stress tests/test_examples.sh \
-	    tests/test_cli.sh tests/test_docs.sh
+	    tests/test_cli.sh tests/test_docs.sh tests/test_structure.sh
 
 # Every cross target, each in its own build directory; with -j2 two run at
 # once. Each target's output is kept in $(BUILD)/cross/<target>.log and shown
@@ -248,7 +249,8 @@ coverage:
 # make test.
 check-structure: $(LIB)
 	@status=0; sh tools/check_includes.sh . || status=1; \
-	NM="$(NM)" sh tools/check_exports.sh $(LIB) include || status=1; exit $$status
+	NM="$(NM)" sh tools/check_exports.sh $(LIB) include || status=1; \
+	sh tools/check_kinds.sh . || status=1; exit $$status
 
 REAL_PC_CFLAGS = $(REAL_CFLAGS)
 write_pc = test -n "$(VERSION)" || { echo "include/raytrace.h: no RT_VERSION" >&2; exit 1; }; \

@@ -10,7 +10,10 @@
 # identifier in those headers outside comments and string literals.
 # Symbols starting with $INTERNAL_PREFIX (default rti_, the shared-inside-
 # the-library tier of STYLE.md, which private src/ headers declare) are
-# listed but allowed; INTERNAL_PREFIX= allows none.
+# listed but allowed if they have hidden visibility (read with $READELF,
+# default readelf, where it runs: then a symbol of that tier left with
+# default visibility fails too); without readelf (nm only) they are allowed
+# as they are. INTERNAL_PREFIX= allows none.
 # Prints each undeclared symbol with the object that defines it; exits 0 if
 # there is none, 1 if there is, 2 on a usage error. Uses $NM (default nm).
 set -u
@@ -54,22 +57,29 @@ for h in "$inc"/*.h "$inc"/raytrace/*.h; do [ -f "$h" ] && cat "$h"; done | awk 
 }' | LC_ALL=C sort -u >"$tmp.declared"
 [ -s "$tmp.declared" ] || { echo "check_exports: no public headers under $inc" >&2; exit 2; }
 
-# "symbol object" for each global symbol LIB defines
-"${NM:-nm}" -g -P "$lib" >"$tmp.nm" || { echo "check_exports: ${NM:-nm} failed on $lib" >&2; exit 2; }
-awk '
-    NF == 1 && /:$/ { obj = $1; sub(/^.*\[/, "", obj); sub(/\]:$/, "", obj); next }
-    NF >= 2 && $2 !~ /^[Uwv]$/ { print $1, obj }' "$tmp.nm" | LC_ALL=C sort -u >"$tmp.defined"
+# "symbol object visibility" for each global symbol LIB defines
+if "${READELF:-readelf}" -sW "$lib" >"$tmp.elf" 2>/dev/null && [ -s "$tmp.elf" ]; then
+    awk '
+        /^File: / { obj = $2; sub(/^.*\(/, "", obj); sub(/\)$/, "", obj); next }
+        ($5 == "GLOBAL" || $5 == "WEAK") && $7 != "UND" && NF >= 8 { print $8, obj, $6 }' "$tmp.elf" |
+        LC_ALL=C sort -u >"$tmp.defined"
+else
+    "${NM:-nm}" -g -P "$lib" >"$tmp.nm" || { echo "check_exports: ${NM:-nm} failed on $lib" >&2; exit 2; }
+    awk '
+        NF == 1 && /:$/ { obj = $1; sub(/^.*\[/, "", obj); sub(/\]:$/, "", obj); next }
+        NF >= 2 && $2 !~ /^[Uwv]$/ { print $1, obj, "HIDDEN" }' "$tmp.nm" | LC_ALL=C sort -u >"$tmp.defined"
+fi
 
 awk -v internal="$internal" '
     FILENAME == ARGV[1] { declared[$1] = 1; next }
     { total++ }
     declared[$1] { next }
-    internal != "" && index($1, internal) == 1 { allowed[++na] = $0; next }
+    internal != "" && index($1, internal) == 1 && $3 != "DEFAULT" { allowed[++na] = $0; next }
     { bad[++nb] = $0 }
     END {
-        for (i = 1; i <= na; i++) { split(allowed[i], p, " "); printf "check_exports: internal tier: %s (%s)\n", p[1], p[2] }
+        for (i = 1; i <= na; i++) { split(allowed[i], p, " "); printf "check_exports: internal tier, hidden: %s (%s)\n", p[1], p[2] }
         if (nb) {
-            printf "check_exports: FAIL: %d of the %d global symbols of the library are declared by no public header:\n", nb, total
+            printf "check_exports: FAIL: %d of the %d global symbols of the library are declared by no public header (or are internal but not hidden):\n", nb, total
             for (i = 1; i <= nb; i++) { split(bad[i], p, " "); printf "    %-32s defined in %s\n", p[1], p[2] }
             exit 1
         }

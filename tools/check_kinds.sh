@@ -10,7 +10,7 @@
 set -u
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
 . "$(dirname "$0")/summary.sh"
-cc=${CC:-cc}
+cc=${CHECK_CC:-cc} # strips comments: cc -fpreprocessed (gcc or clang)
 list=$root/include/raytrace/shape_kinds.h
 kinds=$(sed -n 's/^#define RT_SHAPE_KINDS(X) //p' "$list" | tr ' ' '\n' | sed -n 's/^[A-Z_]*,\{0,1\}$//;s/^\([a-z_][a-z_0-9]*\))$/\1/p')
 [ -n "$kinds" ] || { echo "check_kinds: no kinds found in $list"; exit 1; }
@@ -23,7 +23,9 @@ for k in $kinds; do
         "$root/src/shape_$k.c" | "$list" | "$root/include/raytrace/shape.h") continue ;;
         esac
         # the code without its comments, line numbers kept
-        hits=$("$cc" -fpreprocessed -dD -E "$f" 2>/dev/null | awk -v f="${f#"$root"/}" -v k="$k" '
+        code=$("$cc" -fpreprocessed -dD -E "$f" 2>/dev/null) ||
+            { echo "check_kinds: $cc -fpreprocessed cannot read $f (set CHECK_CC to gcc or clang)"; exit 1; }
+        hits=$(printf '%s\n' "$code" | awk -v f="${f#"$root"/}" -v k="$k" '
             /^# [0-9]+ / { line = $2 - 1; next }
             { line++; if (tolower($0) ~ k) printf "%s:%d: %s\n", f, line, $0 }')
         [ -n "$hits" ] && bad="$bad$hits
