@@ -10,7 +10,7 @@
 # identifier in those headers outside comments and string literals.
 # Symbols starting with $INTERNAL_PREFIX (default rti_, the shared-inside-
 # the-library tier of STYLE.md, which private src/ headers declare) are
-# listed but allowed; INTERNAL_PREFIX= allows none.
+# counted but allowed; INTERNAL_PREFIX= allows none.
 # Prints each undeclared symbol with the object that defines it; exits 0 if
 # there is none, 1 if there is, 2 on a usage error. Uses $NM (default nm).
 set -u
@@ -64,15 +64,17 @@ awk -v internal="$internal" '
     FILENAME == ARGV[1] { declared[$1] = 1; next }
     { total++ }
     declared[$1] { next }
-    internal != "" && index($1, internal) == 1 { allowed[++na] = $0; next }
+    internal != "" && index($1, internal) == 1 { na++; next }
     { bad[++nb] = $0 }
     END {
-        for (i = 1; i <= na; i++) { split(allowed[i], p, " "); printf "check_exports: internal tier: %s (%s)\n", p[1], p[2] }
         if (nb) {
-            printf "check_exports: FAIL: %d of the %d global symbols of the library are declared by no public header:\n", nb, total
+            printf "check_exports: FAIL: %d of the %d global symbols of the library are declared by no public header", nb, total
+            if (na) printf " (%d more are of the internal tier, %s*, allowed)", na, internal
+            printf ":\n"
             for (i = 1; i <= nb; i++) { split(bad[i], p, " "); printf "    %-32s defined in %s\n", p[1], p[2] }
             exit 1
         }
-        printf "check_exports: ok: all %d global symbols are declared by the public headers%s\n", total,
-            na ? " or are of the internal tier (" internal "*)" : ""
+        printf "check_exports: ok: the %d global symbols are declared by the public headers", total
+        if (na) printf " or of the internal tier (%d %s*)", na, internal
+        printf "\n"
     }' "$tmp.declared" "$tmp.defined"
