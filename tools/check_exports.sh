@@ -10,7 +10,7 @@
 # identifier in those headers outside comments and string literals.
 # Symbols starting with $INTERNAL_PREFIX (default rti_, the shared-inside-
 # the-library tier of STYLE.md, which private src/ headers declare) are
-# listed but allowed if they have hidden visibility (read with $READELF,
+# counted but allowed if they have hidden visibility (read with $READELF,
 # default readelf, where it runs: then a symbol of that tier left with
 # default visibility fails too); without readelf (nm only) they are allowed
 # as they are. INTERNAL_PREFIX= allows none.
@@ -74,15 +74,17 @@ awk -v internal="$internal" '
     FILENAME == ARGV[1] { declared[$1] = 1; next }
     { total++ }
     declared[$1] { next }
-    internal != "" && index($1, internal) == 1 && $3 != "DEFAULT" { allowed[++na] = $0; next }
+    internal != "" && index($1, internal) == 1 && $3 != "DEFAULT" { na++; next }
     { bad[++nb] = $0 }
     END {
-        for (i = 1; i <= na; i++) { split(allowed[i], p, " "); printf "check_exports: internal tier, hidden: %s (%s)\n", p[1], p[2] }
         if (nb) {
-            printf "check_exports: FAIL: %d of the %d global symbols of the library are declared by no public header (or are internal but not hidden):\n", nb, total
+            printf "check_exports: FAIL: %d of the %d global symbols of the library are declared by no public header", nb, total
+            if (na) printf " (%d more are of the internal tier, %s*, hidden, allowed)", na, internal
+            printf "; an internal one with default visibility counts too:\n"
             for (i = 1; i <= nb; i++) { split(bad[i], p, " "); printf "    %-32s defined in %s\n", p[1], p[2] }
             exit 1
         }
-        printf "check_exports: ok: all %d global symbols are declared by the public headers%s\n", total,
-            na ? " or are of the internal tier (" internal "*)" : ""
+        printf "check_exports: ok: the %d global symbols are declared by the public headers", total
+        if (na) printf " or of the hidden internal tier (%d %s*)", na, internal
+        printf "\n"
     }' "$tmp.declared" "$tmp.defined"
