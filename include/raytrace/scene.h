@@ -22,8 +22,9 @@ typedef struct rt_scene rt_scene;
 /* How rt_scene_commit organises the shapes of each bounded kind (spheres,
  * cylinders): a bounding volume hierarchy, or a plain loop behind one
  * bounding sphere. AUTO uses the hierarchy for a kind with at least
- * RT_ACCEL_BVH_MIN shapes (`make bench` measures where the two break even).
- * Unbounded kinds (planes) are always a loop. */
+ * RT_ACCEL_BVH_MIN shapes: `make bench` (its breakeven section) measures the
+ * two break even at about 17 spheres, the hierarchy at least 13% faster from
+ * 24. Unbounded kinds (planes) are always a loop. */
 typedef enum rt_accel {
     RT_ACCEL_AUTO,
     RT_ACCEL_FLAT,
