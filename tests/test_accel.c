@@ -178,16 +178,14 @@ static void test_bvh_builds_with_a_sphere_at_the_edge_of_the_range(void)
 static void test_bvh_visits_fewer_boxes_than_shapes_per_ray(void)
 {
     rt_scene *s = make_scene(99, 10000, 0, 0, RT_ACCEL_AUTO);
-    rt_render_options o;
-    rt_camera cam;
+    rt_render_job job;
     rt_image img;
     rt_render_stats st;
-    rt_render_options_default(&o);
-    o.width = 32;
-    o.height = 24;
-    rt_camera_set(&cam, rt_vec3_make(0, 0, 30), rt_vec3_splat(0), rt_vec3_make(0, 1, 0), 40);
-    o.camera = &cam;
-    CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
+    rt_render_job_default(&job);
+    job.options.width = 32;
+    job.options.height = 24;
+    rt_camera_set(&job.camera, rt_vec3_make(0, 0, 30), rt_vec3_splat(0), rt_vec3_make(0, 1, 0), 40);
+    CHECK_STATUS(rt_render(s, &job, &img, &st), RT_OK);
     /* a flat loop would test all 10000 spheres for every camera ray */
     CHECK(st.tests[RT_SHAPE_SPHERE] < st.primary_rays * 200);
     CHECK(st.nodes_visited > 0);

@@ -53,23 +53,22 @@ static rt_status seed_job(counting *c, const char *out_path)
     rt_load_options lo;
     rt_scene *s = NULL;
     rt_error err;
-    rt_render_options o;
+    rt_render_job job;
     rt_image img;
     rt_status st;
     a.fn = counting_alloc;
     a.ud = c;
     memset(&lo, 0, sizeof lo);
     lo.alloc = &a;
-    st = rt_scene_load_with("examples/scenes/seed.scene", &lo, &s, &err);
+    st = rt_scene_load_with("examples/scenes/seed.scene", &lo, &s, &job, &err);
     if (st != RT_OK) {
         CHECK(s == NULL);
         return st;
     }
-    o = *rt_scene_options(s);
-    o.width = 8;
-    o.height = 6;
-    o.aa = RT_AA_ADAPTIVE;
-    st = rt_render(s, &o, &img, NULL);
+    job.options.width = 8;
+    job.options.height = 6;
+    job.options.aa = RT_AA_ADAPTIVE;
+    st = rt_render(s, &job, &img, NULL);
     if (st == RT_OK) {
         st = rt_image_write_ppm(&img, out_path, RT_ENCODING_LINEAR);
         rt_image_free(&img);

@@ -4,20 +4,22 @@
 #include "check.h"
 #include "raytrace.h"
 
-static rt_scene *load_seed(void)
+/* The seed scene, and its file's render job in *job. */
+static rt_scene *load_seed(rt_render_job *job)
 {
     rt_scene *s = NULL;
     rt_error err;
-    CHECK_STATUS(rt_scene_load("examples/scenes/seed.scene", &s, &err), RT_OK);
+    CHECK_STATUS(rt_scene_load("examples/scenes/seed.scene", &s, job, &err), RT_OK);
     return s;
 }
 
-static rt_render_options seed_options(const rt_scene *s, int w, int h)
+/* The seed's job at w x h. */
+static rt_render_job seed_job(const rt_render_job *seed, int w, int h)
 {
-    rt_render_options o = *rt_scene_options(s);
-    o.width = w;
-    o.height = h;
-    return o;
+    rt_render_job job = *seed;
+    job.options.width = w;
+    job.options.height = h;
+    return job;
 }
 
 static bool images_identical(const rt_image *a, const rt_image *b)
@@ -34,17 +36,18 @@ static long differing_8bit(const rt_image *a, const rt_image *b, rt_encoding enc
 
 static void test_default_cutoff_keeps_the_seed_render_byte_identical(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image cut, uncut;
     rt_render_stats st_cut, st_uncut;
     if (!s)
         return;
-    o = seed_options(s, 640, 480);
-    CHECK(o.cutoff == RT_DEFAULT_CUTOFF);
-    CHECK_STATUS(rt_render(s, &o, &cut, &st_cut), RT_OK);
-    o.cutoff = 0;
-    CHECK_STATUS(rt_render(s, &o, &uncut, &st_uncut), RT_OK);
+    job = seed_job(&seed, 640, 480);
+    CHECK(job.options.cutoff == RT_DEFAULT_CUTOFF);
+    CHECK_STATUS(rt_render(s, &job, &cut, &st_cut), RT_OK);
+    job.options.cutoff = 0;
+    CHECK_STATUS(rt_render(s, &job, &uncut, &st_uncut), RT_OK);
     CHECK(differing_8bit(&cut, &uncut, RT_ENCODING_LINEAR) == 0);
     CHECK(differing_8bit(&cut, &uncut, RT_ENCODING_SRGB) == 0);
     CHECK(st_uncut.cutoff_branches == 0);
@@ -78,9 +81,9 @@ static void test_a_cut_branch_changes_radiance_by_at_most_its_weight_times_the_r
     rt_scene_commit(s);
     rt_render_options_default(&o);
     o.cutoff = 0;
-    CHECK_STATUS(rt_trace_with(s, &o, r, 0, NULL, &a), RT_OK);
+    CHECK_STATUS(rt_trace(s, &o, r, 0, NULL, &a), RT_OK);
     o.cutoff = (rt_real)0.5;
-    CHECK_STATUS(rt_trace_with(s, &o, r, 0, NULL, &b), RT_OK);
+    CHECK_STATUS(rt_trace(s, &o, r, 0, NULL, &b), RT_OK);
     CHECK(rt_rfabs(a.x - b.x) <= (rt_real)(0.04 + 0.96 * 0.04) + 16 * RT_REAL_EPSILON);
     CHECK(a.x != b.x);
     /* the cut render: only the two refractions survive, (1 - F)^2 with F = 0.04 */
@@ -90,18 +93,19 @@ static void test_a_cut_branch_changes_radiance_by_at_most_its_weight_times_the_r
 
 static void test_renders_are_deterministic_in_every_sampling_mode(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image a, b;
     int mode;
     if (!s)
         return;
     for (mode = 0; mode < 3; mode++) {
-        o = seed_options(s, 48, 36);
-        o.spp = mode == 1 ? 4 : 1;
-        o.aa = mode == 2 ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
-        CHECK_STATUS(rt_render(s, &o, &a, NULL), RT_OK);
-        CHECK_STATUS(rt_render(s, &o, &b, NULL), RT_OK);
+        job = seed_job(&seed, 48, 36);
+        job.options.spp = mode == 1 ? 4 : 1;
+        job.options.aa = mode == 2 ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
+        CHECK_STATUS(rt_render(s, &job, &a, NULL), RT_OK);
+        CHECK_STATUS(rt_render(s, &job, &b, NULL), RT_OK);
         CHECK_IMAGE_SAME(&a, &b);
         rt_image_free(&a);
         rt_image_free(&b);
@@ -111,17 +115,18 @@ static void test_renders_are_deterministic_in_every_sampling_mode(void)
 
 static void test_the_sample_seed_changes_the_jitter_but_not_the_picture_much(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image a, b;
     rt_image_diff d;
     if (!s)
         return;
-    o = seed_options(s, 48, 36);
-    o.spp = 16;
-    CHECK_STATUS(rt_render(s, &o, &a, NULL), RT_OK);
-    o.seed = 7;
-    CHECK_STATUS(rt_render(s, &o, &b, NULL), RT_OK);
+    job = seed_job(&seed, 48, 36);
+    job.options.spp = 16;
+    CHECK_STATUS(rt_render(s, &job, &a, NULL), RT_OK);
+    job.options.seed = 7;
+    CHECK_STATUS(rt_render(s, &job, &b, NULL), RT_OK);
     CHECK(!images_identical(&a, &b));
     CHECK_STATUS(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d), RT_OK);
     CHECK(d.rmse < 0.05);
@@ -132,17 +137,18 @@ static void test_the_sample_seed_changes_the_jitter_but_not_the_picture_much(voi
 
 static void test_stratified_render_traces_spp_primary_rays_per_pixel(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image img;
     rt_render_stats st;
     int spp[3] = {1, 5, 16}, i;
     if (!s)
         return;
     for (i = 0; i < 3; i++) {
-        o = seed_options(s, 20, 10);
-        o.spp = spp[i];
-        CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
+        job = seed_job(&seed, 20, 10);
+        job.options.spp = spp[i];
+        CHECK_STATUS(rt_render(s, &job, &img, &st), RT_OK);
         CHECK(st.primary_rays == (uint64_t)(20 * 10 * spp[i]));
         rt_image_free(&img);
     }
@@ -151,26 +157,27 @@ static void test_stratified_render_traces_spp_primary_rays_per_pixel(void)
 
 static void test_adaptive_pixel_without_subdivision_is_the_mean_of_its_corners(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image img;
     rt_render_stats st;
-    const rt_camera *cam;
     int x = 13, y = 7, c;
     if (!s)
         return;
-    o = seed_options(s, 32, 24);
-    o.aa = RT_AA_ADAPTIVE;
-    o.aa_threshold = (rt_real)1e30; /* no two corners differ by more */
-    CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
+    job = seed_job(&seed, 32, 24);
+    job.options.aa = RT_AA_ADAPTIVE;
+    job.options.aa_threshold = (rt_real)1e30; /* no two corners differ by more */
+    CHECK_STATUS(rt_render(s, &job, &img, &st), RT_OK);
     CHECK(st.primary_rays == 33 * 25); /* every corner once, shared */
-    cam = rt_scene_camera(s);
     for (c = 0; c < 3; c++) {
         rt_vec3 sum = rt_vec3_splat(0);
         int k;
         for (k = 0; k < 4; k++) {
-            rt_ray r = rt_camera_ray(cam, (rt_real)(x + k % 2), (rt_real)(y + k / 2), 32, 24);
-            sum = rt_vec3_add(sum, rt_trace(s, r, 0));
+            rt_ray r = rt_camera_ray(&job.camera, (rt_real)(x + k % 2), (rt_real)(y + k / 2), 32, 24);
+            rt_vec3 corner;
+            CHECK_STATUS(rt_trace(s, &job.options, r, 0, NULL, &corner), RT_OK);
+            sum = rt_vec3_add(sum, corner);
         }
         CHECK_REL(rt_image_at(&img, x, y)[c], (c == 0 ? sum.x : c == 1 ? sum.y : sum.z) / 4, 8 * FLT_EPSILON);
     }
@@ -180,8 +187,9 @@ static void test_adaptive_pixel_without_subdivision_is_the_mean_of_its_corners(v
 
 static void test_adaptive_threshold_zero_subdivides_every_pixel_to_full_depth(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image img;
     rt_render_stats st;
     int depth;
@@ -189,11 +197,11 @@ static void test_adaptive_threshold_zero_subdivides_every_pixel_to_full_depth(vo
         return;
     for (depth = 1; depth <= 2; depth++) {
         uint64_t per_pixel = depth == 1 ? 5 : 5 + 4 * 5; /* new samples per square, summed over levels */
-        o = seed_options(s, 16, 12);
-        o.aa = RT_AA_ADAPTIVE;
-        o.aa_threshold = 0;
-        o.aa_depth = depth;
-        CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
+        job = seed_job(&seed, 16, 12);
+        job.options.aa = RT_AA_ADAPTIVE;
+        job.options.aa_threshold = 0;
+        job.options.aa_depth = depth;
+        CHECK_STATUS(rt_render(s, &job, &img, &st), RT_OK);
         /* a uniform-background pixel does not differ even at threshold 0 */
         CHECK(st.primary_rays <= 17 * 13 + 16 * 12 * per_pixel);
         CHECK(st.primary_rays > 17 * 13);
@@ -204,21 +212,22 @@ static void test_adaptive_threshold_zero_subdivides_every_pixel_to_full_depth(vo
 
 static void test_adaptive_sampling_is_closer_to_the_reference_than_one_sample(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image ref, one, adaptive;
     rt_image_diff d1, da;
     if (!s)
         return;
-    o = seed_options(s, 64, 48);
-    o.spp = 64;
-    CHECK_STATUS(rt_render(s, &o, &ref, NULL), RT_OK);
-    o.spp = 1;
-    CHECK_STATUS(rt_render(s, &o, &one, NULL), RT_OK);
-    o.aa = RT_AA_ADAPTIVE;
-    o.aa_threshold = (rt_real)0.05;
-    o.aa_depth = 3;
-    CHECK_STATUS(rt_render(s, &o, &adaptive, NULL), RT_OK);
+    job = seed_job(&seed, 64, 48);
+    job.options.spp = 64;
+    CHECK_STATUS(rt_render(s, &job, &ref, NULL), RT_OK);
+    job.options.spp = 1;
+    CHECK_STATUS(rt_render(s, &job, &one, NULL), RT_OK);
+    job.options.aa = RT_AA_ADAPTIVE;
+    job.options.aa_threshold = (rt_real)0.05;
+    job.options.aa_depth = 3;
+    CHECK_STATUS(rt_render(s, &job, &adaptive, NULL), RT_OK);
     CHECK_STATUS(rt_image_compare(&ref, &one, RT_ENCODING_LINEAR, &d1), RT_OK);
     CHECK_STATUS(rt_image_compare(&ref, &adaptive, RT_ENCODING_LINEAR, &da), RT_OK);
     CHECK(da.rmse < d1.rmse);
@@ -237,18 +246,19 @@ static int cancel_after_three_rows(void *ud, int rows_done, int rows_total)
 
 static void test_a_progress_callback_can_cancel_and_no_image_is_returned(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image img;
     int rows = 0, mode;
     if (!s)
         return;
     for (mode = 0; mode < 2; mode++) {
-        o = seed_options(s, 16, 12);
-        o.aa = mode ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
-        o.progress = cancel_after_three_rows;
-        o.progress_ud = &rows;
-        CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_ERR_CANCELLED);
+        job = seed_job(&seed, 16, 12);
+        job.options.aa = mode ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
+        job.options.progress = cancel_after_three_rows;
+        job.options.progress_ud = &rows;
+        CHECK_STATUS(rt_render(s, &job, &img, NULL), RT_ERR_CANCELLED);
         CHECK(img.pixels == NULL);
         CHECK(rows == 3);
     }
@@ -257,19 +267,20 @@ static void test_a_progress_callback_can_cancel_and_no_image_is_returned(void)
 
 static void test_bvh_and_flat_loop_render_identical_seed_images(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image flat, bvh;
     if (!s)
         return;
-    o = seed_options(s, 80, 60);
+    job = seed_job(&seed, 80, 60);
     rt_scene_set_accel(s, RT_ACCEL_FLAT);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    CHECK_STATUS(rt_render(s, &o, &flat, NULL), RT_OK);
+    CHECK_STATUS(rt_render(s, &job, &flat, NULL), RT_OK);
     rt_scene_set_accel(s, RT_ACCEL_BVH);
-    CHECK_STATUS(rt_render(s, &o, &bvh, NULL), RT_ERR_NOT_COMMITTED);
+    CHECK_STATUS(rt_render(s, &job, &bvh, NULL), RT_ERR_NOT_COMMITTED);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    CHECK_STATUS(rt_render(s, &o, &bvh, NULL), RT_OK);
+    CHECK_STATUS(rt_render(s, &job, &bvh, NULL), RT_OK);
     CHECK_IMAGE_SAME(&flat, &bvh);
     rt_image_free(&flat);
     rt_image_free(&bvh);
@@ -282,8 +293,7 @@ static rt_render_stats render_floor(rt_vec3 light_dir, rt_vec3 radiance, rt_vec3
     rt_scene *s;
     rt_material m = rt_material_rough(kd, ks, 10);
     rt_plane p;
-    rt_camera cam;
-    rt_render_options o;
+    rt_render_job job;
     rt_render_stats st;
     rt_image img;
     uint32_t id;
@@ -294,14 +304,13 @@ static rt_render_stats render_floor(rt_vec3 light_dir, rt_vec3 radiance, rt_vec3
     p.material = id;
     rt_scene_add_plane(s, p);
     rt_scene_add_light(s, rt_light_directional(light_dir, radiance));
-    rt_camera_set(&cam, rt_vec3_make(0, 1, 3), rt_vec3_splat(0), rt_vec3_make(0, 1, 0), 40);
-    rt_scene_set_camera(s, &cam);
     rt_scene_commit(s);
-    rt_render_options_default(&o);
-    o.width = 8;
-    o.height = 8;
+    rt_render_job_default(&job);
+    rt_camera_set(&job.camera, rt_vec3_make(0, 1, 3), rt_vec3_splat(0), rt_vec3_make(0, 1, 0), 40);
+    job.options.width = 8;
+    job.options.height = 8;
     memset(&st, 0, sizeof st);
-    CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
+    CHECK_STATUS(rt_render(s, &job, &img, &st), RT_OK);
     rt_image_free(&img);
     rt_scene_destroy(s);
     return st;
@@ -325,17 +334,18 @@ static void test_shadow_rays_that_cannot_matter_are_not_cast(void)
 
 static void test_stats_of_two_renders_add_up(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image img;
     rt_render_stats a, b, sum;
     if (!s)
         return;
-    o = seed_options(s, 16, 12);
-    CHECK_STATUS(rt_render(s, &o, &img, &a), RT_OK);
+    job = seed_job(&seed, 16, 12);
+    CHECK_STATUS(rt_render(s, &job, &img, &a), RT_OK);
     rt_image_free(&img);
-    o.max_depth = 1;
-    CHECK_STATUS(rt_render(s, &o, &img, &b), RT_OK);
+    job.options.max_depth = 1;
+    CHECK_STATUS(rt_render(s, &job, &img, &b), RT_OK);
     rt_image_free(&img);
     memset(&sum, 0, sizeof sum);
     rt_render_stats_add(&sum, &a);
@@ -348,29 +358,28 @@ static void test_stats_of_two_renders_add_up(void)
     rt_scene_destroy(s);
 }
 
-/* Without options rt_render uses the scene's; options that fail
- * rt_render_options_check are refused before anything is traced. */
-static void test_render_without_options_uses_the_scenes_and_refuses_bad_ones(void)
+/* rt_render needs a job (there are no scene options to fall back on);
+ * options that fail rt_render_options_check are refused before anything is
+ * traced. Either way no image is made and the stats are reset. */
+static void test_render_refuses_a_null_job_and_bad_options(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
-    rt_image a, b;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
+    rt_image img;
     rt_render_stats st;
     if (!s)
         return;
-    o = *rt_scene_options(s);
-    o.width = 24;
-    o.height = 18;
-    CHECK_STATUS(rt_scene_set_options(s, &o), RT_OK);
-    CHECK_STATUS(rt_render(s, NULL, &a, NULL), RT_OK);
-    CHECK_STATUS(rt_render(s, &o, &b, NULL), RT_OK);
-    CHECK(a.width == 24 && a.height == 18);
-    CHECK_IMAGE_SAME(&a, &b);
-    rt_image_free(&a);
-    rt_image_free(&b);
-    o.spp = 0;
-    CHECK_STATUS(rt_render(s, &o, &a, &st), RT_ERR_INVALID_ARGUMENT);
-    CHECK(a.pixels == NULL && st.primary_rays == 0);
+    memset(&st, 0xFF, sizeof st);
+    img.pixels = (float *)&img;
+    CHECK_STATUS(rt_render(s, NULL, &img, &st), RT_ERR_INVALID_ARGUMENT);
+    CHECK(img.pixels == NULL && st.primary_rays == 0 && st.deepest == 0);
+    job = seed_job(&seed, 24, 18);
+    CHECK_STATUS(rt_render(NULL, &job, &img, NULL), RT_ERR_INVALID_ARGUMENT);
+    CHECK(img.pixels == NULL);
+    job.options.spp = 0;
+    CHECK_STATUS(rt_render(s, &job, &img, &st), RT_ERR_INVALID_ARGUMENT);
+    CHECK(img.pixels == NULL && st.primary_rays == 0);
     rt_scene_destroy(s);
 }
 
@@ -388,6 +397,6 @@ int main(void)
     RUN(test_bvh_and_flat_loop_render_identical_seed_images);
     RUN(test_shadow_rays_that_cannot_matter_are_not_cast);
     RUN(test_stats_of_two_renders_add_up);
-    RUN(test_render_without_options_uses_the_scenes_and_refuses_bad_ones);
+    RUN(test_render_refuses_a_null_job_and_bad_options);
     return check_summary("test_render");
 }

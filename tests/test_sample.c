@@ -227,14 +227,11 @@ static rt_scene *horizon_scene(void)
     rt_scene *s = NULL;
     rt_material m = rt_material_rough_ka(rt_vec3_splat(1), rt_vec3_splat(0), rt_vec3_splat(0), 1);
     uint32_t id;
-    rt_camera c;
     CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
     CHECK_STATUS(rt_scene_add_material(s, &m, &id), RT_OK);
     CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 1, 0), id)), RT_OK);
     CHECK_STATUS(rt_scene_set_ambient(s, rt_vec3_splat(1)), RT_OK);
     CHECK_STATUS(rt_scene_set_background(s, rt_vec3_splat(0)), RT_OK);
-    CHECK_STATUS(rt_camera_set(&c, v3(0, 1, 0), v3(0, 1, -1), v3(0, 1, 0), 30), RT_OK);
-    rt_scene_set_camera(s, &c);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
     return s;
 }
@@ -242,17 +239,17 @@ static rt_scene *horizon_scene(void)
 /* RMSE against exact coverage over every pixel of every view. */
 static double edge_rmse(const rt_scene *s, const rt_camera *views, int spp)
 {
-    rt_render_options o;
+    rt_render_job job;
     rt_image img;
     double se = 0;
     int v, i, j;
-    rt_render_options_default(&o);
-    o.width = o.height = EDGE_SIDE;
-    o.spp = spp;
+    rt_render_job_default(&job);
+    job.options.width = job.options.height = EDGE_SIDE;
+    job.options.spp = spp;
     for (v = 0; v < EDGE_VIEWS; v++) {
         line l = horizon_line(&views[v], EDGE_SIDE);
-        o.camera = &views[v];
-        if (rt_render(s, &o, &img, NULL) != RT_OK)
+        job.camera = views[v];
+        if (rt_render(s, &job, &img, NULL) != RT_OK)
             return HUGE_VAL;
         for (j = 0; j < EDGE_SIDE; j++)
             for (i = 0; i < EDGE_SIDE; i++) {

@@ -132,9 +132,8 @@ static rt_scene *small_scene(const rt_allocator *alloc)
 static void test_new_scene_has_the_documented_defaults(void)
 {
     rt_scene *s = NULL;
-    const rt_render_options *o;
-    const rt_camera *cam;
     rt_vec3 la, bg;
+    size_t n;
     CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
     CHECK(s);
     if (!s)
@@ -142,12 +141,12 @@ static void test_new_scene_has_the_documented_defaults(void)
     la = rt_scene_ambient(s);
     bg = rt_scene_background(s);
     CHECK(la.x == 0 && la.y == 0 && la.z == 0 && bg.x == 0 && bg.y == 0 && bg.z == 0);
-    o = rt_scene_options(s);
-    CHECK(o->width == 640 && o->height == 480 && o->spp == 1 && o->max_depth == 5);
-    CHECK(o->fresnel == RT_FRESNEL_SCHLICK);
-    cam = rt_scene_camera(s);
-    CHECK(cam->eye.x == 0 && cam->eye.y == 0 && cam->eye.z == 1 && cam->fov_deg == 45);
-    CHECK_NEAR(cam->w.z, 1, 2 * EPS);
+    rt_scene_materials(s, &n);
+    CHECK(n == 0);
+    rt_scene_lights(s, &n);
+    CHECK(n == 0);
+    rt_scene_spheres(s, &n);
+    CHECK(n == 0);
     rt_scene_destroy(s);
     rt_scene_destroy(NULL); /* allowed */
 }
@@ -262,7 +261,7 @@ static void test_uncommitted_scene_hits_nothing_and_does_not_render(void)
     rt_ray r = rt_ray_make(v3(0, 0, 5), v3(0, 0, -1));
     rt_hit h;
     rt_image img;
-    rt_render_options o;
+    rt_render_job job;
     if (!s)
         return;
     CHECK(rt_scene_is_committed(s));
@@ -271,15 +270,15 @@ static void test_uncommitted_scene_hits_nothing_and_does_not_render(void)
     CHECK(!rt_scene_is_committed(s));
     CHECK(!rt_scene_intersect(s, r, 0, RT_INFINITY, &h));
     CHECK(!rt_scene_occluded(s, r, 0, RT_INFINITY));
-    rt_render_options_default(&o);
-    o.width = 4;
-    o.height = 3;
-    CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_ERR_NOT_COMMITTED);
+    rt_render_job_default(&job);
+    job.options.width = 4;
+    job.options.height = 3;
+    CHECK_STATUS(rt_render(s, &job, &img, NULL), RT_ERR_NOT_COMMITTED);
     CHECK(img.pixels == NULL);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
     CHECK(rt_scene_is_committed(s));
     CHECK(rt_scene_intersect(s, r, 0, RT_INFINITY, &h));
-    CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_OK);
+    CHECK_STATUS(rt_render(s, &job, &img, NULL), RT_OK);
     CHECK(img.pixels != NULL);
     rt_image_free(&img);
     rt_scene_destroy(s);
@@ -367,40 +366,12 @@ static void test_scene_occluded_counts_only_blockers_inside_the_interval(void)
     rt_scene_destroy(s);
 }
 
-static void test_set_options_rejects_invalid_options_and_keeps_the_old_ones(void)
-{
-    rt_scene *s = small_scene(NULL);
-    rt_render_options o;
-    if (!s)
-        return;
-    rt_render_options_default(&o);
-    o.width = 0;
-    CHECK_STATUS(rt_scene_set_options(s, &o), RT_ERR_INVALID_ARGUMENT);
-    rt_render_options_default(&o);
-    o.max_depth = -1;
-    CHECK_STATUS(rt_scene_set_options(s, &o), RT_ERR_INVALID_ARGUMENT);
-    rt_render_options_default(&o);
-    o.spp = 0;
-    CHECK_STATUS(rt_scene_set_options(s, &o), RT_ERR_INVALID_ARGUMENT);
-    rt_render_options_default(&o);
-    o.width = RT_IMAGE_MAX_SIDE;
-    o.height = RT_IMAGE_MAX_SIDE;
-    CHECK_STATUS(rt_scene_set_options(s, &o), RT_ERR_TOO_LARGE);
-    CHECK(rt_scene_options(s)->width == 640);
-    rt_render_options_default(&o);
-    o.width = 32;
-    o.max_depth = 2;
-    CHECK_STATUS(rt_scene_set_options(s, &o), RT_OK);
-    CHECK(rt_scene_options(s)->width == 32 && rt_scene_options(s)->max_depth == 2);
-    rt_scene_destroy(s);
-}
-
 static void test_counting_allocator_sees_every_allocation_freed_after_destroy(void)
 {
     counter c;
     rt_allocator a = counting_allocator(&c);
     rt_scene *s = small_scene(&a);
-    rt_render_options o;
+    rt_render_job job;
     rt_image img;
     int i;
     if (!s)
@@ -413,10 +384,10 @@ static void test_counting_allocator_sees_every_allocation_freed_after_destroy(vo
     for (i = 0; i < 10; i++)
         CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, -2 - (rt_real)i, 0), v3(0, 1, 0), 0)), RT_OK);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    rt_render_options_default(&o);
-    o.width = 8;
-    o.height = 6;
-    CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_OK);
+    rt_render_job_default(&job);
+    job.options.width = 8;
+    job.options.height = 6;
+    CHECK_STATUS(rt_render(s, &job, &img, NULL), RT_OK);
     CHECK(c.live > 0 && c.allocations > 0);
     rt_image_free(&img);
     CHECK_STATUS(rt_scene_commit(s), RT_OK); /* recommitting may rebuild */
@@ -481,7 +452,6 @@ int main(void)
     RUN(test_uncommitted_scene_hits_nothing_and_does_not_render);
     RUN(test_scene_intersect_returns_the_nearest_hit_over_all_kinds);
     RUN(test_scene_occluded_counts_only_blockers_inside_the_interval);
-    RUN(test_set_options_rejects_invalid_options_and_keeps_the_old_ones);
     RUN(test_counting_allocator_sees_every_allocation_freed_after_destroy);
     RUN(test_failed_allocation_leaves_the_scene_unchanged);
     return check_summary("test_scene");

@@ -67,12 +67,13 @@ static bool vec_eq(rt_vec3 a, rt_real x, rt_real y, rt_real z)
         CHECK_NEAR((v).z, (Z), TOL);                                                 \
     } while (0)
 
-/* Parses text that must be valid; NULL (and a printed message) if not. */
-static rt_scene *parse_ok(const char *text)
+/* Parses text that must be valid, its render job into *job (job may be
+ * NULL); NULL (and a printed message) if not. */
+static rt_scene *parse_ok(const char *text, rt_render_job *job)
 {
     rt_scene *s = NULL;
     rt_error e;
-    rt_status st = rt_scene_parse(text, "test", &s, &e);
+    rt_status st = rt_scene_parse(text, "test", &s, job, &e);
     if (st != RT_OK) {
         char buf[600];
         rt_error_format(&e, buf, sizeof buf);
@@ -88,7 +89,7 @@ static bool parse_fails_at(const char *text, size_t size, int line, int column, 
 {
     rt_scene *s = (rt_scene *)&s; /* not NULL, to see it cleared */
     rt_error e;
-    rt_status st = rt_scene_parse_buffer(text, size, "t", NULL, &s, &e);
+    rt_status st = rt_scene_parse_buffer(text, size, "t", NULL, &s, NULL, &e);
     bool ok = st == RT_ERR_PARSE && s == NULL && e.line == line && e.column == column &&
               strstr(e.message, sub) != NULL;
     if (!ok)
@@ -160,21 +161,18 @@ static void test_seed_scene_parses_to_the_seed_objects(void)
     const rt_cylinder *cy;
     const rt_plane *pl;
     const rt_light *li;
-    const rt_camera *cam;
-    const rt_render_options *o;
-    CHECK_STATUS(rt_scene_load(seed_path, &s, &e), RT_OK);
+    rt_render_job job;
+    CHECK_STATUS(rt_scene_load(seed_path, &s, &job, &e), RT_OK);
     if (!s)
         return;
     CHECK(rt_scene_is_committed(s));
-    cam = rt_scene_camera(s);
-    CHECK_VEC(cam->eye, 0, 0.4, 3.0);
-    CHECK_VEC(cam->lookat, 0, -0.1, 0);
-    CHECK_VEC(cam->up, 0, 1, 0);
-    CHECK(cam->fov_deg == 45);
-    o = rt_scene_options(s);
-    CHECK(o->width == 640 && o->height == 480);
-    CHECK(o->encoding == RT_ENCODING_LINEAR);
-    CHECK(o->max_depth == 5 && o->spp == 1 && o->fresnel == RT_FRESNEL_SCHLICK);
+    CHECK_VEC(job.camera.eye, 0, 0.4, 3.0);
+    CHECK_VEC(job.camera.lookat, 0, -0.1, 0);
+    CHECK_VEC(job.camera.up, 0, 1, 0);
+    CHECK(job.camera.fov_deg == 45);
+    CHECK(job.options.width == 640 && job.options.height == 480);
+    CHECK(job.encoding == RT_ENCODING_LINEAR);
+    CHECK(job.options.max_depth == 5 && job.options.spp == 1 && job.options.fresnel == RT_FRESNEL_SCHLICK);
     CHECK_VEC(rt_scene_ambient(s), 0.4, 0.4, 0.4);
     CHECK_VEC(rt_scene_background(s), 0.4, 0.4, 0.4);
 
@@ -278,7 +276,7 @@ static void test_every_example_scene_loads_and_is_committed(void)
         rt_error e;
         size_t n_sp, n_pl, n_cy;
         snprintf(path, sizeof path, "examples/scenes/%s", example_scenes[i]);
-        if (rt_scene_load(path, &s, &e) != RT_OK) {
+        if (rt_scene_load(path, &s, NULL, &e) != RT_OK) {
             rt_error_format(&e, msg, sizeof msg);
             printf("  %s\n", msg);
             CHECK(!"example scene failed to load");
@@ -311,12 +309,12 @@ static const char *const every_key_text =
     "plane point 0 -1 0 normal 0 0 -3 material r\n"
     "cylinder base 1 2 3 axis 4 0 3 radius 0.25 height 2.5 material g\n";
 
-/* Checks the scene built from every_key_text (or a reordering of it). */
-static void check_every_key_scene(const rt_scene *s)
+/* Checks the scene and job built from every_key_text (or a reordering of it). */
+static void check_every_key_scene(const rt_scene *s, const rt_render_job *job)
 {
     size_t n;
-    const rt_camera *cam = rt_scene_camera(s);
-    const rt_render_options *o = rt_scene_options(s);
+    const rt_camera *cam = &job->camera;
+    const rt_render_options *o = &job->options;
     const rt_light *li = rt_scene_lights(s, &n);
     const rt_material *m;
     const rt_sphere *sp;
@@ -326,7 +324,7 @@ static void check_every_key_scene(const rt_scene *s)
     CHECK_VEC(cam->lookat, 0, 0.5, -1);
     CHECK_VEC(cam->up, 0, 0, 2);
     CHECK(cam->fov_deg == (rt_real)60.5);
-    CHECK(o->width == 320 && o->height == 200 && o->encoding == RT_ENCODING_SRGB);
+    CHECK(o->width == 320 && o->height == 200 && job->encoding == RT_ENCODING_SRGB);
     CHECK(o->max_depth == 7 && o->spp == 4 && o->fresnel == RT_FRESNEL_EXACT);
     CHECK_VEC(rt_scene_ambient(s), 0.1, 0.2, 0.3);
     CHECK_VEC(rt_scene_background(s), 0.5, 0.6, 0.7);
@@ -377,11 +375,12 @@ static void check_every_key_scene(const rt_scene *s)
 
 static void test_every_statement_and_key_is_parsed_to_its_value(void)
 {
-    rt_scene *s = parse_ok(every_key_text);
+    rt_render_job job;
+    rt_scene *s = parse_ok(every_key_text, &job);
     CHECK(s != NULL);
     if (!s)
         return;
-    check_every_key_scene(s);
+    check_every_key_scene(s, &job);
     rt_scene_destroy(s);
 }
 
@@ -403,11 +402,12 @@ static void test_keys_and_statements_may_come_in_any_order(void)
         "cylinder material g height 2.5 radius 0.25 axis 4 0 3 base 1 2 3\n"
         "ambient 0.1 0.2 0.3\n"
         "camera fov 60.5 up 0 0 2 lookat 0 0.5 -1 eye 1 2 3\n";
-    rt_scene *s = parse_ok(text);
+    rt_render_job job;
+    rt_scene *s = parse_ok(text, &job);
     CHECK(s != NULL);
     if (!s)
         return;
-    check_every_key_scene(s);
+    check_every_key_scene(s, &job);
     rt_scene_destroy(s);
 }
 
@@ -425,14 +425,15 @@ static void test_comments_and_blank_lines_are_ignored_anywhere(void)
         "sphere center 0 0 0 radius 1 material m #\x01\x02\xff binary bytes are fine here\n"
         "#";
     rt_scene *s;
+    rt_render_job job;
     size_t n;
     /* a statement cannot continue on the next line */
     CHECK_FAILS(text, 4, 1, "missing key 'lookat' in camera");
-    s = parse_ok(glued);
+    s = parse_ok(glued, &job);
     CHECK(s != NULL);
     if (!s)
         return;
-    CHECK(rt_scene_camera(s)->fov_deg == 45);
+    CHECK(job.camera.fov_deg == 45);
     rt_scene_materials(s, &n);
     CHECK(n == 1 && rt_scene_materials(s, &n)[0].ka.x == (rt_real)0.5 * RT_PI);
     rt_scene_destroy(s);
@@ -446,7 +447,7 @@ static void test_refractive_index_is_one_number_or_the_first_of_three(void)
                            "material a refractive n 1.5\n"
                            "material b refractive n 1.7 1.8 1.9\n"
                            "sphere center 0 0 0 radius 1 material a\n"
-                           "sphere center 2 0 0 radius 1 material b\n");
+                           "sphere center 2 0 0 radius 1 material b\n", NULL);
     const rt_material *m;
     size_t n;
     CHECK(s != NULL);
@@ -466,7 +467,7 @@ static void test_ka_defaults_to_pi_kd_and_can_be_given(void)
     rt_scene *s = parse_ok("camera eye 0 1 4 lookat 0 0 0 up 0 1 0 fov 45\n"
                            "material a rough kd 0.1 0.2 0.3 ks 0 0 0 shininess 1\n"
                            "material b rough kd 0.1 0.2 0.3 ks 0 0 0 shininess 1 ka 0 0.5 2\n"
-                           "sphere center 0 0 0 radius 1 material a\n");
+                           "sphere center 0 0 0 radius 1 material a\n", NULL);
     const rt_material *m;
     size_t n;
     CHECK(s != NULL);
@@ -483,16 +484,16 @@ static void test_ka_defaults_to_pi_kd_and_can_be_given(void)
 
 static void test_optional_statements_take_their_defaults(void)
 {
-    rt_scene *s = parse_ok(MINIMAL);
+    rt_render_job job;
+    rt_scene *s = parse_ok(MINIMAL, &job);
     rt_render_options d;
-    const rt_render_options *o;
+    const rt_render_options *o = &job.options;
     size_t n;
     CHECK(s != NULL);
     if (!s)
         return;
     rt_render_options_default(&d);
-    o = rt_scene_options(s);
-    CHECK(o->width == 640 && o->height == 480 && o->encoding == RT_ENCODING_SRGB);
+    CHECK(o->width == 640 && o->height == 480 && job.encoding == RT_ENCODING_SRGB);
     CHECK(o->max_depth == d.max_depth && o->spp == d.spp && o->fresnel == d.fresnel);
     CHECK_VEC(rt_scene_ambient(s), 0, 0, 0);
     CHECK_VEC(rt_scene_background(s), 0, 0, 0);
@@ -503,8 +504,8 @@ static void test_optional_statements_take_their_defaults(void)
 
 static void test_background_follows_ambient_unless_given(void)
 {
-    rt_scene *a = parse_ok(MINIMAL "ambient 0.25 0.5 1\n");
-    rt_scene *b = parse_ok("background 0 0 0.125\n" MINIMAL "ambient 0.25 0.5 1\n");
+    rt_scene *a = parse_ok(MINIMAL "ambient 0.25 0.5 1\n", NULL);
+    rt_scene *b = parse_ok("background 0 0 0.125\n" MINIMAL "ambient 0.25 0.5 1\n", NULL);
     CHECK(a && b);
     if (a)
         CHECK_VEC(rt_scene_background(a), 0.25, 0.5, 1);
@@ -519,19 +520,19 @@ static void test_background_follows_ambient_unless_given(void)
 static void test_render_keys_are_each_optional(void)
 {
     rt_render_options d;
-    rt_scene *a = parse_ok(MINIMAL "render depth 0\n");
-    rt_scene *b = parse_ok(MINIMAL "render spp 65536\n");
-    rt_scene *c = parse_ok(MINIMAL "render fresnel exact\n");
-    rt_scene *i = parse_ok(MINIMAL "image width 1 height 65536 encoding linear\n");
+    rt_render_job ja, jb, jc, ji;
+    rt_scene *a = parse_ok(MINIMAL "render depth 0\n", &ja);
+    rt_scene *b = parse_ok(MINIMAL "render spp 65536\n", &jb);
+    rt_scene *c = parse_ok(MINIMAL "render fresnel exact\n", &jc);
+    rt_scene *i = parse_ok(MINIMAL "image width 1 height 65536 encoding linear\n", &ji);
     rt_render_options_default(&d);
     CHECK(a && b && c && i);
     if (a && b && c && i) {
-        const rt_render_options *oa = rt_scene_options(a), *ob = rt_scene_options(b),
-                                *oc = rt_scene_options(c), *oi = rt_scene_options(i);
+        const rt_render_options *oa = &ja.options, *ob = &jb.options, *oc = &jc.options, *oi = &ji.options;
         CHECK(oa->max_depth == 0 && oa->spp == d.spp && oa->fresnel == d.fresnel);
         CHECK(ob->max_depth == d.max_depth && ob->spp == 65536 && ob->fresnel == d.fresnel);
         CHECK(oc->max_depth == d.max_depth && oc->spp == d.spp && oc->fresnel == RT_FRESNEL_EXACT);
-        CHECK(oi->width == 1 && oi->height == 65536 && oi->encoding == RT_ENCODING_LINEAR);
+        CHECK(oi->width == 1 && oi->height == 65536 && ji.encoding == RT_ENCODING_LINEAR);
     }
     rt_scene_destroy(a);
     rt_scene_destroy(b);
@@ -550,7 +551,7 @@ static rt_real sphere_radius_of(const char *radius_text)
              "material m rough kd 0.5 0.5 0.5 ks 0 0 0 shininess 1\n"
              "sphere center 0 0 0 radius %s material m\n",
              radius_text);
-    s = parse_ok(text);
+    s = parse_ok(text, NULL);
     if (s) {
         r = rt_scene_spheres(s, &n)[0].radius;
         rt_scene_destroy(s);
@@ -676,7 +677,7 @@ static void test_numeric_limits_name_the_key_the_value_and_the_range(void)
                          "material c reflective n 1e-6 1 1e6 kappa 1e6 0 1e6\n"
                          "material d rough kd " KD_HUGE " 0 0 ks 0 0 0 shininess 1 ka 1 1 1\n"
                          "sphere center 0 0 0 radius " R_MAX " material a\n"
-                         "cylinder base 0 0 0 axis 0 1 0 radius " R_MIN " height 1 material d\n");
+                         "cylinder base 0 0 0 axis 0 1 0 radius " R_MIN " height 1 material d\n", NULL);
     CHECK(s != NULL);
     rt_scene_destroy(s);
     /* the same limits hold for materials and shapes built in code */
@@ -784,7 +785,7 @@ static void test_material_names_are_case_sensitive_and_may_be_keywords(void)
                            "sphere center 0 0 0 radius 1 material gold\n"
                            "sphere center 0 0 0 radius 1 material Gold\n"
                            "sphere center 0 0 0 radius 1 material sphere\n"
-                           "sphere center 0 0 0 radius 1 material _a-1_B\n");
+                           "sphere center 0 0 0 radius 1 material _a-1_B\n", NULL);
     const rt_sphere *sp;
     size_t n;
     CHECK(s != NULL);
@@ -818,7 +819,7 @@ static void test_many_materials_are_found_by_name(void)
     for (i = 0; i < COUNT; i++)
         len += (size_t)snprintf(text + len, cap - len, "sphere center 0 0 0 radius 1 material m%lu\n",
                                 (unsigned long)(COUNT - 1 - i));
-    CHECK_STATUS(rt_scene_parse_buffer(text, len, "many", NULL, &s, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(text, len, "many", NULL, &s, NULL, &e), RT_OK);
     if (s) {
         const rt_material *m = rt_scene_materials(s, &n);
         bool all = n == COUNT;
@@ -871,11 +872,12 @@ static void test_other_statement_errors(void)
 
 static void test_tiny_and_huge_directions_are_normalised(void)
 {
+    rt_render_job job;
     rt_scene *s = parse_ok("camera eye 0 1 4 lookat 0 0 0 up 0 1e-30 0 fov 45\n"
                            "material m rough kd 0.5 0.5 0.5 ks 0 0 0 shininess 1\n"
                            "plane point 0 0 0 normal 0 1e-30 1e-30 material m\n"
                            "cylinder base 0 0 0 axis 3e30 0 4e30 radius 1 height 1 material m\n"
-                           "light directional direction 1e-30 0 0 radiance 1 1 1\n");
+                           "light directional direction 1e-30 0 0 radiance 1 1 1\n", &job);
     size_t n;
     CHECK(s != NULL);
     if (!s)
@@ -885,7 +887,7 @@ static void test_tiny_and_huge_directions_are_normalised(void)
         CHECK_VEC_NEAR(rt_scene_planes(s, &n)[0].normal, 0, h, h);
         CHECK_VEC_NEAR(rt_scene_cylinders(s, &n)[0].axis, 0.6, 0, 0.8);
         CHECK_VEC_NEAR(rt_scene_lights(s, &n)[0].direction, 1, 0, 0);
-        CHECK_VEC_NEAR(rt_scene_camera(s)->v, 0, 4 / rt_rsqrt((rt_real)17), -1 / rt_rsqrt((rt_real)17));
+        CHECK_VEC_NEAR(job.camera.v, 0, 4 / rt_rsqrt((rt_real)17), -1 / rt_rsqrt((rt_real)17));
     }
     rt_scene_destroy(s);
 }
@@ -962,7 +964,7 @@ static void test_each_broken_scene_gives_its_error(void)
             CHECK(ok);
             continue;
         }
-        st = rt_scene_load(path, &s, &e);
+        st = rt_scene_load(path, &s, NULL, &e);
         rt_error_format(&e, formatted, sizeof formatted);
         if (line > 0)
             snprintf(prefix, sizeof prefix, "%s:%d:%d: ", path, line, column);
@@ -987,13 +989,13 @@ static void test_a_missing_file_is_an_io_error(void)
 {
     rt_scene *s = (rt_scene *)&s;
     rt_error e;
-    CHECK_STATUS(rt_scene_load("tests/scenes/no-such-file.scene", &s, &e), RT_ERR_IO);
+    CHECK_STATUS(rt_scene_load("tests/scenes/no-such-file.scene", &s, NULL, &e), RT_ERR_IO);
     CHECK(s == NULL);
     CHECK(e.line == 0 && strstr(e.message, "cannot open") != NULL);
     CHECK(strcmp(e.file, "tests/scenes/no-such-file.scene") == 0);
 #ifdef __linux__
     s = (rt_scene *)&s;
-    CHECK_STATUS(rt_scene_load("tests", &s, &e), RT_ERR_IO);
+    CHECK_STATUS(rt_scene_load("tests", &s, NULL, &e), RT_ERR_IO);
     CHECK(s == NULL && strstr(e.message, "cannot") != NULL);
 #endif
 }
@@ -1030,9 +1032,9 @@ static void test_long_names_are_truncated_in_the_error(void)
     rt_error e;
     memset(name, 'n', sizeof name - 1);
     name[sizeof name - 1] = '\0';
-    CHECK_STATUS(rt_scene_parse("", name, &s, &e), RT_ERR_PARSE);
+    CHECK_STATUS(rt_scene_parse("", name, &s, NULL, &e), RT_ERR_PARSE);
     CHECK(strlen(e.file) == sizeof e.file - 1 && strncmp(e.file, name, sizeof e.file - 1) == 0);
-    CHECK_STATUS(rt_scene_parse("", NULL, &s, &e), RT_ERR_PARSE);
+    CHECK_STATUS(rt_scene_parse("", NULL, &s, NULL, &e), RT_ERR_PARSE);
     CHECK(strlen(e.file) > 0);
 }
 
@@ -1040,18 +1042,18 @@ static void test_null_arguments_are_invalid(void)
 {
     rt_scene *s = (rt_scene *)&s;
     rt_error e;
-    CHECK_STATUS(rt_scene_parse(NULL, "x", &s, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_parse(NULL, "x", &s, NULL, &e), RT_ERR_INVALID_ARGUMENT);
     CHECK(s == NULL);
-    CHECK_STATUS(rt_scene_parse(MINIMAL, "x", NULL, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_parse(MINIMAL, "x", NULL, NULL, &e), RT_ERR_INVALID_ARGUMENT);
     s = (rt_scene *)&s;
-    CHECK_STATUS(rt_scene_parse_buffer(NULL, 3, "x", NULL, &s, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_parse_buffer(NULL, 3, "x", NULL, &s, NULL, &e), RT_ERR_INVALID_ARGUMENT);
     CHECK(s == NULL);
-    CHECK_STATUS(rt_scene_load(NULL, &s, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_load(NULL, &s, NULL, &e), RT_ERR_INVALID_ARGUMENT);
     CHECK(s == NULL);
-    /* err may be NULL */
-    CHECK_STATUS(rt_scene_parse("", "x", &s, NULL), RT_ERR_PARSE);
+    /* err and job may be NULL */
+    CHECK_STATUS(rt_scene_parse("", "x", &s, NULL, NULL), RT_ERR_PARSE);
     CHECK(s == NULL);
-    CHECK_STATUS(rt_scene_parse(MINIMAL, "x", &s, NULL), RT_OK);
+    CHECK_STATUS(rt_scene_parse(MINIMAL, "x", &s, NULL, NULL), RT_OK);
     CHECK(s != NULL);
     rt_scene_destroy(s);
 }
@@ -1092,9 +1094,9 @@ static void test_seed_without_final_newline_or_with_crlf_or_bom_parses_the_same(
             crlf[k++] = '\r';
         crlf[k++] = text[i];
     }
-    CHECK_STATUS(rt_scene_parse_buffer(text, size - 1, "a", NULL, &a, &e), RT_OK);
-    CHECK_STATUS(rt_scene_parse_buffer(crlf, k, "b", NULL, &b, &e), RT_OK);
-    CHECK_STATUS(rt_scene_parse_buffer(crlf + 3, k - 3, "c", NULL, &c, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(text, size - 1, "a", NULL, &a, NULL, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(crlf, k, "b", NULL, &b, NULL, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(crlf + 3, k - 3, "c", NULL, &c, NULL, &e), RT_OK);
     if (a && b && c) {
         size_t na, nb, nc;
         const rt_sphere *sa = rt_scene_spheres(a, &na), *sb = rt_scene_spheres(b, &nb),
@@ -1122,10 +1124,10 @@ static void test_nul_bytes_are_errors_outside_comments_and_size_bounds_the_input
     static const char tail[] = MINIMAL "garbage that is never read";
     rt_scene *s = NULL;
     rt_error e;
-    CHECK_STATUS(rt_scene_parse_buffer(text, sizeof text - 1, "t", NULL, &s, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(text, sizeof text - 1, "t", NULL, &s, NULL, &e), RT_OK);
     rt_scene_destroy(s);
     CHECK(parse_fails_at(bad, sizeof bad - 1, 4, 29, "unexpected control character \\x00"));
-    CHECK_STATUS(rt_scene_parse_buffer(tail, strlen(MINIMAL), "t", NULL, &s, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(tail, strlen(MINIMAL), "t", NULL, &s, NULL, &e), RT_OK);
     rt_scene_destroy(s);
     /* a buffer cut inside a token */
     CHECK(parse_fails_at(MINIMAL, strlen(MINIMAL) - 3, 3, 30, "expected a material name for 'material', found end of line"));
@@ -1146,7 +1148,7 @@ static void test_a_one_megabyte_line_is_read_whole(void)
     memset(text + len, ' ', BIG);
     len += BIG;
     len += (size_t)sprintf(text + len, "radius 3 material m\n");
-    CHECK_STATUS(rt_scene_parse_buffer(text, len, "big", NULL, &s, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(text, len, "big", NULL, &s, NULL, &e), RT_OK);
     if (s) {
         size_t n;
         const rt_sphere *sp = rt_scene_spheres(s, &n);
@@ -1186,7 +1188,7 @@ static bool parses_cleanly(const char *buf, size_t len)
     rt_scene *s = (rt_scene *)&s;
     rt_error e;
     size_t lines = 1, i;
-    rt_status st = rt_scene_parse_buffer(buf, len, "fuzz", NULL, &s, &e);
+    rt_status st = rt_scene_parse_buffer(buf, len, "fuzz", NULL, &s, NULL, &e);
     for (i = 0; i < len; i++)
         lines += buf[i] == '\n';
     if (st == RT_OK) {
@@ -1276,7 +1278,7 @@ static void test_every_allocation_failure_is_clean(void)
         rt_error e;
         a = counting_allocator(&c);
         c.fail_at = k;
-        st = rt_scene_parse_buffer(text, size, "seed", &a, &s, &e);
+        st = rt_scene_parse_buffer(text, size, "seed", &a, &s, NULL, &e);
         if (st == RT_OK) {
             all = all && s != NULL && c.bytes > 0;
             rt_scene_destroy(s);
@@ -1309,7 +1311,7 @@ static void test_every_allocation_failure_while_loading_a_file_is_clean(void)
         rt_error e;
         a = counting_allocator(&c);
         c.fail_at = k;
-        st = rt_scene_load_with(seed_path, &lo, &s, &e);
+        st = rt_scene_load_with(seed_path, &lo, &s, NULL, &e);
         if (st == RT_OK)
             rt_scene_destroy(s);
         else if (st != RT_ERR_NO_MEMORY || s != NULL)
@@ -1342,7 +1344,7 @@ static void test_a_failing_allocator_with_many_materials_is_clean(void)
         rt_error e;
         a = counting_allocator(&c);
         c.fail_at = k;
-        st = rt_scene_parse_buffer(text, len, "many", &a, &s, &e);
+        st = rt_scene_parse_buffer(text, len, "many", &a, &s, NULL, &e);
         if (st == RT_OK)
             rt_scene_destroy(s);
         else if (st != RT_ERR_NO_MEMORY || s != NULL)
@@ -1362,10 +1364,10 @@ static void test_a_parse_error_frees_everything(void)
     rt_scene *s = (rt_scene *)&s;
     rt_error e;
     lo.alloc = &a;
-    CHECK_STATUS(rt_scene_parse_buffer(MINIMAL MINIMAL, strlen(MINIMAL MINIMAL), "t", &a, &s, &e), RT_ERR_PARSE);
+    CHECK_STATUS(rt_scene_parse_buffer(MINIMAL MINIMAL, strlen(MINIMAL MINIMAL), "t", &a, &s, NULL, &e), RT_ERR_PARSE);
     CHECK(s == NULL);
     CHECK(c.allocations > 0 && c.bytes == 0 && c.blocks == 0);
-    CHECK_STATUS(rt_scene_load_with("tests/scenes/bad/zero_axis.scene", &lo, &s, &e), RT_ERR_PARSE);
+    CHECK_STATUS(rt_scene_load_with("tests/scenes/bad/zero_axis.scene", &lo, &s, NULL, &e), RT_ERR_PARSE);
     CHECK(c.bytes == 0 && c.blocks == 0);
 }
 

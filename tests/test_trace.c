@@ -44,15 +44,24 @@ static uint32_t add_material(rt_scene *s, rt_material m)
     return id;
 }
 
-/* Sets max_depth and the Fresnel model, and traces every branch (cutoff 0),
- * so that the closed forms below hold to rounding. */
-static void set_max_depth(rt_scene *s, int depth, rt_fresnel_mode fresnel)
+/* The default options with max_depth and the Fresnel model set, tracing
+ * every branch (cutoff 0), so that the closed forms below hold to rounding. */
+static rt_render_options exact_options(int depth, rt_fresnel_mode fresnel)
 {
-    rt_render_options o = *rt_scene_options(s);
+    rt_render_options o;
+    rt_render_options_default(&o);
     o.max_depth = depth;
     o.fresnel = fresnel;
     o.cutoff = 0;
-    CHECK_STATUS(rt_scene_set_options(s, &o), RT_OK);
+    return o;
+}
+
+/* The radiance rt_trace gives with options o, which it must accept. */
+static rt_vec3 trace(const rt_scene *s, const rt_render_options *o, rt_ray r, int depth)
+{
+    rt_vec3 c;
+    CHECK_STATUS(rt_trace(s, o, r, depth, NULL, &c), RT_OK);
+    return c;
 }
 
 /* ---- background and depth ---- */
@@ -61,12 +70,14 @@ static void test_a_miss_returns_the_background(void)
 {
     rt_scene *s = empty_scene(v3(0.1, 0.2, 0.3), v3(0.5, 0.25, 0.125));
     rt_vec3 c;
+    rt_render_options o;
+    rt_render_options_default(&o);
     if (!s)
         return;
     add_material(s, rt_material_rough(v3(1, 1, 1), v3(0, 0, 0), 1));
     CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)), RT_OK);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    c = rt_trace(s, ray(v3(0, 5, 5), v3(0, 0, -1)), 0);
+    c = trace(s, &o, ray(v3(0, 5, 5), v3(0, 0, -1)), 0);
     CHECK(c.x == 0.5 && c.y == 0.25 && c.z == 0.125);
     rt_scene_destroy(s);
 }
@@ -75,13 +86,15 @@ static void test_background_defaults_to_the_ambient_radiance(void)
 {
     rt_scene *s = NULL;
     rt_vec3 c;
+    rt_render_options o;
+    rt_render_options_default(&o);
     CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
     CHECK(s);
     if (!s)
         return;
     CHECK_STATUS(rt_scene_set_ambient(s, v3(0.4, 0.4, 0.4)), RT_OK);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    c = rt_trace(s, ray(v3(0, 0, 0), v3(0, 0, -1)), 0);
+    c = trace(s, &o, ray(v3(0, 0, 0), v3(0, 0, -1)), 0);
     CHECK(c.x == (rt_real)0.4 && c.y == (rt_real)0.4 && c.z == (rt_real)0.4);
     rt_scene_destroy(s);
 }
@@ -91,20 +104,22 @@ static void test_depth_beyond_max_depth_returns_ambient(void)
     rt_scene *s = empty_scene(v3(0.1, 0.2, 0.3), v3(0.5, 0.25, 0.125));
     rt_ray hit = ray(v3(0, 0, 5), v3(0, 0, -1)), miss = ray(v3(0, 5, 5), v3(0, 0, -1));
     rt_vec3 c;
+    rt_render_options o;
+    rt_render_options_default(&o);
     if (!s)
         return;
     add_material(s, rt_material_rough(v3(1, 1, 1), v3(0, 0, 0), 1));
     CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)), RT_OK);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    CHECK(rt_scene_options(s)->max_depth == 5);
-    c = rt_trace(s, hit, 6);
+    CHECK(o.max_depth == 5);
+    c = trace(s, &o, hit, 6);
     CHECK(c.x == (rt_real)0.1 && c.y == (rt_real)0.2 && c.z == (rt_real)0.3);
-    c = rt_trace(s, miss, 6);
+    c = trace(s, &o, miss, 6);
     CHECK(c.x == (rt_real)0.1 && c.y == (rt_real)0.2 && c.z == (rt_real)0.3);
     /* at max_depth itself the ray is still traced: ka La = pi * La here */
-    c = rt_trace(s, hit, 5);
+    c = trace(s, &o, hit, 5);
     CHECK_REL(c.x, 3.14159265358979323846 * (rt_real)0.1, 8 * EPS);
-    c = rt_trace(s, miss, 5);
+    c = trace(s, &o, miss, 5);
     CHECK(c.x == 0.5);
     rt_scene_destroy(s);
 }
@@ -114,16 +129,18 @@ static void test_zero_or_nan_direction_returns_the_background(void)
     volatile rt_real zero = 0;
     rt_scene *s = empty_scene(v3(0.1, 0.2, 0.3), v3(0.5, 0.25, 0.125));
     rt_vec3 c;
+    rt_render_options o;
+    rt_render_options_default(&o);
     if (!s)
         return;
     add_material(s, rt_material_rough(v3(1, 1, 1), v3(0, 0, 0), 1));
     CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)), RT_OK);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    c = rt_trace(s, ray(v3(0, 0, 5), v3(0, 0, 0)), 0);
+    c = trace(s, &o, ray(v3(0, 0, 5), v3(0, 0, 0)), 0);
     CHECK(rt_vec3_is_finite(c) && c.x == 0.5 && c.y == 0.25 && c.z == 0.125);
-    c = rt_trace(s, ray(v3(0, 0, 0), v3(0, 0, 0)), 0); /* from inside, too */
+    c = trace(s, &o, ray(v3(0, 0, 0), v3(0, 0, 0)), 0); /* from inside, too */
     CHECK(rt_vec3_is_finite(c) && c.x == 0.5);
-    c = rt_trace(s, ray(v3(0, 0, 5), v3(0, zero / zero, -1)), 0);
+    c = trace(s, &o, ray(v3(0, 0, 5), v3(0, zero / zero, -1)), 0);
     CHECK(rt_vec3_is_finite(c) && c.x == 0.5);
     rt_scene_destroy(s);
 }
@@ -138,25 +155,23 @@ static void test_diffuse_sphere_under_directional_light_is_kd_le_ndotl_plus_ka_l
     rt_vec3 la = v3(0.2, 0.3, 0.4), le = v3(2, 3, 4), ka = v3(0.5, 0.25, 0.125), kd = v3(0.6, 0.4, 0.2);
     rt_scene *s = empty_scene(la, v3(0, 0, 0));
     long double ndl = 1.4L / sqrtl(3);
-    rt_camera cam;
-    rt_render_options o;
+    rt_render_job job;
     rt_image img;
     rt_vec3 c;
     if (!s)
         return;
+    rt_render_job_default(&job);
     add_material(s, rt_material_rough_ka(ka, kd, v3(0, 0, 0), 10));
     CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)), RT_OK);
     CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(1, 1, 1), le)), RT_OK);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    c = rt_trace(s, ray(v3(0.6, 0, 5), v3(0, 0, -1)), 0);
+    c = trace(s, &job.options, ray(v3(0.6, 0, 5), v3(0, 0, -1)), 0);
     CHECK_RGB_REL(c, kd.x * le.x * ndl + ka.x * la.x, kd.y * le.y * ndl + ka.y * la.y,
                   kd.z * le.z * ndl + ka.z * la.z, 16 * EPS);
     /* the same through the centre of a 1 x 1 render looking down -z at x = 0.6 */
-    CHECK_STATUS(rt_camera_set(&cam, v3(0.6, 0, 5), v3(0.6, 0, 0), v3(0, 1, 0), 30), RT_OK);
-    rt_render_options_default(&o);
-    o.width = o.height = 1;
-    o.camera = &cam;
-    CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_OK);
+    CHECK_STATUS(rt_camera_set(&job.camera, v3(0.6, 0, 5), v3(0.6, 0, 0), v3(0, 1, 0), 30), RT_OK);
+    job.options.width = job.options.height = 1;
+    CHECK_STATUS(rt_render(s, &job, &img, NULL), RT_OK);
     if (img.pixels) {
         float *p = rt_image_at(&img, 0, 0);
         CHECK_RGB_REL(v3(p[0], p[1], p[2]), kd.x * le.x * ndl + ka.x * la.x, kd.y * le.y * ndl + ka.y * la.y,
@@ -175,7 +190,9 @@ static void test_specular_term_is_ks_le_ndoth_to_the_shininess(void)
     rt_vec3 le = v3(1, 2, 3), kd = v3(0.3, 0.2, 0.1), ks = v3(0.5, 0.6, 0.7);
     rt_ray r = ray(v3(-1, 0, 1), v3(1, 0, -1));
     long double s2 = sqrtl(2), cs = powl(cosl(3.14159265358979323846264L / 8), 20);
+    rt_render_options o;
     int k;
+    rt_render_options_default(&o);
     for (k = 0; k < 2; k++) {
         rt_scene *s = empty_scene(v3(0.7, 0.7, 0.7), v3(0, 0, 0));
         rt_vec3 c;
@@ -185,7 +202,7 @@ static void test_specular_term_is_ks_le_ndoth_to_the_shininess(void)
         CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
         CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(k ? v3(0, 0, 1) : v3(1, 0, 1), le)), RT_OK);
         CHECK_STATUS(rt_scene_commit(s), RT_OK);
-        c = rt_trace(s, r, 0);
+        c = trace(s, &o, r, 0);
         if (k == 0)
             CHECK_RGB_REL(c, le.x * (kd.x / s2 + ks.x), le.y * (kd.y / s2 + ks.y), le.z * (kd.z / s2 + ks.z),
                           16 * EPS);
@@ -200,13 +217,15 @@ static void test_light_behind_the_surface_contributes_nothing(void)
 {
     rt_scene *s = empty_scene(v3(0.2, 0.2, 0.2), v3(0, 0, 0));
     rt_vec3 c;
+    rt_render_options o;
+    rt_render_options_default(&o);
     if (!s)
         return;
     add_material(s, rt_material_rough_ka(v3(0.5, 0.5, 0.5), v3(1, 1, 1), v3(1, 1, 1), 1));
     CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
     CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(0.3, 0, -1), v3(5, 5, 5))), RT_OK);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    c = rt_trace(s, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
+    c = trace(s, &o, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
     CHECK_RGB_REL(c, 0.1, 0.1, 0.1, 4 * EPS);
     rt_scene_destroy(s);
 }
@@ -218,7 +237,9 @@ static void test_point_in_shadow_gets_only_the_ambient_term(void)
 {
     rt_vec3 la = v3(0.2, 0.3, 0.4), ka = v3(0.5, 0.25, 0.125), kd = v3(0.6, 0.4, 0.2), le = v3(2, 2, 2);
     rt_real s2 = rt_rsqrt(2);
+    rt_render_options o;
     int blocked;
+    rt_render_options_default(&o);
     for (blocked = 0; blocked < 2; blocked++) {
         rt_scene *s = empty_scene(la, v3(0, 0, 0));
         rt_vec3 c;
@@ -230,7 +251,7 @@ static void test_point_in_shadow_gets_only_the_ambient_term(void)
             CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(s2, 0, 1 + s2), 0.3, 0)), RT_OK);
         CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(1, 0, 1), le)), RT_OK);
         CHECK_STATUS(rt_scene_commit(s), RT_OK);
-        c = rt_trace(s, ray(v3(0, 0, 5), v3(0, 0, -1)), 0);
+        c = trace(s, &o, ray(v3(0, 0, 5), v3(0, 0, -1)), 0);
         if (blocked)
             CHECK_RGB_REL(c, ka.x * la.x, ka.y * la.y, ka.z * la.z, 4 * EPS);
         else
@@ -248,7 +269,9 @@ static void test_point_light_contribution_scales_as_inverse_square(void)
     rt_vec3 kd = v3(0.5, 0.25, 1), in = v3(8, 8, 8);
     rt_real heights[2] = {2, 4};
     rt_vec3 c[2];
+    rt_render_options o;
     int k, blocker;
+    rt_render_options_default(&o);
     for (k = 0; k < 2; k++)
         for (blocker = 0; blocker < 3; blocker++) {
             rt_real h = heights[k];
@@ -264,7 +287,7 @@ static void test_point_light_contribution_scales_as_inverse_square(void)
             if (blocker == 2) /* between */
                 CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, h / 2), 0.25, 0)), RT_OK);
             CHECK_STATUS(rt_scene_commit(s), RT_OK);
-            got = rt_trace(s, ray(v3(2, 0, 2), v3(-1, 0, -1)), 0);
+            got = trace(s, &o, ray(v3(2, 0, 2), v3(-1, 0, -1)), 0);
             if (blocker == 2) {
                 CHECK(got.x == 0 && got.y == 0 && got.z == 0);
             } else {
@@ -296,14 +319,15 @@ static void test_mirror_facing_the_camera_returns_f0_times_background(void)
     int mode;
     for (mode = 0; mode < 2; mode++) {
         rt_scene *s = empty_scene(v3(0.1, 0.1, 0.1), bg);
+        rt_render_options o;
         rt_vec3 c;
         if (!s)
             return;
         add_material(s, rt_material_reflective(v3(gold_n[0], gold_n[1], gold_n[2]), v3(gold_k[0], gold_k[1], gold_k[2])));
         CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
-        set_max_depth(s, 5, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
         CHECK_STATUS(rt_scene_commit(s), RT_OK);
-        c = rt_trace(s, ray(v3(0.25, -0.5, 3), v3(0, 0, -1)), 0);
+        o = exact_options(5, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
+        c = trace(s, &o, ray(v3(0.25, -0.5, 3), v3(0, 0, -1)), 0);
         CHECK_RGB_REL(c, conductor_f0(0) * bg.x, conductor_f0(1) * bg.y, conductor_f0(2) * bg.z, 16 * EPS);
         rt_scene_destroy(s);
     }
@@ -319,14 +343,15 @@ static void test_oblique_mirror_uses_the_selected_fresnel_model(void)
     int mode;
     for (mode = 0; mode < 2; mode++) {
         rt_scene *s = empty_scene(v3(0.1, 0.1, 0.1), bg);
+        rt_render_options o;
         rt_vec3 c, f;
         if (!s)
             return;
         add_material(s, m);
         CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
-        set_max_depth(s, 5, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
         CHECK_STATUS(rt_scene_commit(s), RT_OK);
-        c = rt_trace(s, r, 0);
+        o = exact_options(5, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
+        c = trace(s, &o, r, 0);
         f = mode ? rt_fresnel_conductor_rgb(0.6, n, k) : rt_fresnel_schlick_rgb(m.f0, 0.6);
         CHECK_RGB_REL(c, f.x * bg.x, f.y * bg.y, f.z * bg.z, 16 * EPS);
         rt_scene_destroy(s);
@@ -337,14 +362,15 @@ static void test_mirror_at_max_depth_0_reflects_the_ambient_radiance(void)
 {
     rt_vec3 la = v3(0.1, 0.2, 0.4);
     rt_scene *s = empty_scene(la, v3(0.3, 0.5, 0.7));
+    rt_render_options o;
     rt_vec3 c;
     if (!s)
         return;
     add_material(s, rt_material_reflective(v3(gold_n[0], gold_n[1], gold_n[2]), v3(gold_k[0], gold_k[1], gold_k[2])));
     CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
-    set_max_depth(s, 0, RT_FRESNEL_SCHLICK);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    c = rt_trace(s, ray(v3(0, 0, 3), v3(0, 0, -1)), 0);
+    o = exact_options(0, RT_FRESNEL_SCHLICK);
+    c = trace(s, &o, ray(v3(0, 0, 3), v3(0, 0, -1)), 0);
     CHECK_RGB_REL(c, conductor_f0(0) * la.x, conductor_f0(1) * la.y, conductor_f0(2) * la.z, 16 * EPS);
     rt_scene_destroy(s);
 }
@@ -358,15 +384,16 @@ static void test_facing_mirrors_attenuate_by_f0_per_bounce_until_max_depth(void)
     int depth;
     for (depth = 0; depth <= 4; depth++) {
         rt_scene *s = empty_scene(la, v3(1, 1, 1));
+        rt_render_options o;
         rt_vec3 c;
         if (!s)
             return;
         add_material(s, rt_material_reflective(v3(gold_n[0], gold_n[1], gold_n[2]), v3(gold_k[0], gold_k[1], gold_k[2])));
         CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
         CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 2), v3(0, 0, -1), 0)), RT_OK);
-        set_max_depth(s, depth, RT_FRESNEL_SCHLICK);
         CHECK_STATUS(rt_scene_commit(s), RT_OK);
-        c = rt_trace(s, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
+        o = exact_options(depth, RT_FRESNEL_SCHLICK);
+        c = trace(s, &o, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
         CHECK_RGB_REL(c, powl(conductor_f0(0), depth + 1) * la.x, powl(conductor_f0(1), depth + 1) * la.y,
                       powl(conductor_f0(2), depth + 1) * la.z, 16 * (depth + 1) * EPS);
         rt_scene_destroy(s);
@@ -405,14 +432,15 @@ static void test_ray_through_glass_sphere_centre_sums_the_internal_reflections(v
     for (mode = 0; mode < 2; mode++)
         for (depth = 0; depth <= 5; depth++) {
             rt_scene *s = empty_scene(la, bg);
+            rt_render_options o;
             rt_vec3 c;
             if (!s)
                 return;
             add_material(s, rt_material_refractive(1.5));
             CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(0, 0, 0), 1, 0)), RT_OK);
-            set_max_depth(s, depth, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
             CHECK_STATUS(rt_scene_commit(s), RT_OK);
-            c = rt_trace(s, ray(v3(0, 0, 5), v3(0, 0, -1)), 0);
+            o = exact_options(depth, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
+            c = trace(s, &o, ray(v3(0, 0, 5), v3(0, 0, -1)), 0);
             CHECK_RGB_REL(c, glass_centre_radiance(depth, f, la.x, bg.x), glass_centre_radiance(depth, f, la.y, bg.y),
                           glass_centre_radiance(depth, f, la.z, bg.z), 32 * EPS);
             rt_scene_destroy(s);
@@ -456,6 +484,7 @@ static void test_oblique_glass_reflectance_uses_the_cosine_on_the_air_side(void)
             rt_scene *s = empty_scene(la, bg);
             long double f = mode ? (leaving ? fresnel_textbook(ci, 1.5L, 1) : fresnel_textbook(ci, 1, 1.5L))
                                  : schlick_ld(f0, leaving ? ct : ci);
+            rt_render_options o;
             rt_vec3 c;
             rt_ray r = leaving ? ray(v3(0, 0, 0), v3(0.5, 0, rt_rsqrt(3) / 2))
                                : ray(v3(-1, 0, 1 + rt_rsqrt(3)), v3(0.5, 0, -rt_rsqrt(3) / 2));
@@ -464,9 +493,9 @@ static void test_oblique_glass_reflectance_uses_the_cosine_on_the_air_side(void)
             add_material(s, rt_material_refractive(1.5));
             CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 1), v3(0, 0, 1), 0)), RT_OK);
             CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, -1), v3(0, 0, -1), 0)), RT_OK);
-            set_max_depth(s, 1, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
             CHECK_STATUS(rt_scene_commit(s), RT_OK);
-            c = rt_trace(s, r, 0);
+            o = exact_options(1, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
+            c = trace(s, &o, r, 0);
             if (leaving)
                 CHECK_RGB_REL(c, f * la.x + (1 - f) * bg.x, f * la.y + (1 - f) * bg.y, f * la.z + (1 - f) * bg.z,
                               64 * EPS);
@@ -496,7 +525,7 @@ static void test_total_internal_reflection_traps_the_ray_until_max_depth(void)
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
     rt_render_options_default(&o);
     memset(&st, 0, sizeof st);
-    CHECK_STATUS(rt_trace_with(s, &o, ray(v3(0, 0, 0), v3(rt_rsin(RT_PI / 3), 0, rt_rcos(RT_PI / 3))), 0, &st, &c),
+    CHECK_STATUS(rt_trace(s, &o, ray(v3(0, 0, 0), v3(rt_rsin(RT_PI / 3), 0, rt_rcos(RT_PI / 3))), 0, &st, &c),
                  RT_OK);
     CHECK(c.x == la.x && c.y == la.y && c.z == la.z);
     CHECK(st.refracted_rays == 0);     /* never, under total internal reflection */
@@ -516,7 +545,7 @@ static void test_render_stats_count_primary_shadow_and_reflected_rays(void)
     CHECK_STATUS(rt_camera_set(&cam, v3(0, 0, 1), v3(0, 0, 0), v3(0, 1, 0), 60), RT_OK);
     for (reflective = 0; reflective < 2; reflective++) {
         rt_scene *s = empty_scene(v3(0.1, 0.1, 0.1), v3(0, 0, 0));
-        rt_render_options o;
+        rt_render_job job;
         rt_render_stats st;
         rt_image img;
         uint64_t n = 8 * 6 * 4;
@@ -527,12 +556,12 @@ static void test_render_stats_count_primary_shadow_and_reflected_rays(void)
         CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
         CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(0, 0, 1), v3(1, 1, 1))), RT_OK);
         CHECK_STATUS(rt_scene_commit(s), RT_OK);
-        rt_render_options_default(&o);
-        o.width = 8;
-        o.height = 6;
-        o.spp = 4;
-        o.camera = &cam;
-        CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
+        rt_render_job_default(&job);
+        job.camera = cam;
+        job.options.width = 8;
+        job.options.height = 6;
+        job.options.spp = 4;
+        CHECK_STATUS(rt_render(s, &job, &img, &st), RT_OK);
         CHECK(st.primary_rays == n);
         CHECK(st.shadow_rays == (reflective ? 0 : n));
         CHECK(st.reflected_rays == (reflective ? n : 0));
@@ -554,8 +583,7 @@ static void test_render_stats_count_primary_shadow_and_reflected_rays(void)
 static void test_supersampled_uniform_plane_gives_the_single_sample_radiance(void)
 {
     rt_scene *s = empty_scene(v3(0.1, 0.2, 0.3), v3(0, 0, 0));
-    rt_camera cam;
-    rt_render_options o;
+    rt_render_job job;
     rt_image img;
     int i;
     if (!s)
@@ -564,13 +592,12 @@ static void test_supersampled_uniform_plane_gives_the_single_sample_radiance(voi
     CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
     CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(0, 0, 1), v3(2, 2, 2))), RT_OK);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    CHECK_STATUS(rt_camera_set(&cam, v3(0, 0, 1), v3(0, 0, 0), v3(0, 1, 0), 60), RT_OK);
-    rt_render_options_default(&o);
-    o.width = 5;
-    o.height = 4;
-    o.spp = 7;
-    o.camera = &cam;
-    CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_OK);
+    rt_render_job_default(&job);
+    CHECK_STATUS(rt_camera_set(&job.camera, v3(0, 0, 1), v3(0, 0, 0), v3(0, 1, 0), 60), RT_OK);
+    job.options.width = 5;
+    job.options.height = 4;
+    job.options.spp = 7;
+    CHECK_STATUS(rt_render(s, &job, &img, NULL), RT_OK);
     if (img.pixels)
         for (i = 0; i < 5 * 4; i++) {
             CHECK_REL(img.pixels[3 * i + 0], 1.1, 2 * FLT_EPSILON + 16 * EPS);
@@ -598,7 +625,7 @@ static void test_branches_below_the_cutoff_count_as_ambient(void)
     rt_render_options_default(&o);
     o.cutoff = 0.5;
     memset(&st, 0, sizeof st);
-    CHECK_STATUS(rt_trace_with(s, &o, ray(v3(0, 0, 1), v3(0, 0, -1)), 0, &st, &c), RT_OK);
+    CHECK_STATUS(rt_trace(s, &o, ray(v3(0, 0, 1), v3(0, 0, -1)), 0, &st, &c), RT_OK);
     CHECK_RGB_REL(c, 0.04 * la.x, 0.04 * la.y, 0.04 * la.z, 16 * EPS);
     CHECK(st.cutoff_branches == 1 && st.reflected_rays == 0);
     rt_scene_destroy(s);
@@ -614,38 +641,36 @@ static int cancel_after_two_rows(void *ud, int rows_done, int rows_total)
 static void test_progress_callback_can_cancel_the_render(void)
 {
     rt_scene *s = empty_scene(v3(0.1, 0.1, 0.1), v3(0, 0, 0));
-    rt_render_options o;
+    rt_render_job job;
     rt_image img;
     int calls = 0;
     if (!s)
         return;
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    rt_render_options_default(&o);
-    o.width = 4;
-    o.height = 6;
-    o.progress = cancel_after_two_rows;
-    o.progress_ud = &calls;
-    CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_ERR_CANCELLED);
+    rt_render_job_default(&job);
+    job.options.width = 4;
+    job.options.height = 6;
+    job.options.progress = cancel_after_two_rows;
+    job.options.progress_ud = &calls;
+    CHECK_STATUS(rt_render(s, &job, &img, NULL), RT_ERR_CANCELLED);
     CHECK(img.pixels == NULL && calls == 2);
     rt_scene_destroy(s);
 }
 
 /* ---- the seed scene ---- */
 
-/* The seed scene with geometry and camera scaled by `scale` about the
- * origin (light direction and radiances unchanged). */
-static rt_scene *seed_scene(rt_real scale)
+/* The seed scene with geometry and camera (into *cam) scaled by `scale`
+ * about the origin (light direction and radiances unchanged). */
+static rt_scene *seed_scene(rt_real scale, rt_camera *cam)
 {
     rt_scene *s = NULL;
-    rt_camera cam;
     uint32_t orange, blue, gold, silver, glass;
+    CHECK_STATUS(rt_camera_set(cam, rt_vec3_scale(v3(0, 0.4, 3.0), scale), rt_vec3_scale(v3(0, -0.1, 0), scale),
+                               v3(0, 1, 0), 45), RT_OK);
     CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
     CHECK(s);
     if (!s)
         return NULL;
-    CHECK_STATUS(rt_camera_set(&cam, rt_vec3_scale(v3(0, 0.4, 3.0), scale), rt_vec3_scale(v3(0, -0.1, 0), scale),
-                               v3(0, 1, 0), 45), RT_OK);
-    rt_scene_set_camera(s, &cam);
     CHECK_STATUS(rt_scene_set_ambient(s, v3(0.4, 0.4, 0.4)), RT_OK);
     CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(1, 1, 1), v3(2, 2, 2))), RT_OK);
     orange = add_material(s, rt_material_rough(v3(.3, .2, .1), v3(2, 2, 2), 50));
@@ -666,26 +691,29 @@ static rt_scene *seed_scene(rt_real scale)
     return s;
 }
 
-static rt_status render_small(const rt_scene *s, rt_fresnel_mode fresnel, int spp, rt_image *img)
+static rt_status render_small(const rt_scene *s, const rt_camera *cam, rt_fresnel_mode fresnel, int spp,
+                              rt_image *img)
 {
-    rt_render_options o;
-    rt_render_options_default(&o);
-    o.width = 64;
-    o.height = 48;
-    o.spp = spp;
-    o.fresnel = fresnel;
-    return rt_render(s, &o, img, NULL);
+    rt_render_job job;
+    rt_render_job_default(&job);
+    job.camera = *cam;
+    job.options.width = 64;
+    job.options.height = 48;
+    job.options.spp = spp;
+    job.options.fresnel = fresnel;
+    return rt_render(s, &job, img, NULL);
 }
 
 static void test_seed_scene_render_has_no_nan_or_inf(void)
 {
-    rt_scene *s = seed_scene(1);
+    rt_camera cam;
+    rt_scene *s = seed_scene(1, &cam);
     int mode, i, bad = 0;
     if (!s)
         return;
     for (mode = 0; mode < 2; mode++) {
         rt_image img;
-        CHECK_STATUS(render_small(s, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK, 1, &img), RT_OK);
+        CHECK_STATUS(render_small(s, &cam, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK, 1, &img), RT_OK);
         if (!img.pixels)
             continue;
         for (i = 0; i < 64 * 48 * 3; i++) {
@@ -701,14 +729,15 @@ static void test_seed_scene_render_has_no_nan_or_inf(void)
 
 static void test_rendering_the_same_scene_twice_gives_identical_bytes(void)
 {
-    rt_scene *s = seed_scene(1);
+    rt_camera cam;
+    rt_scene *s = seed_scene(1, &cam);
     int spp;
     if (!s)
         return;
     for (spp = 1; spp <= 4; spp += 3) {
         rt_image a, b;
-        CHECK_STATUS(render_small(s, RT_FRESNEL_SCHLICK, spp, &a), RT_OK);
-        CHECK_STATUS(render_small(s, RT_FRESNEL_SCHLICK, spp, &b), RT_OK);
+        CHECK_STATUS(render_small(s, &cam, RT_FRESNEL_SCHLICK, spp, &a), RT_OK);
+        CHECK_STATUS(render_small(s, &cam, RT_FRESNEL_SCHLICK, spp, &b), RT_OK);
         if (a.pixels && b.pixels)
             CHECK_IMAGE_SAME(&a, &b);
         rt_image_free(&a);
@@ -741,23 +770,24 @@ static void test_scene_scaled_by_1e_3_and_1e3_renders_the_same_image(void)
 {
     rt_real scales[2] = {1e-3, 1e3};
     double tol = 8 * FLT_EPSILON + 512 * RT_REAL_EPSILON;
-    rt_scene *s = seed_scene(1);
+    rt_camera cam, scaled_cam;
+    rt_scene *s = seed_scene(1, &cam);
     rt_image ref;
     int k, mode;
     if (!s)
         return;
     for (mode = 0; mode < 2; mode++) {
         rt_fresnel_mode fm = mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK;
-        CHECK_STATUS(render_small(s, fm, 1, &ref), RT_OK);
+        CHECK_STATUS(render_small(s, &cam, fm, 1, &ref), RT_OK);
         if (!ref.pixels)
             continue;
         for (k = 0; k < 2; k++) {
-            rt_scene *t = seed_scene(scales[k]);
+            rt_scene *t = seed_scene(scales[k], &scaled_cam);
             rt_image img;
             rt_image_diff d;
             if (!t)
                 continue;
-            CHECK_STATUS(render_small(t, fm, 1, &img), RT_OK);
+            CHECK_STATUS(render_small(t, &scaled_cam, fm, 1, &img), RT_OK);
             if (img.pixels) {
                 CHECK_STATUS(rt_image_compare(&ref, &img, RT_ENCODING_SRGB, &d), RT_OK);
                 CHECK_NEAR(d.rmse / image_rms(&ref), 0, tol);
@@ -792,6 +822,8 @@ static void test_overflowing_shading_saturates_at_the_largest_real(void)
 #endif
     rt_scene *s = empty_scene(v3(0, 0, 0), v3(0, 0, 0));
     rt_vec3 c;
+    rt_render_options o;
+    rt_render_options_default(&o);
     if (!s)
         return;
     add_material(s, rt_material_rough_ka(v3(0, 0, 0), v3(kd, RT_REAL_MAX / 2, RT_REAL_MAX / 2),
@@ -799,7 +831,7 @@ static void test_overflowing_shading_saturates_at_the_largest_real(void)
     CHECK_STATUS(rt_scene_add_plane(s, plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
     CHECK_STATUS(rt_scene_add_light(s, rt_light_directional(v3(0, 0, 1), v3(le, 0, 0.5))), RT_OK);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    c = rt_trace(s, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
+    c = trace(s, &o, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
     CHECK(is_finite_rgb(c));
     CHECK(c.x == RT_REAL_MAX);
     CHECK(c.y == 0);
@@ -816,6 +848,8 @@ static void test_saturated_radiance_stays_finite_through_mirrors_and_glass(void)
     rt_scene *s = empty_scene(v3(RT_REAL_MAX, RT_REAL_MAX, RT_REAL_MAX), v3(RT_REAL_MAX, 1, 0));
     rt_vec3 c;
     uint32_t rough, mirror, glass;
+    rt_render_options o;
+    rt_render_options_default(&o);
     if (!s)
         return;
     rough = add_material(s, rt_material_rough_ka(v3(2, 2, 2), v3(1, 1, 1), v3(1, 1, 1), 10));
@@ -826,15 +860,15 @@ static void test_saturated_radiance_stays_finite_through_mirrors_and_glass(void)
     CHECK_STATUS(rt_scene_add_sphere(s, sphere(v3(20, 0, 1), 1, glass)), RT_OK);
     CHECK_STATUS(rt_scene_add_light(s, rt_light_point(v3(0, 0, 0.5), v3(RT_REAL_MAX / 2, 0, 0))), RT_OK);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    c = rt_trace(s, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
+    c = trace(s, &o, ray(v3(0, 0, 1), v3(0, 0, -1)), 0);
     CHECK(is_finite_rgb(c) && c.x == RT_REAL_MAX && c.y == RT_REAL_MAX && c.z == RT_REAL_MAX);
     /* straight down onto the mirror's top: it reflects the background */
-    c = rt_trace(s, ray(v3(10, 0, 5), v3(0, 0, -1)), 0);
+    c = trace(s, &o, ray(v3(10, 0, 5), v3(0, 0, -1)), 0);
     CHECK(is_finite_rgb(c));
     CHECK_REL(c.x, (rt_real)0.04 * RT_REAL_MAX, 16 * EPS);
     /* through the glass sphere's centre, every branch ends in the ambient
      * or the background, both RT_REAL_MAX in red */
-    c = rt_trace(s, ray(v3(20, 0, 5), v3(0, 0, -1)), 0);
+    c = trace(s, &o, ray(v3(20, 0, 5), v3(0, 0, -1)), 0);
     CHECK(is_finite_rgb(c));
     CHECK_REL(c.x, RT_REAL_MAX, 64 * EPS);
     rt_scene_destroy(s);
@@ -848,15 +882,13 @@ static void test_a_ten_times_brighter_light_never_renders_a_darker_pixel(void)
 {
     enum { W = 33 };
     rt_scene *s[2];
-    rt_camera cam;
-    rt_render_options o;
+    rt_render_job job;
     rt_real i0 = RT_REAL_MAX / 16;
     int k, j, x, bad = 0;
-    CHECK_STATUS(rt_camera_set(&cam, v3(0, 0, 3), v3(0, 0, 0), v3(0, 1, 0), 60), RT_OK);
-    rt_render_options_default(&o);
-    o.width = W;
-    o.height = 1;
-    o.camera = &cam;
+    rt_render_job_default(&job);
+    CHECK_STATUS(rt_camera_set(&job.camera, v3(0, 0, 3), v3(0, 0, 0), v3(0, 1, 0), 60), RT_OK);
+    job.options.width = W;
+    job.options.height = 1;
     for (k = 0; k < 30; k++, i0 /= 10) {
         rt_image img[2];
         for (j = 0; j < 2; j++) {
@@ -869,7 +901,7 @@ static void test_a_ten_times_brighter_light_never_renders_a_darker_pixel(void)
             CHECK_STATUS(rt_scene_add_plane(s[j], plane(v3(0, 0, 0), v3(0, 0, 1), 0)), RT_OK);
             CHECK_STATUS(rt_scene_add_light(s[j], rt_light_point(v3(0, 0, 0.5), v3(i, i, i))), RT_OK);
             CHECK_STATUS(rt_scene_commit(s[j]), RT_OK);
-            CHECK_STATUS(rt_render(s[j], &o, &img[j], NULL), RT_OK);
+            CHECK_STATUS(rt_render(s[j], &job, &img[j], NULL), RT_OK);
         }
         if (img[0].pixels && img[1].pixels)
             for (x = 0; x < 3 * W; x++) {

@@ -39,7 +39,7 @@
  * tiny render; the double build renders the reference again when it
  * changes). The float build reads the double reference. rmse and max_err are over all
  * channels in linear radiance, diff8 counts pixels whose 8-bit codes differ
- * under the scene's encoding (rt_image_compare). */
+ * under the scene file's encoding (rt_image_compare). */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
 #include <stdarg.h>
@@ -346,9 +346,10 @@ static uint32_t fnv1a(const char *data, size_t n)
     return h;
 }
 
-/* Loads and commits a scene file through alloc (NULL: default); *hash gets
- * the FNV-1a hash of its bytes. Prints the reason and returns NULL on failure. */
-static rt_scene *scene_load(const char *path, const rt_allocator *alloc, uint32_t *hash)
+/* Loads and commits a scene file through alloc (NULL: default), its render
+ * job into *job; *hash gets the FNV-1a hash of its bytes. Prints the reason
+ * and returns NULL on failure. */
+static rt_scene *scene_load(const char *path, const rt_allocator *alloc, uint32_t *hash, rt_render_job *job)
 {
     size_t size = 0;
     char *data = file_read(path, &size);
@@ -362,7 +363,7 @@ static rt_scene *scene_load(const char *path, const rt_allocator *alloc, uint32_
     }
     if (hash)
         *hash = fnv1a(data, size);
-    st = rt_scene_parse_buffer(data, size, path, alloc, &s, &err);
+    st = rt_scene_parse_buffer(data, size, path, alloc, &s, job, &err);
     free(data);
     if (st != RT_OK) {
         rt_error_format(&err, msg, sizeof msg);
@@ -417,9 +418,7 @@ static rt_scene *scene_clone(const rt_scene *src, const rt_allocator *alloc)
     for (i = 0; i < n && ok; i++)
         ok = rt_scene_add_light(s, li[i]) == RT_OK;
     ok = ok && rt_scene_set_ambient(s, rt_scene_ambient(src)) == RT_OK &&
-         rt_scene_set_background(s, rt_scene_background(src)) == RT_OK &&
-         rt_scene_set_options(s, rt_scene_options(src)) == RT_OK;
-    rt_scene_set_camera(s, rt_scene_camera(src));
+         rt_scene_set_background(s, rt_scene_background(src)) == RT_OK;
     if (!ok) {
         rt_scene_destroy(s);
         return NULL;
@@ -492,27 +491,29 @@ static void reference_path(const bench *b, const scene_def *d, uint32_t hash, co
              (unsigned long)hash, suffix);
 }
 
-static rt_render_options options_for(const rt_scene *s, const scene_def *d)
+/* The scene file's job at the size of d. */
+static rt_render_job job_for(const rt_render_job *file_job, const scene_def *d)
 {
-    rt_render_options o = *rt_scene_options(s);
-    o.width = d->width;
-    o.height = d->height;
-    o.camera = NULL;
-    o.progress = NULL;
-    o.progress_ud = NULL;
-    return o;
+    rt_render_job job = *file_job;
+    job.options.width = d->width;
+    job.options.height = d->height;
+    job.options.progress = NULL;
+    job.options.progress_ud = NULL;
+    return job;
 }
 
-/* A hash of a tiny render of the scene (32x24, 4 spp, cutoff 0): it changes
- * when the library's shading does, which makes a cached reference stale. */
-static uint32_t reference_fingerprint(const rt_scene *s)
+/* A hash of a tiny render of the scene through its file's job (32x24, 4 spp,
+ * cutoff 0): it changes when the library's shading does, which makes a
+ * cached reference stale. */
+static uint32_t reference_fingerprint(const rt_scene *s, const rt_render_job *file_job)
 {
-    rt_render_options o = *rt_scene_options(s);
+    rt_render_job job = *file_job;
+    rt_render_options *o = &job.options;
     rt_image img;
     uint32_t h = 0;
-    o.width = 32, o.height = 24, o.spp = 4, o.aa = RT_AA_STRATIFIED, o.cutoff = 0;
-    o.camera = NULL, o.progress = NULL;
-    if (rt_render(s, &o, &img, NULL) == RT_OK) {
+    o->width = 32, o->height = 24, o->spp = 4, o->aa = RT_AA_STRATIFIED, o->cutoff = 0;
+    o->progress = NULL;
+    if (rt_render(s, &job, &img, NULL) == RT_OK) {
         h = fnv1a((const char *)img.pixels, (size_t)img.width * (size_t)img.height * 3 * sizeof(float));
         rt_image_free(&img);
     }
@@ -548,17 +549,17 @@ static void fingerprint_write(const char *ref_path, uint32_t fp)
 
 /* Renders the reference of d into *ref and caches it as a PFM, with the
  * library's fingerprint beside it. */
-static bool reference_render(const bench *b, const scene_def *d, const rt_scene *s, const char *path,
-                             rt_image *ref)
+static bool reference_render(const bench *b, const scene_def *d, const rt_scene *s, const rt_render_job *file_job,
+                             const char *path, rt_image *ref)
 {
-    rt_render_options o = options_for(s, d);
+    rt_render_job job = job_for(file_job, d);
     double t0 = wall_s();
     rt_status st;
-    o.spp = REF_SPP;
-    o.aa = RT_AA_STRATIFIED;
-    o.cutoff = 0;
+    job.options.spp = REF_SPP;
+    job.options.aa = RT_AA_STRATIFIED;
+    job.options.cutoff = 0;
     progress("  reference %s %dx%d, %d spp (%s) ...\n", d->name, d->width, d->height, REF_SPP, RT_REAL_NAME);
-    if ((st = rt_render(s, &o, ref, NULL)) != RT_OK) {
+    if ((st = rt_render(s, &job, ref, NULL)) != RT_OK) {
         fprintf(stderr, "bench: %s: %s\n", d->name, rt_status_string(st));
         return false;
     }
@@ -566,17 +567,18 @@ static bool reference_render(const bench *b, const scene_def *d, const rt_scene 
     if ((st = rt_image_write_pfm(ref, path)) != RT_OK)
         fprintf(stderr, "bench: %s: %s (reference not cached)\n", path, rt_status_string(st));
     else
-        fingerprint_write(path, reference_fingerprint(s));
+        fingerprint_write(path, reference_fingerprint(s, file_job));
     (void)b;
     return true;
 }
 
 /* Reads a cached reference of the right size into *ref; with check, only if
  * its fingerprint matches this library's. */
-static bool reference_read(const char *path, const scene_def *d, const rt_scene *s, bool check, rt_image *ref)
+static bool reference_read(const char *path, const scene_def *d, const rt_scene *s, const rt_render_job *file_job,
+                           bool check, rt_image *ref)
 {
     uint32_t fp = fingerprint_read(path);
-    if (check && (fp == 0 || fp != reference_fingerprint(s))) {
+    if (check && (fp == 0 || fp != reference_fingerprint(s, file_job))) {
         if (file_exists(path))
             progress("  reference %s is stale (the library's shading changed): rendering it again\n", path);
         return false;
@@ -591,23 +593,23 @@ static bool reference_read(const char *path, const scene_def *d, const rt_scene 
 
 /* The cached reference, or a new one: the double build's if there is one
  * (the float build takes it as it is, since its own fingerprint differs). */
-static bool reference_get(const bench *b, const scene_def *d, const rt_scene *s, uint32_t hash, rt_image *ref,
-                          bool *own_precision)
+static bool reference_get(const bench *b, const scene_def *d, const rt_scene *s, const rt_render_job *file_job,
+                          uint32_t hash, rt_image *ref, bool *own_precision)
 {
     char path[700], own[700];
     bool is_double = strcmp(RT_REAL_NAME, "double") == 0;
     reference_path(b, d, hash, "", path, sizeof path);
     reference_path(b, d, hash, "_float", own, sizeof own);
     *own_precision = false;
-    if (reference_read(path, d, s, is_double, ref))
+    if (reference_read(path, d, s, file_job, is_double, ref))
         return true;
     if (is_double)
-        return reference_render(b, d, s, path, ref);
+        return reference_render(b, d, s, file_job, path, ref);
     fprintf(stderr, "bench: no double reference %s; using a float one (run the double bench first)\n", path);
     *own_precision = true;
-    if (reference_read(own, d, s, true, ref))
+    if (reference_read(own, d, s, file_job, true, ref))
         return true;
-    return reference_render(b, d, s, own, ref);
+    return reference_render(b, d, s, file_job, own, ref);
 }
 
 /* ---- measuring renders ---- */
@@ -615,7 +617,7 @@ static bool reference_get(const bench *b, const scene_def *d, const rt_scene *s,
 typedef struct config {
     char method[24];
     char param[24];
-    rt_render_options o;
+    rt_render_job job;
     rt_accel accel;
     bool headline; /* always the full number of runs */
 } config;
@@ -647,11 +649,11 @@ static bool render_measure(const bench *b, rt_scene *s, const config *cfg, const
         return false;
     if (cfg->headline) { /* an untimed warm-up: the first render of a scene runs measurably slower */
         rt_image tmp;
-        if (rt_render(s, &cfg->o, &tmp, NULL) == RT_OK)
+        if (rt_render(s, &cfg->job, &tmp, NULL) == RT_OK)
             rt_image_free(&tmp);
     }
     w0 = wall_s(), c0 = cpu_s();
-    st = rt_render(s, &cfg->o, img, &res->stats);
+    st = rt_render(s, &cfg->job, img, &res->stats);
     first_w = wall_s() - w0, first_c = cpu_s() - c0;
     if (st != RT_OK) {
         fprintf(stderr, "bench: render: %s\n", rt_status_string(st));
@@ -667,7 +669,7 @@ static bool render_measure(const bench *b, rt_scene *s, const config *cfg, const
     while (n < runs) {
         rt_image tmp;
         w0 = wall_s(), c0 = cpu_s();
-        st = rt_render(s, &cfg->o, &tmp, NULL);
+        st = rt_render(s, &cfg->job, &tmp, NULL);
         w[n] = wall_s() - w0, c[n++] = cpu_s() - c0;
         rt_image_free(&tmp);
     }
@@ -702,44 +704,44 @@ static void csv_row(const bench *b, const char *scene, const char *method, const
     fflush(b->csv);
 }
 
-static config config_base(const rt_scene *s, const scene_def *d)
+static config config_base(const rt_render_job *file_job, const scene_def *d)
 {
     config c;
     memset(&c, 0, sizeof c);
-    c.o = options_for(s, d);
+    c.job = job_for(file_job, d);
     c.accel = RT_ACCEL_AUTO;
     return c;
 }
 
-static config config_stratified(const rt_scene *s, const scene_def *d, int spp)
+static config config_stratified(const rt_render_job *file_job, const scene_def *d, int spp)
 {
-    config c = config_base(s, d);
+    config c = config_base(file_job, d);
     strcpy(c.method, "stratified");
     snprintf(c.param, sizeof c.param, "spp=%d", spp);
-    c.o.spp = spp;
-    c.o.aa = RT_AA_STRATIFIED;
+    c.job.options.spp = spp;
+    c.job.options.aa = RT_AA_STRATIFIED;
     c.headline = spp == 1;
     return c;
 }
 
-static config config_adaptive(const rt_scene *s, const scene_def *d, int depth, double threshold)
+static config config_adaptive(const rt_render_job *file_job, const scene_def *d, int depth, double threshold)
 {
-    config c = config_base(s, d);
+    config c = config_base(file_job, d);
     snprintf(c.method, sizeof c.method, "adaptive-d%d", depth);
     snprintf(c.param, sizeof c.param, "t=%g", threshold);
-    c.o.aa = RT_AA_ADAPTIVE;
-    c.o.aa_depth = depth;
-    c.o.aa_threshold = (rt_real)threshold;
+    c.job.options.aa = RT_AA_ADAPTIVE;
+    c.job.options.aa_depth = depth;
+    c.job.options.aa_threshold = (rt_real)threshold;
     return c;
 }
 
-static config config_cutoff(const rt_scene *s, const scene_def *d, double cutoff)
+static config config_cutoff(const rt_render_job *file_job, const scene_def *d, double cutoff)
 {
-    config c = config_base(s, d);
+    config c = config_base(file_job, d);
     strcpy(c.method, "cutoff");
     snprintf(c.param, sizeof c.param, "w=%g", cutoff);
-    c.o.spp = 1;
-    c.o.cutoff = (rt_real)cutoff;
+    c.job.options.spp = 1;
+    c.job.options.cutoff = (rt_real)cutoff;
     return c;
 }
 
@@ -799,7 +801,8 @@ static void sweep_scene(const bench *b, const scene_def *d)
     static const double cutoffs[] = {0, 1e-2, 3e-3, 1e-3, 1e-4, 1e-5};
     bool is_seed = strcmp(d->name, "seed") == 0, own_ref;
     uint32_t hash = 0;
-    rt_scene *s = scene_load(d->path, NULL, &hash);
+    rt_render_job file_job;
+    rt_scene *s = scene_load(d->path, NULL, &hash, &file_job);
     rt_image ref, base, cut0, img;
     rt_encoding enc;
     result r, r_base;
@@ -811,24 +814,24 @@ static void sweep_scene(const bench *b, const scene_def *d)
 
     if (!s)
         return;
-    enc = rt_scene_options(s)->encoding;
+    enc = file_job.encoding;
     memset(&ref, 0, sizeof ref);
     memset(&base, 0, sizeof base);
     memset(&r_base, 0, sizeof r_base);
     r_base.wall = r_base.cpu = r_base.time = NAN;
-    if (!reference_get(b, d, s, hash, &ref, &own_ref))
+    if (!reference_get(b, d, s, &file_job, hash, &ref, &own_ref))
         memset(&ref, 0, sizeof ref);
     say(b, "### %s scene (%s, %dx%d, depth %d), %s\n\n", d->name, d->path, d->width, d->height,
-        rt_scene_options(s)->max_depth, RT_REAL_NAME);
+        file_job.options.max_depth, RT_REAL_NAME);
     say(b, "Error against %d spp stratified, cutoff 0, %s build%s; rows use the library defaults (cutoff %g, "
            "accel auto) unless the method says otherwise.\n\n",
         REF_SPP, own_ref ? "float" : "double", own_ref ? " (no double reference was found)" : "",
-        (double)rt_scene_options(s)->cutoff);
+        (double)file_job.options.cutoff);
     t = table_new("scene|precision|method|parameter|>runs|>cpu s|>wall s|>Mrays/s|>ns/ray|>rmse|>max err|>diff8");
 
     /* sampling methods */
     for (i = 0; i < n_spp; i++) {
-        cfg = config_stratified(s, d, is_seed ? spp_seed[i] : spp_glass[i]);
+        cfg = config_stratified(&file_job, d, is_seed ? spp_seed[i] : spp_glass[i]);
         if (!render_measure(b, s, &cfg, &ref, enc, &img, &r))
             continue;
         result_line(d->name, &cfg, &r);
@@ -853,7 +856,7 @@ static void sweep_scene(const bench *b, const scene_def *d)
         for (i = depth == 4 ? 2 : 0; i < 4; i++) {
             if (!is_seed && i == 3)
                 break;
-            cfg = config_adaptive(s, d, depth, thresholds[i]);
+            cfg = config_adaptive(&file_job, d, depth, thresholds[i]);
             if (!render_measure(b, s, &cfg, &ref, enc, &img, &r))
                 continue;
             result_line(d->name, &cfg, &r);
@@ -871,7 +874,7 @@ static void sweep_scene(const bench *b, const scene_def *d)
     t_cut0 = 0;
     for (i = 0; i < sizeof cutoffs / sizeof cutoffs[0]; i++) {
         rt_image_diff dd;
-        cfg = config_cutoff(s, d, cutoffs[i]);
+        cfg = config_cutoff(&file_job, d, cutoffs[i]);
         cfg.headline = i == 0;
         if (!render_measure(b, s, &cfg, &ref, enc, &img, &r))
             continue;
@@ -918,10 +921,10 @@ static void sweep_scene(const bench *b, const scene_def *d)
                   r_base.wall, r_base.has_diff ? r_base.diff.rmse : NAN);
         for (i = 0; i < sizeof variants / sizeof variants[0]; i++) {
             rt_image_diff dd;
-            cfg = config_stratified(s, d, 1);
+            cfg = config_stratified(&file_job, d, 1);
             strcpy(cfg.method, variants[i].method);
             strcpy(cfg.param, variants[i].param);
-            cfg.o.fresnel = variants[i].fresnel;
+            cfg.job.options.fresnel = variants[i].fresnel;
             cfg.accel = variants[i].accel;
             cfg.headline = false;
             if (!render_measure(b, s, &cfg, &ref, enc, &img, &r))
@@ -966,6 +969,7 @@ static void section_spheres(const bench *b, const scene_def *defs, int n_defs)
     for (k = 0; k < n_defs; k++) {
         const scene_def *d = &defs[k];
         uint32_t hash = 0;
+        rt_render_job file_job;
         rt_scene *s;
         rt_image ref, img;
         rt_encoding enc;
@@ -976,24 +980,24 @@ static void section_spheres(const bench *b, const scene_def *defs, int n_defs)
         char key[64];
         if (d->n == 0)
             continue;
-        if (!(s = scene_load(d->path, NULL, &hash)))
+        if (!(s = scene_load(d->path, NULL, &hash, &file_job)))
             continue;
         any = true;
-        enc = rt_scene_options(s)->encoding;
-        if (!reference_get(b, d, s, hash, &ref, &own))
+        enc = file_job.encoding;
+        if (!reference_get(b, d, s, &file_job, hash, &ref, &own))
             memset(&ref, 0, sizeof ref);
-        cfg[nc] = config_stratified(s, d, 1);
+        cfg[nc] = config_stratified(&file_job, d, 1);
         cfg[nc++].headline = true;
-        cfg[nc++] = config_adaptive(s, d, 2, 0.1);
+        cfg[nc++] = config_adaptive(&file_job, d, 2, 0.1);
         if (d->n <= 1000) {
-            cfg[nc] = config_stratified(s, d, 1);
+            cfg[nc] = config_stratified(&file_job, d, 1);
             strcpy(cfg[nc].method, "accel");
             strcpy(cfg[nc].param, "flat");
             cfg[nc].headline = false;
             cfg[nc++].accel = RT_ACCEL_FLAT;
         }
         if (d->n < RT_ACCEL_BVH_MIN) {
-            cfg[nc] = config_stratified(s, d, 1);
+            cfg[nc] = config_stratified(&file_job, d, 1);
             strcpy(cfg[nc].method, "accel");
             strcpy(cfg[nc].param, "bvh");
             cfg[nc].headline = false;
@@ -1249,6 +1253,7 @@ static void section_growth(const bench *b)
         mem_counter mc;
         rt_allocator a = mem_counter_allocator(&mc);
         rt_load_options lo;
+        rt_render_job job;
         rt_error err;
         rt_status st;
         memset(&lo, 0, sizeof lo);
@@ -1259,7 +1264,7 @@ static void section_growth(const bench *b)
             say(b, "(spheres_%lu.scene not found: skipped)\n\n", (unsigned long)SPHERES_N[i]);
             continue;
         }
-        if ((st = rt_scene_load_with(path, &lo, &s, &err)) != RT_OK) {
+        if ((st = rt_scene_load_with(path, &lo, &s, &job, &err)) != RT_OK) {
             char msg[600];
             rt_error_format(&err, msg, sizeof msg);
             fprintf(stderr, "bench: %s (%s)\n", msg, rt_status_string(st));
@@ -1269,7 +1274,7 @@ static void section_growth(const bench *b)
         shapes = scene_shape_count(s);
         memset(&v, 0, sizeof v);
         v.width = side, v.height = side * 3 / 4;
-        v.cam = rt_scene_camera(s);
+        v.cam = &job.camera;
         v.shadows = scene_light_direction(s, &v.light);
         if (scene_set_accel(s, RT_ACCEL_BVH) != RT_OK) {
             rt_scene_destroy(s);
@@ -1374,7 +1379,6 @@ static rt_scene *cloud_scene(size_t n, const rt_allocator *alloc)
     double r0 = sqrt(1.0 * 10.0 * 7.5 / ((double)n * pi));
     uint64_t state = 0x5EEDC0FFEEULL;
     rt_material m = rt_material_rough(rt_vec3_splat((rt_real)0.5), rt_vec3_splat(0), 1);
-    rt_camera cam;
     rt_scene *s;
     size_t i;
     if (rt_scene_create(&s, alloc) != RT_OK)
@@ -1395,9 +1399,6 @@ static rt_scene *cloud_scene(size_t n, const rt_allocator *alloc)
         if (rt_scene_add_sphere(s, sp) != RT_OK)
             goto fail;
     }
-    if (rt_camera_set(&cam, rt_vec3_splat(0), rt_vec3_make(0, 0, -1), rt_vec3_make(0, 1, 0),
-                      (rt_real)(2 * atan(0.25) * 180 / pi)) == RT_OK)
-        rt_scene_set_camera(s, &cam);
     return s;
 fail:
     rt_scene_destroy(s);
@@ -1985,16 +1986,18 @@ static int refs_only(const bench *b, int k, int m)
     int n = scene_defs(b, defs, 16), i;
     for (i = 0; i < n; i++) {
         uint32_t hash = 0;
+        rt_render_job file_job;
         rt_scene *s;
         rt_image ref;
         char path[700];
         if (i % m != k)
             continue;
-        if (!(s = scene_load(defs[i].path, NULL, &hash)))
+        if (!(s = scene_load(defs[i].path, NULL, &hash, &file_job)))
             continue;
         reference_path(b, &defs[i], hash, "", path, sizeof path);
         if (strcmp(RT_REAL_NAME, "double") == 0 &&
-            (reference_read(path, &defs[i], s, true, &ref) || reference_render(b, &defs[i], s, path, &ref)))
+            (reference_read(path, &defs[i], s, &file_job, true, &ref) ||
+             reference_render(b, &defs[i], s, &file_job, path, &ref)))
             rt_image_free(&ref);
         rt_scene_destroy(s);
     }

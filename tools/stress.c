@@ -1403,16 +1403,14 @@ static void radiance_trace(radiance_stats *st, const rt_scene *scene, const rt_r
                            int depth)
 {
     rt_vec3 c;
-    if (!opts)
-        c = rt_trace(scene, r, depth);
-    else if (rt_trace_with(scene, opts, r, depth, NULL, &c) != RT_OK)
+    if (rt_trace(scene, opts, r, depth, NULL, &c) != RT_OK)
         c.x = RT_INFINITY; /* a refused call counts as a failure */
     st->rays++;
     if (!rt_vec3_is_finite(c)) {
         st->nonfinite++;
         if (example_wanted(EX_NONFINITE)) {
             printf("  non-finite radiance (%g, %g, %g), depth %d, fresnel %s:", (double)c.x, (double)c.y,
-                   (double)c.z, depth, opts ? "exact" : "schlick");
+                   (double)c.z, depth, opts->fresnel == RT_FRESNEL_EXACT ? "exact" : "schlick");
             print_ray(r);
             printf("\n");
         }
@@ -1440,11 +1438,10 @@ static rt_material rand_material(rng *g)
 
 /* A random scene of spheres, cylinders and planes of sizes 1e-3 ... 30 and
  * extreme materials, lit by directional and point lights (some exactly at a
- * sphere's centre or on its surface). */
-static rt_scene *random_scene(rng *g, ld *extent)
+ * sphere's centre or on its surface), and random options to trace it with. */
+static rt_scene *random_scene(rng *g, ld *extent, rt_render_options *opts)
 {
     rt_scene *s;
-    rt_render_options opts;
     int i, n, nm = 1 + rng_int(g, 6);
     *extent = rng_exp10(g, -1, 2);
     if (rt_scene_create(&s, NULL) != RT_OK)
@@ -1500,10 +1497,9 @@ static rt_scene *random_scene(rng *g, ld *extent)
             (void)rt_scene_add_light(s, rt_light_point(pos, rt_vec3_scale(radiance, (rt_real)(*extent * *extent))));
         }
     }
-    rt_render_options_default(&opts);
-    opts.max_depth = rng_int(g, 13);
-    opts.cutoff = rng_u(g) < 0.5 ? 0 : (rt_real)1e-3;
-    (void)rt_scene_set_options(s, &opts);
+    rt_render_options_default(opts);
+    opts->max_depth = rng_int(g, 13);
+    opts->cutoff = rng_u(g) < 0.5 ? 0 : (rt_real)1e-3;
     if (rt_scene_commit(s) != RT_OK) {
         rt_scene_destroy(s);
         return NULL;
@@ -1561,7 +1557,9 @@ static long image_nonfinite(const rt_image *img)
     return n;
 }
 
-static void radiance_run(const config *cfg, uint64_t seed, const rt_scene *seed_scene)
+/* seed_scene and seed_job may be NULL (the file did not load). */
+static void radiance_run(const config *cfg, uint64_t seed, const rt_scene *seed_scene,
+                         const rt_render_job *seed_job)
 {
     radiance_stats st[2][2]; /* [seed, random][schlick, exact] */
     rng g;
@@ -1570,41 +1568,41 @@ static void radiance_run(const config *cfg, uint64_t seed, const rt_scene *seed_
     memset(st, 0, sizeof st);
     g.s = seed;
     for (m = 0; m < 2 && seed_scene; m++) {
-        rt_render_options exact = *rt_scene_options(seed_scene);
+        rt_render_options exact = seed_job->options;
         exact.fresnel = RT_FRESNEL_EXACT;
         for (i = 0; i < cfg->radiance; i++) {
             rt_ray r = rt_ray_make(rand_origin(&g, seed_scene, 3), rand_degenerate_dir(&g));
-            radiance_trace(&st[0][m], seed_scene, m ? &exact : NULL, r, rng_u(&g) < 0.9 ? 0 : rng_int(&g, 7));
+            radiance_trace(&st[0][m], seed_scene, m ? &exact : &seed_job->options, r,
+                           rng_u(&g) < 0.9 ? 0 : rng_int(&g, 7));
         }
     }
     for (k = 0; k < cfg->scenes; k++) {
         ld extent;
-        rt_scene *s = random_scene(&g, &extent);
-        rt_render_options exact, small;
+        rt_render_options opts, exact;
+        rt_scene *s = random_scene(&g, &extent, &opts);
+        rt_render_job small;
         rt_image img;
         if (!s)
             continue;
-        exact = *rt_scene_options(s);
+        exact = opts;
         exact.fresnel = RT_FRESNEL_EXACT;
         for (m = 0; m < 2; m++)
             for (i = 0; i < cfg->scene_rays; i++) {
                 rt_ray r = rt_ray_make(rand_origin(&g, s, extent), rand_degenerate_dir(&g));
-                radiance_trace(&st[1][m], s, m ? &exact : NULL, r, 0);
+                radiance_trace(&st[1][m], s, m ? &exact : &opts, r, 0);
             }
-        small = exact;
-        small.width = 16;
-        small.height = 12;
-        small.fresnel = k % 2 ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK;
-        {
-            rt_camera cam;
-            if (rt_camera_set(&cam, lv_round(lv_make(0, extent * 0.5L, extent * 3)), rt_vec3_splat(0),
-                              rt_vec3_make(0, 1, 0), 50) == RT_OK)
-                small.camera = &cam;
-            if (rt_render(s, &small, &img, NULL) == RT_OK) {
-                bad_pixels += image_nonfinite(&img);
-                pixels += 3L * img.width * img.height;
-                rt_image_free(&img);
-            }
+        /* the camera stays the default one if this one cannot be set */
+        rt_render_job_default(&small);
+        small.options = exact;
+        small.options.width = 16;
+        small.options.height = 12;
+        small.options.fresnel = k % 2 ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK;
+        (void)rt_camera_set(&small.camera, lv_round(lv_make(0, extent * 0.5L, extent * 3)), rt_vec3_splat(0),
+                            rt_vec3_make(0, 1, 0), 50);
+        if (rt_render(s, &small, &img, NULL) == RT_OK) {
+            bad_pixels += image_nonfinite(&img);
+            pixels += 3L * img.width * img.height;
+            rt_image_free(&img);
         }
         rt_scene_destroy(s);
     }
@@ -1624,14 +1622,14 @@ static void radiance_run(const config *cfg, uint64_t seed, const rt_scene *seed_
 /* ---- 5. scale invariance ---- */
 
 /* A copy of src with every position x mapped to s x + shift, lengths scaled
- * by s and point-light intensities by s^2 (directional lights unchanged). */
-static rt_scene *scene_transform(const rt_scene *src, rt_real s, rt_vec3 shift)
+ * by s and point-light intensities by s^2 (directional lights unchanged);
+ * *cam_out is *cam moved the same way. */
+static rt_scene *scene_transform(const rt_scene *src, const rt_camera *cam, rt_real s, rt_vec3 shift,
+                                 rt_camera *cam_out)
 {
     rt_scene *dst;
     size_t n, i;
     const rt_material *mat = rt_scene_materials(src, &n);
-    const rt_camera *cam = rt_scene_camera(src);
-    rt_camera c;
     rt_status st = rt_scene_create(&dst, NULL);
     if (st != RT_OK)
         return NULL;
@@ -1680,12 +1678,8 @@ static rt_scene *scene_transform(const rt_scene *src, rt_real s, rt_vec3 shift)
     if (st == RT_OK)
         st = rt_scene_set_background(dst, rt_scene_background(src));
     if (st == RT_OK)
-        st = rt_camera_set(&c, rt_vec3_add(rt_vec3_scale(cam->eye, s), shift),
+        st = rt_camera_set(cam_out, rt_vec3_add(rt_vec3_scale(cam->eye, s), shift),
                            rt_vec3_add(rt_vec3_scale(cam->lookat, s), shift), cam->up, cam->fov_deg);
-    if (st == RT_OK) {
-        rt_scene_set_camera(dst, &c);
-        st = rt_scene_set_options(dst, rt_scene_options(src));
-    }
     if (st == RT_OK)
         st = rt_scene_commit(dst);
     if (st != RT_OK) {
@@ -1754,17 +1748,16 @@ static long image_jumps(const rt_image *a, const rt_image *b, double *rmse_rest)
     return jumps;
 }
 
-static void scale_run(const config *cfg, const rt_scene *seed_scene)
+static void scale_run(const config *cfg, const rt_scene *seed_scene, const rt_render_job *seed_job)
 {
     static const double scales[] = { 1e-4, 1e-2, 1e2, 1e4, 1e6 };
-    rt_render_options opts;
+    rt_render_job job = *seed_job, moved;
     rt_image ref, img;
     int i;
     long pixels = (long)cfg->width * cfg->height;
-    opts = *rt_scene_options(seed_scene);
-    opts.width = cfg->width;
-    opts.height = cfg->height;
-    if (rt_render(seed_scene, &opts, &ref, NULL) != RT_OK) {
+    job.options.width = cfg->width;
+    job.options.height = cfg->height;
+    if (rt_render(seed_scene, &job, &ref, NULL) != RT_OK) {
         row("seed scene renders", "scene", 0, 1, 0, ROW_BOUND);
         return;
     }
@@ -1774,7 +1767,7 @@ static void scale_run(const config *cfg, const rt_scene *seed_scene)
         bool shift = i == 5;
         rt_real s = shift ? 1 : (rt_real)scales[i];
         rt_vec3 offset = shift ? rt_vec3_splat((rt_real)1e5) : rt_vec3_splat(0);
-        rt_scene *sc = scene_transform(seed_scene, s, offset);
+        rt_scene *sc = scene_transform(seed_scene, &job.camera, s, offset, &moved.camera);
         rt_image_diff diff;
         char what[3][64];
         double rmse_bound = (shift ? SHIFT_RMSE_EPS : SCALE_RMSE_EPS) * (double)RT_REAL_EPSILON;
@@ -1787,12 +1780,14 @@ static void scale_run(const config *cfg, const rt_scene *seed_scene)
             snprintf(what[1], sizeof what[1], "seed scene scaled by %g: differing 8-bit px", scales[i]);
             snprintf(what[2], sizeof what[2], "seed scene scaled by %g: px tipped at silhouettes", scales[i]);
         }
-        if (!sc || rt_render(sc, &opts, &img, NULL) != RT_OK) {
+        moved.options = job.options;
+        moved.encoding = job.encoding;
+        if (!sc || rt_render(sc, &moved, &img, NULL) != RT_OK) {
             row(what[0], "scene", 0, 1, 0, ROW_BOUND);
             rt_scene_destroy(sc);
             continue;
         }
-        if (rt_image_compare(&ref, &img, opts.encoding, &diff) != RT_OK)
+        if (rt_image_compare(&ref, &img, job.encoding, &diff) != RT_OK)
             diff.rmse = HUGE_VAL, diff.differing_8bit = pixels;
         if (shift) {
             row(what[0], "scene", pixels, diff.rmse, rmse_bound, ROW_BOUND);
@@ -1823,6 +1818,7 @@ int main(int argc, char **argv)
     bool ld_ok = LDBL_MANT_DIG > REAL_MANT_DIG;
     uint64_t seeds[4];
     rt_scene *seed_scene = NULL;
+    rt_render_job seed_job;
     rt_error err;
     rt_status st;
     clock_t t0 = clock(), t;
@@ -1877,7 +1873,7 @@ int main(int argc, char **argv)
            "      cylinders also sin(ray, axis) >= %.2Lg and axial offset <= %.3Lg x distance to the axis\n",
            WC_IMPACT, WC_CLEARANCE, WC_SIN, WC_AXIAL);
 
-    st = rt_scene_load(SEED_SCENE, &seed_scene, &err);
+    st = rt_scene_load(SEED_SCENE, &seed_scene, &seed_job, &err);
     if (st != RT_OK) {
         char msg[600];
         rt_error_format(&err, msg, sizeof msg);
@@ -1894,11 +1890,11 @@ int main(int argc, char **argv)
     miss_run(&cfg, seeds[2]);
     times[2] = seconds_since(t);
     t = clock();
-    radiance_run(&cfg, seeds[3], seed_scene);
+    radiance_run(&cfg, seeds[3], seed_scene, seed_scene ? &seed_job : NULL);
     times[3] = seconds_since(t);
     t = clock();
     if (seed_scene)
-        scale_run(&cfg, seed_scene);
+        scale_run(&cfg, seed_scene, &seed_job);
     else
         row("seed scene loaded", "scene", 0, 1, 0, ROW_BOUND);
     times[4] = seconds_since(t);
