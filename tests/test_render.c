@@ -1,4 +1,5 @@
-/* rt_render: sampling, the weight cutoff, skipped work and the accel paths. */
+/* rt_render: the render job, sampling, the weight cutoff, skipped work and
+ * the accel paths. */
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
@@ -383,6 +384,96 @@ static void test_render_refuses_a_null_job_and_bad_options(void)
     rt_scene_destroy(s);
 }
 
+/* The documented defaults: a camera at (0, 0, 1) looking at the origin with
+ * up (0, 1, 0) and a 45 degree field of view, rt_render_options_default, and
+ * sRGB. The camera is the one rt_camera_set makes of those, so it looks down
+ * -z with +y up. */
+static void test_default_job_looks_from_z_1_at_the_origin_with_the_default_options_in_srgb(void)
+{
+    rt_render_job job;
+    rt_render_options d;
+    const rt_camera *c = &job.camera;
+    memset(&job, 0x5A, sizeof job);
+    rt_render_job_default(&job);
+    CHECK(c->eye.x == 0 && c->eye.y == 0 && c->eye.z == 1);
+    CHECK(c->lookat.x == 0 && c->lookat.y == 0 && c->lookat.z == 0);
+    CHECK(c->up.x == 0 && c->up.y == 1 && c->up.z == 0);
+    CHECK(c->fov_deg == 45);
+    CHECK_NEAR(c->w.z, 1, 2 * RT_REAL_EPSILON);
+    CHECK_NEAR(c->v.y, 1, 2 * RT_REAL_EPSILON);
+    CHECK_NEAR(c->u.x, 1, 2 * RT_REAL_EPSILON);
+    CHECK_NEAR(c->tan_half, tan(3.14159265358979323846 / 8), 4 * RT_REAL_EPSILON);
+    rt_render_options_default(&d);
+    CHECK(job.options.width == d.width && job.options.height == d.height && job.options.spp == d.spp);
+    CHECK(job.options.max_depth == d.max_depth && job.options.fresnel == d.fresnel && job.options.seed == d.seed);
+    CHECK(job.options.cutoff == d.cutoff && job.options.aa == d.aa && job.options.aa_threshold == d.aa_threshold);
+    CHECK(job.options.aa_depth == d.aa_depth);
+    CHECK(job.options.progress == NULL && job.options.progress_ud == NULL);
+    CHECK(job.options.cancel == NULL && job.options.cancel_ud == NULL);
+    CHECK(job.encoding == RT_ENCODING_SRGB);
+    CHECK_STATUS(rt_render_options_check(&job.options), RT_OK);
+}
+
+/* Two jobs with different cameras (and sampling, Fresnel model and depth),
+ * taking turns on one committed scene, give byte for byte the image each
+ * gives alone on a scene of its own: a render leaves nothing behind in the
+ * scene that the next one sees. */
+static void test_two_jobs_on_one_scene_give_the_images_each_gives_alone(void)
+{
+    rt_render_job seed, a, b;
+    rt_scene *shared = load_seed(&seed), *only_a = load_seed(&seed), *only_b = load_seed(&seed);
+    rt_image alone_a, alone_b, img[4];
+    int k;
+    if (!shared || !only_a || !only_b) {
+        rt_scene_destroy(shared);
+        rt_scene_destroy(only_a);
+        rt_scene_destroy(only_b);
+        return;
+    }
+    a = seed_job(&seed, 32, 24);
+    b = seed_job(&seed, 32, 24);
+    CHECK_STATUS(rt_camera_set(&b.camera, rt_vec3_make((rt_real)-2.5, (rt_real)1.5, (rt_real)1.0),
+                               rt_vec3_make(0, (rt_real)-0.2, 0), rt_vec3_make(0, 1, 0), 60), RT_OK);
+    b.options.spp = 4;
+    b.options.fresnel = RT_FRESNEL_EXACT;
+    b.options.max_depth = 3;
+    CHECK_STATUS(rt_render(only_a, &a, &alone_a, NULL), RT_OK);
+    CHECK_STATUS(rt_render(only_b, &b, &alone_b, NULL), RT_OK);
+    for (k = 0; k < 4; k++)
+        CHECK_STATUS(rt_render(shared, k % 2 ? &b : &a, &img[k], NULL), RT_OK);
+    CHECK_IMAGE_SAME(&img[0], &alone_a);
+    CHECK_IMAGE_SAME(&img[1], &alone_b);
+    CHECK_IMAGE_SAME(&img[2], &alone_a);
+    CHECK_IMAGE_SAME(&img[3], &alone_b);
+    CHECK(alone_a.pixels && alone_b.pixels && !images_identical(&alone_a, &alone_b));
+    for (k = 0; k < 4; k++)
+        rt_image_free(&img[k]);
+    rt_image_free(&alone_a);
+    rt_image_free(&alone_b);
+    rt_scene_destroy(shared);
+    rt_scene_destroy(only_a);
+    rt_scene_destroy(only_b);
+}
+
+/* The job's encoding is for the writers: rt_render does not read it. */
+static void test_the_jobs_encoding_does_not_change_the_pixels(void)
+{
+    rt_render_job seed, job;
+    rt_scene *s = load_seed(&seed);
+    rt_image srgb, linear;
+    if (!s)
+        return;
+    job = seed_job(&seed, 20, 15);
+    job.encoding = RT_ENCODING_SRGB;
+    CHECK_STATUS(rt_render(s, &job, &srgb, NULL), RT_OK);
+    job.encoding = RT_ENCODING_LINEAR;
+    CHECK_STATUS(rt_render(s, &job, &linear, NULL), RT_OK);
+    CHECK_IMAGE_SAME(&srgb, &linear);
+    rt_image_free(&srgb);
+    rt_image_free(&linear);
+    rt_scene_destroy(s);
+}
+
 int main(void)
 {
     RUN(test_default_cutoff_keeps_the_seed_render_byte_identical);
@@ -398,5 +489,8 @@ int main(void)
     RUN(test_shadow_rays_that_cannot_matter_are_not_cast);
     RUN(test_stats_of_two_renders_add_up);
     RUN(test_render_refuses_a_null_job_and_bad_options);
+    RUN(test_default_job_looks_from_z_1_at_the_origin_with_the_default_options_in_srgb);
+    RUN(test_two_jobs_on_one_scene_give_the_images_each_gives_alone);
+    RUN(test_the_jobs_encoding_does_not_change_the_pixels);
     return check_summary("test_render");
 }

@@ -60,6 +60,27 @@ static bool vec_eq(rt_vec3 a, rt_real x, rt_real y, rt_real z)
 }
 
 #define CHECK_VEC(v, X, Y, Z) CHECK(vec_eq((v), (rt_real)(X), (rt_real)(Y), (rt_real)(Z)))
+
+static bool vec_same(rt_vec3 a, rt_vec3 b)
+{
+    return vec_eq(a, b.x, b.y, b.z);
+}
+
+/* Every field of the two jobs is equal (padding aside). */
+static bool jobs_equal(const rt_render_job *a, const rt_render_job *b)
+{
+    const rt_camera *ca = &a->camera, *cb = &b->camera;
+    const rt_render_options *oa = &a->options, *ob = &b->options;
+    return vec_same(ca->eye, cb->eye) && vec_same(ca->lookat, cb->lookat) && vec_same(ca->up, cb->up) &&
+           ca->fov_deg == cb->fov_deg && vec_same(ca->u, cb->u) && vec_same(ca->v, cb->v) &&
+           vec_same(ca->w, cb->w) && ca->tan_half == cb->tan_half && ca->orbit_radius == cb->orbit_radius &&
+           ca->orbit_height == cb->orbit_height && oa->width == ob->width && oa->height == ob->height &&
+           oa->spp == ob->spp && oa->max_depth == ob->max_depth && oa->fresnel == ob->fresnel &&
+           oa->seed == ob->seed && oa->cutoff == ob->cutoff && oa->aa == ob->aa &&
+           oa->aa_threshold == ob->aa_threshold && oa->aa_depth == ob->aa_depth &&
+           oa->progress == ob->progress && oa->progress_ud == ob->progress_ud && oa->cancel == ob->cancel &&
+           oa->cancel_ud == ob->cancel_ud && a->encoding == b->encoding;
+}
 #define CHECK_VEC_NEAR(v, X, Y, Z)                                                   \
     do {                                                                             \
         CHECK_NEAR((v).x, (X), TOL);                                                 \
@@ -83,18 +104,36 @@ static rt_scene *parse_ok(const char *text, rt_render_job *job)
     return s;
 }
 
+/* Fills *job with a byte pattern no parse writes, so that a job left
+ * untouched can be told from one written. */
+static void job_poison(rt_render_job *job)
+{
+    memset(job, 0xA5, sizeof *job);
+}
+
+static bool job_is_poison(const rt_render_job *job)
+{
+    rt_render_job p;
+    job_poison(&p);
+    return memcmp(job, &p, sizeof p) == 0;
+}
+
 /* Parses text that must fail with RT_ERR_PARSE at line:column with a
- * message containing sub; leaves *out NULL. */
+ * message containing sub; leaves *out NULL and the job untouched. */
 static bool parse_fails_at(const char *text, size_t size, int line, int column, const char *sub)
 {
     rt_scene *s = (rt_scene *)&s; /* not NULL, to see it cleared */
+    rt_render_job job;
     rt_error e;
-    rt_status st = rt_scene_parse_buffer(text, size, "t", NULL, &s, NULL, &e);
-    bool ok = st == RT_ERR_PARSE && s == NULL && e.line == line && e.column == column &&
-              strstr(e.message, sub) != NULL;
+    rt_status st;
+    bool ok;
+    job_poison(&job);
+    st = rt_scene_parse_buffer(text, size, "t", NULL, &s, &job, &e);
+    ok = st == RT_ERR_PARSE && s == NULL && e.line == line && e.column == column &&
+         strstr(e.message, sub) != NULL && job_is_poison(&job);
     if (!ok)
-        printf("  want %d:%d: ...%s...; got %s %d:%d: %s\n", line, column, sub, rt_status_string(st),
-               e.line, e.column, e.message);
+        printf("  want %d:%d: ...%s...; got %s %d:%d: %s%s\n", line, column, sub, rt_status_string(st),
+               e.line, e.column, e.message, job_is_poison(&job) ? "" : " (and the job was written)");
     if (st == RT_OK)
         rt_scene_destroy(s);
     return ok;
@@ -533,6 +572,10 @@ static void test_render_keys_are_each_optional(void)
         CHECK(ob->max_depth == d.max_depth && ob->spp == 65536 && ob->fresnel == d.fresnel);
         CHECK(oc->max_depth == d.max_depth && oc->spp == d.spp && oc->fresnel == RT_FRESNEL_EXACT);
         CHECK(oi->width == 1 && oi->height == 65536 && ji.encoding == RT_ENCODING_LINEAR);
+        /* the image statement leaves the render settings, and the render
+         * statement the image settings, as they were */
+        CHECK(oi->max_depth == d.max_depth && oi->spp == d.spp && oi->fresnel == d.fresnel);
+        CHECK(oa->width == d.width && oa->height == d.height && ja.encoding == RT_ENCODING_SRGB);
     }
     rt_scene_destroy(a);
     rt_scene_destroy(b);
@@ -892,6 +935,115 @@ static void test_tiny_and_huge_directions_are_normalised(void)
     rt_scene_destroy(s);
 }
 
+/* ---- the render job ---- */
+
+/* The camera, image and render statements of a file over
+ * rt_render_job_default: every other field keeps its default. */
+static void test_a_files_job_is_the_default_job_with_its_camera_image_and_render_statements(void)
+{
+    static const char *const text =
+        "camera eye 1 2 3 lookat 0 0.5 -1 up 0 0 2 fov 60.5\n"
+        "image width 320 height 200 encoding linear\n"
+        "render depth 7 spp 4 fresnel exact\n"
+        "material m rough kd 0.5 0.5 0.5 ks 0 0 0 shininess 1\n"
+        "sphere center 0 0 0 radius 1 material m\n";
+    rt_render_job want, job, buffered;
+    rt_scene *s = NULL;
+    rt_error e;
+    rt_render_job_default(&want);
+    CHECK_STATUS(rt_camera_set(&want.camera, rt_vec3_make(1, 2, 3), rt_vec3_make(0, (rt_real)0.5, -1),
+                               rt_vec3_make(0, 0, 2), (rt_real)60.5), RT_OK);
+    want.options.width = 320;
+    want.options.height = 200;
+    want.encoding = RT_ENCODING_LINEAR;
+    want.options.max_depth = 7;
+    want.options.spp = 4;
+    want.options.fresnel = RT_FRESNEL_EXACT;
+    job_poison(&job);
+    CHECK_STATUS(rt_scene_parse(text, "job", &s, &job, &e), RT_OK);
+    CHECK(jobs_equal(&job, &want));
+    rt_scene_destroy(s);
+    job_poison(&buffered);
+    CHECK_STATUS(rt_scene_parse_buffer(text, strlen(text), "job", NULL, &s, &buffered, &e), RT_OK);
+    CHECK(jobs_equal(&buffered, &want));
+    rt_scene_destroy(s);
+}
+
+/* A file read from disk gives the job its text gives. */
+static void test_loading_a_file_gives_the_job_parsing_its_text_gives(void)
+{
+    size_t size;
+    char *text = read_file(seed_path, &size);
+    rt_render_job loaded, parsed, want;
+    rt_load_options lo;
+    rt_scene *a = NULL, *b = NULL;
+    rt_error e;
+    CHECK(text != NULL);
+    if (!text)
+        return;
+    memset(&lo, 0, sizeof lo);
+    job_poison(&loaded);
+    job_poison(&parsed);
+    CHECK_STATUS(rt_scene_load_with(seed_path, &lo, &a, &loaded, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(text, size, seed_path, NULL, &b, &parsed, &e), RT_OK);
+    CHECK(jobs_equal(&loaded, &parsed));
+    /* the seed's: its camera, 640 x 480 linear, the default render settings */
+    rt_render_job_default(&want);
+    CHECK_STATUS(rt_camera_set(&want.camera, rt_vec3_make(0, (rt_real)0.4, (rt_real)3.0),
+                               rt_vec3_make(0, (rt_real)-0.1, 0), rt_vec3_make(0, 1, 0), 45), RT_OK);
+    want.encoding = RT_ENCODING_LINEAR;
+    CHECK(jobs_equal(&loaded, &want));
+    rt_scene_destroy(a);
+    rt_scene_destroy(b);
+    free(text);
+}
+
+static int stop_at_once(void *ud)
+{
+    (void)ud;
+    return 1;
+}
+
+/* However a parse or load fails (a statement, the whole file, a missing
+ * file, a cancel, a NULL text), the caller's job keeps every byte, even
+ * when the camera, image and render statements came before the error. */
+static void test_a_failed_parse_or_load_leaves_the_job_untouched(void)
+{
+    static const char *const statement_error =
+        "camera eye 1 2 3 lookat 0 0 0 up 0 1 0 fov 30\n"
+        "image width 32 height 16 encoding linear\n"
+        "render depth 2 spp 9 fresnel exact\n"
+        "material m rough kd 0.5 0.5 0.5 ks 0 0 0 shininess 1\n"
+        "sphere center 0 0 0 radius -1 material m\n";
+    static const char *const no_objects =
+        "camera eye 1 2 3 lookat 0 0 0 up 0 1 0 fov 30\n"
+        "image width 32 height 16 encoding linear\n"
+        "render depth 2 spp 9 fresnel exact\n";
+    rt_render_job job;
+    rt_load_options lo;
+    rt_scene *s = (rt_scene *)&s;
+    rt_error e;
+    job_poison(&job);
+    CHECK_STATUS(rt_scene_parse(statement_error, "t", &s, &job, &e), RT_ERR_PARSE);
+    CHECK(s == NULL && e.line == 5 && job_is_poison(&job));
+    CHECK_STATUS(rt_scene_parse_buffer(no_objects, strlen(no_objects), "t", NULL, &s, &job, &e), RT_ERR_PARSE);
+    CHECK(s == NULL && e.line == 0 && job_is_poison(&job));
+    CHECK_STATUS(rt_scene_parse(NULL, "t", &s, &job, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK(job_is_poison(&job));
+    CHECK_STATUS(rt_scene_load("tests/scenes/no-such-file.scene", &s, &job, &e), RT_ERR_IO);
+    CHECK(s == NULL && job_is_poison(&job));
+    CHECK_STATUS(rt_scene_load("tests/scenes/bad/zero_axis.scene", &s, &job, &e), RT_ERR_PARSE);
+    CHECK(s == NULL && job_is_poison(&job));
+    memset(&lo, 0, sizeof lo);
+    lo.cancel = stop_at_once;
+    CHECK_STATUS(rt_scene_load_with(seed_path, &lo, &s, &job, &e), RT_ERR_CANCELLED);
+    CHECK(s == NULL && job_is_poison(&job));
+    lo.cancel = NULL;
+    lo.max_bytes = 16;
+    CHECK_STATUS(rt_scene_load_with(seed_path, &lo, &s, &job, &e), RT_ERR_INPUT_TOO_LARGE);
+    CHECK(s == NULL && job_is_poison(&job));
+}
+
 /* ---- the broken-scene corpus ---- */
 
 static const char *const bad_scenes[] = {
@@ -949,6 +1101,7 @@ static void test_each_broken_scene_gives_its_error(void)
         size_t size;
         char *text;
         rt_scene *s = (rt_scene *)&s;
+        rt_render_job job;
         rt_error e;
         rt_status st;
         bool ok;
@@ -964,7 +1117,8 @@ static void test_each_broken_scene_gives_its_error(void)
             CHECK(ok);
             continue;
         }
-        st = rt_scene_load(path, &s, NULL, &e);
+        job_poison(&job);
+        st = rt_scene_load(path, &s, &job, &e);
         rt_error_format(&e, formatted, sizeof formatted);
         if (line > 0)
             snprintf(prefix, sizeof prefix, "%s:%d:%d: ", path, line, column);
@@ -972,7 +1126,7 @@ static void test_each_broken_scene_gives_its_error(void)
             snprintf(prefix, sizeof prefix, "%s: ", path);
         ok = st == RT_ERR_PARSE && s == NULL && e.line == line && e.column == column &&
              strstr(e.message, sub) != NULL && strcmp(e.file, path) == 0 &&
-             strncmp(formatted, prefix, strlen(prefix)) == 0;
+             strncmp(formatted, prefix, strlen(prefix)) == 0 && job_is_poison(&job);
         if (!ok)
             printf("  %s: want %d:%d: %s\n    got %s: %s\n", path, line, column, sub, rt_status_string(st),
                    formatted);
@@ -1042,14 +1196,17 @@ static void test_null_arguments_are_invalid(void)
 {
     rt_scene *s = (rt_scene *)&s;
     rt_error e;
-    CHECK_STATUS(rt_scene_parse(NULL, "x", &s, NULL, &e), RT_ERR_INVALID_ARGUMENT);
+    rt_render_job job;
+    job_poison(&job);
+    CHECK_STATUS(rt_scene_parse(NULL, "x", &s, &job, &e), RT_ERR_INVALID_ARGUMENT);
     CHECK(s == NULL);
-    CHECK_STATUS(rt_scene_parse(MINIMAL, "x", NULL, NULL, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_parse(MINIMAL, "x", NULL, &job, &e), RT_ERR_INVALID_ARGUMENT);
     s = (rt_scene *)&s;
-    CHECK_STATUS(rt_scene_parse_buffer(NULL, 3, "x", NULL, &s, NULL, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_parse_buffer(NULL, 3, "x", NULL, &s, &job, &e), RT_ERR_INVALID_ARGUMENT);
     CHECK(s == NULL);
-    CHECK_STATUS(rt_scene_load(NULL, &s, NULL, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_load(NULL, &s, &job, &e), RT_ERR_INVALID_ARGUMENT);
     CHECK(s == NULL);
+    CHECK(job_is_poison(&job));
     /* err and job may be NULL */
     CHECK_STATUS(rt_scene_parse("", "x", &s, NULL, NULL), RT_ERR_PARSE);
     CHECK(s == NULL);
@@ -1077,6 +1234,7 @@ static void test_seed_without_final_newline_or_with_crlf_or_bom_parses_the_same(
     size_t size, i, k = 0;
     char *text = read_file(seed_path, &size), *crlf;
     rt_scene *a = NULL, *b = NULL, *c = NULL;
+    rt_render_job ja, jb, jc;
     rt_error e;
     CHECK(text != NULL && size > 1 && text[size - 1] == '\n');
     if (!text)
@@ -1094,9 +1252,9 @@ static void test_seed_without_final_newline_or_with_crlf_or_bom_parses_the_same(
             crlf[k++] = '\r';
         crlf[k++] = text[i];
     }
-    CHECK_STATUS(rt_scene_parse_buffer(text, size - 1, "a", NULL, &a, NULL, &e), RT_OK);
-    CHECK_STATUS(rt_scene_parse_buffer(crlf, k, "b", NULL, &b, NULL, &e), RT_OK);
-    CHECK_STATUS(rt_scene_parse_buffer(crlf + 3, k - 3, "c", NULL, &c, NULL, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(text, size - 1, "a", NULL, &a, &ja, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(crlf, k, "b", NULL, &b, &jb, &e), RT_OK);
+    CHECK_STATUS(rt_scene_parse_buffer(crlf + 3, k - 3, "c", NULL, &c, &jc, &e), RT_OK);
     if (a && b && c) {
         size_t na, nb, nc;
         const rt_sphere *sa = rt_scene_spheres(a, &na), *sb = rt_scene_spheres(b, &nb),
@@ -1106,6 +1264,7 @@ static void test_seed_without_final_newline_or_with_crlf_or_bom_parses_the_same(
         rt_scene_planes(a, &na);
         rt_scene_planes(b, &nb);
         CHECK(na == 1 && nb == 1);
+        CHECK(jobs_equal(&ja, &jb) && jobs_equal(&ja, &jc));
     }
     /* with a BOM, columns on line 1 still count from the first real byte */
     crlf[3] = 'X';
@@ -1275,14 +1434,17 @@ static void test_every_allocation_failure_is_clean(void)
         return;
     for (k = 1; k < 10000 && st != RT_OK; k++) {
         rt_scene *s = (rt_scene *)&s;
+        rt_render_job job;
         rt_error e;
         a = counting_allocator(&c);
         c.fail_at = k;
-        st = rt_scene_parse_buffer(text, size, "seed", &a, &s, NULL, &e);
+        job_poison(&job);
+        st = rt_scene_parse_buffer(text, size, "seed", &a, &s, &job, &e);
         if (st == RT_OK) {
-            all = all && s != NULL && c.bytes > 0;
+            all = all && s != NULL && c.bytes > 0 && !job_is_poison(&job);
             rt_scene_destroy(s);
-        } else if (st != RT_ERR_NO_MEMORY || s != NULL || strcmp(e.message, "out of memory") != 0) {
+        } else if (st != RT_ERR_NO_MEMORY || s != NULL || strcmp(e.message, "out of memory") != 0 ||
+                   !job_is_poison(&job)) {
             printf("  failing allocation %ld: %s\n", k, rt_status_string(st));
             all = false;
         }
@@ -1395,6 +1557,9 @@ int main(void)
     RUN(test_keywords_and_keys_are_lowercase);
     RUN(test_other_statement_errors);
     RUN(test_tiny_and_huge_directions_are_normalised);
+    RUN(test_a_files_job_is_the_default_job_with_its_camera_image_and_render_statements);
+    RUN(test_loading_a_file_gives_the_job_parsing_its_text_gives);
+    RUN(test_a_failed_parse_or_load_leaves_the_job_untouched);
     RUN(test_each_broken_scene_gives_its_error);
     RUN(test_a_missing_file_is_an_io_error);
     RUN(test_error_format_puts_file_line_and_column_first);
