@@ -1,23 +1,26 @@
-/* rt_render: sampling, the weight cutoff, skipped work and the accel paths. */
+/* rt_render: the render job, sampling, the weight cutoff, skipped work and
+ * the accel paths. */
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
 #include "raytrace.h"
 
-static rt_scene *load_seed(void)
+/* The seed scene, and its file's render job in *job. */
+static rt_scene *load_seed(rt_render_job *job)
 {
     rt_scene *s = NULL;
     rt_error err;
-    CHECK_STATUS(rt_scene_load("examples/scenes/seed.scene", &s, &err), RT_OK);
+    CHECK_STATUS(rt_scene_load("examples/scenes/seed.scene", &s, job, &err), RT_OK);
     return s;
 }
 
-static rt_render_options seed_options(const rt_scene *s, int w, int h)
+/* The seed's job at w x h. */
+static rt_render_job seed_job(const rt_render_job *seed, int w, int h)
 {
-    rt_render_options o = *rt_scene_options(s);
-    o.width = w;
-    o.height = h;
-    return o;
+    rt_render_job job = *seed;
+    job.options.width = w;
+    job.options.height = h;
+    return job;
 }
 
 static bool images_identical(const rt_image *a, const rt_image *b)
@@ -34,17 +37,18 @@ static long differing_8bit(const rt_image *a, const rt_image *b, rt_encoding enc
 
 static void test_default_cutoff_keeps_the_seed_render_byte_identical(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image cut, uncut;
     rt_render_stats st_cut, st_uncut;
     if (!s)
         return;
-    o = seed_options(s, 640, 480);
-    CHECK(o.cutoff == RT_DEFAULT_CUTOFF);
-    CHECK_STATUS(rt_render(s, &o, &cut, &st_cut), RT_OK);
-    o.cutoff = 0;
-    CHECK_STATUS(rt_render(s, &o, &uncut, &st_uncut), RT_OK);
+    job = seed_job(&seed, 640, 480);
+    CHECK(job.options.cutoff == RT_DEFAULT_CUTOFF);
+    CHECK_STATUS(rt_render(s, &job, &cut, &st_cut), RT_OK);
+    job.options.cutoff = 0;
+    CHECK_STATUS(rt_render(s, &job, &uncut, &st_uncut), RT_OK);
     CHECK(differing_8bit(&cut, &uncut, RT_ENCODING_LINEAR) == 0);
     CHECK(differing_8bit(&cut, &uncut, RT_ENCODING_SRGB) == 0);
     CHECK(st_uncut.cutoff_branches == 0);
@@ -78,9 +82,9 @@ static void test_a_cut_branch_changes_radiance_by_at_most_its_weight_times_the_r
     rt_scene_commit(s);
     rt_render_options_default(&o);
     o.cutoff = 0;
-    CHECK_STATUS(rt_trace_with(s, &o, r, 0, NULL, &a), RT_OK);
+    CHECK_STATUS(rt_trace(s, &o, r, 0, NULL, &a), RT_OK);
     o.cutoff = (rt_real)0.5;
-    CHECK_STATUS(rt_trace_with(s, &o, r, 0, NULL, &b), RT_OK);
+    CHECK_STATUS(rt_trace(s, &o, r, 0, NULL, &b), RT_OK);
     CHECK(rt_rfabs(a.x - b.x) <= (rt_real)(0.04 + 0.96 * 0.04) + 16 * RT_REAL_EPSILON);
     CHECK(a.x != b.x);
     /* the cut render: only the two refractions survive, (1 - F)^2 with F = 0.04 */
@@ -90,18 +94,19 @@ static void test_a_cut_branch_changes_radiance_by_at_most_its_weight_times_the_r
 
 static void test_renders_are_deterministic_in_every_sampling_mode(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image a, b;
     int mode;
     if (!s)
         return;
     for (mode = 0; mode < 3; mode++) {
-        o = seed_options(s, 48, 36);
-        o.spp = mode == 1 ? 4 : 1;
-        o.aa = mode == 2 ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
-        CHECK_STATUS(rt_render(s, &o, &a, NULL), RT_OK);
-        CHECK_STATUS(rt_render(s, &o, &b, NULL), RT_OK);
+        job = seed_job(&seed, 48, 36);
+        job.options.spp = mode == 1 ? 4 : 1;
+        job.options.aa = mode == 2 ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
+        CHECK_STATUS(rt_render(s, &job, &a, NULL), RT_OK);
+        CHECK_STATUS(rt_render(s, &job, &b, NULL), RT_OK);
         CHECK_IMAGE_SAME(&a, &b);
         rt_image_free(&a);
         rt_image_free(&b);
@@ -111,17 +116,18 @@ static void test_renders_are_deterministic_in_every_sampling_mode(void)
 
 static void test_the_sample_seed_changes_the_jitter_but_not_the_picture_much(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image a, b;
     rt_image_diff d;
     if (!s)
         return;
-    o = seed_options(s, 48, 36);
-    o.spp = 16;
-    CHECK_STATUS(rt_render(s, &o, &a, NULL), RT_OK);
-    o.seed = 7;
-    CHECK_STATUS(rt_render(s, &o, &b, NULL), RT_OK);
+    job = seed_job(&seed, 48, 36);
+    job.options.spp = 16;
+    CHECK_STATUS(rt_render(s, &job, &a, NULL), RT_OK);
+    job.options.seed = 7;
+    CHECK_STATUS(rt_render(s, &job, &b, NULL), RT_OK);
     CHECK(!images_identical(&a, &b));
     CHECK_STATUS(rt_image_compare(&a, &b, RT_ENCODING_LINEAR, &d), RT_OK);
     CHECK(d.rmse < 0.05);
@@ -132,17 +138,18 @@ static void test_the_sample_seed_changes_the_jitter_but_not_the_picture_much(voi
 
 static void test_stratified_render_traces_spp_primary_rays_per_pixel(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image img;
     rt_render_stats st;
     int spp[3] = {1, 5, 16}, i;
     if (!s)
         return;
     for (i = 0; i < 3; i++) {
-        o = seed_options(s, 20, 10);
-        o.spp = spp[i];
-        CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
+        job = seed_job(&seed, 20, 10);
+        job.options.spp = spp[i];
+        CHECK_STATUS(rt_render(s, &job, &img, &st), RT_OK);
         CHECK(st.primary_rays == (uint64_t)(20 * 10 * spp[i]));
         rt_image_free(&img);
     }
@@ -151,26 +158,27 @@ static void test_stratified_render_traces_spp_primary_rays_per_pixel(void)
 
 static void test_adaptive_pixel_without_subdivision_is_the_mean_of_its_corners(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image img;
     rt_render_stats st;
-    const rt_camera *cam;
     int x = 13, y = 7, c;
     if (!s)
         return;
-    o = seed_options(s, 32, 24);
-    o.aa = RT_AA_ADAPTIVE;
-    o.aa_threshold = (rt_real)1e30; /* no two corners differ by more */
-    CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
+    job = seed_job(&seed, 32, 24);
+    job.options.aa = RT_AA_ADAPTIVE;
+    job.options.aa_threshold = (rt_real)1e30; /* no two corners differ by more */
+    CHECK_STATUS(rt_render(s, &job, &img, &st), RT_OK);
     CHECK(st.primary_rays == 33 * 25); /* every corner once, shared */
-    cam = rt_scene_camera(s);
     for (c = 0; c < 3; c++) {
         rt_vec3 sum = rt_vec3_splat(0);
         int k;
         for (k = 0; k < 4; k++) {
-            rt_ray r = rt_camera_ray(cam, (rt_real)(x + k % 2), (rt_real)(y + k / 2), 32, 24);
-            sum = rt_vec3_add(sum, rt_trace(s, r, 0));
+            rt_ray r = rt_camera_ray(&job.camera, (rt_real)(x + k % 2), (rt_real)(y + k / 2), 32, 24);
+            rt_vec3 corner;
+            CHECK_STATUS(rt_trace(s, &job.options, r, 0, NULL, &corner), RT_OK);
+            sum = rt_vec3_add(sum, corner);
         }
         CHECK_REL(rt_image_at(&img, x, y)[c], (c == 0 ? sum.x : c == 1 ? sum.y : sum.z) / 4, 8 * FLT_EPSILON);
     }
@@ -180,8 +188,9 @@ static void test_adaptive_pixel_without_subdivision_is_the_mean_of_its_corners(v
 
 static void test_adaptive_threshold_zero_subdivides_every_pixel_to_full_depth(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image img;
     rt_render_stats st;
     int depth;
@@ -189,11 +198,11 @@ static void test_adaptive_threshold_zero_subdivides_every_pixel_to_full_depth(vo
         return;
     for (depth = 1; depth <= 2; depth++) {
         uint64_t per_pixel = depth == 1 ? 5 : 5 + 4 * 5; /* new samples per square, summed over levels */
-        o = seed_options(s, 16, 12);
-        o.aa = RT_AA_ADAPTIVE;
-        o.aa_threshold = 0;
-        o.aa_depth = depth;
-        CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
+        job = seed_job(&seed, 16, 12);
+        job.options.aa = RT_AA_ADAPTIVE;
+        job.options.aa_threshold = 0;
+        job.options.aa_depth = depth;
+        CHECK_STATUS(rt_render(s, &job, &img, &st), RT_OK);
         /* a uniform-background pixel does not differ even at threshold 0 */
         CHECK(st.primary_rays <= 17 * 13 + 16 * 12 * per_pixel);
         CHECK(st.primary_rays > 17 * 13);
@@ -204,21 +213,22 @@ static void test_adaptive_threshold_zero_subdivides_every_pixel_to_full_depth(vo
 
 static void test_adaptive_sampling_is_closer_to_the_reference_than_one_sample(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image ref, one, adaptive;
     rt_image_diff d1, da;
     if (!s)
         return;
-    o = seed_options(s, 64, 48);
-    o.spp = 64;
-    CHECK_STATUS(rt_render(s, &o, &ref, NULL), RT_OK);
-    o.spp = 1;
-    CHECK_STATUS(rt_render(s, &o, &one, NULL), RT_OK);
-    o.aa = RT_AA_ADAPTIVE;
-    o.aa_threshold = (rt_real)0.05;
-    o.aa_depth = 3;
-    CHECK_STATUS(rt_render(s, &o, &adaptive, NULL), RT_OK);
+    job = seed_job(&seed, 64, 48);
+    job.options.spp = 64;
+    CHECK_STATUS(rt_render(s, &job, &ref, NULL), RT_OK);
+    job.options.spp = 1;
+    CHECK_STATUS(rt_render(s, &job, &one, NULL), RT_OK);
+    job.options.aa = RT_AA_ADAPTIVE;
+    job.options.aa_threshold = (rt_real)0.05;
+    job.options.aa_depth = 3;
+    CHECK_STATUS(rt_render(s, &job, &adaptive, NULL), RT_OK);
     CHECK_STATUS(rt_image_compare(&ref, &one, RT_ENCODING_LINEAR, &d1), RT_OK);
     CHECK_STATUS(rt_image_compare(&ref, &adaptive, RT_ENCODING_LINEAR, &da), RT_OK);
     CHECK(da.rmse < d1.rmse);
@@ -237,18 +247,19 @@ static int cancel_after_three_rows(void *ud, int rows_done, int rows_total)
 
 static void test_a_progress_callback_can_cancel_and_no_image_is_returned(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image img;
     int rows = 0, mode;
     if (!s)
         return;
     for (mode = 0; mode < 2; mode++) {
-        o = seed_options(s, 16, 12);
-        o.aa = mode ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
-        o.progress = cancel_after_three_rows;
-        o.progress_ud = &rows;
-        CHECK_STATUS(rt_render(s, &o, &img, NULL), RT_ERR_CANCELLED);
+        job = seed_job(&seed, 16, 12);
+        job.options.aa = mode ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
+        job.options.progress = cancel_after_three_rows;
+        job.options.progress_ud = &rows;
+        CHECK_STATUS(rt_render(s, &job, &img, NULL), RT_ERR_CANCELLED);
         CHECK(img.pixels == NULL);
         CHECK(rows == 3);
     }
@@ -257,19 +268,20 @@ static void test_a_progress_callback_can_cancel_and_no_image_is_returned(void)
 
 static void test_bvh_and_flat_loop_render_identical_seed_images(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image flat, bvh;
     if (!s)
         return;
-    o = seed_options(s, 80, 60);
+    job = seed_job(&seed, 80, 60);
     rt_scene_set_accel(s, RT_ACCEL_FLAT);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    CHECK_STATUS(rt_render(s, &o, &flat, NULL), RT_OK);
+    CHECK_STATUS(rt_render(s, &job, &flat, NULL), RT_OK);
     rt_scene_set_accel(s, RT_ACCEL_BVH);
-    CHECK_STATUS(rt_render(s, &o, &bvh, NULL), RT_ERR_NOT_COMMITTED);
+    CHECK_STATUS(rt_render(s, &job, &bvh, NULL), RT_ERR_NOT_COMMITTED);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
-    CHECK_STATUS(rt_render(s, &o, &bvh, NULL), RT_OK);
+    CHECK_STATUS(rt_render(s, &job, &bvh, NULL), RT_OK);
     CHECK_IMAGE_SAME(&flat, &bvh);
     rt_image_free(&flat);
     rt_image_free(&bvh);
@@ -282,8 +294,7 @@ static rt_render_stats render_floor(rt_vec3 light_dir, rt_vec3 radiance, rt_vec3
     rt_scene *s;
     rt_material m = rt_material_rough(kd, ks, 10);
     rt_plane p;
-    rt_camera cam;
-    rt_render_options o;
+    rt_render_job job;
     rt_render_stats st;
     rt_image img;
     uint32_t id;
@@ -294,14 +305,13 @@ static rt_render_stats render_floor(rt_vec3 light_dir, rt_vec3 radiance, rt_vec3
     p.material = id;
     rt_scene_add_plane(s, p);
     rt_scene_add_light(s, rt_light_directional(light_dir, radiance));
-    rt_camera_set(&cam, rt_vec3_make(0, 1, 3), rt_vec3_splat(0), rt_vec3_make(0, 1, 0), 40);
-    rt_scene_set_camera(s, &cam);
     rt_scene_commit(s);
-    rt_render_options_default(&o);
-    o.width = 8;
-    o.height = 8;
+    rt_render_job_default(&job);
+    rt_camera_set(&job.camera, rt_vec3_make(0, 1, 3), rt_vec3_splat(0), rt_vec3_make(0, 1, 0), 40);
+    job.options.width = 8;
+    job.options.height = 8;
     memset(&st, 0, sizeof st);
-    CHECK_STATUS(rt_render(s, &o, &img, &st), RT_OK);
+    CHECK_STATUS(rt_render(s, &job, &img, &st), RT_OK);
     rt_image_free(&img);
     rt_scene_destroy(s);
     return st;
@@ -325,17 +335,18 @@ static void test_shadow_rays_that_cannot_matter_are_not_cast(void)
 
 static void test_stats_of_two_renders_add_up(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
     rt_image img;
     rt_render_stats a, b, sum;
     if (!s)
         return;
-    o = seed_options(s, 16, 12);
-    CHECK_STATUS(rt_render(s, &o, &img, &a), RT_OK);
+    job = seed_job(&seed, 16, 12);
+    CHECK_STATUS(rt_render(s, &job, &img, &a), RT_OK);
     rt_image_free(&img);
-    o.max_depth = 1;
-    CHECK_STATUS(rt_render(s, &o, &img, &b), RT_OK);
+    job.options.max_depth = 1;
+    CHECK_STATUS(rt_render(s, &job, &img, &b), RT_OK);
     rt_image_free(&img);
     memset(&sum, 0, sizeof sum);
     rt_render_stats_add(&sum, &a);
@@ -348,29 +359,118 @@ static void test_stats_of_two_renders_add_up(void)
     rt_scene_destroy(s);
 }
 
-/* Without options rt_render uses the scene's; options that fail
- * rt_render_options_check are refused before anything is traced. */
-static void test_render_without_options_uses_the_scenes_and_refuses_bad_ones(void)
+/* rt_render needs a job (there are no scene options to fall back on);
+ * options that fail rt_render_options_check are refused before anything is
+ * traced. Either way no image is made and the stats are reset. */
+static void test_render_refuses_a_null_job_and_bad_options(void)
 {
-    rt_scene *s = load_seed();
-    rt_render_options o;
-    rt_image a, b;
+    rt_render_job seed;
+    rt_scene *s = load_seed(&seed);
+    rt_render_job job;
+    rt_image img;
     rt_render_stats st;
     if (!s)
         return;
-    o = *rt_scene_options(s);
-    o.width = 24;
-    o.height = 18;
-    CHECK_STATUS(rt_scene_set_options(s, &o), RT_OK);
-    CHECK_STATUS(rt_render(s, NULL, &a, NULL), RT_OK);
-    CHECK_STATUS(rt_render(s, &o, &b, NULL), RT_OK);
-    CHECK(a.width == 24 && a.height == 18);
-    CHECK_IMAGE_SAME(&a, &b);
-    rt_image_free(&a);
-    rt_image_free(&b);
-    o.spp = 0;
-    CHECK_STATUS(rt_render(s, &o, &a, &st), RT_ERR_INVALID_ARGUMENT);
-    CHECK(a.pixels == NULL && st.primary_rays == 0);
+    memset(&st, 0xFF, sizeof st);
+    img.pixels = (float *)&img;
+    CHECK_STATUS(rt_render(s, NULL, &img, &st), RT_ERR_INVALID_ARGUMENT);
+    CHECK(img.pixels == NULL && st.primary_rays == 0 && st.deepest == 0);
+    job = seed_job(&seed, 24, 18);
+    CHECK_STATUS(rt_render(NULL, &job, &img, NULL), RT_ERR_INVALID_ARGUMENT);
+    CHECK(img.pixels == NULL);
+    job.options.spp = 0;
+    CHECK_STATUS(rt_render(s, &job, &img, &st), RT_ERR_INVALID_ARGUMENT);
+    CHECK(img.pixels == NULL && st.primary_rays == 0);
+    rt_scene_destroy(s);
+}
+
+/* The documented defaults: a camera at (0, 0, 1) looking at the origin with
+ * up (0, 1, 0) and a 45 degree field of view, rt_render_options_default, and
+ * sRGB. The camera is the one rt_camera_set makes of those, so it looks down
+ * -z with +y up. */
+static void test_default_job_looks_from_z_1_at_the_origin_with_the_default_options_in_srgb(void)
+{
+    rt_render_job job;
+    rt_render_options d;
+    const rt_camera *c = &job.camera;
+    memset(&job, 0x5A, sizeof job);
+    rt_render_job_default(&job);
+    CHECK(c->eye.x == 0 && c->eye.y == 0 && c->eye.z == 1);
+    CHECK(c->lookat.x == 0 && c->lookat.y == 0 && c->lookat.z == 0);
+    CHECK(c->up.x == 0 && c->up.y == 1 && c->up.z == 0);
+    CHECK(c->fov_deg == 45);
+    CHECK_NEAR(c->w.z, 1, 2 * RT_REAL_EPSILON);
+    CHECK_NEAR(c->v.y, 1, 2 * RT_REAL_EPSILON);
+    CHECK_NEAR(c->u.x, 1, 2 * RT_REAL_EPSILON);
+    CHECK_NEAR(c->tan_half, tan(3.14159265358979323846 / 8), 4 * RT_REAL_EPSILON);
+    rt_render_options_default(&d);
+    CHECK(job.options.width == d.width && job.options.height == d.height && job.options.spp == d.spp);
+    CHECK(job.options.max_depth == d.max_depth && job.options.fresnel == d.fresnel && job.options.seed == d.seed);
+    CHECK(job.options.cutoff == d.cutoff && job.options.aa == d.aa && job.options.aa_threshold == d.aa_threshold);
+    CHECK(job.options.aa_depth == d.aa_depth);
+    CHECK(job.options.progress == NULL && job.options.progress_ud == NULL);
+    CHECK(job.options.cancel == NULL && job.options.cancel_ud == NULL);
+    CHECK(job.encoding == RT_ENCODING_SRGB);
+    CHECK_STATUS(rt_render_options_check(&job.options), RT_OK);
+}
+
+/* Two jobs with different cameras (and sampling, Fresnel model and depth),
+ * taking turns on one committed scene, give byte for byte the image each
+ * gives alone on a scene of its own: a render leaves nothing behind in the
+ * scene that the next one sees. */
+static void test_two_jobs_on_one_scene_give_the_images_each_gives_alone(void)
+{
+    rt_render_job seed, a, b;
+    rt_scene *shared = load_seed(&seed), *only_a = load_seed(&seed), *only_b = load_seed(&seed);
+    rt_image alone_a, alone_b, img[4];
+    int k;
+    if (!shared || !only_a || !only_b) {
+        rt_scene_destroy(shared);
+        rt_scene_destroy(only_a);
+        rt_scene_destroy(only_b);
+        return;
+    }
+    a = seed_job(&seed, 32, 24);
+    b = seed_job(&seed, 32, 24);
+    CHECK_STATUS(rt_camera_set(&b.camera, rt_vec3_make((rt_real)-2.5, (rt_real)1.5, (rt_real)1.0),
+                               rt_vec3_make(0, (rt_real)-0.2, 0), rt_vec3_make(0, 1, 0), 60), RT_OK);
+    b.options.spp = 4;
+    b.options.fresnel = RT_FRESNEL_EXACT;
+    b.options.max_depth = 3;
+    CHECK_STATUS(rt_render(only_a, &a, &alone_a, NULL), RT_OK);
+    CHECK_STATUS(rt_render(only_b, &b, &alone_b, NULL), RT_OK);
+    for (k = 0; k < 4; k++)
+        CHECK_STATUS(rt_render(shared, k % 2 ? &b : &a, &img[k], NULL), RT_OK);
+    CHECK_IMAGE_SAME(&img[0], &alone_a);
+    CHECK_IMAGE_SAME(&img[1], &alone_b);
+    CHECK_IMAGE_SAME(&img[2], &alone_a);
+    CHECK_IMAGE_SAME(&img[3], &alone_b);
+    CHECK(alone_a.pixels && alone_b.pixels && !images_identical(&alone_a, &alone_b));
+    for (k = 0; k < 4; k++)
+        rt_image_free(&img[k]);
+    rt_image_free(&alone_a);
+    rt_image_free(&alone_b);
+    rt_scene_destroy(shared);
+    rt_scene_destroy(only_a);
+    rt_scene_destroy(only_b);
+}
+
+/* The job's encoding is for the writers: rt_render does not read it. */
+static void test_the_jobs_encoding_does_not_change_the_pixels(void)
+{
+    rt_render_job seed, job;
+    rt_scene *s = load_seed(&seed);
+    rt_image srgb, linear;
+    if (!s)
+        return;
+    job = seed_job(&seed, 20, 15);
+    job.encoding = RT_ENCODING_SRGB;
+    CHECK_STATUS(rt_render(s, &job, &srgb, NULL), RT_OK);
+    job.encoding = RT_ENCODING_LINEAR;
+    CHECK_STATUS(rt_render(s, &job, &linear, NULL), RT_OK);
+    CHECK_IMAGE_SAME(&srgb, &linear);
+    rt_image_free(&srgb);
+    rt_image_free(&linear);
     rt_scene_destroy(s);
 }
 
@@ -388,6 +488,9 @@ int main(void)
     RUN(test_bvh_and_flat_loop_render_identical_seed_images);
     RUN(test_shadow_rays_that_cannot_matter_are_not_cast);
     RUN(test_stats_of_two_renders_add_up);
-    RUN(test_render_without_options_uses_the_scenes_and_refuses_bad_ones);
+    RUN(test_render_refuses_a_null_job_and_bad_options);
+    RUN(test_default_job_looks_from_z_1_at_the_origin_with_the_default_options_in_srgb);
+    RUN(test_two_jobs_on_one_scene_give_the_images_each_gives_alone);
+    RUN(test_the_jobs_encoding_does_not_change_the_pixels);
     return check_summary("test_render");
 }
