@@ -222,7 +222,7 @@ static void test_million_animate_steps_keep_distance_and_height(void)
         rt_camera_animate(&cam, dt);
         if (i % 1000 == 0) {
             rt_vec3 d = rt_vec3_sub(cam.eye, cam.lookat);
-            rt_real el = rt_rfabs(rt_vec3_length(d) - len0) / len0, eh = rt_rfabs(rt_vec3_dot(d, up) - h0) / h0;
+            rt_real el = rt_real_fabs(rt_vec3_length(d) - len0) / len0, eh = rt_real_fabs(rt_vec3_dot(d, up) - h0) / h0;
             worst_len = el > worst_len ? el : worst_len;
             worst_h = eh > worst_h ? eh : worst_h;
         }

@@ -159,7 +159,7 @@ static void test_a_brighter_point_light_never_delivers_less(void)
     rt_real i0 = RT_REAL_MAX / 16;
     int k, bad = 0;
     for (k = -30; k <= 30; k++) {
-        rt_real d = rt_rpow(10, (rt_real)k / 10);
+        rt_real d = rt_real_pow(10, (rt_real)k / 10);
         rt_light a = rt_light_point(v3(0, d, 0), v3(i0, i0 / 1e6f, 1));
         rt_light b = rt_light_point(v3(0, d, 0), v3(10 * i0, i0 / 1e5f, 10));
         rt_vec3 dir, la, lb;

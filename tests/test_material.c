@@ -73,28 +73,26 @@ static void test_glass_of_index_1_5_has_f0_0_04(void)
 {
     rt_material m = rt_material_refractive(1.5);
     CHECK(m.kind == RT_MATERIAL_REFRACTIVE);
-    CHECK(m.n.x == (rt_real)1.5);
-    CHECK_REL(m.f0.x, 0.04, 8 * EPS);
-    CHECK_REL(m.f0.y, 0.04, 8 * EPS);
-    CHECK_REL(m.f0.z, 0.04, 8 * EPS);
+    CHECK(m.as.refractive.n == (rt_real)1.5);
+    CHECK_REL(m.as.refractive.f0, 0.04, 8 * EPS);
 }
 
 static void test_rough_material_default_ka_is_pi_times_kd(void)
 {
     rt_material m = rt_material_rough(v3(0.3, 0.2, 0.1), v3(2, 2, 2), 50);
     CHECK(m.kind == RT_MATERIAL_ROUGH);
-    CHECK_REL(m.ka.x, 3.14159265358979323846 * (rt_real)0.3, 4 * EPS);
-    CHECK_REL(m.ka.y, 3.14159265358979323846 * (rt_real)0.2, 4 * EPS);
-    CHECK_REL(m.ka.z, 3.14159265358979323846 * (rt_real)0.1, 4 * EPS);
-    CHECK(m.kd.x == (rt_real)0.3 && m.ks.y == 2 && m.shininess == 50);
+    CHECK_REL(m.as.rough.ka.x, 3.14159265358979323846 * (rt_real)0.3, 4 * EPS);
+    CHECK_REL(m.as.rough.ka.y, 3.14159265358979323846 * (rt_real)0.2, 4 * EPS);
+    CHECK_REL(m.as.rough.ka.z, 3.14159265358979323846 * (rt_real)0.1, 4 * EPS);
+    CHECK(m.as.rough.kd.x == (rt_real)0.3 && m.as.rough.ks.y == 2 && m.as.rough.shininess == 50);
     CHECK_STATUS(rt_material_check(&m), RT_OK);
 }
 
 static void test_rough_material_with_explicit_ka_keeps_it(void)
 {
     rt_material m = rt_material_rough_ka(v3(0.5, 0.25, 0), v3(0.3, 0.2, 0.1), v3(0, 0, 0), 1);
-    CHECK(m.ka.x == 0.5 && m.ka.y == 0.25 && m.ka.z == 0);
-    CHECK(m.kd.z == (rt_real)0.1);
+    CHECK(m.as.rough.ka.x == 0.5 && m.as.rough.ka.y == 0.25 && m.as.rough.ka.z == 0);
+    CHECK(m.as.rough.kd.z == (rt_real)0.1);
 }
 
 static void test_reflective_f0_matches_conductor_closed_form_per_channel(void)
@@ -102,10 +100,10 @@ static void test_reflective_f0_matches_conductor_closed_form_per_channel(void)
     rt_material m = rt_material_reflective(v3(gold_n[0], gold_n[1], gold_n[2]),
                                            v3(gold_k[0], gold_k[1], gold_k[2]));
     CHECK(m.kind == RT_MATERIAL_REFLECTIVE);
-    CHECK_REL(m.f0.x, conductor_f0(gold_n[0], gold_k[0]), 8 * EPS);
-    CHECK_REL(m.f0.y, conductor_f0(gold_n[1], gold_k[1]), 8 * EPS);
-    CHECK_REL(m.f0.z, conductor_f0(gold_n[2], gold_k[2]), 8 * EPS);
-    CHECK(m.n.y == gold_n[1] && m.kappa.z == gold_k[2]);
+    CHECK_REL(m.as.reflective.f0.x, conductor_f0(gold_n[0], gold_k[0]), 8 * EPS);
+    CHECK_REL(m.as.reflective.f0.y, conductor_f0(gold_n[1], gold_k[1]), 8 * EPS);
+    CHECK_REL(m.as.reflective.f0.z, conductor_f0(gold_n[2], gold_k[2]), 8 * EPS);
+    CHECK(m.as.reflective.n.y == gold_n[1] && m.as.reflective.kappa.z == gold_k[2]);
 }
 
 static void test_material_check_rejects_out_of_range_parameters(void)
@@ -219,13 +217,13 @@ static void test_dielectric_reflectance_is_1_beyond_the_critical_angle(void)
     rt_real sines[4] = {0.67, 0.7, 0.9, 1};
     int i;
     for (i = 0; i < 4; i++) {
-        rt_real c = rt_rsqrt(1 - sines[i] * sines[i]), rs, rp;
+        rt_real c = rt_real_sqrt(1 - sines[i] * sines[i]), rs, rp;
         rt_fresnel_dielectric_sp(c, 1.5, &rs, &rp);
         CHECK(rs == 1 && rp == 1);
         CHECK(rt_fresnel_dielectric(c, 1.5) == 1);
     }
     /* just inside the critical angle some light still gets through */
-    CHECK(rt_fresnel_dielectric(rt_rsqrt(1 - (rt_real)0.66 * (rt_real)0.66), 1.5) < 1);
+    CHECK(rt_fresnel_dielectric(rt_real_sqrt(1 - (rt_real)0.66 * (rt_real)0.66), 1.5) < 1);
 }
 
 static void test_dielectric_s_reflectance_is_never_below_p(void)
@@ -377,14 +375,14 @@ static void test_fresnel_stays_in_0_1_across_the_accepted_range(void)
             rt_material m = rt_material_refractive(ns[i]);
             f[0] = rt_fresnel_dielectric(cosines[c], ns[i]);
             f[1] = rt_fresnel_dielectric(cosines[c], 1 / ns[i]);
-            f[2] = rt_fresnel_schlick(m.f0.x, cosines[c]);
+            f[2] = rt_fresnel_schlick(m.as.refractive.f0, cosines[c]);
             for (k = 0; k < 3; k++)
                 bad += !(f[k] >= 0 && f[k] <= 1);
             CHECK_STATUS(rt_material_check(&m), RT_OK);
             for (j = 0; j < 3; j++) {
                 rt_material mm = rt_material_reflective(rt_vec3_splat(ns[i]), rt_vec3_splat(ks[j]));
                 rt_real fc = rt_fresnel_conductor(cosines[c], ns[i], ks[j]);
-                rt_real fs = rt_fresnel_schlick(mm.f0.x, cosines[c]);
+                rt_real fs = rt_fresnel_schlick(mm.as.reflective.f0.x, cosines[c]);
                 CHECK_STATUS(rt_material_check(&mm), RT_OK);
                 if (!(fc >= -4 * RT_REAL_EPSILON && fc <= 1 + 4 * RT_REAL_EPSILON && fs >= 0 && fs <= 1)) {
                     bad++;

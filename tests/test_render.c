@@ -85,7 +85,7 @@ static void test_a_cut_branch_changes_radiance_by_at_most_its_weight_times_the_r
     CHECK_STATUS(rt_trace(s, &o, r, 0, NULL, &a), RT_OK);
     o.cutoff = (rt_real)0.5;
     CHECK_STATUS(rt_trace(s, &o, r, 0, NULL, &b), RT_OK);
-    CHECK(rt_rfabs(a.x - b.x) <= (rt_real)(0.04 + 0.96 * 0.04) + 16 * RT_REAL_EPSILON);
+    CHECK(rt_real_fabs(a.x - b.x) <= (rt_real)(0.04 + 0.96 * 0.04) + 16 * RT_REAL_EPSILON);
     CHECK(a.x != b.x);
     /* the cut render: only the two refractions survive, (1 - F)^2 with F = 0.04 */
     CHECK_NEAR(b.x, (1 - 0.04) * (1 - 0.04), 64 * RT_REAL_EPSILON);

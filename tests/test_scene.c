@@ -189,7 +189,7 @@ static void test_materials_get_consecutive_ids(void)
     CHECK_STATUS(rt_scene_add_material(s, &b, &ib), RT_OK);
     CHECK(ib == 1);
     ms = rt_scene_materials(s, &n);
-    CHECK(n == 2 && ms[1].kind == RT_MATERIAL_REFRACTIVE && ms[0].kd.y == (rt_real)0.2);
+    CHECK(n == 2 && ms[1].kind == RT_MATERIAL_REFRACTIVE && ms[0].as.rough.kd.y == (rt_real)0.2);
     rt_scene_destroy(s);
 }
 

@@ -218,7 +218,7 @@ static void test_seed_scene_parses_to_the_seed_objects(void)
     li = rt_scene_lights(s, &n);
     CHECK(n == 1);
     if (n == 1) {
-        rt_real c = 1 / rt_rsqrt((rt_real)3);
+        rt_real c = 1 / rt_real_sqrt((rt_real)3);
         CHECK(li[0].kind == RT_LIGHT_DIRECTIONAL);
         CHECK_VEC_NEAR(li[0].direction, c, c, c);
         CHECK_VEC(li[0].radiance, 2, 2, 2);
@@ -228,22 +228,22 @@ static void test_seed_scene_parses_to_the_seed_objects(void)
     CHECK(n == 5);
     if (n == 5) {
         CHECK(m[0].kind == RT_MATERIAL_ROUGH);
-        CHECK_VEC(m[0].kd, 0.3, 0.2, 0.1);
-        CHECK_VEC(m[0].ks, 2, 2, 2);
-        CHECK(m[0].shininess == 50);
-        CHECK_VEC_NEAR(m[0].ka, RT_PI * (rt_real)0.3, RT_PI * (rt_real)0.2, RT_PI * (rt_real)0.1);
+        CHECK_VEC(m[0].as.rough.kd, 0.3, 0.2, 0.1);
+        CHECK_VEC(m[0].as.rough.ks, 2, 2, 2);
+        CHECK(m[0].as.rough.shininess == 50);
+        CHECK_VEC_NEAR(m[0].as.rough.ka, RT_PI * (rt_real)0.3, RT_PI * (rt_real)0.2, RT_PI * (rt_real)0.1);
         CHECK(m[1].kind == RT_MATERIAL_ROUGH);
-        CHECK_VEC(m[1].kd, 0.1, 0.2, 0.3);
-        CHECK_VEC(m[1].ks, 1, 1, 1);
-        CHECK(m[1].shininess == 30);
+        CHECK_VEC(m[1].as.rough.kd, 0.1, 0.2, 0.3);
+        CHECK_VEC(m[1].as.rough.ks, 1, 1, 1);
+        CHECK(m[1].as.rough.shininess == 30);
         CHECK(m[2].kind == RT_MATERIAL_REFLECTIVE);
-        CHECK_VEC(m[2].n, 0.17, 0.35, 1.5);
-        CHECK_VEC(m[2].kappa, 3.1, 2.7, 1.9);
+        CHECK_VEC(m[2].as.reflective.n, 0.17, 0.35, 1.5);
+        CHECK_VEC(m[2].as.reflective.kappa, 3.1, 2.7, 1.9);
         CHECK(m[3].kind == RT_MATERIAL_REFLECTIVE);
-        CHECK_VEC(m[3].n, 0.14, 0.16, 0.13);
-        CHECK_VEC(m[3].kappa, 4.1, 2.3, 3.1);
+        CHECK_VEC(m[3].as.reflective.n, 0.14, 0.16, 0.13);
+        CHECK_VEC(m[3].as.reflective.kappa, 4.1, 2.3, 3.1);
         CHECK(m[4].kind == RT_MATERIAL_REFRACTIVE);
-        CHECK(m[4].n.x == (rt_real)1.5);
+        CHECK(m[4].as.refractive.n == (rt_real)1.5);
     }
 
     sp = rt_scene_spheres(s, &n);
@@ -380,15 +380,15 @@ static void check_every_key_scene(const rt_scene *s, const rt_render_job *job)
     CHECK(n == 3);
     if (n == 3) {
         CHECK(m[0].kind == RT_MATERIAL_ROUGH);
-        CHECK_VEC(m[0].kd, 0.1, 0.2, 0.3);
-        CHECK_VEC(m[0].ks, 0.4, 0.5, 0.6);
-        CHECK_VEC(m[0].ka, 0.7, 0.8, 0.9);
-        CHECK(m[0].shininess == 20);
+        CHECK_VEC(m[0].as.rough.kd, 0.1, 0.2, 0.3);
+        CHECK_VEC(m[0].as.rough.ks, 0.4, 0.5, 0.6);
+        CHECK_VEC(m[0].as.rough.ka, 0.7, 0.8, 0.9);
+        CHECK(m[0].as.rough.shininess == 20);
         CHECK(m[1].kind == RT_MATERIAL_REFLECTIVE);
-        CHECK_VEC(m[1].n, 0.2, 0.3, 0.4);
-        CHECK_VEC(m[1].kappa, 3, 2, 1);
+        CHECK_VEC(m[1].as.reflective.n, 0.2, 0.3, 0.4);
+        CHECK_VEC(m[1].as.reflective.kappa, 3, 2, 1);
         CHECK(m[2].kind == RT_MATERIAL_REFRACTIVE);
-        CHECK(m[2].n.x == (rt_real)1.33);
+        CHECK(m[2].as.refractive.n == (rt_real)1.33);
     }
     sp = rt_scene_spheres(s, &n);
     CHECK(n == 1);
@@ -474,7 +474,7 @@ static void test_comments_and_blank_lines_are_ignored_anywhere(void)
         return;
     CHECK(job.camera.fov_deg == 45);
     rt_scene_materials(s, &n);
-    CHECK(n == 1 && rt_scene_materials(s, &n)[0].ka.x == (rt_real)0.5 * RT_PI);
+    CHECK(n == 1 && rt_scene_materials(s, &n)[0].as.rough.ka.x == (rt_real)0.5 * RT_PI);
     rt_scene_destroy(s);
     /* the comment swallows the material key */
     CHECK_FAILS(MINIMAL "sphere center 0 0 0 radius 2#material m\n", 4, 1, "missing key 'material' in sphere");
@@ -494,10 +494,10 @@ static void test_refractive_index_is_one_number_or_the_first_of_three(void)
         return;
     m = rt_scene_materials(s, &n);
     CHECK(n == 2);
-    CHECK(m[0].kind == RT_MATERIAL_REFRACTIVE && m[0].n.x == (rt_real)1.5);
-    CHECK(m[1].kind == RT_MATERIAL_REFRACTIVE && m[1].n.x == (rt_real)1.7);
+    CHECK(m[0].kind == RT_MATERIAL_REFRACTIVE && m[0].as.refractive.n == (rt_real)1.5);
+    CHECK(m[1].kind == RT_MATERIAL_REFRACTIVE && m[1].as.refractive.n == (rt_real)1.7);
     /* the material behaves as glass of index 1.7: f0 = ((n-1)/(n+1))^2 */
-    CHECK_NEAR(m[1].f0.x, (0.7 / 2.7) * (0.7 / 2.7), 1e-6);
+    CHECK_NEAR(m[1].as.refractive.f0, (0.7 / 2.7) * (0.7 / 2.7), 1e-6);
     rt_scene_destroy(s);
 }
 
@@ -514,10 +514,10 @@ static void test_ka_defaults_to_pi_kd_and_can_be_given(void)
         return;
     m = rt_scene_materials(s, &n);
     CHECK(n == 2);
-    CHECK_NEAR(m[0].ka.x, RT_PI * (rt_real)0.1, TOL);
-    CHECK_NEAR(m[0].ka.y, RT_PI * (rt_real)0.2, TOL);
-    CHECK_NEAR(m[0].ka.z, RT_PI * (rt_real)0.3, TOL);
-    CHECK_VEC(m[1].ka, 0, 0.5, 2);
+    CHECK_NEAR(m[0].as.rough.ka.x, RT_PI * (rt_real)0.1, TOL);
+    CHECK_NEAR(m[0].as.rough.ka.y, RT_PI * (rt_real)0.2, TOL);
+    CHECK_NEAR(m[0].as.rough.ka.z, RT_PI * (rt_real)0.3, TOL);
+    CHECK_VEC(m[1].as.rough.ka, 0, 0.5, 2);
     rt_scene_destroy(s);
 }
 
@@ -869,7 +869,7 @@ static void test_many_materials_are_found_by_name(void)
         sp = rt_scene_spheres(s, &n);
         all = all && n == COUNT;
         for (i = 0; all && i < COUNT; i++)
-            all = sp[i].material == COUNT - 1 - i && m[sp[i].material].n.x == (rt_real)(COUNT - i);
+            all = sp[i].material == COUNT - 1 - i && m[sp[i].material].as.refractive.n == (rt_real)(COUNT - i);
         CHECK(all);
         rt_scene_destroy(s);
     }
@@ -926,11 +926,11 @@ static void test_tiny_and_huge_directions_are_normalised(void)
     if (!s)
         return;
     {
-        rt_real h = 1 / rt_rsqrt((rt_real)2);
+        rt_real h = 1 / rt_real_sqrt((rt_real)2);
         CHECK_VEC_NEAR(rt_scene_planes(s, &n)[0].normal, 0, h, h);
         CHECK_VEC_NEAR(rt_scene_cylinders(s, &n)[0].axis, 0.6, 0, 0.8);
         CHECK_VEC_NEAR(rt_scene_lights(s, &n)[0].direction, 1, 0, 0);
-        CHECK_VEC_NEAR(job.camera.v, 0, 4 / rt_rsqrt((rt_real)17), -1 / rt_rsqrt((rt_real)17));
+        CHECK_VEC_NEAR(job.camera.v, 0, 4 / rt_real_sqrt((rt_real)17), -1 / rt_real_sqrt((rt_real)17));
     }
     rt_scene_destroy(s);
 }

@@ -117,7 +117,7 @@ static void test_sphere_from_inside_has_one_positive_root_and_hit_is_inside(void
 {
     rt_sphere s = sphere(v3(1, 2, 3), 1, 5);
     rt_ray r = ray(v3(1.25, 2, 3), v3(0, 0, 1));
-    rt_real t[2], expect = rt_rsqrt(1 - (rt_real)0.0625);
+    rt_real t[2], expect = rt_real_sqrt(1 - (rt_real)0.0625);
     rt_hit h;
     CHECK(rt_sphere_roots(&s, r, t) == 2);
     CHECK_NEAR(t[0], -expect, 8 * EPS);
@@ -360,9 +360,9 @@ static void test_cylinder_ray_starting_inside_exits_through_side_or_cap(void)
     rt_cylinder c = unit_cylinder();
     rt_hit h;
     CHECK(rt_cylinder_intersect(&c, ray(v3(0.2, 1, 0.1), v3(1, 0, 0)), 0, RT_INFINITY, &h));
-    CHECK_NEAR(h.t, rt_rsqrt((rt_real)0.99) - (rt_real)0.2, 16 * EPS);
+    CHECK_NEAR(h.t, rt_real_sqrt((rt_real)0.99) - (rt_real)0.2, 16 * EPS);
     CHECK(!h.outside);
-    CHECK_VEC_NEAR(h.normal, v3(rt_rsqrt((rt_real)0.99), 0, 0.1), 8 * EPS);
+    CHECK_VEC_NEAR(h.normal, v3(rt_real_sqrt((rt_real)0.99), 0, 0.1), 8 * EPS);
     CHECK(rt_cylinder_intersect(&c, ray(v3(0.1, 1, 0.1), v3(0, 1, 0)), 0, RT_INFINITY, &h));
     CHECK_NEAR(h.t, 1, 8 * EPS);
     CHECK(!h.outside);
@@ -577,7 +577,7 @@ static rt_vec3 rng_towards(uint64_t *s, rt_vec3 n)
 
 static void frame(rt_vec3 a, rt_vec3 *e1, rt_vec3 *e2)
 {
-    rt_vec3 h = rt_rfabs(a.x) < (rt_real)0.9 ? v3(1, 0, 0) : v3(0, 1, 0);
+    rt_vec3 h = rt_real_fabs(a.x) < (rt_real)0.9 ? v3(1, 0, 0) : v3(0, 1, 0);
     *e1 = rt_vec3_normalize(rt_vec3_cross(a, h));
     *e2 = rt_vec3_cross(a, *e1);
 }
@@ -613,7 +613,7 @@ static rt_real cylinder_exit(const rt_cylinder *c, rt_vec3 p, rt_vec3 t)
     rt_vec3 fp = rt_vec3_add_scaled(f, c->axis, -h), dp = rt_vec3_add_scaled(t, c->axis, -ta);
     rt_real a = rt_vec3_dot(dp, dp), b = -rt_vec3_dot(fp, dp);
     rt_real cc = rt_vec3_dot(fp, fp) - c->radius * c->radius, disc = b * b - a * cc, side;
-    disc = disc > 0 ? rt_rsqrt(disc) : 0;
+    disc = disc > 0 ? rt_real_sqrt(disc) : 0;
     if (!(a > 0))
         side = RT_INFINITY;
     else
@@ -751,7 +751,7 @@ static void test_spawned_ray_does_not_hit_its_own_cylinder(void)
             rt_hit h;
             bool found;
             frame(axis, &e1, &e2);
-            radial = rt_vec3_add(rt_vec3_scale(e1, rt_rcos(phi)), rt_vec3_scale(e2, rt_rsin(phi)));
+            radial = rt_vec3_add(rt_vec3_scale(e1, rt_real_cos(phi)), rt_vec3_scale(e2, rt_real_sin(phi)));
             if (i % 3) { /* the side, away from the rims */
                 target = rt_vec3_add(rt_vec3_add_scaled(c.base, axis, c.height * rng_range(&rng, 0.05, 0.95)),
                                      rt_vec3_scale(radial, c.radius));
@@ -759,7 +759,7 @@ static void test_spawned_ray_does_not_hit_its_own_cylinder(void)
             } else { /* a cap */
                 bool top = (i / 3) % 2 != 0;
                 target = rt_vec3_add(rt_vec3_add_scaled(c.base, axis, top ? c.height : 0),
-                                     rt_vec3_scale(radial, c.radius * (rt_real)0.95 * rt_rsqrt(rng_uniform(&rng))));
+                                     rt_vec3_scale(radial, c.radius * (rt_real)0.95 * rt_real_sqrt(rng_uniform(&rng))));
                 n = top ? axis : rt_vec3_neg(axis);
             }
             v = rng_towards(&rng, n);

@@ -236,7 +236,7 @@ static void test_light_behind_the_surface_contributes_nothing(void)
 static void test_point_in_shadow_gets_only_the_ambient_term(void)
 {
     rt_vec3 la = v3(0.2, 0.3, 0.4), ka = v3(0.5, 0.25, 0.125), kd = v3(0.6, 0.4, 0.2), le = v3(2, 2, 2);
-    rt_real s2 = rt_rsqrt(2);
+    rt_real s2 = rt_real_sqrt(2);
     rt_render_options o;
     int blocked;
     rt_render_options_default(&o);
@@ -352,7 +352,7 @@ static void test_oblique_mirror_uses_the_selected_fresnel_model(void)
         CHECK_STATUS(rt_scene_commit(s), RT_OK);
         o = exact_options(5, mode ? RT_FRESNEL_EXACT : RT_FRESNEL_SCHLICK);
         c = trace(s, &o, r, 0);
-        f = mode ? rt_fresnel_conductor_rgb(0.6, n, k) : rt_fresnel_schlick_rgb(m.f0, 0.6);
+        f = mode ? rt_fresnel_conductor_rgb(0.6, n, k) : rt_fresnel_schlick_rgb(m.as.reflective.f0, 0.6);
         CHECK_RGB_REL(c, f.x * bg.x, f.y * bg.y, f.z * bg.z, 16 * EPS);
         rt_scene_destroy(s);
     }
@@ -486,8 +486,8 @@ static void test_oblique_glass_reflectance_uses_the_cosine_on_the_air_side(void)
                                  : schlick_ld(f0, leaving ? ct : ci);
             rt_render_options o;
             rt_vec3 c;
-            rt_ray r = leaving ? ray(v3(0, 0, 0), v3(0.5, 0, rt_rsqrt(3) / 2))
-                               : ray(v3(-1, 0, 1 + rt_rsqrt(3)), v3(0.5, 0, -rt_rsqrt(3) / 2));
+            rt_ray r = leaving ? ray(v3(0, 0, 0), v3(0.5, 0, rt_real_sqrt(3) / 2))
+                               : ray(v3(-1, 0, 1 + rt_real_sqrt(3)), v3(0.5, 0, -rt_real_sqrt(3) / 2));
             if (!s)
                 return;
             add_material(s, rt_material_refractive(1.5));
@@ -525,7 +525,7 @@ static void test_total_internal_reflection_traps_the_ray_until_max_depth(void)
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
     rt_render_options_default(&o);
     memset(&st, 0, sizeof st);
-    CHECK_STATUS(rt_trace(s, &o, ray(v3(0, 0, 0), v3(rt_rsin(RT_PI / 3), 0, rt_rcos(RT_PI / 3))), 0, &st, &c),
+    CHECK_STATUS(rt_trace(s, &o, ray(v3(0, 0, 0), v3(rt_real_sin(RT_PI / 3), 0, rt_real_cos(RT_PI / 3))), 0, &st, &c),
                  RT_OK);
     CHECK(c.x == la.x && c.y == la.y && c.z == la.z);
     CHECK(st.refracted_rays == 0);     /* never, under total internal reflection */

@@ -93,7 +93,7 @@ static void test_refraction_obeys_snells_law(void)
             /* a unit direction at angle i * 8 degrees from -n, in a plane containing n */
             rt_real th = (rt_real)i * 8 * RT_PI / 180;
             rt_vec3 tang = rt_vec3_normalize(rt_vec3_cross(n, v3(1, 0, 0)));
-            rt_vec3 d = rt_vec3_add(rt_vec3_scale(n, -rt_rcos(th)), rt_vec3_scale(tang, rt_rsin(th)));
+            rt_vec3 d = rt_vec3_add(rt_vec3_scale(n, -rt_real_cos(th)), rt_vec3_scale(tang, rt_real_sin(th)));
             rt_real sin_i = sine_between(d, n), sin_t;
             rt_vec3 t;
             bool ok = rt_vec3_refract(d, n, etas[k], &t);

@@ -1058,7 +1058,7 @@ static rt_ray cloud_camera_ray(int px, int py, int w, int h)
 {
     rt_real u = (((rt_real)px + (rt_real)0.5) * ((rt_real)2 / (rt_real)w) - 1) * (rt_real)(0.25 * (4.0 / 3.0));
     rt_real v = (1 - ((rt_real)py + (rt_real)0.5) * ((rt_real)2 / (rt_real)h)) * (rt_real)0.25;
-    rt_real inv = 1 / rt_rsqrt(u * u + v * v + 1);
+    rt_real inv = 1 / rt_real_sqrt(u * u + v * v + 1);
     return rt_ray_make(rt_vec3_splat(0), rt_vec3_make(u * inv, v * inv, -inv));
 }
 

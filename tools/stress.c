@@ -524,8 +524,8 @@ static bool shape_hit(const shape *sh, int path, rt_ray r, rt_hit *h)
  * bound projected on the normal, sum |n_i| error_i. */
 static ld spawn_offset(const rt_hit *h)
 {
-    rt_real d = rt_rfabs(h->normal.x) * h->error.x + rt_rfabs(h->normal.y) * h->error.y +
-                rt_rfabs(h->normal.z) * h->error.z;
+    rt_real d = rt_real_fabs(h->normal.x) * h->error.x + rt_real_fabs(h->normal.y) * h->error.y +
+                rt_real_fabs(h->normal.z) * h->error.z;
     return d;
 }
 
