@@ -232,6 +232,32 @@ static void test_million_animate_steps_keep_distance_and_height(void)
     CHECK_NEAR(rt_vec3_length(rt_vec3_sub(cam.eye, start)), 0, 1e6 * 4 * EPS * len0);
 }
 
+/* Only up's direction counts: one near the largest or smallest rt_real gives
+ * the basis a unit up gives, bit for bit. */
+static void test_up_of_any_finite_length_gives_the_unit_up_basis(void)
+{
+    rt_camera unit, huge, tiny;
+    rt_vec3 eye = v3(1, 2, 5), at = v3(0, 0, 0);
+    CHECK_STATUS(rt_camera_set(&unit, eye, at, v3(0, 1, 0), 50), RT_OK);
+    CHECK_STATUS(rt_camera_set(&huge, eye, at, v3(0, RT_REAL_MAX, 0), 50), RT_OK);
+    CHECK_STATUS(rt_camera_set(&tiny, eye, at, v3(0, RT_REAL_MIN / 4, 0), 50), RT_OK);
+    CHECK(memcmp(&unit.u, &huge.u, sizeof unit.u) == 0 && memcmp(&unit.v, &huge.v, sizeof unit.v) == 0);
+    CHECK(memcmp(&unit.u, &tiny.u, sizeof unit.u) == 0 && memcmp(&unit.v, &tiny.v, sizeof unit.v) == 0);
+}
+
+/* eye and lookat must be RT_RADIUS_MIN to RT_RADIUS_MAX apart, for the API
+ * as for a scene file (one rule, in rt_camera_set). */
+static void test_eye_and_lookat_too_far_apart_or_too_close_are_refused(void)
+{
+    rt_camera c;
+    CHECK_STATUS(rt_camera_set(&c, v3(0, 0, RT_RADIUS_MAX), v3(0, 0, -RT_RADIUS_MAX), v3(0, 1, 0), 45),
+                 RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_camera_set(&c, v3(0, 0, RT_RADIUS_MIN / 4), v3(0, 0, 0), v3(0, 1, 0), 45),
+                 RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_camera_set(&c, v3(0, 0, RT_RADIUS_MAX / 2), v3(0, 0, 0), v3(0, 1, 0), 45), RT_OK);
+    CHECK_STATUS(rt_camera_set(&c, v3(0, 0, RT_RADIUS_MIN * 2), v3(0, 0, 0), v3(0, 1, 0), 45), RT_OK);
+}
+
 int main(void)
 {
     RUN(test_centre_pixel_ray_points_at_lookat);
@@ -245,5 +271,7 @@ int main(void)
     RUN(test_one_animate_step_matches_the_seed_formula);
     RUN(test_orbit_about_a_tilted_up_keeps_height_and_radius);
     RUN(test_million_animate_steps_keep_distance_and_height);
+    RUN(test_up_of_any_finite_length_gives_the_unit_up_basis);
+    RUN(test_eye_and_lookat_too_far_apart_or_too_close_are_refused);
     return check_summary("test_camera");
 }

@@ -3,6 +3,7 @@
  * incidence, Brewster's angle, total internal reflection, and the Fresnel
  * equations evaluated independently with complex arithmetic in long double.
  * Tolerances are multiples of RT_REAL_EPSILON. */
+#include <string.h>
 #include "raytrace.h"
 #include "check.h"
 #include "shorthand.h"
@@ -394,6 +395,22 @@ static void test_fresnel_stays_in_0_1_across_the_accepted_range(void)
     CHECK(bad == 0);
 }
 
+static void test_each_material_kind_has_its_name_and_out_of_range_is_unknown(void)
+{
+    CHECK(strcmp(rt_material_kind_name(RT_MATERIAL_ROUGH), "rough") == 0);
+    CHECK(strcmp(rt_material_kind_name(RT_MATERIAL_REFLECTIVE), "reflective") == 0);
+    CHECK(strcmp(rt_material_kind_name(RT_MATERIAL_REFRACTIVE), "refractive") == 0);
+    CHECK(strcmp(rt_material_kind_name(RT_MATERIAL_KIND_COUNT), "unknown") == 0);
+}
+
+/* A material whose kind is outside the list is refused, not shaded. */
+static void test_a_material_of_no_kind_is_refused(void)
+{
+    rt_material m = rt_material_rough(v3(1, 1, 1), v3(0, 0, 0), 1);
+    m.kind = RT_MATERIAL_KIND_COUNT;
+    CHECK_STATUS(rt_material_check(&m), RT_ERR_INVALID_ARGUMENT);
+}
+
 int main(void)
 {
     RUN(test_glass_of_index_1_5_has_f0_0_04);
@@ -419,5 +436,7 @@ int main(void)
     RUN(test_conductor_reflectance_rises_monotonically_towards_grazing);
     RUN(test_gold_red_reflectance_dips_below_f0_before_grazing);
     RUN(test_fresnel_stays_in_0_1_across_the_accepted_range);
+    RUN(test_each_material_kind_has_its_name_and_out_of_range_is_unknown);
+    RUN(test_a_material_of_no_kind_is_refused);
     return check_summary("test_material");
 }

@@ -4,6 +4,8 @@
  * fixed-seed random check that spawned rays never find the surface they leave,
  * at scales 1e-4 to 1e6. Tolerances are multiples of RT_REAL_EPSILON. */
 #include <stdint.h>
+#include <stdio.h>
+#include <string.h>
 #include "raytrace.h"
 #include "check.h"
 #include "shorthand.h"
@@ -788,6 +790,58 @@ static void test_spawned_origin_is_on_the_side_the_direction_points_to(void)
     CHECK(out.direction.z == -1 && in.direction.z == 1);
 }
 
+/* ---- the kind table ---- */
+
+static void test_each_kind_has_its_name_and_out_of_range_is_unknown(void)
+{
+    CHECK(strcmp(rt_shape_kind_name(RT_SHAPE_SPHERE), "sphere") == 0);
+    CHECK(strcmp(rt_shape_kind_name(RT_SHAPE_PLANE), "plane") == 0);
+    CHECK(strcmp(rt_shape_kind_name(RT_SHAPE_CYLINDER), "cylinder") == 0);
+    CHECK(strcmp(rt_shape_kind_name(RT_SHAPE_KIND_COUNT), "unknown") == 0);
+    CHECK(strcmp(rt_shape_kind_name((rt_shape_kind)-1), "unknown") == 0);
+}
+
+/* The scene API normalises a direction of any finite non-zero length the
+ * way a scene file does, so both give the same bits: one rule in one place. */
+static void test_scene_api_and_scene_file_store_the_same_directions(void)
+{
+    /* a normal near the largest rt_real, an axis near the smallest normal one */
+    const rt_vec3 normal = rt_vec3_scale(v3(3, -1, (rt_real)0.7), RT_REAL_MAX / 4);
+    const rt_vec3 axis = rt_vec3_scale(v3(1, 3, -2), RT_REAL_MIN);
+    rt_material m = rt_material_rough(v3(1, 1, 1), v3(0, 0, 0), 1);
+    rt_scene *api = NULL, *file = NULL;
+    char text[1024];
+    rt_error e;
+    size_t np, nc;
+    snprintf(text, sizeof text,
+             "material m rough kd 1 1 1 ks 0 0 0 shininess 1\n"
+             "camera eye 0 0 5 lookat 0 0 0 up 0 1 0 fov 40\n"
+             "plane point 0 0 0 normal %.17g %.17g %.17g material m\n"
+             "cylinder base 0 0 0 axis %.17g %.17g %.17g radius 1 height 2 material m\n",
+             (double)normal.x, (double)normal.y, (double)normal.z, (double)axis.x, (double)axis.y, (double)axis.z);
+    CHECK_STATUS(rt_scene_parse(text, "dirs", &file, NULL, &e), RT_OK);
+    CHECK_STATUS(rt_scene_create(&api, NULL), RT_OK);
+    if (!api || !file) {
+        rt_scene_destroy(api);
+        rt_scene_destroy(file);
+        return;
+    }
+    CHECK_STATUS(rt_scene_add_material(api, &m, NULL), RT_OK);
+    CHECK_STATUS(rt_scene_add_plane(api, rt_plane_make(v3(0, 0, 0), normal, 0)), RT_OK);
+    CHECK_STATUS(rt_scene_add_cylinder(api, rt_cylinder_make(v3(0, 0, 0), axis, 1, 2, 0)), RT_OK);
+    {
+        const rt_plane *pa = rt_scene_planes(api, &np), *pf = rt_scene_planes(file, &np);
+        const rt_cylinder *ca = rt_scene_cylinders(api, &nc), *cf = rt_scene_cylinders(file, &nc);
+        CHECK(np == 1 && nc == 1);
+        CHECK(memcmp(&pa->normal, &pf->normal, sizeof pa->normal) == 0);
+        CHECK(memcmp(&ca->axis, &cf->axis, sizeof ca->axis) == 0);
+        CHECK_NEAR(rt_vec3_length(pa->normal), 1, 4 * EPS);
+        CHECK_NEAR(rt_vec3_length(ca->axis), 1, 4 * EPS);
+    }
+    rt_scene_destroy(api);
+    rt_scene_destroy(file);
+}
+
 int main(void)
 {
     RUN(test_sphere_roots_from_outside_are_4_and_6);
@@ -822,5 +876,7 @@ int main(void)
     RUN(test_spawned_ray_does_not_hit_its_own_plane);
     RUN(test_spawned_ray_does_not_hit_its_own_cylinder);
     RUN(test_spawned_origin_is_on_the_side_the_direction_points_to);
+    RUN(test_each_kind_has_its_name_and_out_of_range_is_unknown);
+    RUN(test_scene_api_and_scene_file_store_the_same_directions);
     return check_summary("test_shape");
 }
