@@ -32,12 +32,12 @@ typedef struct rti_key {
 } rti_key;
 
 typedef struct rti_value {
-    bool set;
-    rti_token key;    /* the key as written */
-    rti_token tok[3]; /* the value's tokens */
-    rt_vec3 v;        /* numbers; a single one is in v.x (and copied to y, z) */
     long i;           /* RTI_VALUE_INT: the integer, saturated; RTI_VALUE_WORD: its index */
+    rti_token key;    /* the key as written */
+    rt_vec3 v;        /* numbers; a single one is in v.x (and copied to y, z) */
+    rti_token tok[3]; /* the value's tokens */
     uint32_t id;      /* RTI_VALUE_NAME: the material's index (UINT32_MAX if undefined) */
+    bool set;
 } rti_value;
 
 /* The most keys a statement has. */
