@@ -25,6 +25,7 @@ void rti_query_init(rti_query *q, const rt_ray *r, rt_real t_min, rt_real t_max,
     q->t_min = t_min;
     q->t_max = t_max;
     q->any = any;
+    q->kind = RT_SHAPE_KIND_COUNT;
     q->index = 0;
     q->part = 0;
     q->has_inv = false;
@@ -100,6 +101,8 @@ rt_status rti_accel_build(rti_accel *acc, const rt_allocator *a, const void *con
             const rti_shape_class *c = rti_shape_classes[k];
             if (count[k] == 0 || c->bounded != (pass == 0))
                 continue;
+            acc->kinds[k].cls = c;
+            acc->kinds[k].kind = (rt_shape_kind)k;
             st = c->bounded ? build_bounded(&acc->kinds[k], c, a, shapes[k], count[k], req)
                             : build_unbounded(&acc->kinds[k], c, a, shapes[k], count[k]);
             acc->order[acc->n_order++] = (unsigned char)k;
@@ -175,16 +178,10 @@ static bool guard_hit(const rti_bvh *bvh, const rti_query *q)
 
 /* ---- queries ---- */
 
-/* What one kind's search tested and found. */
-typedef struct counts {
-    uint64_t boxes, tests;
-    int hits;
-} counts;
-
 /* Ordered traversal: of a node's children hit, the nearest is visited next
  * and the others stay on the stack with their entry distances, to be skipped
  * if a hit found meanwhile is closer. */
-static void traverse(const rti_kind_accel *k, const rti_shape_class *c, rti_query *q, counts *n)
+static void traverse(const rti_kind_accel *k, rti_query *q)
 {
     typedef struct entry {
         uint32_t child, count; /* as in rti_bvh_node */
@@ -198,16 +195,16 @@ static void traverse(const rti_kind_accel *k, const rti_shape_class *c, rti_quer
     cur.count = 0;
     for (;;) {
         if (cur.count) {
-            n->tests += cur.count;
-            n->hits += c->leaf(k->packed, q, cur.child, cur.count);
-            if (n->hits && q->any)
+            q->tests += cur.count;
+            q->hits += k->cls->leaf(k->packed, q, cur.child, cur.count);
+            if (q->hits && q->any)
                 break;
         } else {
             const rti_bvh_node *node = &k->bvh.nodes[cur.child];
             rt_real dist[RTI_BVH_WIDTH];
             int base = sp, i, j;
             node_hit(node, q, dist);
-            n->boxes += RTI_BVH_WIDTH;
+            q->boxes += RTI_BVH_WIDTH;
             /* push the children hit, kept sorted nearest on top (equal
              * entries in child order), and take the top one */
             for (i = 0; i < RTI_BVH_WIDTH; i++) {
@@ -236,53 +233,47 @@ static void traverse(const rti_kind_accel *k, const rti_shape_class *c, rti_quer
 }
 
 /* One bounded kind: a single leaf behind its guard sphere, or the hierarchy. */
-static void search_bounded(const rti_kind_accel *k, const rti_shape_class *c, rti_query *q, counts *n)
+static void search_bounded(const rti_kind_accel *k, rti_query *q)
 {
     if (k->bvh.n_nodes == 0) {
-        n->boxes = 1;
+        q->boxes = 1;
         if (guard_hit(&k->bvh, q)) {
-            n->tests = k->count;
-            n->hits = c->leaf(k->packed, q, 0, (uint32_t)k->count);
+            q->tests = k->count;
+            q->hits = k->cls->leaf(k->packed, q, 0, (uint32_t)k->count);
         }
     } else {
-        traverse(k, c, q, n);
+        traverse(k, q);
     }
 }
 
 /* One unbounded kind: all its shapes in one run (an any-hit search counts
  * those up to the hit). */
-static void search_unbounded(const rti_kind_accel *k, const rti_shape_class *c, rti_query *q, counts *n)
+static void search_unbounded(const rti_kind_accel *k, rti_query *q)
 {
-    n->hits = c->leaf(k->packed, q, 0, (uint32_t)k->count);
-    n->tests = q->any && n->hits ? (uint64_t)q->index + 1 : k->count;
+    q->hits = k->cls->leaf(k->packed, q, 0, (uint32_t)k->count);
+    q->tests = q->any && q->hits ? (uint64_t)q->index + 1 : k->count;
 }
 
-/* Searches kind `kind`; true if it found a hit. */
-static bool search(const rti_kind_accel *k, rt_shape_kind kind, rti_query *q, rt_render_stats *stats)
-{
-    const rti_shape_class *c = rti_shape_classes[kind];
-    counts n = {0, 0, 0};
-    if (c->bounded)
-        search_bounded(k, c, q, &n);
-    else
-        search_unbounded(k, c, q, &n);
-    if (stats) {
-        stats->nodes_visited += n.boxes;
-        stats->tests[kind] += n.tests;
-        stats->hits[kind] += (uint64_t)n.hits;
-    }
-    return n.hits > 0;
-}
-
-bool rti_accel_query(const rti_accel *acc, rti_query *q, rt_shape_kind *kind, rt_render_stats *stats)
+bool rti_accel_query(const rti_accel *acc, rti_query *q, rt_render_stats *stats)
 {
     bool found = false;
     int i;
     for (i = 0; i < acc->n_order; i++) {
-        rt_shape_kind k = (rt_shape_kind)acc->order[i];
-        if (!search(&acc->kinds[k], k, q, stats))
+        const rti_kind_accel *k = &acc->kinds[acc->order[i]];
+        q->boxes = q->tests = 0;
+        q->hits = 0;
+        if (k->cls->bounded)
+            search_bounded(k, q);
+        else
+            search_unbounded(k, q);
+        if (stats) {
+            stats->nodes_visited += q->boxes;
+            stats->tests[k->kind] += q->tests;
+            stats->hits[k->kind] += (uint64_t)q->hits;
+        }
+        if (q->hits == 0)
             continue;
-        *kind = k;
+        q->kind = k->kind;
         found = true;
         if (q->any)
             return true;

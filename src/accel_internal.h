@@ -61,6 +61,8 @@ void rti_bvh_free(rti_bvh *bvh, const rt_allocator *a);
  * shapes in leaf order, in the kind's packed layout; order maps a leaf
  * position back to the shape's index. */
 typedef struct rti_kind_accel {
+    const rti_shape_class *cls;
+    rt_shape_kind kind;
     rti_bvh bvh;
     void *packed;
     size_t count;
@@ -89,11 +91,10 @@ rt_status rti_accel_build(rti_accel *acc, const rt_allocator *a,
                           const rti_accel_request *req);
 void rti_accel_free(rti_accel *acc, const rt_allocator *a);
 
-/* The nearest hit with t_min < t < t_max (any hit if any): the hit's kind,
- * leaf position and part go to *kind and q. Counts are added to *stats
- * (may be NULL). */
-bool rti_accel_query(const rti_accel *acc, rti_query *q, rt_shape_kind *kind,
-                     rt_render_stats *stats);
+/* The nearest hit with q->t_min < t < q->t_max (any hit if q->any): its
+ * kind, leaf position and part go to q->kind, q->index and q->part, its t
+ * to q->t_max. Counts are added to *stats (may be NULL). */
+bool rti_accel_query(const rti_accel *acc, rti_query *q, rt_render_stats *stats);
 
 /* Prepares q for the ray over (t_min, t_max). */
 void rti_query_init(rti_query *q, const rt_ray *r, rt_real t_min, rt_real t_max, bool any);

@@ -209,17 +209,16 @@ bool rti_scene_intersect(const rt_scene *s, const rt_ray *r, rt_real t_min, rt_r
                          rt_render_stats *stats)
 {
     rti_query q;
-    rt_shape_kind kind;
     const rti_shape_class *c;
     uint32_t index;
     if (!s->committed)
         return false;
     rti_query_init(&q, r, t_min, t_max, false);
-    if (!rti_accel_query(&s->accel, &q, &kind, stats))
+    if (!rti_accel_query(&s->accel, &q, stats))
         return false;
-    c = rti_shape_classes[kind];
-    index = c->bounded ? s->accel.kinds[kind].bvh.order[q.index] : q.index;
-    c->finish((const char *)s->shapes[kind].data + (size_t)index * c->size, r, q.t_max, q.part, hit);
+    c = rti_shape_classes[q.kind];
+    index = c->bounded ? s->accel.kinds[q.kind].bvh.order[q.index] : q.index;
+    c->finish((const char *)s->shapes[q.kind].data + (size_t)index * c->size, r, q.t_max, q.part, hit);
     hit->shape = index;
     return true;
 }
@@ -227,11 +226,10 @@ bool rti_scene_intersect(const rt_scene *s, const rt_ray *r, rt_real t_min, rt_r
 bool rti_scene_occluded(const rt_scene *s, const rt_ray *r, rt_real t_min, rt_real t_max, rt_render_stats *stats)
 {
     rti_query q;
-    rt_shape_kind kind;
     if (!s->committed)
         return false;
     rti_query_init(&q, r, t_min, t_max, true);
-    return rti_accel_query(&s->accel, &q, &kind, stats);
+    return rti_accel_query(&s->accel, &q, stats);
 }
 
 bool rt_scene_intersect(const rt_scene *s, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)

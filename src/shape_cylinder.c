@@ -138,6 +138,7 @@ static rt_vec3 cap_point(const rt_cylinder *c, int part, rt_vec3 v, rt_real h_ra
 static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
 {
     const rt_cylinder *c = shape;
+    rti_surface at;
     rt_vec3 a = c->axis, f = rt_vec3_sub(rt_ray_at(*r, t), c->base);
     rt_real h_raw = rt_vec3_dot(f, a), h;
     rt_vec3 v = across(f, a);
@@ -154,7 +155,10 @@ static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_h
     e = rt_vec3_add(e, rti_error_sum3(rti_gamma(1), c->base, rti_gamma(2) * h, a, rti_gamma(1), p));
     e = rt_vec3_add(e, rti_error_sum3(rti_gamma(2), f, rti_gamma(6) * rt_vec3_dot(rt_vec3_abs(f), rt_vec3_abs(a)), a,
                                   0, a));
-    rti_hit_set(hit, t, p, n, e, c->material, RT_SHAPE_CYLINDER, r->direction);
+    at.point = p;
+    at.normal = n;
+    at.error = e;
+    rti_hit_set(hit, t, &at, c->material, RT_SHAPE_CYLINDER, r->direction);
 }
 
 bool rt_cylinder_intersect(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)

@@ -22,14 +22,18 @@ typedef struct rti_box {
 } rti_box;
 
 /* One query of a ray against the shapes: the ray, prepared; the interval,
- * shrunk by every closer hit; and where the nearest hit so far is. */
+ * shrunk by every closer hit; where the nearest hit so far is; and what the
+ * search of the current kind tested. */
 typedef struct rti_query {
     rt_vec3 o, d;
     rt_real a, inv_a;     /* d.d and its inverse */
     rt_real t_min, t_max;
     bool any;             /* stop at the first hit (shadow rays) */
-    uint32_t index;       /* leaf position of the nearest hit so far */
+    rt_shape_kind kind;   /* of the nearest hit so far */
+    uint32_t index;       /* its leaf position */
     int part;             /* which part of that shape was hit (the kind's own numbering) */
+    uint64_t boxes, tests; /* boxes and shapes tested in the current kind */
+    int hits;             /* hits found in it */
     /* set for box tests on first use (accel.c) */
     bool has_inv;
     rt_real org[3];       /* o per axis */
@@ -145,18 +149,24 @@ static inline rt_vec3 rti_error_sum3(rt_real a, rt_vec3 x, rt_real b, rt_vec3 y,
     return rt_vec3_make(a * x.x + b * y.x + c * z.x, a * x.y + b * y.y + c * z.y, a * x.z + b * y.z + c * z.z);
 }
 
-/* Fills the hit (shape index 0: the scene sets it). */
-static inline void rti_hit_set(rt_hit *hit, rt_real t, rt_vec3 point, rt_vec3 normal, rt_vec3 error,
-                               uint32_t material, rt_shape_kind kind, rt_vec3 dir)
+/* The hit at t on a surface point with its outward unit normal and error
+ * bound; the shape's index is left 0 (the scene sets it). */
+typedef struct rti_surface {
+    rt_vec3 point, normal, error;
+} rti_surface;
+
+/* Fills the hit from what a kind's finish found. */
+static inline void rti_hit_set(rt_hit *hit, rt_real t, const rti_surface *at, uint32_t material, rt_shape_kind kind,
+                               rt_vec3 dir)
 {
     hit->t = t;
-    hit->point = point;
-    hit->normal = normal;
-    hit->error = error;
+    hit->point = at->point;
+    hit->normal = at->normal;
+    hit->error = at->error;
     hit->material = material;
     hit->shape = 0;
     hit->kind = kind;
-    hit->outside = rt_vec3_dot(dir, normal) < 0;
+    hit->outside = rt_vec3_dot(dir, at->normal) < 0;
 }
 
 /* A radius in [RT_RADIUS_MIN, RT_RADIUS_MAX] (> 0 checked first). */

@@ -18,6 +18,7 @@ static inline bool nearest(const rt_plane *p, rt_vec3 o, rt_vec3 d, rt_real t_mi
 static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
 {
     const rt_plane *p = shape;
+    rti_surface at;
     rt_vec3 q = rt_ray_at(*r, t), n = p->normal, d = rt_vec3_sub(q, p->point), e;
     rt_real s = rt_vec3_dot(n, d), spread;
     q = rt_vec3_add_scaled(q, n, -s);
@@ -29,7 +30,10 @@ static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_h
     spread = rt_vec3_dot(rt_vec3_abs(n), rt_vec3_abs(d));
     e = rti_error_sum3(rti_gamma(1), q, rti_gamma(9) * spread + rti_gamma(34) * rt_real_fabs(s), n, 0, n);
     (void)part;
-    rti_hit_set(hit, t, q, n, e, p->material, RT_SHAPE_PLANE, r->direction);
+    at.point = q;
+    at.normal = n;
+    at.error = e;
+    rti_hit_set(hit, t, &at, p->material, RT_SHAPE_PLANE, r->direction);
 }
 
 bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)

@@ -21,6 +21,7 @@ static bool nearest(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, 
 static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
 {
     const rt_sphere *s = shape;
+    rti_surface at;
     rt_vec3 v = rt_vec3_sub(rt_ray_at(*r, t), s->center);
     rt_real len = rt_vec3_length(v);
     rt_vec3 n = len > 0 ? rt_vec3_scale(v, 1 / len) : rt_vec3_make(0, 0, 1);
@@ -31,7 +32,10 @@ static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_h
      * gamma(6) r^2, gamma(3) r as a distance: gamma(10) on radius n in all. */
     rt_vec3 e = rti_error_sum3(rti_gamma(10), rt_vec3_scale(n, s->radius), rti_gamma(1), p, 0, p);
     (void)part;
-    rti_hit_set(hit, t, p, n, e, s->material, RT_SHAPE_SPHERE, r->direction);
+    at.point = p;
+    at.normal = n;
+    at.error = e;
+    rti_hit_set(hit, t, &at, s->material, RT_SHAPE_SPHERE, r->direction);
 }
 
 bool rt_sphere_intersect(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)
