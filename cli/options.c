@@ -29,7 +29,7 @@ typedef struct option {
     int in_compare;   /* also accepted after "compare" */
 } option;
 
-static const option rt_cli_table[] = {
+static const option table[] = {
     { "output", 'o', 1, OPT_OUTPUT, 0 },
     { "width", 'W', 1, OPT_WIDTH, 0 },
     { "height", 'H', 1, OPT_HEIGHT, 0 },
@@ -51,10 +51,10 @@ static const option rt_cli_table[] = {
     { "version", 0, 0, OPT_VERSION, 1 },
     { "max-input", 0, 1, OPT_MAX_INPUT, 1 },
 };
-#define RT_CLI_TABLE_SIZE (sizeof rt_cli_table / sizeof rt_cli_table[0])
+#define RT_CLI_TABLE_SIZE (sizeof table / sizeof table[0])
 
 /* In two parts: C99 promises string literals of 4095 bytes only. */
-static const char rt_cli_help_options[] =
+static const char help_options[] =
     "Usage: raytrace-cli [options] [SCENE]\n"
     "       raytrace-cli compare [--linear|--srgb] [--max-input BYTES] A B\n"
     "\n"
@@ -106,7 +106,7 @@ static const char rt_cli_help_options[] =
     "      --version        print the version and exit\n"
     "Values may also be given as --name=VALUE or -W640; -- ends the options.\n";
 
-static const char rt_cli_help_rules[] =
+static const char help_rules[] =
     "\n"
     "compare A B reads two PPM or PFM images of the same size and prints rmse,\n"
     "psnr, max_abs, differing, differing_8bit (pixels whose 8-bit codes differ\n"
@@ -131,7 +131,7 @@ static const char rt_cli_help_rules[] =
 
 const char *rt_cli_help_text(int part)
 {
-    return part == 0 ? rt_cli_help_options : part == 1 ? rt_cli_help_rules : NULL;
+    return part == 0 ? help_options : part == 1 ? help_rules : NULL;
 }
 
 static int fail(char *err, size_t n, const char *fmt, ...)
@@ -442,8 +442,8 @@ static const option *find_long(const char *name, size_t len)
 {
     size_t i;
     for (i = 0; i < RT_CLI_TABLE_SIZE; i++)
-        if (strlen(rt_cli_table[i].name) == len && memcmp(rt_cli_table[i].name, name, len) == 0)
-            return &rt_cli_table[i];
+        if (strlen(table[i].name) == len && memcmp(table[i].name, name, len) == 0)
+            return &table[i];
     return NULL;
 }
 
@@ -451,8 +451,8 @@ static const option *find_short(char c)
 {
     size_t i;
     for (i = 0; i < RT_CLI_TABLE_SIZE; i++)
-        if (rt_cli_table[i].short_name == c)
-            return &rt_cli_table[i];
+        if (table[i].short_name == c)
+            return &table[i];
     return NULL;
 }
 

@@ -12,22 +12,22 @@
 #include "escape.h"
 #include "output.h"
 
-static volatile sig_atomic_t rt_cli_signal;
+static volatile sig_atomic_t caught;
 /* The temporary file being written, for the second-signal handler, which may
  * only call async-signal-safe functions (unlink) on a ready-made path. */
-static char rt_cli_tmp_path[RT_OUTPUT_PATH_MAX + 1];
-static volatile sig_atomic_t rt_cli_tmp_active;
+static char tmp_path[RT_OUTPUT_PATH_MAX + 1];
+static volatile sig_atomic_t tmp_active;
 
 static void on_signal(int sig)
 {
-    if (rt_cli_signal != 0) {
-        if (rt_cli_tmp_active)
-            (void)unlink(rt_cli_tmp_path);
+    if (caught != 0) {
+        if (tmp_active)
+            (void)unlink(tmp_path);
         (void)signal(sig, SIG_DFL);
         (void)raise(sig);
         return;
     }
-    rt_cli_signal = sig;
+    caught = sig;
 }
 
 void rt_cli_signals_install(void)
@@ -55,13 +55,13 @@ void rt_cli_signals_install(void)
 
 int rt_cli_signal_pending(void)
 {
-    return (int)rt_cli_signal;
+    return (int)caught;
 }
 
 int rt_cli_cancel(void *ud)
 {
     (void)ud;
-    return rt_cli_signal != 0;
+    return caught != 0;
 }
 
 const char *rt_cli_signal_name(int sig)
@@ -76,7 +76,7 @@ const char *rt_cli_signal_name(int sig)
 
 int rt_cli_signal_die(void)
 {
-    int sig = (int)rt_cli_signal;
+    int sig = (int)caught;
     if (sig == 0)
         return 1;
     fflush(NULL);
@@ -132,7 +132,7 @@ static rt_cli_write_result write_stdout(const rt_image *img, rt_cli_format fmt, 
                                                char *err, size_t n)
 {
     if (write_image(img, stdout, fmt, enc) != RT_OK || fflush(stdout) != 0 || ferror(stdout)) {
-        if (rt_cli_signal != 0)
+        if (caught != 0)
             return RT_CLI_WRITE_INTERRUPTED;
         snprintf(err, n, "writing to standard output: %s", strerror(errno));
         return RT_CLI_WRITE_FAILED;
@@ -147,33 +147,33 @@ rt_cli_write_result rt_cli_output_write(const rt_image *img, const char *path, r
     rt_status st;
     if (strcmp(path, "-") == 0)
         return write_stdout(img, fmt, enc, err, n);
-    rt_cli_tmp_active = 0;
+    tmp_active = 0;
     /* an open interrupted by no signal of ours (an emulator's, one ignored)
      * is tried again; one interrupted by ours stops */
-    while ((st = rt_output_open(&o, path)) != RT_OK && o.sys_errno == EINTR && rt_cli_signal == 0)
+    while ((st = rt_output_open(&o, path)) != RT_OK && o.sys_errno == EINTR && caught == 0)
         ;
     if (st != RT_OK) {
-        if (rt_cli_signal != 0)
+        if (caught != 0)
             return RT_CLI_WRITE_INTERRUPTED;
         output_error(path, &o, st, err, n);
         return RT_CLI_WRITE_FAILED;
     }
-    memcpy(rt_cli_tmp_path, o.temp, sizeof o.temp);
-    rt_cli_tmp_active = o.temp[0] != '\0';
+    memcpy(tmp_path, o.temp, sizeof o.temp);
+    tmp_active = o.temp[0] != '\0';
     st = write_image(img, o.file, fmt, enc);
-    if (st != RT_OK || rt_cli_signal != 0) {
+    if (st != RT_OK || caught != 0) {
         int saved = errno;
         rt_output_discard(&o);
-        rt_cli_tmp_active = 0;
-        if (rt_cli_signal != 0)
+        tmp_active = 0;
+        if (caught != 0)
             return RT_CLI_WRITE_INTERRUPTED;
         char shown[RT_CLI_PATH_SHOWN];
         snprintf(err, n, "%s: cannot be written (%s)", rt_cli_escape(path, shown, sizeof shown), strerror(saved));
         return RT_CLI_WRITE_FAILED;
     }
     st = rt_output_commit(&o);
-    rt_cli_tmp_active = 0;
-    if (st != RT_OK && rt_cli_signal != 0)
+    tmp_active = 0;
+    if (st != RT_OK && caught != 0)
         return RT_CLI_WRITE_INTERRUPTED;
     if (st != RT_OK) {
         output_error(path, &o, st, err, n);

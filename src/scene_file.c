@@ -838,11 +838,11 @@ static rt_status names_add(parser *p, const rti_token *t, uint32_t material)
 
 /* ---- statements ---- */
 
-static const char *const rt_fresnel_words[] = {"schlick", "exact", NULL};
-static const char *const rt_encoding_words[] = {"srgb", "linear", NULL};
+static const char *const fresnel_words[] = {"schlick", "exact", NULL};
+static const char *const encoding_words[] = {"srgb", "linear", NULL};
 
 enum { CAMERA_EYE, CAMERA_LOOKAT, CAMERA_UP, CAMERA_FOV };
-static const rti_key rt_camera_keys[] = {{"eye", RTI_VALUE_VEC3, true, NULL},
+static const rti_key camera_keys[] = {{"eye", RTI_VALUE_VEC3, true, NULL},
                                         {"lookat", RTI_VALUE_VEC3, true, NULL},
                                         {"up", RTI_VALUE_VEC3, true, NULL},
                                         {"fov", RTI_VALUE_REAL, true, NULL}};
@@ -851,18 +851,18 @@ static rt_status statement_camera(parser *p, const rti_token *kw)
 {
     rti_value v[4];
     rti_refusal why;
-    rt_status st = keys_parse(p, "camera", kw, rt_camera_keys, 4, v);
+    rt_status st = keys_parse(p, "camera", kw, camera_keys, 4, v);
     if (st != RT_OK)
         return st;
     st = rti_camera_set(&p->job.camera, v[CAMERA_EYE].v, v[CAMERA_LOOKAT].v, v[CAMERA_UP].v,
                         v[CAMERA_FOV].v.x, &why);
-    return st == RT_OK ? RT_OK : refused(p, &why, rt_camera_keys, 4, v, kw);
+    return st == RT_OK ? RT_OK : refused(p, &why, camera_keys, 4, v, kw);
 }
 
 enum { IMAGE_WIDTH, IMAGE_HEIGHT, IMAGE_ENCODING };
-static const rti_key rt_image_keys[] = {{"width", RTI_VALUE_INT, true, NULL},
+static const rti_key image_keys[] = {{"width", RTI_VALUE_INT, true, NULL},
                                        {"height", RTI_VALUE_INT, true, NULL},
-                                       {"encoding", RTI_VALUE_WORD, false, rt_encoding_words}};
+                                       {"encoding", RTI_VALUE_WORD, false, encoding_words}};
 
 /* An integer as the options hold it (the parser saturates at 1e9). */
 static int to_int(long i)
@@ -874,29 +874,29 @@ static rt_status statement_image(parser *p, const rti_token *kw)
 {
     rti_value v[3];
     rti_refusal why;
-    rt_status st = keys_parse(p, "image", kw, rt_image_keys, 3, v);
+    rt_status st = keys_parse(p, "image", kw, image_keys, 3, v);
     if (st != RT_OK)
         return st;
     p->job.options.width = to_int(v[IMAGE_WIDTH].i);
     p->job.options.height = to_int(v[IMAGE_HEIGHT].i);
     if (rti_render_options_valid(&p->job.options, &why) != RT_OK)
-        return refused(p, &why, rt_image_keys, 3, v, kw);
+        return refused(p, &why, image_keys, 3, v, kw);
     if (v[IMAGE_ENCODING].set)
         p->job.encoding = v[IMAGE_ENCODING].i == 0 ? RT_ENCODING_SRGB : RT_ENCODING_LINEAR;
     return RT_OK;
 }
 
 enum { RENDER_DEPTH, RENDER_SPP, RENDER_FRESNEL };
-static const rti_key rt_render_keys[] = {{"depth", RTI_VALUE_INT, false, NULL},
+static const rti_key render_keys[] = {{"depth", RTI_VALUE_INT, false, NULL},
                                         {"spp", RTI_VALUE_INT, false, NULL},
-                                        {"fresnel", RTI_VALUE_WORD, false, rt_fresnel_words}};
+                                        {"fresnel", RTI_VALUE_WORD, false, fresnel_words}};
 
 
 static rt_status statement_render(parser *p, const rti_token *kw)
 {
     rti_value v[3];
     rti_refusal why;
-    rt_status st = keys_parse(p, "render", kw, rt_render_keys, 3, v);
+    rt_status st = keys_parse(p, "render", kw, render_keys, 3, v);
     if (st != RT_OK)
         return st;
     if (!v[RENDER_DEPTH].set && !v[RENDER_SPP].set && !v[RENDER_FRESNEL].set)
@@ -908,7 +908,7 @@ static rt_status statement_render(parser *p, const rti_token *kw)
     if (v[RENDER_FRESNEL].set)
         p->job.options.fresnel = v[RENDER_FRESNEL].i == 0 ? RT_FRESNEL_SCHLICK : RT_FRESNEL_EXACT;
     if (rti_render_options_valid(&p->job.options, &why) != RT_OK)
-        return refused(p, &why, rt_render_keys, 3, v, kw);
+        return refused(p, &why, render_keys, 3, v, kw);
     return RT_OK;
 }
 
@@ -938,10 +938,10 @@ static rt_status statement_colour(parser *p, const rti_token *kw, bool backgroun
 }
 
 enum { LIGHT_DIR, LIGHT_RADIANCE };
-static const rti_key rt_directional_keys[] = {{"direction", RTI_VALUE_VEC3, true, NULL},
+static const rti_key directional_keys[] = {{"direction", RTI_VALUE_VEC3, true, NULL},
                                              {"radiance", RTI_VALUE_VEC3, true, NULL}};
 enum { LIGHT_POSITION, LIGHT_INTENSITY };
-static const rti_key rt_point_keys[] = {{"position", RTI_VALUE_VEC3, true, NULL},
+static const rti_key point_keys[] = {{"position", RTI_VALUE_VEC3, true, NULL},
                                        {"intensity", RTI_VALUE_VEC3, true, NULL}};
 
 static rt_status statement_light(parser *p, const rti_token *kw)
@@ -956,7 +956,7 @@ static rt_status statement_light(parser *p, const rti_token *kw)
     if (!next_token(p, &type))
         return fail(p, kw->column, "expected a light type after 'light' (directional or point), found end of line");
     if (token_is(&type, "directional")) {
-        keys = rt_directional_keys;
+        keys = directional_keys;
         if ((st = keys_parse(p, "directional light", kw, keys, 2, v)) != RT_OK)
             return st;
         /* the direction as written: the scene checks and normalises it */
@@ -965,7 +965,7 @@ static rt_status statement_light(parser *p, const rti_token *kw)
         light.direction = v[LIGHT_DIR].v;
         light.radiance = v[LIGHT_RADIANCE].v;
     } else if (token_is(&type, "point")) {
-        keys = rt_point_keys;
+        keys = point_keys;
         if ((st = keys_parse(p, "point light", kw, keys, 2, v)) != RT_OK)
             return st;
         light = rt_light_point(v[LIGHT_POSITION].v, v[LIGHT_INTENSITY].v);

@@ -229,10 +229,6 @@ rt_status rt_cylinder_check(const rt_cylinder *c)
     return rti_is_unit(c->axis) && valid_but_axis(c, NULL) ? RT_OK : RT_ERR_INVALID_ARGUMENT;
 }
 
-static rt_status check(const void *shape)
-{
-    return rt_cylinder_check(shape);
-}
 
 enum { BASE, AXIS, RADIUS, HEIGHT, MATERIAL };
 static const rti_key keys[] = {{"base", RTI_VALUE_VEC3, true, NULL},   {"axis", RTI_VALUE_VEC3, true, NULL},
@@ -246,15 +242,8 @@ static void from_values(void *shape, const rti_value *v)
 
 const rti_shape_class rti_shape_cylinder = {
     "cylinder", sizeof(rt_cylinder), sizeof(rt_cylinder), offsetof(rt_cylinder, material), true,
-    prepare, check, box, pack, leaf, finish, keys, sizeof keys / sizeof keys[0], from_values,
+    prepare, box, pack, leaf, finish, keys, sizeof keys / sizeof keys[0], from_values,
 };
 
-rt_status rt_scene_add_cylinder(rt_scene *scene, rt_cylinder cylinder)
-{
-    return rti_scene_add_shape(scene, RT_SHAPE_CYLINDER, &cylinder, NULL);
-}
-
-const rt_cylinder *rt_scene_cylinders(const rt_scene *scene, size_t *count)
-{
-    return rti_scene_shapes(scene, RT_SHAPE_CYLINDER, count);
-}
+/* rt_scene_add_cylinder, rt_scene_cylinders */
+RTI_SHAPE_SCENE_CALLS(CYLINDER, cylinder)

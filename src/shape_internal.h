@@ -50,8 +50,6 @@ typedef struct rti_shape_class {
     /* Normalises the directions of a shape given to the scene and checks it:
      * false, and why, if a value breaks a rule (the scene's only check). */
     bool (*prepare)(void *shape, rti_refusal *why);
-    /* The public check: a shape as stored, directions unit already. */
-    rt_status (*check)(const void *shape);
     rti_box (*box)(const void *shape); /* bounded kinds */
     void (*pack)(void *packed, const void *shape);
     /* Tests packed shapes first .. first + count - 1 against q in order:
@@ -66,6 +64,18 @@ typedef struct rti_shape_class {
     size_t n_keys;
     void (*from_values)(void *shape, const rti_value *values);
 } rti_shape_class;
+
+/* rt_scene_add_<name> and rt_scene_<name>s of a kind (shape.h), which only
+ * pass the kind on; a kind's file says RTI_SHAPE_SCENE_CALLS(KIND, name). */
+#define RTI_SHAPE_SCENE_CALLS(KIND, name)                                                    \
+    rt_status rt_scene_add_##name(rt_scene *scene, rt_##name shape)                          \
+    {                                                                                        \
+        return rti_scene_add_shape(scene, RT_SHAPE_##KIND, &shape, NULL);                    \
+    }                                                                                        \
+    const rt_##name *rt_scene_##name##s(const rt_scene *scene, size_t *count)                \
+    {                                                                                        \
+        return rti_scene_shapes(scene, RT_SHAPE_##KIND, count);                              \
+    }
 
 #define RTI_SHAPE_CLASS_DECLARE_(KIND, name) extern const rti_shape_class rti_shape_##name;
 RT_SHAPE_KINDS(RTI_SHAPE_CLASS_DECLARE_)

@@ -81,10 +81,6 @@ rt_status rt_plane_check(const rt_plane *p)
     return rt_vec3_is_finite(p->point) && rti_is_unit(p->normal) ? RT_OK : RT_ERR_INVALID_ARGUMENT;
 }
 
-static rt_status check(const void *shape)
-{
-    return rt_plane_check(shape);
-}
 
 enum { POINT, NORMAL, MATERIAL };
 static const rti_key keys[] = {{"point", RTI_VALUE_VEC3, true, NULL},
@@ -98,15 +94,8 @@ static void from_values(void *shape, const rti_value *v)
 
 const rti_shape_class rti_shape_plane = {
     "plane", sizeof(rt_plane), sizeof(rt_plane), offsetof(rt_plane, material), false,
-    prepare, check, NULL, pack, leaf, finish, keys, sizeof keys / sizeof keys[0], from_values,
+    prepare, NULL, pack, leaf, finish, keys, sizeof keys / sizeof keys[0], from_values,
 };
 
-rt_status rt_scene_add_plane(rt_scene *scene, rt_plane plane)
-{
-    return rti_scene_add_shape(scene, RT_SHAPE_PLANE, &plane, NULL);
-}
-
-const rt_plane *rt_scene_planes(const rt_scene *scene, size_t *count)
-{
-    return rti_scene_shapes(scene, RT_SHAPE_PLANE, count);
-}
+/* rt_scene_add_plane, rt_scene_planes */
+RTI_SHAPE_SCENE_CALLS(PLANE, plane)

@@ -100,10 +100,6 @@ rt_status rt_sphere_check(const rt_sphere *s)
     return valid(s, NULL) ? RT_OK : RT_ERR_INVALID_ARGUMENT;
 }
 
-static rt_status check(const void *shape)
-{
-    return rt_sphere_check(shape);
-}
 
 enum { CENTER, RADIUS, MATERIAL };
 static const rti_key keys[] = {{"center", RTI_VALUE_VEC3, true, NULL},
@@ -117,15 +113,8 @@ static void from_values(void *shape, const rti_value *v)
 
 const rti_shape_class rti_shape_sphere = {
     "sphere", sizeof(rt_sphere), sizeof(packed), offsetof(rt_sphere, material), true,
-    prepare, check, box, pack, leaf, finish, keys, sizeof keys / sizeof keys[0], from_values,
+    prepare, box, pack, leaf, finish, keys, sizeof keys / sizeof keys[0], from_values,
 };
 
-rt_status rt_scene_add_sphere(rt_scene *scene, rt_sphere sphere)
-{
-    return rti_scene_add_shape(scene, RT_SHAPE_SPHERE, &sphere, NULL);
-}
-
-const rt_sphere *rt_scene_spheres(const rt_scene *scene, size_t *count)
-{
-    return rti_scene_shapes(scene, RT_SHAPE_SPHERE, count);
-}
+/* rt_scene_add_sphere, rt_scene_spheres */
+RTI_SHAPE_SCENE_CALLS(SPHERE, sphere)
