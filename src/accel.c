@@ -51,8 +51,22 @@ static void query_init_inv(rti_query *q)
 
 /* ---- building ---- */
 
-/* The hierarchy (or single leaf) of one bounded kind, and its shapes packed
- * in leaf order. */
+/* The kind's n shapes packed in leaf order: shape order[i] at position i
+ * (shape i where order is NULL). */
+static rt_status pack_all(rti_kind_accel *k, const rti_shape_class *c, const rt_allocator *a, const char *shapes,
+                          size_t n, const uint32_t *order)
+{
+    size_t i;
+    k->packed = rti_mem_alloc(a, n * c->packed_size);
+    if (!k->packed)
+        return RT_ERR_NO_MEMORY;
+    k->count = n;
+    for (i = 0; i < n; i++)
+        c->pack((char *)k->packed + i * c->packed_size, shapes + (order ? order[i] : i) * c->size);
+    return RT_OK;
+}
+
+/* The hierarchy (or single leaf) of one bounded kind over its boxes. */
 static rt_status build_bounded(rti_kind_accel *k, const rti_shape_class *c, const rt_allocator *a,
                                const char *shapes, size_t n, const rti_accel_request *req)
 {
@@ -65,29 +79,7 @@ static rt_status build_bounded(rti_kind_accel *k, const rti_shape_class *c, cons
         boxes[i] = c->box(shapes + i * c->size);
     st = rti_bvh_build(&k->bvh, a, boxes, n, n < req->bvh_min, req->cancel, req->cancel_ud);
     rti_mem_free(a, boxes, n * sizeof *boxes);
-    if (st != RT_OK)
-        return st;
-    k->packed = rti_mem_alloc(a, n * c->packed_size);
-    if (!k->packed)
-        return RT_ERR_NO_MEMORY;
-    k->count = n;
-    for (i = 0; i < n; i++)
-        c->pack((char *)k->packed + i * c->packed_size, shapes + k->bvh.order[i] * c->size);
-    return RT_OK;
-}
-
-/* An unbounded kind: its shapes packed in their given order. */
-static rt_status build_unbounded(rti_kind_accel *k, const rti_shape_class *c, const rt_allocator *a,
-                                 const char *shapes, size_t n)
-{
-    size_t i;
-    k->packed = rti_mem_alloc(a, n * c->packed_size);
-    if (!k->packed)
-        return RT_ERR_NO_MEMORY;
-    k->count = n;
-    for (i = 0; i < n; i++)
-        c->pack((char *)k->packed + i * c->packed_size, shapes + i * c->size);
-    return RT_OK;
+    return st != RT_OK ? st : pack_all(k, c, a, shapes, n, k->bvh.order);
 }
 
 rt_status rti_accel_build(rti_accel *acc, const rt_allocator *a, const void *const shapes[RT_SHAPE_KIND_COUNT],
@@ -104,7 +96,7 @@ rt_status rti_accel_build(rti_accel *acc, const rt_allocator *a, const void *con
             acc->kinds[k].cls = c;
             acc->kinds[k].kind = (rt_shape_kind)k;
             st = c->bounded ? build_bounded(&acc->kinds[k], c, a, shapes[k], count[k], req)
-                            : build_unbounded(&acc->kinds[k], c, a, shapes[k], count[k]);
+                            : pack_all(&acc->kinds[k], c, a, shapes[k], count[k], NULL);
             acc->order[acc->n_order++] = (unsigned char)k;
         }
     if (st != RT_OK)
