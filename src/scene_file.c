@@ -141,7 +141,7 @@ typedef struct parser {
     rt_error *err;
     rt_render_job job; /* the camera, image and render statements */
     int first_line[ONCE_COUNT]; /* 0: not seen yet */
-    defined_name *names;                /* open-addressing hash table */
+    defined_name *names;           /* open-addressing hash table */
     size_t names_cap, names_count;
     size_t objects;
     rt_cancel_fn cancel; /* may be NULL */
@@ -356,8 +356,8 @@ static rt_status cancelled(rt_error *err)
     return RT_ERR_CANCELLED;
 }
 
-/* A failure of rt_scene_add_* after the parser's own checks passed: only
- * values at the edge of the floating-point range get here. */
+/* A failure of the scene API other than a refused value (which refused()
+ * reports at its token): out of memory, or a limit of the scene's size. */
 static rt_status added(parser *p, rt_status st, const rti_token *kw, const char *what)
 {
     if (st == RT_OK)

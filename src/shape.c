@@ -25,6 +25,12 @@
  * rt_ray_spawn moves the origin by the sum projected on the normal. */
 #include "shape_internal.h"
 
+/* Every public shape struct fits rti_any_shape (a negative array size
+ * otherwise stops the build). */
+#define FITS(KIND, name) typedef char fits_##name[sizeof(rt_##name) <= RTI_SHAPE_MAX_BYTES ? 1 : -1];
+RT_SHAPE_KINDS(FITS)
+#undef FITS
+
 #define CLASS_ENTRY(KIND, name) &rti_shape_##name,
 const rti_shape_class *const rti_shape_classes[RT_SHAPE_KIND_COUNT] = {RT_SHAPE_KINDS(CLASS_ENTRY)};
 #undef CLASS_ENTRY
