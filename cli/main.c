@@ -270,7 +270,7 @@ static int render_frame(render_run *r, rt_real dt, int k)
     char err[RT_CLI_PATH_MAX + 512];
     double t0;
     /* from the initial camera each time, so frames do not accumulate
-     * rounding; frame 0 is the scene's camera exactly */
+     * rounding; frame 0 is the scene file's camera exactly */
     if (k > 0)
         rt_camera_animate(&job.camera, (rt_real)k * dt);
     rt_cli_progress_begin(&prog, !o->quiet && isatty(2), k, o->frames, ro->width, ro->spp, &fs);

@@ -84,7 +84,7 @@ static const char help_options[] =
     "      --cutoff W       do not trace rays of weight below W, 0..1; 0 traces\n"
     "                       every branch (default 1e-05)\n"
     "      --frames N       frames of the orbiting camera (default 1)\n"
-    "      --dt RADIANS     frame k shows the scene's camera orbited by k*dt\n"
+    "      --dt RADIANS     frame k shows the file's camera orbited by k*dt\n"
     "                       about the up axis through lookat\n"
     "                       (default 2*pi/N: one full turn over the frames)\n"
     "      --format FORMAT  ppm (8-bit binary P6) or pfm (linear floats)\n"
