@@ -6,37 +6,54 @@
 # include/raytrace/shape.h. Docs, tests, examples and tools (clients of the
 # API) may name kinds freely.
 #   tools/check_kinds.sh [ROOT]    (ROOT defaults to the repository)
-# The last line is "N passed, M failed" (one check per kind).
+# POSIX sh and awk. The last line is "N passed, M failed" (one check per kind).
 set -u
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
 . "$(dirname "$0")/summary.sh"
-cc=${CHECK_CC:-cc} # strips comments: cc -fpreprocessed (gcc or clang)
 list=$root/include/raytrace/shape_kinds.h
-kinds=$(sed -n 's/^#define RT_SHAPE_KINDS(X) //p' "$list" | tr ' ' '\n' | sed -n 's/^[A-Z_]*,\{0,1\}$//;s/^\([a-z_][a-z_0-9]*\))$/\1/p')
+kinds=$(sed -n 's/^#define RT_SHAPE_KINDS(X) //p' "$list" | tr ' ' '\n' | sed -n 's/^\([a-z_][a-z_0-9]*\))$/\1/p')
 [ -n "$kinds" ] || { echo "check_kinds: no kinds found in $list"; exit 1; }
+
+# every mention, as "kind file:line: code", the code without its comments
+# (string and character literals kept: a name in a string is a mention)
+set -- "$root"/src/*.c "$root"/src/*.h "$root"/include/raytrace.h "$root"/include/raytrace/*.h \
+    "$root"/cli/*.c "$root"/cli/*.h
+mentions=$(awk -v kinds="$kinds" -v root="$root/" '
+    BEGIN { nk = split(kinds, kind, /[ \n]+/) }
+    FNR == 1 { state = ""; file = substr(FILENAME, length(root) + 1) }
+    {
+        line = $0; out = ""
+        for (i = 1; i <= length(line); i++) {
+            c = substr(line, i, 1); d = substr(line, i, 2)
+            if (state == "comment") {
+                if (d == "*/") { state = ""; i++ }
+            } else if (state == "string" || state == "char") {
+                out = out c
+                if (c == "\\") { out = out substr(line, i + 1, 1); i++ }
+                else if ((state == "string" && c == "\"") || (state == "char" && c == "'\''")) state = ""
+            } else if (d == "/*") { state = "comment"; i++ }
+            else if (d == "//") break
+            else { out = out c; if (c == "\"") state = "string"; else if (c == "'\''") state = "char" }
+        }
+        if (state != "comment") state = ""
+        low = tolower(out)
+        for (k = 1; k <= nk; k++) {
+            if (kind[k] == "" || index(low, kind[k]) == 0) continue
+            if (file == "src/shape_" kind[k] ".c" || file == "include/raytrace/shape_kinds.h" ||
+                file == "include/raytrace/shape.h") continue
+            printf "%s %s:%d: %s\n", kind[k], file, FNR, out
+        }
+    }' "$@")
+
 passed=0 failed=0
 for k in $kinds; do
-    bad=
-    for f in "$root"/src/*.c "$root"/src/*.h "$root"/include/raytrace.h "$root"/include/raytrace/*.h \
-             "$root"/cli/*.c "$root"/cli/*.h; do
-        case $f in
-        "$root/src/shape_$k.c" | "$list" | "$root/include/raytrace/shape.h") continue ;;
-        esac
-        # the code without its comments, line numbers kept
-        code=$("$cc" -fpreprocessed -dD -E "$f" 2>/dev/null) ||
-            { echo "check_kinds: $cc -fpreprocessed cannot read $f (set CHECK_CC to gcc or clang)"; exit 1; }
-        hits=$(printf '%s\n' "$code" | awk -v f="${f#"$root"/}" -v k="$k" '
-            /^# [0-9]+ / { line = $2 - 1; next }
-            { line++; if (tolower($0) ~ k) printf "%s:%d: %s\n", f, line, $0 }')
-        [ -n "$hits" ] && bad="$bad$hits
-"
-    done
+    bad=$(printf '%s\n' "$mentions" | sed -n "s/^$k //p")
     if [ -z "$bad" ]; then
         echo "ok   kind '$k' is named only in its own file, the list and shape.h"
         passed=$((passed + 1))
     else
         echo "FAIL kind '$k' is named outside its own file:"
-        printf '%s' "$bad" | sed 's/^/       /'
+        printf '%s\n' "$bad" | sed 's/^/       /'
         failed=$((failed + 1))
     fi
 done
