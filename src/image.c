@@ -60,6 +60,85 @@ unsigned char rt_encode_8bit(float v, rt_encoding enc)
     return (unsigned char)(x * 255 + 0.5);
 }
 
+/* rt_encode_8bit by table for sRGB, whose pow costs some 150 instructions
+ * a value (linear is a multiply, kept as it is). lo[k] is the smallest float
+ * whose code is at least k (k = 1 .. 255), found by bisection over the bit
+ * patterns of the floats in (0, 1], which order as the floats do; the code
+ * of v is the number of lo[k] <= v, and the same byte as rt_encode_8bit
+ * gives, since the encoding never decreases with v (tested over a dense
+ * sweep and around every threshold). To find it fast, start[b] is the code
+ * of the smallest float whose bit pattern has b in its upper bits (the
+ * floats of (0, 1) fall in ENCODER_BUCKETS buckets of 2^18 patterns, and
+ * span at most a few codes each). 255 x 30 evaluations a table: one per
+ * image written. */
+#define ENCODER_SHIFT 18
+#define ENCODER_BUCKETS ((0x3f800000u >> ENCODER_SHIFT) + 1)
+
+typedef struct encoder {
+    rt_encoding enc;
+    float lo[257]; /* sRGB; lo[0] unused, lo[256] beyond 1 */
+    unsigned char start[ENCODER_BUCKETS];
+} encoder;
+
+static float float_of_bits(uint32_t u)
+{
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+static uint32_t bits_of_float(float f)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+/* The sRGB code of v in (0, 1): from its bucket's first code up. */
+static unsigned char encode_srgb(const encoder *e, float v)
+{
+    unsigned k = e->start[bits_of_float(v) >> ENCODER_SHIFT];
+    while (v >= e->lo[k + 1])
+        k++;
+    return (unsigned char)k;
+}
+
+static void encoder_init(encoder *e, rt_encoding enc)
+{
+    const uint32_t one = 0x3f800000u; /* 1.0f: code 255 */
+    uint32_t b;
+    int k;
+    e->enc = enc;
+    if (enc != RT_ENCODING_SRGB)
+        return;
+    e->lo[0] = 0;
+    e->lo[256] = 2;
+    for (k = 1; k < 256; k++) {
+        uint32_t lo = 0, hi = one; /* code(lo) < k <= code(hi) */
+        while (hi - lo > 1) {
+            uint32_t mid = lo + (hi - lo) / 2;
+            if (rt_encode_8bit(float_of_bits(mid), enc) >= k)
+                hi = mid;
+            else
+                lo = mid;
+        }
+        e->lo[k] = float_of_bits(hi);
+    }
+    for (b = 0, k = 0; b < ENCODER_BUCKETS; b++) {
+        float first = float_of_bits(b << ENCODER_SHIFT);
+        while (k < 255 && first >= e->lo[k + 1])
+            k++;
+        e->start[b] = (unsigned char)k;
+    }
+}
+
+static unsigned char encode(const encoder *e, float v)
+{
+    if (e->enc != RT_ENCODING_SRGB || !(v > 0) || v >= 1)
+        return rt_encode_8bit(v, e->enc);
+    return encode_srgb(e, v);
+}
+
 float rt_decode_8bit(unsigned char c, rt_encoding enc)
 {
     double x = c / 255.0;
@@ -78,16 +157,18 @@ static rt_status put(FILE *f, const void *data, size_t n)
 rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding enc)
 {
     unsigned char row[3 * 1024];
+    encoder e;
     int y, x0, x, c;
     if (fprintf(f, "P6\n%d %d\n255\n", img->width, img->height) < 0)
         return RT_ERR_IO;
+    encoder_init(&e, enc);
     for (y = 0; y < img->height; y++)
         for (x0 = 0; x0 < img->width; x0 += 1024) {
             int n = img->width - x0 < 1024 ? img->width - x0 : 1024;
             const float *p = rt_image_at(img, x0, y);
             for (x = 0; x < n; x++)
                 for (c = 0; c < 3; c++)
-                    row[3 * x + c] = rt_encode_8bit(p[3 * x + c], enc);
+                    row[3 * x + c] = encode(&e, p[3 * x + c]);
             if (put(f, row, (size_t)n * 3) != RT_OK)
                 return RT_ERR_IO;
         }
@@ -404,9 +485,11 @@ rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc
 {
     size_t i, n;
     double sum = 0, mse;
+    encoder e;
     memset(out, 0, sizeof *out);
     if (a->width != b->width || a->height != b->height || !a->pixels || !b->pixels)
         return RT_ERR_INVALID_ARGUMENT;
+    encoder_init(&e, enc);
     n = (size_t)a->width * (size_t)a->height;
     for (i = 0; i < n; i++) {
         bool differs = false, differs8 = false;
@@ -418,7 +501,7 @@ rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc
                 out->max_abs = d;
             sum += d * d;
             differs = differs || float_bits(va) != float_bits(vb);
-            differs8 = differs8 || rt_encode_8bit(va, enc) != rt_encode_8bit(vb, enc);
+            differs8 = differs8 || encode(&e, va) != encode(&e, vb);
             out->nonfinite_a += float_nonfinite(va);
             out->nonfinite_b += float_nonfinite(vb);
         }

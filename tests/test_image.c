@@ -4,6 +4,8 @@
  * hand-built files in the other variants (big-endian PFM, ASCII P3, 16-bit
  * P6), malformed and truncated files, failed writes, the 8-bit encodings and
  * image comparison. Temporary files go to $BUILD (set by make test) or ".". */
+#include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include "raytrace.h"
@@ -809,6 +811,113 @@ static void test_nan_and_inf_samples_are_counted_and_never_compare_equal(void)
     rt_image_free(&b);
 }
 
+/* ---- the writers' 8-bit table against rt_encode_8bit ---- */
+
+static float float_from_bits(uint32_t u)
+{
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+/* The values of the sweep: every 2048th float of (0, 1], and the 65 floats
+ * on either side of each point where rt_encode_8bit's code changes (found
+ * here by bisection, independently of the writer), then a few special
+ * values. Returns how many it wrote (at most cap). */
+static size_t encoding_sweep(rt_encoding enc, float *v, size_t cap)
+{
+    const uint32_t one = 0x3f800000u;
+    size_t n = 0;
+    uint32_t u;
+    int k, d;
+    for (u = 1; u <= one && n < cap; u += 2048)
+        v[n++] = float_from_bits(u);
+    for (k = 1; k < 256; k++) {
+        uint32_t lo = 0, hi = one;
+        while (hi - lo > 1) {
+            uint32_t mid = lo + (hi - lo) / 2;
+            if (rt_encode_8bit(float_from_bits(mid), enc) >= k)
+                hi = mid;
+            else
+                lo = mid;
+        }
+        for (d = -65; d <= 65 && n < cap; d++)
+            if ((int64_t)hi + d > 0)
+                v[n++] = float_from_bits((uint32_t)((int64_t)hi + d));
+    }
+    if (n + 6 <= cap) {
+        v[n++] = 0;
+        v[n++] = -0.0f;
+        v[n++] = -1;
+        v[n++] = 1;
+        v[n++] = 2;
+        v[n++] = float_from_bits(0x7fc00000u); /* NaN */
+    }
+    return n;
+}
+
+/* The PPM writer's bytes are rt_encode_8bit's, value for value, in both
+ * encodings, and rt_image_compare counts 8-bit differences the same way. */
+static void test_ppm_bytes_equal_rt_encode_8bit_over_a_dense_sweep(void)
+{
+    enum { W = 512, H = 400 };
+    rt_encoding encs[2] = {RT_ENCODING_SRGB, RT_ENCODING_LINEAR};
+    float *v = malloc(sizeof(float) * W * H * 3);
+    unsigned char *bytes = malloc((size_t)W * H * 3);
+    int e;
+    CHECK(v != NULL && bytes != NULL);
+    for (e = 0; e < 2 && v && bytes; e++) {
+        rt_image a, b;
+        rt_image_diff diff;
+        size_t n = encoding_sweep(encs[e], v, (size_t)W * H * 3), i, bad = 0, differ8 = 0, pixels_differ8 = 0;
+        char header[32];
+        FILE *f = tmpfile();
+        CHECK(n > 500000);
+        CHECK_STATUS(rt_image_create(&a, W, H, NULL), RT_OK);
+        CHECK_STATUS(rt_image_create(&b, W, H, NULL), RT_OK);
+        if (!f || !a.pixels || !b.pixels) {
+            if (f)
+                fclose(f);
+            rt_image_free(&a);
+            rt_image_free(&b);
+            break;
+        }
+        for (i = 0; i < (size_t)W * H * 3; i++) {
+            float x = i < n ? v[i] : 0.5f;
+            a.pixels[i] = x;
+            /* b: the next float up, which crosses each threshold once */
+            b.pixels[i] = x > 0 && x < 1 ? nextafterf(x, 2) : x;
+        }
+        CHECK_STATUS(rt_image_write_ppm_stream(&a, f, encs[e]), RT_OK);
+        rewind(f);
+        CHECK(fgets(header, sizeof header, f) && fgets(header, sizeof header, f) && fgets(header, sizeof header, f));
+        CHECK(fread(bytes, 1, (size_t)W * H * 3, f) == (size_t)W * H * 3);
+        fclose(f);
+        for (i = 0; i < (size_t)W * H * 3; i++)
+            bad += bytes[i] != rt_encode_8bit(a.pixels[i], encs[e]);
+        CHECK(bad == 0);
+        if (bad)
+            printf("  %s: %lu of %lu bytes differ from rt_encode_8bit\n", encs[e] == RT_ENCODING_SRGB ? "srgb" : "linear",
+                   (unsigned long)bad, (unsigned long)n);
+        for (i = 0; i < (size_t)W * H; i++) {
+            int c, any = 0;
+            for (c = 0; c < 3; c++) {
+                int d = rt_encode_8bit(a.pixels[3 * i + c], encs[e]) != rt_encode_8bit(b.pixels[3 * i + c], encs[e]);
+                differ8 += (size_t)d;
+                any |= d;
+            }
+            pixels_differ8 += (size_t)any;
+        }
+        CHECK(differ8 >= 255); /* the sweep straddles every threshold */
+        CHECK_STATUS(rt_image_compare(&a, &b, encs[e], &diff), RT_OK);
+        CHECK(diff.differing_8bit == (long)pixels_differ8);
+        rt_image_free(&a);
+        rt_image_free(&b);
+    }
+    free(v);
+    free(bytes);
+}
+
 int main(void)
 {
     RUN(test_image_create_gives_a_black_image_and_rejects_bad_sizes);
@@ -840,5 +949,6 @@ int main(void)
     RUN(test_read_limit_accepts_max_bytes_and_refuses_one_more);
     RUN(test_a_file_not_starting_like_an_image_is_refused_at_once);
     RUN(test_nan_and_inf_samples_are_counted_and_never_compare_equal);
+    RUN(test_ppm_bytes_equal_rt_encode_8bit_over_a_dense_sweep);
     return check_summary("test_image");
 }
