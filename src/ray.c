@@ -17,24 +17,25 @@ typedef uint32_t rt_real_bits;
 typedef uint64_t rt_real_bits;
 #endif
 
+#define SIGN_BIT ((rt_real_bits)1 << (8 * sizeof(rt_real_bits) - 1))
+
 /* The neighbour of v one ulp towards +infinity (up) or -infinity, by stepping
- * its bit pattern: IEEE values of one sign are ordered like their patterns.
+ * its bit pattern: IEEE values of one sign are ordered like their patterns,
+ * so the pattern grows by one when the step leaves zero (its sign bit differs
+ * from up) and shrinks by one otherwise. A zero is taken as +0 going up and
+ * -0 going down, so it steps to the smallest subnormal of that sign.
  * Infinities and NaN stay as they are. */
 static rt_real next_float(rt_real v, bool up)
 {
     rt_real_bits b;
+    bool negative;
     if (!rt_real_is_finite(v))
         return v;
-    if (v == 0) {
-        b = 1; /* the smallest subnormal */
-        memcpy(&v, &b, sizeof v);
-        return up ? v : -v;
-    }
     memcpy(&b, &v, sizeof b);
-    if ((v > 0) == up)
-        b++;
-    else
-        b--;
+    if (v == 0)
+        b = up ? 0 : SIGN_BIT;
+    negative = (b & SIGN_BIT) != 0;
+    b = negative != up ? b + 1 : b - 1;
     memcpy(&v, &b, sizeof v);
     return v;
 }

@@ -1,6 +1,10 @@
 /* rt_ray_spawn: secondary rays leave the surface by about the rounding error
  * of the hit point, not by a multiple of the coordinates' size. The bounds
  * are stated in eps |x| (eps |x| >= ulp(x)); references in long double. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "raytrace.h"
 #include "check.h"
 #include "shorthand.h"
 
@@ -157,11 +161,48 @@ static void test_an_exactly_computed_point_still_spawns_off_its_surface(void)
     CHECK(!rt_plane_intersect(&p, s, 0, RT_INFINITY, &again));
 }
 
+/* With a zero error bound each coordinate moves exactly one ulp the way the
+ * normal points (libm's nextafter is the reference): from +0 and -0 alike
+ * to the smallest subnormal of that sign, across subnormals and huge values,
+ * and not at all along an axis the normal does not lean on. */
+static void test_a_zero_error_spawn_steps_each_coordinate_one_ulp_along_the_normal(void)
+{
+    const rt_real zero = 0;
+    const rt_real values[] = {0, -zero, 1, -1, (rt_real)0.1, -(rt_real)1e-3, RT_REAL_MIN, -RT_REAL_MIN,
+                              RT_REAL_MIN / 1024, RT_REAL_MAX / 2, -RT_REAL_MAX / 2, (rt_real)1e5};
+    const rt_real signs[] = {1, -1};
+    size_t i, j;
+    int bad = 0;
+    for (i = 0; i < sizeof values / sizeof values[0]; i++)
+        for (j = 0; j < 2; j++) {
+            rt_hit h;
+            rt_ray r;
+            rt_real want;
+            memset(&h, 0, sizeof h);
+            h.point = v3(values[i], values[i], 3);
+            h.normal = v3(signs[j], 0, 0); /* y and z must not move */
+            r = rt_ray_spawn(&h, h.normal);
+#ifdef RT_REAL_FLOAT
+            want = nextafterf(values[i], signs[j] * RT_INFINITY);
+#else
+            want = nextafter(values[i], signs[j] * RT_INFINITY);
+#endif
+            if (memcmp(&r.origin.x, &want, sizeof want) != 0 || r.origin.y != values[i] ||
+                r.origin.z != 3) {
+                printf("  value %.17g normal x %g: origin x %.17g, y %.17g; want x %.17g\n", (double)values[i],
+                       (double)signs[j], (double)r.origin.x, (double)r.origin.y, (double)want);
+                bad++;
+            }
+        }
+    CHECK(bad == 0);
+}
+
 int main(void)
 {
     RUN(test_a_floor_at_1e5_spawns_shadow_rays_within_4_eps_y_above_it);
     RUN(test_shadow_rays_under_a_sphere_floating_0_15_above_a_floor_at_1e5_start_outside_it);
     RUN(test_a_radius_1e4_ground_spawns_within_8_eps_r_of_its_surface);
     RUN(test_an_exactly_computed_point_still_spawns_off_its_surface);
+    RUN(test_a_zero_error_spawn_steps_each_coordinate_one_ulp_along_the_normal);
     return check_summary("test_ray");
 }
