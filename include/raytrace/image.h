@@ -55,10 +55,13 @@ unsigned char rt_encode_8bit(float v, rt_encoding enc);
 /* The linear value of 8-bit code c (the inverse of rt_encode_8bit at codes). */
 float rt_decode_8bit(unsigned char c, rt_encoding enc);
 
-/* Writes img to path (see output.h for the rules). RT_ERR_INVALID_ARGUMENT
- * for an image without pixels or a NULL or empty path; RT_ERR_IO when the
- * path is refused or a write fails (nothing is left behind, and an existing
- * file is as it was); RT_ERR_TOO_LARGE for a path beyond RT_OUTPUT_PATH_MAX. */
+/* Writes img to path (see output.h for the rules); a PPM's bytes are
+ * rt_encode_8bit's of each value (for sRGB found through a table of its 255
+ * code thresholds, built once per image: no pow per value).
+ * RT_ERR_INVALID_ARGUMENT for an image without pixels or a NULL or empty
+ * path; RT_ERR_IO when the path is refused or a write fails (nothing is left
+ * behind, and an existing file is as it was); RT_ERR_TOO_LARGE for a path
+ * beyond RT_OUTPUT_PATH_MAX. */
 rt_status rt_image_write_ppm(const rt_image *img, const char *path, rt_encoding enc);
 rt_status rt_image_write_pfm(const rt_image *img, const char *path);
 
