@@ -3,6 +3,7 @@
 #include "alloc_internal.h"
 #include "raytrace/render.h"
 #include "scene_internal.h"
+#include "stream_internal.h"
 #include "trace_internal.h"
 
 /* A radiance as a stored float; values beyond float's range saturate. */
@@ -38,26 +39,6 @@ static void pixel_store(float *px, rt_vec3 c)
     px[0] = to_float(c.x);
     px[1] = to_float(c.y);
     px[2] = to_float(c.z);
-}
-
-/* Renders row y; false if cancelled on the way. */
-static bool render_row_stratified(const renderer *rr, rt_image *out, int y)
-{
-    const rt_render_options *o = rr->tr.opts;
-    int x, k;
-    for (x = 0; x < rr->width; x++) {
-        uint32_t pixel = (uint32_t)y * (uint32_t)rr->width + (uint32_t)x;
-        rt_vec3 sum = rt_vec3_splat(0);
-        for (k = 0; k < o->spp; k++) {
-            rt_real ox, oy;
-            rt_sample_offset(k, o->spp, pixel, o->seed, &ox, &oy);
-            sum = rt_vec3_add(sum, render_sample(rr, (rt_real)x + ox, (rt_real)y + oy));
-        }
-        if (renderer_cancelled(rr))
-            return false;
-        pixel_store(rt_image_at(out, x, y), rt_vec3_scale(sum, 1 / (rt_real)o->spp));
-    }
-    return true;
 }
 
 /* True if two corner colours differ by more than the threshold in a channel. */
@@ -139,16 +120,73 @@ static rt_status render_adaptive(const renderer *rr, const rt_scene *scene, rt_i
     return RT_OK;
 }
 
-static rt_status render_stratified(const renderer *rr, rt_image *out)
+/* Primary rays a stream batch takes. */
+#define BATCH 256
+
+/* What the stratified loop holds besides the stream: a batch's rays and
+ * their radiance, and the sums of a row's pixels. */
+typedef struct stratified {
+    rti_stream stream;
+    rt_ray *rays;
+    rt_vec3 *radiance, *sums;
+} stratified;
+
+/* Traces row y's samples, pixel by pixel and in sample order, a batch at a
+ * time; false if cancelled. */
+static bool render_row_stream(const renderer *rr, stratified *sf, rt_image *out, int y)
 {
     const rt_render_options *o = rr->tr.opts;
-    int y;
-    for (y = 0; y < rr->height; y++) {
-        if (!render_row_stratified(rr, out, y) ||
-            (o->progress && o->progress(o->progress_ud, y + 1, rr->height)))
-            return RT_ERR_CANCELLED;
+    size_t n = (size_t)rr->width * (size_t)o->spp, j, i;
+    int x;
+    for (x = 0; x < rr->width; x++)
+        sf->sums[x] = rt_vec3_splat(0);
+    for (j = 0; j < n; j += i) {
+        size_t count = n - j < BATCH ? n - j : BATCH;
+        for (i = 0; i < count; i++) {
+            int k = (int)((j + i) % (size_t)o->spp);
+            rt_real ox, oy;
+            x = (int)((j + i) / (size_t)o->spp);
+            rt_sample_offset(k, o->spp, (uint32_t)y * (uint32_t)rr->width + (uint32_t)x, o->seed, &ox, &oy);
+            sf->rays[i] = rt_camera_ray(rr->cam, (rt_real)x + ox, (rt_real)y + oy, rr->width, rr->height);
+        }
+        if (rr->tr.stats)
+            rr->tr.stats->primary_rays += count;
+        if (!rti_stream_trace(&sf->stream, &rr->tr, sf->rays, count, sf->radiance))
+            return false;
+        for (i = 0; i < count; i++) {
+            x = (int)((j + i) / (size_t)o->spp);
+            sf->sums[x] = rt_vec3_add(sf->sums[x], sf->radiance[i]);
+        }
     }
-    return RT_OK;
+    for (x = 0; x < rr->width; x++)
+        pixel_store(rt_image_at(out, x, y), rt_vec3_scale(sf->sums[x], 1 / (rt_real)o->spp));
+    return true;
+}
+
+static rt_status render_stratified(const renderer *rr, const rt_scene *scene, rt_image *out)
+{
+    const rt_render_options *o = rr->tr.opts;
+    const rt_allocator *a = &scene->alloc;
+    size_t bytes = BATCH * (sizeof(rt_ray) + sizeof(rt_vec3)) + (size_t)rr->width * sizeof(rt_vec3);
+    stratified sf;
+    char *block;
+    rt_status st;
+    int y;
+    if ((st = rti_stream_init(&sf.stream, a, BATCH, o->max_depth)) != RT_OK)
+        return st;
+    if (!(block = rti_mem_alloc(a, bytes))) {
+        rti_stream_free(&sf.stream);
+        return RT_ERR_NO_MEMORY;
+    }
+    sf.rays = (rt_ray *)(void *)block;
+    sf.radiance = (rt_vec3 *)(void *)(block + BATCH * sizeof(rt_ray));
+    sf.sums = sf.radiance + BATCH;
+    for (y = 0; y < rr->height && st == RT_OK; y++)
+        if (!render_row_stream(rr, &sf, out, y) || (o->progress && o->progress(o->progress_ud, y + 1, rr->height)))
+            st = RT_ERR_CANCELLED;
+    rti_mem_free(a, block, bytes);
+    rti_stream_free(&sf.stream);
+    return st;
 }
 
 void rt_render_job_default(rt_render_job *job)
@@ -190,7 +228,7 @@ rt_status rt_render(const rt_scene *scene, const rt_render_job *job, rt_image *o
     rr.cam = &job->camera;
     rr.width = opts->width;
     rr.height = opts->height;
-    st = opts->aa == RT_AA_ADAPTIVE ? render_adaptive(&rr, scene, out) : render_stratified(&rr, out);
+    st = opts->aa == RT_AA_ADAPTIVE ? render_adaptive(&rr, scene, out) : render_stratified(&rr, scene, out);
     if (st != RT_OK)
         rt_image_free(out);
     return st;

@@ -1,5 +1,8 @@
 /* The recursive trace (the shading model is documented in trace.h and
- * README.md). */
+ * README.md), and the shading steps it shares with the stream tracer
+ * (stream.c): a hit's shading is begun, its lights are added as their
+ * shadow rays come back unblocked, and it is ended with the radiance of the
+ * branches it asked for, so both tracers compute every value the same way. */
 #include "scene_internal.h"
 #include "trace_internal.h"
 
@@ -11,9 +14,7 @@ void rti_poll_init(rti_poll *p, const rt_render_options *o)
     p->cancelled = false;
 }
 
-/* Counts one ray; true once the callback has asked to stop. Every ray after
- * that returns at once, so even a tree of 2^64 branches unwinds quickly. */
-static bool poll_stop(rti_poll *p)
+bool rti_poll_stop(rti_poll *p)
 {
     if (!p)
         return false;
@@ -38,79 +39,29 @@ static rt_vec3 saturate(rt_vec3 v)
     return rt_vec3_min(v, rt_vec3_splat(RT_REAL_MAX));
 }
 
-/* ka La + the lights that see the point: the seed's rough material. Work
- * that cannot change the result is skipped and counted: shadow rays towards
- * lights behind the surface or delivering nothing, every light for a
- * material with kd = ks = 0, and the specular power when ks = 0. */
-static rt_vec3 shade_rough(const rti_tracer *tr, const rt_material *mat, const rt_hit *hit, rt_vec3 n, rt_vec3 d,
-                           int depth, rt_real weight)
-{
-    const rt_rough *m = &mat->as.rough;
-    const rt_scene *s = tr->scene;
-    rt_render_stats *stats = tr->stats;
-    rt_vec3 c = rt_vec3_mul(m->ka, s->ambient);
-    bool specular = !vec3_is_zero(m->ks);
-    size_t i;
-    (void)depth, (void)weight;
-    if (!specular && vec3_is_zero(m->kd)) {
-        if (stats)
-            stats->shadow_skipped_material += s->n_lights;
-        return saturate(c);
-    }
-    for (i = 0; i < s->n_lights; i++) {
-        rt_vec3 l, le, h, spec;
-        rt_real dist, ndl, nh;
-        rt_ray shadow;
-        if (!rt_light_sample(&s->lights[i], hit->point, &l, &dist, &le) || vec3_is_zero(le)) {
-            if (stats)
-                stats->shadow_skipped_dark++;
-            continue;
-        }
-        ndl = rt_vec3_dot(n, l);
-        if (!(ndl > 0)) {
-            if (stats)
-                stats->shadow_skipped_facing++;
-            continue;
-        }
-        if (stats)
-            stats->shadow_rays++;
-        if (poll_stop(tr->poll))
-            return c;
-        shadow = rt_ray_spawn(hit, l);
-        if (rti_scene_occluded(s, &shadow, 0, dist, stats))
-            continue;
-        spec = rt_vec3_splat(0);
-        if (specular) {
-            h = rt_vec3_normalize(rt_vec3_sub(l, d));
-            nh = rt_vec3_dot(n, h);
-            if (nh > 0)
-                spec = rt_vec3_scale(m->ks, rt_real_pow(nh, m->shininess));
-        }
-        c = rt_vec3_add(c, rt_vec3_mul(le, saturate(rt_vec3_add(rt_vec3_scale(m->kd, ndl), spec))));
-    }
-    return saturate(c);
-}
-
 static rt_real vec3_max_component(rt_vec3 v)
 {
     rt_real m = v.x > v.y ? v.x : v.y;
     return m > v.z ? m : v.z;
 }
 
-/* The radiance arriving at the hit from direction dir, a reflected or
- * refracted ray of the given weight at recursion level depth. Beyond the
- * depth limit, or below the weight cutoff, no ray is spawned or traced and
- * the branch is La (the second case counted as cut off). */
-static rt_vec3 trace_branch(const rti_tracer *tr, const rt_hit *hit, rt_vec3 dir, int depth,
-                               rt_real weight, bool refracted)
+/* Asks for a reflected or refracted branch of the given weight at recursion
+ * level depth. Beyond the depth limit, or below the weight cutoff (counted),
+ * it is not traced and its radiance is La. */
+static void branch_add(const rti_tracer *tr, rti_shade *s, rt_vec3 dir, int depth, rt_real weight,
+                       bool refracted)
 {
+    rti_branch *b = &s->branch[s->n_branches++];
     rt_render_stats *stats = tr->stats;
+    b->dir = dir;
+    b->weight = weight;
+    b->traced = false;
     if (depth > tr->opts->max_depth)
-        return tr->scene->ambient;
+        return;
     if (weight < tr->opts->cutoff) {
         if (stats)
             stats->cutoff_branches++;
-        return tr->scene->ambient;
+        return;
     }
     if (stats) {
         if (refracted)
@@ -118,73 +69,182 @@ static rt_vec3 trace_branch(const rti_tracer *tr, const rt_hit *hit, rt_vec3 dir
         else
             stats->reflected_rays++;
     }
-    {
-        rt_ray r = rt_ray_spawn(hit, dir);
-        return rti_trace_ray(tr, &r, depth, weight);
-    }
+    b->traced = true;
 }
 
-static rt_vec3 shade_reflective(const rti_tracer *tr, const rt_material *mat, const rt_hit *hit, rt_vec3 n,
-                                rt_vec3 d, int depth, rt_real weight)
+/* ---- shading, a begin_ and an end_ function per material kind ---- */
+
+/* The seed's rough material: ka La, plus the lights that see the point
+ * (rti_shade_light). Work that cannot change the result is skipped and
+ * counted: every light for a material with kd = ks = 0 here, shadow rays
+ * towards lights behind the surface or delivering nothing in
+ * rti_shade_light, and the specular power when ks = 0. */
+static void begin_rough(const rti_tracer *tr, rti_shade *s, int depth, rt_real weight)
 {
-    const rt_reflective *m = &mat->as.reflective;
-    rt_real cos_i = -rt_vec3_dot(d, n);
-    rt_vec3 f = tr->opts->fresnel == RT_FRESNEL_EXACT ? rt_fresnel_conductor_rgb(cos_i, m->n, m->kappa)
-                                                      : rt_fresnel_schlick_rgb(m->f0, cos_i);
-    return saturate(rt_vec3_mul(f, trace_branch(tr, hit, rt_vec3_reflect(d, n), depth + 1,
-                                                      weight * vec3_max_component(f), false)));
+    const rt_rough *m = &s->m->as.rough;
+    (void)depth, (void)weight;
+    s->c = rt_vec3_mul(m->ka, tr->scene->ambient);
+    s->lights = !vec3_is_zero(m->ks) || !vec3_is_zero(m->kd);
+    if (!s->lights && tr->stats)
+        tr->stats->shadow_skipped_material += tr->scene->n_lights;
 }
 
-static rt_vec3 shade_refractive(const rti_tracer *tr, const rt_material *mat, const rt_hit *hit, rt_vec3 n,
-                                rt_vec3 d, int depth, rt_real weight)
+static rt_vec3 end_rough(const rti_shade *s, const rt_vec3 *branch)
 {
-    const rt_refractive *m = &mat->as.refractive;
-    rt_real ior = m->n;
-    rt_real eta = hit->outside ? 1 / ior : ior;
-    rt_real cos_i = -rt_vec3_dot(d, n);
-    rt_vec3 t, c;
-    rt_real f;
-    bool refracts = rt_vec3_refract(d, n, eta, &t);
-    if (!refracts)
+    (void)branch;
+    return saturate(s->c);
+}
+
+static void begin_reflective(const rti_tracer *tr, rti_shade *s, int depth, rt_real weight)
+{
+    const rt_reflective *m = &s->m->as.reflective;
+    rt_real cos_i = -rt_vec3_dot(s->d, s->n);
+    s->f = tr->opts->fresnel == RT_FRESNEL_EXACT ? rt_fresnel_conductor_rgb(cos_i, m->n, m->kappa)
+                                                 : rt_fresnel_schlick_rgb(m->f0, cos_i);
+    branch_add(tr, s, rt_vec3_reflect(s->d, s->n), depth + 1, weight * vec3_max_component(s->f), false);
+}
+
+static rt_vec3 end_reflective(const rti_shade *s, const rt_vec3 *branch)
+{
+    return saturate(rt_vec3_mul(s->f, branch[0]));
+}
+
+static void begin_refractive(const rti_tracer *tr, rti_shade *s, int depth, rt_real weight)
+{
+    const rt_refractive *m = &s->m->as.refractive;
+    rt_real eta = s->outside ? 1 / m->n : m->n;
+    rt_real cos_i = -rt_vec3_dot(s->d, s->n), f;
+    rt_vec3 t;
+    s->refracts = rt_vec3_refract(s->d, s->n, eta, &t);
+    if (!s->refracts)
         f = 1;
     else if (tr->opts->fresnel == RT_FRESNEL_EXACT)
         f = rt_fresnel_dielectric(cos_i, eta);
     else /* Schlick's cosine is the one on the less dense (outer) side */
-        f = rt_fresnel_schlick(m->f0, hit->outside ? cos_i : -rt_vec3_dot(t, n));
-    c = rt_vec3_scale(trace_branch(tr, hit, rt_vec3_reflect(d, n), depth + 1, weight * f, false), f);
-    if (refracts)
-        c = saturate(rt_vec3_add_scaled(c, trace_branch(tr, hit, t, depth + 1, weight * (1 - f), true), 1 - f));
-    return c;
+        f = rt_fresnel_schlick(m->f0, s->outside ? cos_i : -rt_vec3_dot(t, s->n));
+    s->f.x = f;
+    branch_add(tr, s, rt_vec3_reflect(s->d, s->n), depth + 1, weight * f, false);
+    if (s->refracts)
+        branch_add(tr, s, t, depth + 1, weight * (1 - f), true);
 }
+
+static rt_vec3 end_refractive(const rti_shade *s, const rt_vec3 *branch)
+{
+    rt_real f = s->f.x;
+    rt_vec3 c = rt_vec3_scale(branch[0], f);
+    return s->refracts ? saturate(rt_vec3_add_scaled(c, branch[1], 1 - f)) : c;
+}
+
+void rti_shade_begin(const rti_tracer *tr, const rt_hit *hit, rt_vec3 d, int depth, rt_real weight, rti_shade *s)
+{
+    s->m = &tr->scene->materials[hit->material];
+    s->d = d;
+    s->n = hit->outside ? hit->normal : rt_vec3_neg(hit->normal);
+    s->outside = hit->outside;
+    s->lights = false;
+    s->n_branches = 0;
+    /* a switch, so each call can be inlined */
+    switch (s->m->kind) {
+#define BEGIN_CASE(KIND, name)      \
+    case RT_MATERIAL_##KIND:        \
+        begin_##name(tr, s, depth, weight); \
+        break;
+        RT_MATERIAL_KINDS(BEGIN_CASE)
+#undef BEGIN_CASE
+    case RT_MATERIAL_KIND_COUNT:
+        break;
+    }
+}
+
+bool rti_shade_light(const rti_tracer *tr, const rti_shade *s, const rt_hit *hit, size_t i, rt_ray *shadow,
+                     rt_real *dist, rt_vec3 *term)
+{
+    const rt_rough *m = &s->m->as.rough;
+    rt_render_stats *stats = tr->stats;
+    rt_vec3 l, le, spec = rt_vec3_splat(0);
+    rt_real ndl;
+    if (!rt_light_sample(&tr->scene->lights[i], hit->point, &l, dist, &le) || vec3_is_zero(le)) {
+        if (stats)
+            stats->shadow_skipped_dark++;
+        return false;
+    }
+    ndl = rt_vec3_dot(s->n, l);
+    if (!(ndl > 0)) {
+        if (stats)
+            stats->shadow_skipped_facing++;
+        return false;
+    }
+    if (stats)
+        stats->shadow_rays++;
+    if (!vec3_is_zero(m->ks)) {
+        rt_vec3 h = rt_vec3_normalize(rt_vec3_sub(l, s->d));
+        rt_real nh = rt_vec3_dot(s->n, h);
+        if (nh > 0)
+            spec = rt_vec3_scale(m->ks, rt_real_pow(nh, m->shininess));
+    }
+    *term = rt_vec3_mul(le, saturate(rt_vec3_add(rt_vec3_scale(m->kd, ndl), spec)));
+    *shadow = rt_ray_spawn(hit, l);
+    return true;
+}
+
+void rti_shade_lit(rti_shade *s, rt_vec3 term)
+{
+    s->c = rt_vec3_add(s->c, term);
+}
+
+rt_vec3 rti_shade_end(const rti_shade *s, const rt_vec3 *branch)
+{
+    switch (s->m->kind) {
+#define END_CASE(KIND, name) \
+    case RT_MATERIAL_##KIND: \
+        return end_##name(s, branch);
+        RT_MATERIAL_KINDS(END_CASE)
+#undef END_CASE
+    case RT_MATERIAL_KIND_COUNT:
+        break;
+    }
+    return rt_vec3_splat(0);
+}
+
+/* ---- the recursive trace ---- */
 
 rt_vec3 rti_trace_ray(const rti_tracer *tr, const rt_ray *r, int depth, rt_real weight)
 {
     const rt_scene *s = tr->scene;
-    const rt_material *m;
+    rti_shade sh;
+    rt_vec3 branch[RTI_MAX_BRANCHES];
     rt_hit hit;
-    rt_vec3 n;
-    if (depth > tr->opts->max_depth || poll_stop(tr->poll))
+    size_t i;
+    int b;
+    if (depth > tr->opts->max_depth || rti_poll_stop(tr->poll))
         return s->ambient;
     if (tr->stats && depth > tr->stats->deepest)
         tr->stats->deepest = depth;
     if (!rti_scene_intersect(s, r, 0, RT_INFINITY, &hit, tr->stats))
         return s->background;
-    n = hit.outside ? hit.normal : rt_vec3_neg(hit.normal);
-    m = &s->materials[hit.material];
-    /* shade_<kind>: the radiance the material sends back along -d, with n
-     * the normal turned against d (a switch, so each call can be inlined) */
-    switch (m->kind) {
-#define SHADE_CASE(KIND, name) \
-    case RT_MATERIAL_##KIND:   \
-        return shade_##name(tr, m, &hit, n, r->direction, depth, weight);
-        RT_MATERIAL_KINDS(SHADE_CASE)
-#undef SHADE_CASE
-    case RT_MATERIAL_KIND_COUNT:
-        break;
+    rti_shade_begin(tr, &hit, r->direction, depth, weight, &sh);
+    for (i = 0; sh.lights && i < s->n_lights; i++) {
+        rt_ray shadow;
+        rt_real dist;
+        rt_vec3 term;
+        if (!rti_shade_light(tr, &sh, &hit, i, &shadow, &dist, &term))
+            continue;
+        if (rti_poll_stop(tr->poll))
+            return s->ambient;
+        if (!rti_scene_occluded(s, &shadow, 0, dist, tr->stats))
+            rti_shade_lit(&sh, term);
     }
-    return s->background;
+    for (b = 0; b < sh.n_branches; b++) {
+        rt_ray child;
+        if (!sh.branch[b].traced) {
+            branch[b] = s->ambient;
+            continue;
+        }
+        child = rt_ray_spawn(&hit, sh.branch[b].dir);
+        branch[b] = rti_trace_ray(tr, &child, depth + 1, sh.branch[b].weight);
+    }
+    return rti_shade_end(&sh, branch);
 }
-
 rt_status rt_trace(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,
                    rt_render_stats *stats, rt_vec3 *out)
 {
@@ -212,7 +272,10 @@ rt_status rt_trace(const rt_scene *scene, const rt_render_options *opts, rt_ray 
         *out = scene->background;
         return RT_OK;
     }
-    r.direction = rt_vec3_scale(r.direction, 1 / len);
+    /* a direction unit to rounding (a camera ray's) is used as it is, so
+     * rt_trace gives the bits of rt_render's own trace */
+    if (!(rt_real_fabs(len - 1) <= 4 * RT_REAL_EPSILON))
+        r.direction = rt_vec3_scale(r.direction, 1 / len);
     if (stats && depth == 0)
         stats->primary_rays++;
     *out = rti_trace_ray(&tr, &r, depth, 1);

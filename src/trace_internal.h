@@ -1,4 +1,5 @@
-/* The tracer, shared by rt_trace (trace.c) and the image loop (render.c). */
+/* The tracer, shared by rt_trace (trace.c), the stream tracer (stream.c)
+ * and the image loop (render.c). */
 #ifndef RTI_TRACE_INTERNAL_H
 #define RTI_TRACE_INTERNAL_H
 
@@ -24,6 +25,51 @@ typedef struct rti_tracer {
 
 /* Starts polling o->cancel (not NULL). */
 void rti_poll_init(rti_poll *p, const rt_render_options *o);
+
+/* Counts one ray traced (p may be NULL: never stops); true once the
+ * callback has asked to stop, and from then on. */
+bool rti_poll_stop(rti_poll *p);
+
+/* A reflected or refracted ray a hit asks for: traced, or (beyond the depth
+ * limit or below the cutoff) counted as La. */
+typedef struct rti_branch {
+    rt_vec3 dir;
+    rt_real weight;
+    bool traced;
+} rti_branch;
+
+#define RTI_MAX_BRANCHES 2
+
+/* A hit's shading between its begin and its end: what the material needs
+ * of the hit, the lights' sum so far (rough), the Fresnel factor
+ * (reflective: per channel; refractive: f.x) and the branches asked for. */
+typedef struct rti_shade {
+    const rt_material *m;
+    rt_vec3 n, d;   /* the normal turned against d; the ray's unit direction */
+    rt_vec3 c;      /* rough: ka La plus each light that sees the point */
+    rt_vec3 f;
+    bool outside;   /* the ray arrived from the outward side */
+    bool refracts;  /* refractive: not totally reflected */
+    bool lights;    /* rough: the lights can add something */
+    int n_branches;
+    rti_branch branch[RTI_MAX_BRANCHES];
+} rti_shade;
+
+/* Begins the shading of the hit of a ray with unit direction d, at
+ * recursion level depth and of the given weight; branch decisions and
+ * skipped work are counted. */
+void rti_shade_begin(const rti_tracer *tr, const rt_hit *hit, rt_vec3 d, int depth, rt_real weight, rti_shade *s);
+
+/* For a shading with s->lights, light i: false if it cannot add anything
+ * (counted); else the shadow ray, the light's distance, and the term that
+ * rti_shade_lit adds if nothing lies in between. */
+bool rti_shade_light(const rti_tracer *tr, const rti_shade *s, const rt_hit *hit, size_t i, rt_ray *shadow,
+                     rt_real *dist, rt_vec3 *term);
+void rti_shade_lit(rti_shade *s, rt_vec3 term);
+
+/* The radiance the hit sends back along -d, given that of each branch (La
+ * for one not traced); lights must be added in their order first. */
+rt_vec3 rti_shade_end(const rti_shade *s, const rt_vec3 *branch);
 
 /* Radiance along r, which has a unit direction, at recursion level depth
  * for a ray of the given weight (1 for a primary ray). */

@@ -24,8 +24,11 @@
 
 /* Radiance along r at recursion depth `depth` (0 for a primary ray) into
  * *out, with the options' max_depth, fresnel, cutoff and cancel (the image
- * fields are not used). The direction need not be unit; a zero or
- * non-finite ray gives the background. Counts are added to *stats (may be
+ * fields are not used). The direction need not be unit (it is normalised
+ * unless its length is within 4 RT_REAL_EPSILON of 1, as rt_camera_ray's
+ * are: then it is used as given, and a loop over the samples of
+ * rt_sample_offset and rt_camera_ray gives rt_render's image bit for bit);
+ * a zero or non-finite ray gives the background. Counts are added to *stats (may be
  * NULL); opts->cancel is polled as in rt_render. RT_ERR_INVALID_ARGUMENT
  * (and *out black) for a NULL scene, opts or out, options that fail
  * rt_render_options_check, or depth outside 0 .. RT_MAX_DEPTH_LIMIT;
