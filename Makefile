@@ -75,8 +75,14 @@ endif
 
 # gcc evaluates float arithmetic in a wider type on some targets unless told
 # not to; clang rejects the flag, so it goes to gcc only ("gcc version" in -v).
+# Nothing in the library reads errno or the floating-point exception flags,
+# so gcc and clang are told so: they may then vectorise the stream leaves'
+# loops, which take square roots and divide, with every value unchanged
+# (each operation is still the IEEE one, in the order written; no fast-math,
+# no contraction).
+cc_vector_flags = $(if $(filter 0,$(shell $(1) -v 2>&1 | grep -c -E '^gcc version|clang version')),,-fno-math-errno -fno-trapping-math)
 cc_family_flags = $(if $(filter 0,$(shell $(1) -v 2>&1 | grep -c '^gcc version')),,-fexcess-precision=fast)
-CC_FLAGS_FAMILY := $(call cc_family_flags,$(CC))
+CC_FLAGS_FAMILY := $(call cc_family_flags,$(CC)) $(call cc_vector_flags,$(CC))
 
 # tcc 0.9.27 (x86-64) miscompiles long double: a double argument passed to a
 # long double parameter arrives wrong when there are several, and

@@ -269,15 +269,18 @@ static int render_frame(render_run *r, rt_real dt, int k)
     rt_cli_write_result wr;
     char err[RT_CLI_PATH_MAX + 512];
     double t0;
+    bool shown = !o->quiet && isatty(2);
+    memset(&fs, 0, sizeof fs);
     /* from the initial camera each time, so frames do not accumulate
      * rounding; frame 0 is the scene file's camera exactly */
     if (k > 0)
         rt_camera_animate(&job.camera, (rt_real)k * dt);
-    rt_cli_progress_begin(&prog, !o->quiet && isatty(2), k, o->frames, ro->width, ro->spp, &fs);
+    rt_cli_progress_begin(&prog, shown, k, o->frames, ro->width, ro->spp, &fs);
     ro->progress = rt_cli_progress_update;
     ro->progress_ud = &prog;
     t0 = rt_cli_now();
-    st = rt_render(r->scene, &job, &img, &fs);
+    /* counted only when shown: a render without statistics counts nothing */
+    st = rt_render(r->scene, &job, &img, o->stats || shown ? &fs : NULL);
     r->seconds += rt_cli_now() - t0;
     rt_cli_progress_end(&prog);
     if (st == RT_ERR_CANCELLED)

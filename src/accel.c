@@ -151,21 +151,26 @@ static inline void node_hit(const rti_bvh_node *n, const rti_query *q, rt_real e
         entry[i] = t_near[i] <= t_far[i] ? t_near[i] : RT_INFINITY;
 }
 
-/* True if the ray may meet the guard sphere of a single leaf within
- * (t_min, t_max). For t_min >= 0 a miss needs no root: the line passes the
- * sphere by, or it starts outside moving away; otherwise the roots decide. */
+/* True if o + t d (a = d.d, inv_a = 1 / a) may meet the guard sphere
+ * (centre, r2) of a single leaf within (t_min, t_max), without a branch.
+ * For t_min >= 0 a miss needs no root: the line passes the sphere by, or it
+ * starts outside moving away; otherwise the roots decide. */
+RTI_INLINE bool guard_test(rt_vec3 center, rt_real r2, rt_vec3 o, rt_vec3 d, rt_real a, rt_real inv_a,
+                              rt_real t_min, rt_real t_max)
+{
+    rt_vec3 f = rt_vec3_sub(o, center);
+    rt_real b = -rt_vec3_dot(f, d);
+    rt_vec3 l = rt_vec3_add_scaled(f, d, b * inv_a);
+    rti_roots r = rti_quadric_solve(f, d, a, inv_a, r2);
+    bool ahead = (b > 0) | (rt_vec3_dot(f, f) <= r2);
+    bool within = r.ok & (r.hi >= t_min) & (r.lo <= t_max);
+    bool forward = t_min >= 0;
+    return (r2 - rt_vec3_dot(l, l) >= 0) & ((forward & ahead) | (!forward & within));
+}
+
 static bool guard_hit(const rti_bvh *bvh, const rti_query *q)
 {
-    rt_vec3 f = rt_vec3_sub(q->o, bvh->guard_center);
-    rt_real b = -rt_vec3_dot(f, q->d), root[2];
-    rt_vec3 l = rt_vec3_add_scaled(f, q->d, b * q->inv_a);
-    if (!(bvh->guard_r2 - rt_vec3_dot(l, l) >= 0))
-        return false;
-    if (q->t_min >= 0)
-        return b > 0 || rt_vec3_dot(f, f) <= bvh->guard_r2;
-    if (!rti_quadric_roots(f, q->d, q->a, q->inv_a, bvh->guard_r2, root))
-        return false;
-    return root[1] >= q->t_min && root[0] <= q->t_max;
+    return guard_test(bvh->guard_center, bvh->guard_r2, q->o, q->d, q->a, q->inv_a, q->t_min, q->t_max);
 }
 
 /* ---- queries ---- */
@@ -271,4 +276,160 @@ bool rti_accel_query(const rti_accel *acc, rti_query *q, rt_render_stats *stats)
             return true;
     }
     return found;
+}
+
+/* ---- batches ---- */
+
+void rti_batch_set(rti_batch *b, size_t i, const rt_ray *r, rt_real t_min, rt_real t_max)
+{
+    rt_vec3 d = r->direction;
+    b->ox[i] = r->origin.x;
+    b->oy[i] = r->origin.y;
+    b->oz[i] = r->origin.z;
+    b->dx[i] = d.x;
+    b->dy[i] = d.y;
+    b->dz[i] = d.z;
+    b->a[i] = rt_vec3_dot(d, d);
+    b->inv_a[i] = 1 / b->a[i];
+    b->t_min[i] = t_min;
+    b->t_max[i] = t_max;
+}
+
+void rti_batch_pad(rti_batch *b)
+{
+    size_t i;
+    b->groups = (b->n + RTI_BATCH_LANES - 1) / RTI_BATCH_LANES;
+    for (i = b->n; i < RTI_BATCH_LANES * b->groups; i++) {
+        b->ox[i] = b->oy[i] = b->oz[i] = b->dy[i] = b->dz[i] = 0;
+        b->dx[i] = b->a[i] = b->inv_a[i] = 1;
+        b->t_min[i] = b->t_max[i] = 0; /* an empty interval */
+        b->index[i] = b->hits[i] = 0;
+        b->part[i] = 0;
+        b->active[i] = b->found[i] = b->kind[i] = 0;
+    }
+}
+
+static rt_vec3 batch_origin(const rti_batch *b, size_t i)
+{
+    return rt_vec3_make(b->ox[i], b->oy[i], b->oz[i]);
+}
+
+static rt_vec3 batch_direction(const rti_batch *b, size_t i)
+{
+    return rt_vec3_make(b->dx[i], b->dy[i], b->dz[i]);
+}
+
+/* Ray i of the batch as a single query, its nearest hit so far included. */
+static void batch_query(const rti_batch *b, size_t i, rti_query *q)
+{
+    rt_ray r = rt_ray_make(batch_origin(b, i), batch_direction(b, i));
+    rti_query_init(q, &r, b->t_min[i], b->t_max[i], b->any);
+    q->index = b->index[i];
+    q->part = b->part[i];
+}
+
+/* What a single query found, back into ray i of the batch. */
+static void batch_update(rti_batch *b, size_t i, const rti_query *q)
+{
+    b->t_max[i] = q->t_max;
+    b->index[i] = q->index;
+    b->part[i] = q->part;
+    b->hits[i] = (uint32_t)q->hits;
+}
+
+/* The guard test for every lane (the arrays of rti_batch as restrict
+ * parameters, so the loop can be vectorised): lanes that miss it become
+ * inactive. */
+static void lanes_guard(rt_vec3 center, rt_real r2, size_t lanes, const rt_real *restrict ox,
+                        const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
+                        const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict a,
+                        const rt_real *restrict inv_a, const rt_real *restrict t_min, const rt_real *restrict t_max,
+                        uint32_t *restrict active)
+{
+    size_t i;
+    for (i = 0; i < lanes; i++)
+        active[i] = guard_test(center, r2, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]),
+                               a[i], inv_a[i], t_min[i], t_max[i]) & (active[i] != 0);
+}
+
+static uint64_t active_count(const rti_batch *b)
+{
+    uint64_t n = 0;
+    size_t i;
+    for (i = 0; i < b->n; i++)
+        n += b->active[i] != 0;
+    return n;
+}
+
+/* One kind for every active ray of the batch. A kind with a batch leaf
+ * tests all of them against all its shapes, with no guard (the loop does
+ * every lane whatever the guard says); one without is tested ray by ray,
+ * behind its guard if it is a single leaf; a hierarchy is searched ray by
+ * ray. With stats, counts go to *boxes and *tests. */
+static void batch_kind(const rti_kind_accel *k, rti_batch *b, bool stats, uint64_t *boxes, uint64_t *tests)
+{
+    const rti_shape_class *c = k->cls;
+    bool tree = c->bounded && k->bvh.n_nodes > 0;
+    size_t i;
+    if (c->leaf_batch && !tree) {
+        if (stats)
+            *tests += active_count(b) * k->count;
+        c->leaf_batch(k->packed, b, 0, (uint32_t)k->count);
+        return;
+    }
+    if (c->bounded && !tree) {
+        if (stats)
+            *boxes += active_count(b);
+        lanes_guard(k->bvh.guard_center, k->bvh.guard_r2, RTI_BATCH_LANES * b->groups, b->ox, b->oy, b->oz, b->dx,
+                    b->dy, b->dz, b->a, b->inv_a, b->t_min, b->t_max, b->active);
+    }
+    for (i = 0; i < b->n; i++) {
+        rti_query q;
+        if (!b->active[i])
+            continue;
+        batch_query(b, i, &q);
+        q.boxes = q.tests = 0;
+        if (tree) {
+            q.hits = 0;
+            traverse(k, &q);
+        } else {
+            q.hits = c->leaf(k->packed, &q, 0, (uint32_t)k->count);
+            q.tests = q.any && q.hits ? (uint64_t)q.index + 1 : k->count;
+        }
+        batch_update(b, i, &q);
+        *boxes += q.boxes;
+        *tests += q.tests;
+    }
+}
+
+void rti_accel_query_batch(const rti_accel *acc, rti_batch *b, rt_render_stats *stats)
+{
+    size_t i, lanes;
+    int j;
+    rti_batch_pad(b);
+    lanes = RTI_BATCH_LANES * b->groups;
+    for (i = 0; i < lanes; i++)
+        b->found[i] = 0;
+    for (j = 0; j < acc->n_order; j++) {
+        const rti_kind_accel *k = &acc->kinds[acc->order[j]];
+        uint32_t all = !b->any, kind = (uint32_t)k->kind;
+        uint64_t boxes = 0, tests = 0, hits = 0;
+        /* an any-hit search is over for a ray once it hits */
+        for (i = 0; i < b->n; i++) {
+            b->active[i] = all | (b->found[i] == 0);
+            b->hits[i] = 0;
+        }
+        batch_kind(k, b, stats != NULL, &boxes, &tests);
+        for (i = 0; i < b->n; i++) {
+            b->kind[i] = b->hits[i] ? kind : b->kind[i];
+            b->found[i] |= b->hits[i] != 0;
+        }
+        if (stats) {
+            for (i = 0; i < b->n; i++)
+                hits += b->hits[i];
+            stats->nodes_visited += boxes;
+            stats->tests[k->kind] += tests;
+            stats->hits[k->kind] += hits;
+        }
+    }
 }

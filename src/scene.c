@@ -205,22 +205,33 @@ bool rt_scene_is_committed(const rt_scene *s)
 
 /* Searches the kinds, then fills the hit from the winning shape (the one
  * shape a query finishes). */
+/* The hit at t on part `part` of the shape at leaf position `at` of the
+ * kind. */
+static void hit_finish(const rt_scene *s, rt_shape_kind kind, uint32_t at, int part, const rt_ray *r, rt_real t,
+                       rt_hit *hit)
+{
+    const rti_shape_class *c = rti_shape_classes[kind];
+    uint32_t index = c->bounded ? s->accel.kinds[kind].bvh.order[at] : at;
+    c->finish((const char *)s->shapes[kind].data + (size_t)index * c->size, r, t, part, hit);
+    hit->shape = index;
+}
+
 bool rti_scene_intersect(const rt_scene *s, const rt_ray *r, rt_real t_min, rt_real t_max, rt_hit *hit,
                          rt_render_stats *stats)
 {
     rti_query q;
-    const rti_shape_class *c;
-    uint32_t index;
     if (!s->committed)
         return false;
     rti_query_init(&q, r, t_min, t_max, false);
     if (!rti_accel_query(&s->accel, &q, stats))
         return false;
-    c = rti_shape_classes[q.kind];
-    index = c->bounded ? s->accel.kinds[q.kind].bvh.order[q.index] : q.index;
-    c->finish((const char *)s->shapes[q.kind].data + (size_t)index * c->size, r, q.t_max, q.part, hit);
-    hit->shape = index;
+    hit_finish(s, q.kind, q.index, q.part, r, q.t_max, hit);
     return true;
+}
+
+void rti_scene_hit(const rt_scene *s, const rti_batch *b, size_t i, const rt_ray *r, rt_hit *hit)
+{
+    hit_finish(s, (rt_shape_kind)b->kind[i], b->index[i], b->part[i], r, b->t_max[i], hit);
 }
 
 bool rti_scene_occluded(const rt_scene *s, const rt_ray *r, rt_real t_min, rt_real t_max, rt_render_stats *stats)

@@ -53,6 +53,10 @@ bool rti_scene_intersect(const rt_scene *scene, const rt_ray *r, rt_real t_min, 
 bool rti_scene_occluded(const rt_scene *scene, const rt_ray *r, rt_real t_min, rt_real t_max,
                         rt_render_stats *stats);
 
+/* The hit of ray i of a batch, after rti_accel_query_batch found one for
+ * it; r is that ray. */
+void rti_scene_hit(const rt_scene *scene, const rti_batch *b, size_t i, const rt_ray *r, rt_hit *hit);
+
 RTI_HIDDEN_END
 
 #endif

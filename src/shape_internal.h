@@ -41,6 +41,30 @@ typedef struct rti_query {
     int near[3], far[3];  /* box rows where the ray enters and leaves each slab */
 } rti_query;
 
+/* Many queries at once, as arrays (structure of arrays), for the leaves of
+ * the stream tracer: ray i is o + t d with o = (ox[i], oy[i], oz[i]), d
+ * likewise, a[i] = d.d and inv_a[i] its inverse, searched over (t_min[i],
+ * t_max[i]). Only rays with active[i] take part; each closer hit sets
+ * t_max[i], index[i] and part[i] and counts in hits[i], and with any a ray's
+ * first hit makes it inactive. found[] and kind[] say, after a query, which
+ * rays hit and the kind of the nearest hit. */
+#define RTI_BATCH_LANES 4
+
+typedef struct rti_batch {
+    size_t n;
+    /* n rounded up to groups of RTI_BATCH_LANES rays: a leaf's loop runs
+     * over all of them (a count the compiler sees as a multiple of the
+     * vector width, so it needs no scalar tail); rays past n are set so
+     * that nothing can hit them (rti_batch_pad) */
+    size_t groups;
+    bool any;
+    rt_real *ox, *oy, *oz, *dx, *dy, *dz, *a, *inv_a, *t_min, *t_max;
+    uint32_t *index, *hits;
+    /* as wide as index: a loop over mixed widths is not vectorised */
+    uint32_t *active, *found, *kind;
+    int *part;
+} rti_batch;
+
 typedef struct rti_shape_class {
     const char *name;    /* the scene-file keyword; names the kind in messages */
     size_t size;         /* of the public struct (rt_sphere, ...) */
@@ -56,6 +80,9 @@ typedef struct rti_shape_class {
      * each closer hit sets q->t_max, q->index and q->part; returns the
      * number of hits (stopping at the first if q->any). */
     int (*leaf)(const void *packed, rti_query *q, uint32_t first, uint32_t count);
+    /* The same for every active ray of a batch, shape by shape, as a loop
+     * over the rays with no branch; NULL: the leaf above, ray by ray. */
+    void (*leaf_batch)(const void *packed, rti_batch *b, uint32_t first, uint32_t count);
     /* The hit at t on part `part` of the shape (as given, not packed). */
     void (*finish)(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit);
     /* The scene-file statement: its keys, and the shape they make (a
@@ -95,31 +122,42 @@ typedef union rti_any_shape {
     unsigned char bytes[RTI_SHAPE_MAX_BYTES];
 } rti_any_shape;
 
-/* Roots of |f + t d|^2 = r2, given a = d.d and inv_a = 1 / a: returns 2
- * (ascending in t[0], t[1]) or 0 (see shape.c for the formulation). Shared by
- * every quadric and by the guard sphere, so all paths give the same bits. */
-static inline int rti_quadric_roots(rt_vec3 f, rt_vec3 d, rt_real a, rt_real inv_a, rt_real r2, rt_real t[2])
+/* The roots of a quadric: ok if there are any, then lo <= hi. */
+typedef struct rti_roots {
+    rt_real lo, hi;
+    bool ok;
+} rti_roots;
+
+/* Roots of |f + t d|^2 = r2, given a = d.d and inv_a = 1 / a, without a
+ * branch (so a loop over many rays can be vectorised; see shape.c for the
+ * formulation). Shared by every quadric and by the guard sphere, so all
+ * paths give the same bits. */
+RTI_INLINE rti_roots rti_quadric_solve(rt_vec3 f, rt_vec3 d, rt_real a, rt_real inv_a, rt_real r2)
 {
     rt_real b = -rt_vec3_dot(f, d);
     rt_vec3 l = rt_vec3_add_scaled(f, d, b * inv_a);
     rt_real disc = r2 - rt_vec3_dot(l, l);
-    rt_real c, q;
-    if (!(disc >= 0) || !(a > 0))
-        return 0;
-    c = rt_vec3_dot(f, f) - r2;
-    q = b + rt_real_copysign(rt_real_sqrt(a * disc), b);
-    if (q == 0) { /* b = 0 and disc = 0: touching at t = 0 */
-        t[0] = t[1] = 0;
-        return 2;
-    }
-    t[0] = c / q;
-    t[1] = q * inv_a;
-    if (t[0] > t[1]) {
-        rt_real tmp = t[0];
-        t[0] = t[1];
-        t[1] = tmp;
-    }
-    return 2;
+    rt_real c = rt_vec3_dot(f, f) - r2, ad = a * disc;
+    bool ok = (disc >= 0) & (a > 0);
+    rt_real q = b + rt_real_copysign(rt_real_sqrt(ok ? ad : 0), b);
+    bool touch = q == 0; /* b = 0 and disc = 0: touching at t = 0 */
+    rt_real t0 = c / (touch ? 1 : q), t1 = q * inv_a;
+    rti_roots r;
+    t0 = touch ? 0 : t0;
+    t1 = touch ? 0 : t1;
+    r.lo = t0 > t1 ? t1 : t0;
+    r.hi = t0 > t1 ? t0 : t1;
+    r.ok = ok;
+    return r;
+}
+
+/* rti_quadric_solve as a count of roots, 2 or 0, into t[0] <= t[1]. */
+static inline int rti_quadric_roots(rt_vec3 f, rt_vec3 d, rt_real a, rt_real inv_a, rt_real r2, rt_real t[2])
+{
+    rti_roots r = rti_quadric_solve(f, d, a, inv_a, r2);
+    t[0] = r.lo;
+    t[1] = r.hi;
+    return r.ok ? 2 : 0;
 }
 
 /* Roots for a direction d of any length. */
@@ -129,18 +167,24 @@ static inline int rti_quadric_roots_any(rt_vec3 f, rt_vec3 d, rt_real r2, rt_rea
     return rti_quadric_roots(f, d, a, 1 / a, r2, t);
 }
 
-/* The nearest of the two roots inside (t_min, t_max). */
-static inline bool rti_roots_nearest(int n, const rt_real root[2], rt_real t_min, rt_real t_max, rt_real *t)
+/* The nearest of the roots inside (t_min, t_max), into *t (written either
+ * way), without a branch. */
+RTI_INLINE bool rti_roots_nearest(rti_roots r, rt_real t_min, rt_real t_max, rt_real *t)
 {
-    if (n && root[0] > t_min && root[0] < t_max) {
-        *t = root[0];
-        return true;
-    }
-    if (n && root[1] > t_min && root[1] < t_max) {
-        *t = root[1];
-        return true;
-    }
-    return false;
+    bool h0 = r.ok & (r.lo > t_min) & (r.lo < t_max);
+    bool h1 = r.ok & (r.hi > t_min) & (r.hi < t_max);
+    *t = h0 ? r.lo : r.hi;
+    return h0 | h1;
+}
+
+/* The same for roots counted, n = 0 or 2, in root[0] <= root[1]. */
+static inline bool rti_roots_nearest_of(int n, const rt_real root[2], rt_real t_min, rt_real t_max, rt_real *t)
+{
+    rti_roots r;
+    r.lo = root[0];
+    r.hi = root[1];
+    r.ok = n > 0;
+    return rti_roots_nearest(r, t_min, t_max, t);
 }
 
 /* The bound on n successive roundings, relative: gamma(n) in Higham's and

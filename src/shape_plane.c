@@ -2,17 +2,15 @@
 #include <stddef.h>
 #include "scene_internal.h"
 
-static inline bool nearest(const rt_plane *p, rt_vec3 o, rt_vec3 d, rt_real t_min, rt_real t_max, rt_real *t)
+/* The hit of o + t d inside (t_min, t_max), if any; no branch. */
+RTI_INLINE bool nearest(rt_vec3 normal, rt_vec3 point, rt_vec3 o, rt_vec3 d, rt_real t_min, rt_real t_max,
+                           rt_real *t)
 {
-    rt_real denom = rt_vec3_dot(p->normal, d);
-    rt_real tt;
-    if (denom == 0)
-        return false;
-    tt = rt_vec3_dot(p->normal, rt_vec3_sub(p->point, o)) / denom;
-    if (!(tt > t_min && tt < t_max))
-        return false;
+    rt_real denom = rt_vec3_dot(normal, d);
+    bool crosses = denom != 0;
+    rt_real tt = rt_vec3_dot(normal, rt_vec3_sub(point, o)) / (crosses ? denom : 1);
     *t = tt;
-    return true;
+    return crosses & (tt > t_min) & (tt < t_max);
 }
 
 static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
@@ -39,7 +37,7 @@ static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_h
 bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)
 {
     rt_real t;
-    if (!nearest(p, r.origin, r.direction, t_min, t_max, &t))
+    if (!nearest(p->normal, p->point, r.origin, r.direction, t_min, t_max, &t))
         return false;
     finish(p, &r, t, 0, hit);
     return true;
@@ -52,7 +50,7 @@ static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
     int hits = 0;
     rt_real t;
     for (i = first; i < first + count; i++)
-        if (nearest(&planes[i], q->o, q->d, q->t_min, q->t_max, &t)) {
+        if (nearest(planes[i].normal, planes[i].point, q->o, q->d, q->t_min, q->t_max, &t)) {
             q->t_max = t;
             q->index = i;
             hits++;
@@ -60,6 +58,36 @@ static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
                 break;
         }
     return hits;
+}
+
+/* Shape k against every lane of a batch (the arrays of rti_batch, passed
+ * as restrict parameters so the compiler knows they do not overlap). */
+static void lanes_test(const rt_plane *p, uint32_t k, size_t lanes, uint32_t stop, const rt_real *restrict ox,
+                       const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
+                       const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict t_min,
+                       rt_real *restrict t_max, uint32_t *restrict index, uint32_t *restrict hits,
+                       uint32_t *restrict active)
+{
+    rt_vec3 normal = p->normal, point = p->point;
+    size_t i;
+    for (i = 0; i < lanes; i++) {
+        rt_real t;
+        bool hit = nearest(normal, point, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]), t_min[i],
+                           t_max[i], &t) & (active[i] != 0);
+        t_max[i] = hit ? t : t_max[i];
+        index[i] = hit ? k : index[i];
+        hits[i] += hit;
+        active[i] &= ~(hit * stop);
+    }
+}
+
+static void leaf_batch(const void *data, rti_batch *b, uint32_t first, uint32_t count)
+{
+    const rt_plane *planes = data;
+    uint32_t k;
+    for (k = first; k < first + count; k++)
+        lanes_test(&planes[k], k, RTI_BATCH_LANES * b->groups, b->any, b->ox, b->oy, b->oz, b->dx, b->dy, b->dz,
+                   b->t_min, b->t_max, b->index, b->hits, b->active);
 }
 
 static void pack(void *to, const void *shape)
@@ -94,7 +122,7 @@ static void from_values(void *shape, const rti_value *v)
 
 const rti_shape_class rti_shape_plane = {
     "plane", sizeof(rt_plane), sizeof(rt_plane), offsetof(rt_plane, material), false,
-    prepare, NULL, pack, leaf, finish, keys, sizeof keys / sizeof keys[0], from_values,
+    prepare, NULL, pack, leaf, leaf_batch, finish, keys, sizeof keys / sizeof keys[0], from_values,
 };
 
 /* rt_scene_add_plane, rt_scene_planes */

@@ -15,7 +15,7 @@ int rt_sphere_roots(const rt_sphere *s, rt_ray r, rt_real t[2])
 static bool nearest(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, rt_real *t)
 {
     rt_real root[2];
-    return rti_roots_nearest(rt_sphere_roots(s, r, root), root, t_min, t_max, t);
+    return rti_roots_nearest_of(rt_sphere_roots(s, r, root), root, t_min, t_max, t);
 }
 
 static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
@@ -47,17 +47,24 @@ bool rt_sphere_intersect(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_
     return true;
 }
 
+/* The nearest root in (t_min, t_max) of o + t d against packed sphere p,
+ * with a = d.d, inv_a = 1 / a, into *t; no branch. */
+RTI_INLINE bool test(packed p, rt_vec3 o, rt_vec3 d, rt_real a, rt_real inv_a, rt_real t_min, rt_real t_max,
+                        rt_real *t)
+{
+    rt_vec3 f = rt_vec3_make(o.x - p.cx, o.y - p.cy, o.z - p.cz);
+    rti_roots r = rti_quadric_solve(f, d, a, inv_a, p.r2);
+    return rti_roots_nearest(r, t_min, t_max, t);
+}
+
 static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
 {
     const packed *spheres = data;
     uint32_t i;
     int hits = 0;
     for (i = first; i < first + count; i++) {
-        const packed *p = &spheres[i];
-        rt_vec3 d = rt_vec3_make(q->o.x - p->cx, q->o.y - p->cy, q->o.z - p->cz);
-        rt_real root[2], t;
-        int n = rti_quadric_roots(d, q->d, q->a, q->inv_a, p->r2, root);
-        if (rti_roots_nearest(n, root, q->t_min, q->t_max, &t)) {
+        rt_real t;
+        if (test(spheres[i], q->o, q->d, q->a, q->inv_a, q->t_min, q->t_max, &t)) {
             q->t_max = t;
             q->index = i;
             hits++;
@@ -66,6 +73,35 @@ static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
         }
     }
     return hits;
+}
+
+/* Shape k against every lane of a batch (the arrays of rti_batch, passed
+ * as restrict parameters so the compiler knows they do not overlap). */
+static void lanes_test(packed p, uint32_t k, size_t lanes, uint32_t stop, const rt_real *restrict ox,
+                       const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
+                       const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict a,
+                       const rt_real *restrict inv_a, const rt_real *restrict t_min, rt_real *restrict t_max,
+                       uint32_t *restrict index, uint32_t *restrict hits, uint32_t *restrict active)
+{
+    size_t i;
+    for (i = 0; i < lanes; i++) {
+        rt_real t;
+        bool hit = test(p, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]), a[i], inv_a[i],
+                        t_min[i], t_max[i], &t) & (active[i] != 0);
+        t_max[i] = hit ? t : t_max[i];
+        index[i] = hit ? k : index[i];
+        hits[i] += hit;
+        active[i] &= ~(hit * stop);
+    }
+}
+
+static void leaf_batch(const void *data, rti_batch *b, uint32_t first, uint32_t count)
+{
+    const packed *spheres = data;
+    uint32_t k;
+    for (k = first; k < first + count; k++)
+        lanes_test(spheres[k], k, RTI_BATCH_LANES * b->groups, b->any, b->ox, b->oy, b->oz, b->dx, b->dy, b->dz, b->a,
+                   b->inv_a, b->t_min, b->t_max, b->index, b->hits, b->active);
 }
 
 static void pack(void *to, const void *shape)
@@ -113,7 +149,7 @@ static void from_values(void *shape, const rti_value *v)
 
 const rti_shape_class rti_shape_sphere = {
     "sphere", sizeof(rt_sphere), sizeof(packed), offsetof(rt_sphere, material), true,
-    prepare, box, pack, leaf, finish, keys, sizeof keys / sizeof keys[0], from_values,
+    prepare, box, pack, leaf, leaf_batch, finish, keys, sizeof keys / sizeof keys[0], from_values,
 };
 
 /* rt_scene_add_sphere, rt_scene_spheres */

@@ -27,6 +27,29 @@ struct rti_stream_shadow {
     rti_stream_node *node;
 };
 
+/* Room in st->batch_block for the batch arrays of cap rays. */
+static rt_status batch_init(rti_stream *st, size_t cap)
+{
+    rti_batch *b = &st->rays;
+    rt_real **reals[10];
+    size_t i;
+    char *p;
+    reals[0] = &b->ox, reals[1] = &b->oy, reals[2] = &b->oz, reals[3] = &b->dx, reals[4] = &b->dy;
+    reals[5] = &b->dz, reals[6] = &b->a, reals[7] = &b->inv_a, reals[8] = &b->t_min, reals[9] = &b->t_max;
+    st->batch_bytes = cap * (10 * sizeof(rt_real) + 5 * sizeof(uint32_t) + sizeof(int));
+    if (!(p = st->batch_block = rti_mem_alloc(st->alloc, st->batch_bytes)))
+        return RT_ERR_NO_MEMORY;
+    for (i = 0; i < 10; i++, p += cap * sizeof(rt_real))
+        *reals[i] = (rt_real *)(void *)p;
+    b->index = (uint32_t *)(void *)p;
+    b->hits = b->index + cap;
+    b->active = b->hits + cap;
+    b->found = b->active + cap;
+    b->kind = b->found + cap;
+    b->part = (int *)(void *)(b->kind + cap);
+    return RT_OK;
+}
+
 rt_status rti_stream_init(rti_stream *st, const rt_allocator *a, size_t batch, int max_depth)
 {
     int l;
@@ -36,6 +59,7 @@ rt_status rti_stream_init(rti_stream *st, const rt_allocator *a, size_t batch, i
     st->levels = max_depth + 1 < RTI_STREAM_LEVELS ? max_depth + 1 : RTI_STREAM_LEVELS;
     st->cap = 2 * batch;
     st->cap_shadows = 2 * batch;
+    /* the batch arrays hold a level or the shadows, rounded up to whole groups */
     for (l = 0; l < st->levels; l++) {
         st->nodes[l] = rti_mem_alloc(a, (l == 0 ? batch : st->cap) * sizeof(rti_stream_node));
         if (!st->nodes[l]) {
@@ -44,7 +68,7 @@ rt_status rti_stream_init(rti_stream *st, const rt_allocator *a, size_t batch, i
         }
     }
     st->shadows = rti_mem_alloc(a, st->cap_shadows * sizeof(rti_stream_shadow));
-    if (!st->shadows) {
+    if (!st->shadows || batch_init(st, (st->cap > st->cap_shadows ? st->cap : st->cap_shadows) + RTI_BATCH_LANES) != RT_OK) {
         rti_stream_free(st);
         return RT_ERR_NO_MEMORY;
     }
@@ -57,6 +81,7 @@ void rti_stream_free(rti_stream *st)
     for (l = 0; l < st->levels; l++)
         rti_mem_free(st->alloc, st->nodes[l], (l == 0 ? st->batch : st->cap) * sizeof(rti_stream_node));
     rti_mem_free(st->alloc, st->shadows, st->cap_shadows * sizeof(rti_stream_shadow));
+    rti_mem_free(st->alloc, st->batch_block, st->batch_bytes);
     memset(st, 0, sizeof *st);
 }
 
@@ -64,12 +89,16 @@ void rti_stream_free(rti_stream *st)
  * queue order (so each node's lights in their order). */
 static void shadows_flush(rti_stream *st, const rti_tracer *tr)
 {
+    rti_batch *b = &st->rays;
     size_t i;
-    for (i = 0; i < st->n_shadows; i++) {
-        rti_stream_shadow *sh = &st->shadows[i];
-        if (!rti_scene_occluded(tr->scene, &sh->ray, 0, sh->dist, tr->stats))
-            rti_shade_lit(&sh->node->shade, sh->term);
-    }
+    for (i = 0; i < st->n_shadows; i++)
+        rti_batch_set(b, i, &st->shadows[i].ray, 0, st->shadows[i].dist);
+    b->n = st->n_shadows;
+    b->any = true;
+    rti_accel_query_batch(&tr->scene->accel, b, tr->stats);
+    for (i = 0; i < st->n_shadows; i++)
+        if (!b->found[i])
+            rti_shade_lit(&st->shadows[i].node->shade, st->shadows[i].term);
     st->n_shadows = 0;
 }
 
@@ -122,11 +151,18 @@ static bool level_trace(rti_stream *st, const rti_tracer *tr, int l)
     size_t i, n = st->count[l];
     if (tr->stats && l > tr->stats->deepest)
         tr->stats->deepest = l;
+    rti_batch *b = &st->rays;
     for (i = 0; i < n; i++) {
         if (rti_poll_stop(tr->poll))
             return false;
-        nodes[i].found = rti_scene_intersect(tr->scene, &nodes[i].ray, 0, RT_INFINITY, &nodes[i].hit, tr->stats);
+        rti_batch_set(b, i, &nodes[i].ray, 0, RT_INFINITY);
     }
+    b->n = n;
+    b->any = false;
+    rti_accel_query_batch(&tr->scene->accel, b, tr->stats);
+    for (i = 0; i < n; i++)
+        if ((nodes[i].found = b->found[i] != 0))
+            rti_scene_hit(tr->scene, b, i, &nodes[i].ray, &nodes[i].hit);
     for (i = 0; i < n; i++)
         if (nodes[i].found && !node_shade(st, tr, l, &nodes[i]))
             return false;

@@ -13,6 +13,7 @@
 #define RTI_STREAM_INTERNAL_H
 
 #include "raytrace/alloc.h"
+#include "shape_internal.h"
 #include "trace_internal.h"
 #include "hidden_internal.h"
 
@@ -34,6 +35,9 @@ typedef struct rti_stream {
     size_t count[RTI_STREAM_LEVELS];
     rti_stream_shadow *shadows;
     size_t n_shadows;
+    rti_batch rays;      /* a level's rays, or the shadow rays, as queries */
+    void *batch_block;   /* the arrays of rays */
+    size_t batch_bytes;
 } rti_stream;
 
 /* Buffers for batches of up to `batch` primary rays traced to max_depth. */
