@@ -340,13 +340,14 @@ static void batch_update(rti_batch *b, size_t i, const rti_query *q)
 /* The guard test for every lane (the arrays of rti_batch as restrict
  * parameters, so the loop can be vectorised): lanes that miss it become
  * inactive. */
-static void lanes_guard(rt_vec3 center, rt_real r2, size_t lanes, const rt_real *restrict ox,
+RTI_LANES static void lanes_guard(rt_vec3 center, rt_real r2, size_t lanes, const rt_real *restrict ox,
                         const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
                         const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict a,
                         const rt_real *restrict inv_a, const rt_real *restrict t_min, const rt_real *restrict t_max,
                         uint32_t *restrict active)
 {
     size_t i;
+    RTI_SIMD
     for (i = 0; i < lanes; i++)
         active[i] = guard_test(center, r2, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]),
                                a[i], inv_a[i], t_min[i], t_max[i]) & (active[i] != 0);

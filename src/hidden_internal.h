@@ -24,4 +24,25 @@
 #define RTI_INLINE static inline
 #endif
 
+/* RTI_SIMD before a loop over lanes tells gcc and clang (with
+ * -fopenmp-simd) to vectorise it: its iterations are independent. */
+#if defined(__GNUC__) && !defined(__TINYC__)
+#define RTI_SIMD _Pragma("omp simd")
+#else
+#define RTI_SIMD
+#endif
+
+/* RTI_LANES marks the loops over a batch's lanes. On x86-64 with gcc or
+ * clang and an ifunc-capable loader (glibc), each is also compiled for AVX2
+ * and the loader picks that copy on a processor that has it: 4 doubles a
+ * vector instead of 2, with the same operations in the same order (no FMA:
+ * -ffp-contract=off), so the same bits. RT_ISA_PORTABLE (make
+ * ISA=portable) keeps the portable copy alone. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__TINYC__) && defined(__linux__) && \
+    defined(__GLIBC__) && !defined(RT_ISA_PORTABLE) && !defined(__SANITIZE_ADDRESS__)
+#define RTI_LANES __attribute__((target_clones("avx2", "default")))
+#else
+#define RTI_LANES
+#endif
+
 #endif

@@ -7,10 +7,9 @@ RTI_INLINE bool nearest(rt_vec3 normal, rt_vec3 point, rt_vec3 o, rt_vec3 d, rt_
                            rt_real *t)
 {
     rt_real denom = rt_vec3_dot(normal, d);
-    bool crosses = denom != 0;
-    rt_real tt = rt_vec3_dot(normal, rt_vec3_sub(point, o)) / (crosses ? denom : 1);
+    rt_real tt = rt_vec3_dot(normal, rt_vec3_sub(point, o)) / (denom != 0 ? denom : 1);
     *t = tt;
-    return crosses & (tt > t_min) & (tt < t_max);
+    return (denom != 0) & (tt > t_min) & (tt < t_max);
 }
 
 static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
@@ -62,7 +61,7 @@ static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
 
 /* Shape k against every lane of a batch (the arrays of rti_batch, passed
  * as restrict parameters so the compiler knows they do not overlap). */
-static void lanes_test(const rt_plane *p, uint32_t k, size_t lanes, uint32_t stop, const rt_real *restrict ox,
+RTI_LANES static void lanes_test(const rt_plane *p, uint32_t k, size_t lanes, uint32_t stop, const rt_real *restrict ox,
                        const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
                        const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict t_min,
                        rt_real *restrict t_max, uint32_t *restrict index, uint32_t *restrict hits,
@@ -70,6 +69,7 @@ static void lanes_test(const rt_plane *p, uint32_t k, size_t lanes, uint32_t sto
 {
     rt_vec3 normal = p->normal, point = p->point;
     size_t i;
+    RTI_SIMD
     for (i = 0; i < lanes; i++) {
         rt_real t;
         bool hit = nearest(normal, point, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]), t_min[i],
