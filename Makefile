@@ -14,6 +14,8 @@
 #                        its own file (tools/check_*.sh)
 #   make clean
 # Variables: CC, BUILD (output directory, default build), REAL=double|float,
+#            ISA=dispatch|portable (AVX2 copies of the lane loops picked at
+#            load time on x86-64 glibc, or the portable loops alone),
 #            OPT (optimisation flags, default -O2), SAN=1 (sanitizers),
 #            TARGET (a cross target; sets CC, AR and RUN), TEST_CC (compiler
 #            for the test programs, default CC), FUZZ_SECONDS (default 60).
@@ -73,6 +75,17 @@ ifeq ($(filter $(REAL),double float),)
 $(error REAL must be double or float)
 endif
 
+# ISA=dispatch (the default): on x86-64 with glibc the lane loops are also
+# built for AVX2 and picked at load time; ISA=portable builds the portable
+# loops alone (src/hidden_internal.h, RTI_LANES). Both give the same bytes.
+ISA ?= dispatch
+ISA_CFLAGS_dispatch =
+ISA_CFLAGS_portable = -DRT_ISA_PORTABLE
+ISA_CFLAGS = $(ISA_CFLAGS_$(ISA))
+ifeq ($(filter $(ISA),dispatch portable),)
+$(error ISA must be dispatch or portable)
+endif
+
 # gcc evaluates float arithmetic in a wider type on some targets unless told
 # not to; clang rejects the flag, so it goes to gcc only ("gcc version" in -v).
 # Nothing in the library reads errno or the floating-point exception flags,
@@ -111,7 +124,7 @@ SAN_FLAGS = $(SAN_FLAGS_$(SAN))
 
 WARN = -Wall -Wextra -Wpedantic -Werror
 CFLAGS_COMMON = -std=c99 $(WARN) $(OPT) -ffp-contract=off $(TARGET_CFLAGS) $(SAN_FLAGS) \
-                $(REAL_CFLAGS) -Iinclude $(CFLAGS)
+                $(REAL_CFLAGS) $(ISA_CFLAGS) -Iinclude $(CFLAGS)
 CFLAGS_ALL = $(CFLAGS_COMMON) $(CC_FLAGS_FAMILY)
 TEST_CFLAGS_ALL = $(CFLAGS_COMMON) $(TEST_FLAGS_FAMILY)
 LDFLAGS_ALL = $(SAN_FLAGS) $(LDFLAGS)

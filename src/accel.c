@@ -340,7 +340,7 @@ static void batch_update(rti_batch *b, size_t i, const rti_query *q)
 /* The guard test for every lane (the arrays of rti_batch as restrict
  * parameters, so the loop can be vectorised): lanes that miss it become
  * inactive. */
-RTI_LANES static void lanes_guard(rt_vec3 center, rt_real r2, size_t lanes, const rt_real *restrict ox,
+RTI_LANES static void guard_lanes(rt_vec3 center, rt_real r2, size_t lanes, const rt_real *restrict ox,
                         const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
                         const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict a,
                         const rt_real *restrict inv_a, const rt_real *restrict t_min, const rt_real *restrict t_max,
@@ -381,7 +381,7 @@ static void batch_kind(const rti_kind_accel *k, rti_batch *b, bool stats, uint64
     if (c->bounded && !tree) {
         if (stats)
             *boxes += active_count(b);
-        lanes_guard(k->bvh.guard_center, k->bvh.guard_r2, RTI_BATCH_LANES * b->groups, b->ox, b->oy, b->oz, b->dx,
+        guard_lanes(k->bvh.guard_center, k->bvh.guard_r2, RTI_BATCH_LANES * b->groups, b->ox, b->oy, b->oz, b->dx,
                     b->dy, b->dz, b->a, b->inv_a, b->t_min, b->t_max, b->active);
     }
     for (i = 0; i < b->n; i++) {

@@ -32,14 +32,16 @@
 #define RTI_SIMD
 #endif
 
-/* RTI_LANES marks the loops over a batch's lanes. On x86-64 with gcc or
- * clang and an ifunc-capable loader (glibc), each is also compiled for AVX2
- * and the loader picks that copy on a processor that has it: 4 doubles a
- * vector instead of 2, with the same operations in the same order (no FMA:
+/* RTI_LANES marks the loops over a batch's lanes. On x86-64 with gcc and
+ * an ifunc-capable loader (glibc), each is also compiled for AVX2 and the
+ * loader picks that copy on a processor that has it: 4 doubles a vector
+ * instead of 2, with the same operations in the same order (no FMA:
  * -ffp-contract=off), so the same bits. RT_ISA_PORTABLE (make
- * ISA=portable) keeps the portable copy alone. */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__TINYC__) && defined(__linux__) && \
-    defined(__GLIBC__) && !defined(RT_ISA_PORTABLE) && !defined(__SANITIZE_ADDRESS__)
+ * ISA=portable) keeps the portable copy alone, as do other compilers
+ * (clang 14 gives each copy's resolver external linkage, which the
+ * exported-symbol check refuses). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__TINYC__) && \
+    defined(__linux__) && defined(__GLIBC__) && !defined(RT_ISA_PORTABLE)
 #define RTI_LANES __attribute__((target_clones("avx2", "default")))
 #else
 #define RTI_LANES

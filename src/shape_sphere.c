@@ -77,7 +77,7 @@ static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
 
 /* Shape k against every lane of a batch (the arrays of rti_batch, passed
  * as restrict parameters so the compiler knows they do not overlap). */
-RTI_LANES static void lanes_test(packed p, uint32_t k, size_t lanes, uint32_t stop, const rt_real *restrict ox,
+RTI_LANES static void sphere_lanes(packed p, uint32_t k, size_t lanes, uint32_t stop, const rt_real *restrict ox,
                        const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
                        const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict a,
                        const rt_real *restrict inv_a, const rt_real *restrict t_min, rt_real *restrict t_max,
@@ -101,7 +101,7 @@ static void leaf_batch(const void *data, rti_batch *b, uint32_t first, uint32_t 
     const packed *spheres = data;
     uint32_t k;
     for (k = first; k < first + count; k++)
-        lanes_test(spheres[k], k, RTI_BATCH_LANES * b->groups, b->any, b->ox, b->oy, b->oz, b->dx, b->dy, b->dz, b->a,
+        sphere_lanes(spheres[k], k, RTI_BATCH_LANES * b->groups, b->any, b->ox, b->oy, b->oz, b->dx, b->dy, b->dz, b->a,
                    b->inv_a, b->t_min, b->t_max, b->index, b->hits, b->active);
 }
 
