@@ -262,6 +262,53 @@ if [ "$QUICK" != 1 ] && [ -f "$SHARED/seed.pov" ]; then
     fi
 fi
 
+# --- instructions per ray (callgrind: exact, and the same on every run) ---
+# The whole CLI process without --stats (so nothing is counted), over the
+# rays a --stats run of the same render reports: parsing and writing the
+# PPM included, which a larger image makes negligible.
+CG_MD=$OUT/callgrind.md
+: > "$CG_MD"
+rm -f "$OUT/cg_seed.txt" "$OUT/cg_srgb.txt"
+CLI=$BUILD/raytrace-cli
+if [ "$QUICK" = 1 ]; then CG_W=160 CG_H=120; else CG_W=320 CG_H=240; fi
+cg_row() {
+    # $1 label, then the CLI's arguments; prints "instructions rays per_ray"
+    label=$1
+    shift
+    rays=$("$CLI" -q --stats -W $CG_W -H $CG_H -o "$OUT/cg.ppm" "$@" | sed -n 's/^total_rays: //p')
+    valgrind --tool=callgrind --callgrind-out-file="$OUT/callgrind.out" "$CLI" -q -W $CG_W -H $CG_H \
+        -o "$OUT/cg.ppm" "$@" > "$OUT/callgrind.log" 2>&1 || return 1
+    ir=$(sed -n 's/^summary: //p' "$OUT/callgrind.out")
+    [ -n "$ir" ] && [ -n "$rays" ] || return 1
+    awk -v l="$label" -v ir="$ir" -v rays="$rays" 'BEGIN { printf "| %s | %d | %d | %.0f |\n", l, ir, rays, ir / rays }' >> "$CG_MD"
+    awk -v ir="$ir" -v rays="$rays" 'BEGIN { printf "%.0f\n", ir / rays }'
+}
+if ! command -v valgrind >/dev/null 2>&1 && have_root && [ "$INSTALL" = 1 ]; then
+    try_install valgrind
+fi
+if ! command -v valgrind >/dev/null 2>&1; then
+    note "valgrind is not installed: instructions per ray not measured"
+else
+    {
+        echo "### Instructions per ray (callgrind, double, ${CG_W}x${CG_H}, 1 spp)"
+        echo
+        echo "The whole \`raytrace-cli -q\` process (parsing and writing the PPM included) under"
+        echo "\`valgrind --tool=callgrind\`, over the rays its \`--stats\` run counts (primary, shadow, reflected,"
+        echo "refracted). Deterministic: the same count on every run. Target: <= 175 on the seed; sRGB within 2% of linear."
+        echo
+        echo "| render | instructions | rays | per ray |"
+        echo "|---|--:|--:|--:|"
+    } > "$CG_MD"
+    cg_row "seed (linear, the scene's encoding)" --linear > "$OUT/cg_seed.txt" || note "callgrind failed on the seed"
+    cg_row "seed, sRGB output" --srgb > "$OUT/cg_srgb.txt" || note "callgrind failed on the seed in sRGB"
+    for n in 100 10000; do
+        [ -f "$SHARED/spheres_$n.scene" ] && { cg_row "spheres_$n" "$SHARED/spheres_$n.scene" > /dev/null ||
+            note "callgrind failed on spheres_$n"; }
+    done
+    echo >> "$CG_MD"
+    cat "$CG_MD"
+fi
+
 # --- the issue's targets in one table ---
 yesno() {
     case "$1" in 1) echo yes ;; 0) echo no ;; *) echo "-" ;; esac
@@ -269,7 +316,7 @@ yesno() {
 headline() {
     D=$OUT/bench_double.kv
     F=$OUT/bench_float.kv
-    echo "| target (issue 4) | measured | met |"
+    echo "| target | measured | met |"
     echo "|---|---|---|"
     if [ -s "$OUT/pov_seed.txt" ]; then
         r=$(cat "$OUT/pov_seed.txt")
@@ -284,6 +331,12 @@ headline() {
         awk -v g="$g" -v gf="${gf:-0}" -v n="$(grep -o 'growth_[0-9]*_ns_both' "$D" | tail -n 1 | tr -dc 0-9)" 'BEGIN {
             printf "| N spheres, primary + shadow: per-ray cost from N = 10 to %d grows <= 4x | %.2fx (float %s) | %s |\n",
                 n, g, (gf > 0 ? sprintf("%.2fx", gf) : "-"), (g <= 4 ? "yes" : "no") }'
+    fi
+    if [ -s "$OUT/cg_seed.txt" ]; then
+        awk -v l="$(cat "$OUT/cg_seed.txt")" -v s="$(cat "$OUT/cg_srgb.txt" 2>/dev/null)" 'BEGIN {
+            printf "| seed: <= 175 instructions per ray (callgrind, whole process) | %d | %s |\n", l, (l <= 175 ? "yes" : "no")
+            if (s > 0)
+                printf "| seed: sRGB output within 2%% of linear (instructions) | +%.1f%% | %s |\n", 100 * (s / l - 1), (s <= 1.02 * l ? "yes" : "no") }'
     fi
     if [ -s "$OUT/embree_ratios.txt" ]; then
         r=$(cat "$OUT/embree_ratios.txt")
@@ -334,6 +387,7 @@ SUM=$OUT/summary.md
     echo
     cat "$OUT/report.md"
     [ -s "$POV_MD" ] && cat "$POV_MD"
+    [ -s "$CG_MD" ] && cat "$CG_MD"
     [ -s "$EMB_MD" ] && cat "$EMB_MD"
     echo "## Details: double build"
     echo
