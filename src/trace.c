@@ -14,17 +14,6 @@ void rti_poll_init(rti_poll *p, const rt_render_options *o)
     p->cancelled = false;
 }
 
-bool rti_poll_stop(rti_poll *p)
-{
-    if (!p)
-        return false;
-    if (!p->cancelled && --p->countdown == 0) {
-        p->countdown = RT_CANCEL_POLL_RAYS;
-        p->cancelled = p->fn(p->ud) != 0;
-    }
-    return p->cancelled;
-}
-
 static bool vec3_is_zero(rt_vec3 v)
 {
     return v.x == 0 && v.y == 0 && v.z == 0;

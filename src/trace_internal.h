@@ -28,7 +28,16 @@ void rti_poll_init(rti_poll *p, const rt_render_options *o);
 
 /* Counts one ray traced (p may be NULL: never stops); true once the
  * callback has asked to stop, and from then on. */
-bool rti_poll_stop(rti_poll *p);
+static inline bool rti_poll_stop(rti_poll *p)
+{
+    if (!p)
+        return false;
+    if (!p->cancelled && --p->countdown == 0) {
+        p->countdown = RT_CANCEL_POLL_RAYS;
+        p->cancelled = p->fn(p->ud) != 0;
+    }
+    return p->cancelled;
+}
 
 /* A reflected or refracted ray a hit asks for: traced, or (beyond the depth
  * limit or below the cutoff) counted as La. */
