@@ -116,61 +116,67 @@ void rti_accel_free(rti_accel *acc, const rt_allocator *a)
 
 /* ---- box tests ---- */
 
-/* Narrows t_near and t_far of each child by one slab, the near planes first
- * (so an inverted box gives t_near > t_far); far distances are widened by a
- * few ulps so rounding cannot cut a shape off. */
-static inline void slab(const float *near, const float *far, rt_real o, rt_real inv, rt_real t_near[RTI_BVH_WIDTH],
-                        rt_real t_far[RTI_BVH_WIDTH])
-{
-    static const rt_real widen = 1 + 4 * RT_REAL_EPSILON;
-    int i;
-    for (i = 0; i < RTI_BVH_WIDTH; i++) {
-        rt_real t0 = ((rt_real)near[i] - o) * inv, t1 = ((rt_real)far[i] - o) * inv * widen;
-        t_near[i] = t0 > t_near[i] ? t0 : t_near[i];
-        t_far[i] = t1 < t_far[i] ? t1 : t_far[i];
-    }
-}
-
 /* Tests the ray against the node's child boxes within (t_min, t_max):
  * entry[i] is where it enters child i's box, or RT_INFINITY if it misses it
- * (a box entered only at infinity holds no hit either). An inverted box is
- * always missed; with finite inverses no slab gives NaN, and a ray lying in
- * a slab's plane counts as inside it. */
-static inline void node_hit(const rti_bvh_node *n, const rti_query *q, rt_real entry[RTI_BVH_WIDTH])
+ * (a box entered only at infinity holds no hit either). Slab by slab, x then
+ * y then z, t_near grows to each slab's near plane and t_far shrinks to its
+ * far one, widened by a few ulps so rounding cannot cut a shape off (so an
+ * inverted box gives t_near > t_far). An inverted box is always missed;
+ * with finite inverses no slab gives NaN, and a ray lying in a slab's plane
+ * counts as inside it. One child a lane: the loop is one vector of four. */
+RTI_INLINE void node_hit(const rti_bvh_node *n, const rti_query *q, rt_real entry[RTI_BVH_WIDTH])
 {
-    rt_real t_near[RTI_BVH_WIDTH], t_far[RTI_BVH_WIDTH];
+    static const rt_real widen = 1 + 4 * RT_REAL_EPSILON;
+    const float *nx = n->box[q->near[0]], *ny = n->box[q->near[1]], *nz = n->box[q->near[2]];
+    const float *fx = n->box[q->far[0]], *fy = n->box[q->far[1]], *fz = n->box[q->far[2]];
+    rt_real ox = q->org[0], oy = q->org[1], oz = q->org[2], ix = q->inv[0], iy = q->inv[1], iz = q->inv[2];
+    rt_real t_min = q->t_min, t_max = q->t_max;
     int i;
+    RTI_SIMD
     for (i = 0; i < RTI_BVH_WIDTH; i++) {
-        t_near[i] = q->t_min;
-        t_far[i] = q->t_max;
+        rt_real t_near = t_min, t_far = t_max, t0, t1;
+        t0 = ((rt_real)nx[i] - ox) * ix, t1 = ((rt_real)fx[i] - ox) * ix * widen;
+        t_near = t0 > t_near ? t0 : t_near;
+        t_far = t1 < t_far ? t1 : t_far;
+        t0 = ((rt_real)ny[i] - oy) * iy, t1 = ((rt_real)fy[i] - oy) * iy * widen;
+        t_near = t0 > t_near ? t0 : t_near;
+        t_far = t1 < t_far ? t1 : t_far;
+        t0 = ((rt_real)nz[i] - oz) * iz, t1 = ((rt_real)fz[i] - oz) * iz * widen;
+        t_near = t0 > t_near ? t0 : t_near;
+        t_far = t1 < t_far ? t1 : t_far;
+        entry[i] = t_near <= t_far ? t_near : RT_INFINITY;
     }
-    slab(n->box[q->near[0]], n->box[q->far[0]], q->org[0], q->inv[0], t_near, t_far);
-    slab(n->box[q->near[1]], n->box[q->far[1]], q->org[1], q->inv[1], t_near, t_far);
-    slab(n->box[q->near[2]], n->box[q->far[2]], q->org[2], q->inv[2], t_near, t_far);
-    for (i = 0; i < RTI_BVH_WIDTH; i++)
-        entry[i] = t_near[i] <= t_far[i] ? t_near[i] : RT_INFINITY;
 }
 
-/* True if o + t d (a = d.d, inv_a = 1 / a) may meet the guard sphere
- * (centre, r2) of a single leaf within (t_min, t_max), without a branch.
- * For t_min >= 0 a miss needs no root: the line passes the sphere by, or it
- * starts outside moving away; otherwise the roots decide. */
-RTI_INLINE bool guard_test(rt_vec3 center, rt_real r2, rt_vec3 o, rt_vec3 d, rt_real a, rt_real inv_a,
-                              rt_real t_min, rt_real t_max)
+/* Whether o + t d (a = d.d, inv_a = 1 / a) may meet the guard sphere
+ * (centre, r2) of a single leaf within (t_min, t_max): only if its line
+ * meets the sphere; then, for t_min >= 0, unless it starts outside moving
+ * away (no root needed), else if a root lies in the interval. */
+RTI_INLINE rti_quadric guard_setup(const rti_bvh *bvh, rt_vec3 o, rt_vec3 d, rt_real a, rt_real inv_a)
 {
-    rt_vec3 f = rt_vec3_sub(o, center);
-    rt_real b = -rt_vec3_dot(f, d);
-    rt_vec3 l = rt_vec3_add_scaled(f, d, b * inv_a);
-    rti_roots r = rti_quadric_solve(f, d, a, inv_a, r2);
-    bool ahead = (b > 0) | (rt_vec3_dot(f, f) <= r2);
-    bool within = r.ok & (r.hi >= t_min) & (r.lo <= t_max);
-    bool forward = t_min >= 0;
-    return (r2 - rt_vec3_dot(l, l) >= 0) & ((forward & ahead) | (!forward & within));
+    return rti_quadric_setup(rt_vec3_sub(o, bvh->guard_center), d, a, inv_a, bvh->guard_r2);
 }
 
+/* For a line that meets the sphere and t_min >= 0: it is ahead, or the ray
+ * starts inside. */
+RTI_INLINE bool guard_ahead(const rti_bvh *bvh, const rti_quadric *qd)
+{
+    return (qd->b > 0) | (qd->ff <= bvh->guard_r2);
+}
+
+RTI_INLINE bool guard_within(const rti_quadric *qd, rt_real t_min, rt_real t_max)
+{
+    rti_roots r = rti_quadric_solve(qd);
+    return r.ok & (r.hi >= t_min) & (r.lo <= t_max);
+}
+
+/* The guard test of a single ray, taking the roots only when it must. */
 static bool guard_hit(const rti_bvh *bvh, const rti_query *q)
 {
-    return guard_test(bvh->guard_center, bvh->guard_r2, q->o, q->d, q->a, q->inv_a, q->t_min, q->t_max);
+    rti_quadric qd = guard_setup(bvh, q->o, q->d, q->a, q->inv_a);
+    if (!(qd.disc >= 0))
+        return false;
+    return q->t_min >= 0 ? guard_ahead(bvh, &qd) : guard_within(&qd, q->t_min, q->t_max);
 }
 
 /* ---- queries ---- */
@@ -178,7 +184,7 @@ static bool guard_hit(const rti_bvh *bvh, const rti_query *q)
 /* Ordered traversal: of a node's children hit, the nearest is visited next
  * and the others stay on the stack with their entry distances, to be skipped
  * if a hit found meanwhile is closer. */
-static void traverse(const rti_kind_accel *k, rti_query *q)
+RTI_LANES static void traverse(const rti_kind_accel *k, rti_query *q)
 {
     typedef struct entry {
         uint32_t child, count; /* as in rti_bvh_node */
@@ -340,7 +346,7 @@ static void batch_update(rti_batch *b, size_t i, const rti_query *q)
 /* The guard test for every lane (the arrays of rti_batch as restrict
  * parameters, so the loop can be vectorised): lanes that miss it become
  * inactive. */
-RTI_LANES static void guard_lanes(rt_vec3 center, rt_real r2, size_t lanes, const rt_real *restrict ox,
+RTI_LANES static void guard_lanes(const rti_bvh *bvh, size_t lanes, const rt_real *restrict ox,
                         const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
                         const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict a,
                         const rt_real *restrict inv_a, const rt_real *restrict t_min, const rt_real *restrict t_max,
@@ -348,9 +354,14 @@ RTI_LANES static void guard_lanes(rt_vec3 center, rt_real r2, size_t lanes, cons
 {
     size_t i;
     RTI_SIMD
-    for (i = 0; i < lanes; i++)
-        active[i] = guard_test(center, r2, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]),
-                               a[i], inv_a[i], t_min[i], t_max[i]) & (active[i] != 0);
+    for (i = 0; i < lanes; i++) {
+        rti_quadric qd = guard_setup(bvh, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]), a[i],
+                                     inv_a[i]);
+        bool forward = t_min[i] >= 0;
+        bool pass = (qd.disc >= 0) &
+                    ((forward & guard_ahead(bvh, &qd)) | (!forward & guard_within(&qd, t_min[i], t_max[i])));
+        active[i] = pass & (active[i] != 0);
+    }
 }
 
 static uint64_t active_count(const rti_batch *b)
@@ -381,7 +392,7 @@ static void batch_kind(const rti_kind_accel *k, rti_batch *b, bool stats, uint64
     if (c->bounded && !tree) {
         if (stats)
             *boxes += active_count(b);
-        guard_lanes(k->bvh.guard_center, k->bvh.guard_r2, RTI_BATCH_LANES * b->groups, b->ox, b->oy, b->oz, b->dx,
+        guard_lanes(&k->bvh, RTI_BATCH_LANES * b->groups, b->ox, b->oy, b->oz, b->dx,
                     b->dy, b->dz, b->a, b->inv_a, b->t_min, b->t_max, b->active);
     }
     for (i = 0; i < b->n; i++) {
@@ -403,6 +414,32 @@ static void batch_kind(const rti_kind_accel *k, rti_batch *b, bool stats, uint64
     }
 }
 
+/* Before a kind: which lanes take part (all, unless an any-hit search has
+ * found something for them); no hits yet. Over every lane: the padding
+ * ones cannot hit, so the count is whole groups. */
+RTI_LANES static void kind_begin_lanes(size_t lanes, uint32_t all, const uint32_t *restrict found,
+                                       uint32_t *restrict active, uint32_t *restrict hits)
+{
+    size_t i;
+    RTI_SIMD
+    for (i = 0; i < lanes; i++) {
+        active[i] = all | (found[i] == 0);
+        hits[i] = 0;
+    }
+}
+
+/* After a kind: the lanes it hit found something, of that kind. */
+RTI_LANES static void kind_end_lanes(size_t lanes, uint32_t kind, const uint32_t *restrict hits,
+                                     uint32_t *restrict found, uint32_t *restrict kinds)
+{
+    size_t i;
+    RTI_SIMD
+    for (i = 0; i < lanes; i++) {
+        kinds[i] = hits[i] ? kind : kinds[i];
+        found[i] |= hits[i] != 0;
+    }
+}
+
 void rti_accel_query_batch(const rti_accel *acc, rti_batch *b, rt_render_stats *stats)
 {
     size_t i, lanes;
@@ -413,18 +450,10 @@ void rti_accel_query_batch(const rti_accel *acc, rti_batch *b, rt_render_stats *
         b->found[i] = 0;
     for (j = 0; j < acc->n_order; j++) {
         const rti_kind_accel *k = &acc->kinds[acc->order[j]];
-        uint32_t all = !b->any, kind = (uint32_t)k->kind;
         uint64_t boxes = 0, tests = 0, hits = 0;
-        /* an any-hit search is over for a ray once it hits */
-        for (i = 0; i < b->n; i++) {
-            b->active[i] = all | (b->found[i] == 0);
-            b->hits[i] = 0;
-        }
+        kind_begin_lanes(lanes, !b->any, b->found, b->active, b->hits);
         batch_kind(k, b, stats != NULL, &boxes, &tests);
-        for (i = 0; i < b->n; i++) {
-            b->kind[i] = b->hits[i] ? kind : b->kind[i];
-            b->found[i] |= b->hits[i] != 0;
-        }
+        kind_end_lanes(lanes, (uint32_t)k->kind, b->hits, b->found, b->kind);
         if (stats) {
             for (i = 0; i < b->n; i++)
                 hits += b->hits[i];

@@ -128,20 +128,44 @@ typedef struct rti_roots {
     bool ok;
 } rti_roots;
 
-/* Roots of |f + t d|^2 = r2, given a = d.d and inv_a = 1 / a, without a
- * branch (so a loop over many rays can be vectorised; see shape.c for the
- * formulation). Shared by every quadric and by the guard sphere, so all
- * paths give the same bits. */
-RTI_INLINE rti_roots rti_quadric_solve(rt_vec3 f, rt_vec3 d, rt_real a, rt_real inv_a, rt_real r2)
+/* |f + t d|^2 = r2 (a = d.d, inv_a = 1 / a) set up for its roots (see
+ * shape.c for the formulation): b = -f.d, the discriminant disc = r2 -
+ * |f + (b/a) d|^2 (roots exist iff disc >= 0 and a > 0), ff = f.f and
+ * c = ff - r2. */
+typedef struct rti_quadric {
+    rt_real a, inv_a, b, disc, ff, c;
+} rti_quadric;
+
+RTI_INLINE rti_quadric rti_quadric_setup(rt_vec3 f, rt_vec3 d, rt_real a, rt_real inv_a, rt_real r2)
 {
-    rt_real b = -rt_vec3_dot(f, d);
-    rt_vec3 l = rt_vec3_add_scaled(f, d, b * inv_a);
-    rt_real disc = r2 - rt_vec3_dot(l, l);
-    rt_real c = rt_vec3_dot(f, f) - r2, ad = a * disc;
-    bool ok = (disc >= 0) & (a > 0);
+    rti_quadric qd;
+    rt_vec3 l;
+    qd.a = a;
+    qd.inv_a = inv_a;
+    qd.b = -rt_vec3_dot(f, d);
+    l = rt_vec3_add_scaled(f, d, qd.b * inv_a);
+    qd.disc = r2 - rt_vec3_dot(l, l);
+    qd.ff = rt_vec3_dot(f, f);
+    qd.c = qd.ff - r2;
+    return qd;
+}
+
+/* True if the quadric has roots. */
+RTI_INLINE bool rti_quadric_real(const rti_quadric *qd)
+{
+    return (qd->disc >= 0) & (qd->a > 0);
+}
+
+/* Its roots, without a branch (so a loop over many rays can be
+ * vectorised): ok as rti_quadric_real says, then lo <= hi. Shared by every
+ * quadric and by the guard sphere, so all paths give the same bits. */
+RTI_INLINE rti_roots rti_quadric_solve(const rti_quadric *qd)
+{
+    bool ok = rti_quadric_real(qd);
+    rt_real ad = qd->a * qd->disc, b = qd->b;
     rt_real q = b + rt_real_copysign(rt_real_sqrt(ok ? ad : 0), b);
     bool touch = q == 0; /* b = 0 and disc = 0: touching at t = 0 */
-    rt_real t0 = c / (touch ? 1 : q), t1 = q * inv_a;
+    rt_real t0 = qd->c / (touch ? 1 : q), t1 = q * qd->inv_a;
     rti_roots r;
     t0 = touch ? 0 : t0;
     t1 = touch ? 0 : t1;
@@ -151,13 +175,18 @@ RTI_INLINE rti_roots rti_quadric_solve(rt_vec3 f, rt_vec3 d, rt_real a, rt_real 
     return r;
 }
 
-/* rti_quadric_solve as a count of roots, 2 or 0, into t[0] <= t[1]. */
+/* The roots as a count, 2 or 0, into t[0] <= t[1]; a single ray's path, so
+ * no root is taken where there is none. */
 static inline int rti_quadric_roots(rt_vec3 f, rt_vec3 d, rt_real a, rt_real inv_a, rt_real r2, rt_real t[2])
 {
-    rti_roots r = rti_quadric_solve(f, d, a, inv_a, r2);
+    rti_quadric qd = rti_quadric_setup(f, d, a, inv_a, r2);
+    rti_roots r;
+    if (!rti_quadric_real(&qd))
+        return 0;
+    r = rti_quadric_solve(&qd);
     t[0] = r.lo;
     t[1] = r.hi;
-    return r.ok ? 2 : 0;
+    return 2;
 }
 
 /* Roots for a direction d of any length. */

@@ -47,14 +47,10 @@ bool rt_sphere_intersect(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_
     return true;
 }
 
-/* The nearest root in (t_min, t_max) of o + t d against packed sphere p,
- * with a = d.d, inv_a = 1 / a, into *t; no branch. */
-RTI_INLINE bool test(packed p, rt_vec3 o, rt_vec3 d, rt_real a, rt_real inv_a, rt_real t_min, rt_real t_max,
-                        rt_real *t)
+/* o + t d against packed sphere p, with a = d.d, inv_a = 1 / a. */
+RTI_INLINE rti_quadric setup(packed p, rt_vec3 o, rt_vec3 d, rt_real a, rt_real inv_a)
 {
-    rt_vec3 f = rt_vec3_make(o.x - p.cx, o.y - p.cy, o.z - p.cz);
-    rti_roots r = rti_quadric_solve(f, d, a, inv_a, p.r2);
-    return rti_roots_nearest(r, t_min, t_max, t);
+    return rti_quadric_setup(rt_vec3_make(o.x - p.cx, o.y - p.cy, o.z - p.cz), d, a, inv_a, p.r2);
 }
 
 static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
@@ -63,8 +59,9 @@ static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
     uint32_t i;
     int hits = 0;
     for (i = first; i < first + count; i++) {
+        rti_quadric qd = setup(spheres[i], q->o, q->d, q->a, q->inv_a);
         rt_real t;
-        if (test(spheres[i], q->o, q->d, q->a, q->inv_a, q->t_min, q->t_max, &t)) {
+        if (rti_quadric_real(&qd) && rti_roots_nearest(rti_quadric_solve(&qd), q->t_min, q->t_max, &t)) {
             q->t_max = t;
             q->index = i;
             hits++;
@@ -87,8 +84,8 @@ RTI_LANES static void sphere_lanes(packed p, uint32_t k, size_t lanes, uint32_t 
     RTI_SIMD
     for (i = 0; i < lanes; i++) {
         rt_real t;
-        bool hit = test(p, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]), a[i], inv_a[i],
-                        t_min[i], t_max[i], &t) & (active[i] != 0);
+        rti_quadric qd = setup(p, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]), a[i], inv_a[i]);
+        bool hit = rti_roots_nearest(rti_quadric_solve(&qd), t_min[i], t_max[i], &t) & (active[i] != 0);
         t_max[i] = hit ? t : t_max[i];
         index[i] = hit ? k : index[i];
         hits[i] += hit;
