@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "alloc_internal.h"
+#include "image_internal.h"
 #include "raytrace/image.h"
 #include "raytrace/output.h"
 
@@ -18,7 +19,7 @@ static rt_status image_size_check(long width, long height)
     return RT_OK;
 }
 
-rt_status rt_image_create(rt_image *img, int width, int height, const rt_allocator *alloc)
+rt_status rti_image_alloc(rt_image *img, int width, int height, const rt_allocator *alloc)
 {
     rt_status st = image_size_check(width, height);
     size_t n;
@@ -32,10 +33,17 @@ rt_status rt_image_create(rt_image *img, int width, int height, const rt_allocat
     img->pixels = rti_mem_alloc(&img->alloc, n * sizeof(float));
     if (!img->pixels)
         return RT_ERR_NO_MEMORY;
-    memset(img->pixels, 0, n * sizeof(float));
     img->width = width;
     img->height = height;
     return RT_OK;
+}
+
+rt_status rt_image_create(rt_image *img, int width, int height, const rt_allocator *alloc)
+{
+    rt_status st = rti_image_alloc(img, width, height, alloc);
+    if (st == RT_OK)
+        memset(img->pixels, 0, (size_t)width * (size_t)height * 3 * sizeof(float));
+    return st;
 }
 
 void rt_image_free(rt_image *img)

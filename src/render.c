@@ -1,6 +1,7 @@
 /* The image loop: samples, pixels and rows of a render job. */
 #include <string.h>
 #include "alloc_internal.h"
+#include "image_internal.h"
 #include "raytrace/render.h"
 #include "scene_internal.h"
 #include "stream_internal.h"
@@ -215,7 +216,8 @@ rt_status rt_render(const rt_scene *scene, const rt_render_job *job, rt_image *o
         return st;
     if (!scene->committed)
         return RT_ERR_NOT_COMMITTED;
-    if ((st = rt_image_create(out, opts->width, opts->height, &scene->alloc)) != RT_OK)
+    /* every pixel is written below; on failure the image is freed */
+    if ((st = rti_image_alloc(out, opts->width, opts->height, &scene->alloc)) != RT_OK)
         return st;
     rr.tr.scene = scene;
     rr.tr.opts = opts;

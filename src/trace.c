@@ -87,10 +87,12 @@ static rt_vec3 end_rough(const rti_shade *s, const rt_vec3 *branch)
 static void begin_reflective(const rti_tracer *tr, rti_shade *s, int depth, rt_real weight)
 {
     const rt_reflective *m = &s->m->as.reflective;
-    rt_real cos_i = -rt_vec3_dot(s->d, s->n);
-    s->f = tr->opts->fresnel == RT_FRESNEL_EXACT ? rt_fresnel_conductor_rgb(cos_i, m->n, m->kappa)
-                                                 : rt_fresnel_schlick_rgb(m->f0, cos_i);
-    branch_add(tr, s, rt_vec3_reflect(s->d, s->n), depth + 1, weight * vec3_max_component(s->f), false);
+    rt_vec3 d = s->d, n = s->n;
+    rt_real cos_i = -rt_vec3_dot(d, n);
+    rt_vec3 f = tr->opts->fresnel == RT_FRESNEL_EXACT ? rt_fresnel_conductor_rgb(cos_i, m->n, m->kappa)
+                                                      : rt_fresnel_schlick_rgb(m->f0, cos_i);
+    s->f = f;
+    branch_add(tr, s, rt_vec3_reflect(d, n), depth + 1, weight * vec3_max_component(f), false);
 }
 
 static rt_vec3 end_reflective(const rti_shade *s, const rt_vec3 *branch)

@@ -43,8 +43,13 @@ void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_real *ox
  * NULL scene or job, else what rt_render_options_check says;
  * RT_ERR_NOT_COMMITTED for a scene changed since its commit. stats (may be
  * NULL) is reset, then counted into as the render goes, so a progress
- * callback may read it. On failure *out holds no pixels. The same scene and
- * job give the same pixels, bit for bit. */
+ * callback may read it; NULL counts nothing, which is faster. On failure
+ * *out holds no pixels. The same scene and job give the same pixels, bit
+ * for bit. A stratified pixel is the mean of its samples' rt_trace
+ * radiance (rt_camera_ray through x + ox, y + oy; summed in sample order,
+ * scaled by 1/spp, stored as float, saturating at FLT_MAX), bit for bit,
+ * though rt_render traces many rays at once: a batch of samples, depth
+ * level by depth level. */
 rt_status rt_render(const rt_scene *scene, const rt_render_job *job, rt_image *out, rt_render_stats *stats);
 
 #endif
