@@ -41,6 +41,9 @@ typedef struct rti_query {
     int near[3], far[3];  /* box rows where the ray enters and leaves each slab */
 } rti_query;
 
+/* Rays a group: a batch is a whole number of groups. */
+#define RTI_BATCH_LANES 4
+
 /* Many queries at once, as arrays (structure of arrays), for the leaves of
  * the stream tracer: ray i is o + t d with o = (ox[i], oy[i], oz[i]), d
  * likewise, a[i] = d.d and inv_a[i] its inverse, searched over (t_min[i],
@@ -48,8 +51,6 @@ typedef struct rti_query {
  * t_max[i], index[i] and part[i] and counts in hits[i], and with any a ray's
  * first hit makes it inactive. found[] and kind[] say, after a query, which
  * rays hit and the kind of the nearest hit. */
-#define RTI_BATCH_LANES 4
-
 typedef struct rti_batch {
     size_t n;
     /* n rounded up to groups of RTI_BATCH_LANES rays: a leaf's loop runs
@@ -64,6 +65,19 @@ typedef struct rti_batch {
     uint32_t *active, *found, *kind;
     int *part;
 } rti_batch;
+
+/* What a batch leaf does with lane i's test of shape k: a hit (inside the
+ * interval, on an active lane) shrinks t_max, records k and counts; with
+ * stop (any-hit) it also ends the lane's search. No branch. */
+RTI_INLINE void rti_lane_hit(bool hit, rt_real t, uint32_t k, uint32_t stop, rt_real *t_max, uint32_t *index,
+                             uint32_t *hits, uint32_t *active)
+{
+    hit &= *active != 0;
+    *t_max = hit ? t : *t_max;
+    *index = hit ? k : *index;
+    *hits += hit;
+    *active &= ~(hit * stop);
+}
 
 typedef struct rti_shape_class {
     const char *name;    /* the scene-file keyword; names the kind in messages */

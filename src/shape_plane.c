@@ -73,11 +73,8 @@ RTI_LANES static void plane_lanes(const rt_plane *p, uint32_t k, size_t lanes, u
     for (i = 0; i < lanes; i++) {
         rt_real t;
         bool hit = nearest(normal, point, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]), t_min[i],
-                           t_max[i], &t) & (active[i] != 0);
-        t_max[i] = hit ? t : t_max[i];
-        index[i] = hit ? k : index[i];
-        hits[i] += hit;
-        active[i] &= ~(hit * stop);
+                           t_max[i], &t);
+        rti_lane_hit(hit, t, k, stop, &t_max[i], &index[i], &hits[i], &active[i]);
     }
 }
 

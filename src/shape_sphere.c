@@ -85,11 +85,8 @@ RTI_LANES static void sphere_lanes(packed p, uint32_t k, size_t lanes, uint32_t 
     for (i = 0; i < lanes; i++) {
         rt_real t;
         rti_quadric qd = setup(p, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]), a[i], inv_a[i]);
-        bool hit = rti_roots_nearest(rti_quadric_solve(&qd), t_min[i], t_max[i], &t) & (active[i] != 0);
-        t_max[i] = hit ? t : t_max[i];
-        index[i] = hit ? k : index[i];
-        hits[i] += hit;
-        active[i] &= ~(hit * stop);
+        bool hit = rti_roots_nearest(rti_quadric_solve(&qd), t_min[i], t_max[i], &t);
+        rti_lane_hit(hit, t, k, stop, &t_max[i], &index[i], &hits[i], &active[i]);
     }
 }
 
