@@ -220,10 +220,13 @@ RTI_INLINE bool rti_roots_nearest(rti_roots r, rt_real t_min, rt_real t_max, rt_
     return h0 | h1;
 }
 
-/* The same for roots counted, n = 0 or 2, in root[0] <= root[1]. */
+/* The same for roots counted, n = 0 or 2, in root[0] <= root[1] (unread
+ * when there are none). */
 static inline bool rti_roots_nearest_of(int n, const rt_real root[2], rt_real t_min, rt_real t_max, rt_real *t)
 {
     rti_roots r;
+    if (n == 0)
+        return false;
     r.lo = root[0];
     r.hi = root[1];
     r.ok = n > 0;

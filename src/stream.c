@@ -59,7 +59,6 @@ rt_status rti_stream_init(rti_stream *st, const rt_allocator *a, size_t batch, i
     st->levels = max_depth + 1 < RTI_STREAM_LEVELS ? max_depth + 1 : RTI_STREAM_LEVELS;
     st->cap = 2 * batch;
     st->cap_shadows = 2 * batch;
-    /* the batch arrays hold a level or the shadows, rounded up to whole groups */
     for (l = 0; l < st->levels; l++) {
         st->nodes[l] = rti_mem_alloc(a, (l == 0 ? batch : st->cap) * sizeof(rti_stream_node));
         if (!st->nodes[l]) {
@@ -68,7 +67,9 @@ rt_status rti_stream_init(rti_stream *st, const rt_allocator *a, size_t batch, i
         }
     }
     st->shadows = rti_mem_alloc(a, st->cap_shadows * sizeof(rti_stream_shadow));
-    if (!st->shadows || batch_init(st, (st->cap > st->cap_shadows ? st->cap : st->cap_shadows) + RTI_BATCH_LANES) != RT_OK) {
+    /* the batch arrays hold a level or the shadows, rounded up to whole groups */
+    if (!st->shadows ||
+        batch_init(st, (st->cap > st->cap_shadows ? st->cap : st->cap_shadows) + RTI_BATCH_LANES) != RT_OK) {
         rti_stream_free(st);
         return RT_ERR_NO_MEMORY;
     }
@@ -148,10 +149,10 @@ static bool node_shade(rti_stream *st, const rti_tracer *tr, int l, rti_stream_n
 static bool level_trace(rti_stream *st, const rti_tracer *tr, int l)
 {
     rti_stream_node *nodes = st->nodes[l];
+    rti_batch *b = &st->rays;
     size_t i, n = st->count[l];
     if (tr->stats && l > tr->stats->deepest)
         tr->stats->deepest = l;
-    rti_batch *b = &st->rays;
     for (i = 0; i < n; i++) {
         if (rti_poll_stop(tr->poll))
             return false;
