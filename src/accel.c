@@ -357,9 +357,8 @@ RTI_LANES static void guard_lanes(const rti_bvh *bvh, size_t lanes, const rt_rea
     for (i = 0; i < lanes; i++) {
         rti_quadric qd = guard_setup(bvh, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]), a[i],
                                      inv_a[i]);
-        bool forward = t_min[i] >= 0;
-        bool pass = (qd.disc >= 0) &
-                    ((forward & guard_ahead(bvh, &qd)) | (!forward & guard_within(&qd, t_min[i], t_max[i])));
+        bool forward = t_min[i] >= 0, ahead = guard_ahead(bvh, &qd), within = guard_within(&qd, t_min[i], t_max[i]);
+        bool pass = (qd.disc >= 0) & ((forward & ahead) | (!forward & within));
         active[i] = pass & (active[i] != 0);
     }
 }

@@ -133,20 +133,22 @@ typedef struct stratified {
 } stratified;
 
 /* Traces row y's samples, pixel by pixel and in sample order, a batch at a
- * time; false if cancelled. */
+ * time; false if cancelled. A row holds up to 2^32 samples (RT_MAX_WIDTH
+ * times RT_MAX_SPP), so they are counted in 64 bits. */
 static bool render_row_stream(const renderer *rr, stratified *sf, rt_image *out, int y)
 {
     const rt_render_options *o = rr->tr.opts;
-    size_t n = (size_t)rr->width * (size_t)o->spp, j, i;
+    uint64_t n = (uint64_t)rr->width * (uint64_t)o->spp, j;
+    size_t i;
     int x;
     for (x = 0; x < rr->width; x++)
         sf->sums[x] = rt_vec3_splat(0);
     for (j = 0; j < n; j += i) {
-        size_t count = n - j < BATCH ? n - j : BATCH;
+        size_t count = n - j < BATCH ? (size_t)(n - j) : BATCH;
         for (i = 0; i < count; i++) {
-            int k = (int)((j + i) % (size_t)o->spp);
+            int k = (int)((j + i) % (uint64_t)o->spp);
             rt_real ox, oy;
-            x = (int)((j + i) / (size_t)o->spp);
+            x = (int)((j + i) / (uint64_t)o->spp);
             rt_sample_offset(k, o->spp, (uint32_t)y * (uint32_t)rr->width + (uint32_t)x, o->seed, &ox, &oy);
             sf->rays[i] = rt_camera_ray(rr->cam, (rt_real)x + ox, (rt_real)y + oy, rr->width, rr->height);
         }
@@ -155,7 +157,7 @@ static bool render_row_stream(const renderer *rr, stratified *sf, rt_image *out,
         if (!rti_stream_trace(&sf->stream, &rr->tr, sf->rays, count, sf->radiance))
             return false;
         for (i = 0; i < count; i++) {
-            x = (int)((j + i) / (size_t)o->spp);
+            x = (int)((j + i) / (uint64_t)o->spp);
             sf->sums[x] = rt_vec3_add(sf->sums[x], sf->radiance[i]);
         }
     }
