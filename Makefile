@@ -93,8 +93,11 @@ endif
 # loops, which take square roots and divide, with every value unchanged
 # (each operation is still the IEEE one, in the order written; no fast-math,
 # no contraction). -fopenmp-simd makes them heed the loops' "omp simd"
-# (RTI_SIMD), and links no OpenMP runtime.
-cc_vector_flags = $(if $(filter 0,$(shell $(1) -v 2>&1 | grep -c -E '^gcc version|clang version')),,-fno-math-errno -fno-trapping-math -fopenmp-simd)
+# (RTI_SIMD), and links no OpenMP runtime. The pragma is a request: clang
+# warns where it cannot honour it (as under the sanitizers), which is no
+# error (-Wno-pass-failed).
+cc_vector_flags = $(if $(filter 0,$(shell $(1) -v 2>&1 | grep -c -E '^gcc version|clang version')),,-fno-math-errno -fno-trapping-math -fopenmp-simd) \
+                  $(if $(filter 0,$(shell $(1) -v 2>&1 | grep -c 'clang version')),,-Wno-pass-failed)
 cc_family_flags = $(if $(filter 0,$(shell $(1) -v 2>&1 | grep -c '^gcc version')),,-fexcess-precision=fast)
 CC_FLAGS_FAMILY := $(call cc_family_flags,$(CC)) $(call cc_vector_flags,$(CC))
 

@@ -45,9 +45,11 @@ static void *counting_alloc(void *ud, void *ptr, size_t old_size, size_t new_siz
     }
 }
 
-/* Load, commit (by the loader), render and write the seed scene, with the
- * fail_at-th allocation failing. Returns the first status that is not RT_OK. */
-static rt_status seed_job(counting *c, const char *out_path)
+/* Load, commit (by the loader), render (with the given sampling: the
+ * stratified renderer's stream and the adaptive one allocate differently)
+ * and write the seed scene, with the fail_at-th allocation failing.
+ * Returns the first status that is not RT_OK. */
+static rt_status seed_job(counting *c, const char *out_path, rt_aa_mode aa)
 {
     rt_allocator a;
     rt_load_options lo;
@@ -67,7 +69,7 @@ static rt_status seed_job(counting *c, const char *out_path)
     }
     job.options.width = 8;
     job.options.height = 6;
-    job.options.aa = RT_AA_ADAPTIVE;
+    job.options.aa = aa;
     st = rt_render(s, &job, &img, NULL);
     if (st == RT_OK) {
         st = rt_image_write_ppm(&img, out_path, RT_ENCODING_LINEAR);
@@ -79,7 +81,7 @@ static rt_status seed_job(counting *c, const char *out_path)
     return st;
 }
 
-static void test_every_failed_allocation_of_a_whole_job_is_reported_and_leaks_nothing(void)
+static void every_failed_allocation(rt_aa_mode aa)
 {
     char path[512];
     long k, wrong_status = 0, leaks = 0;
@@ -90,7 +92,7 @@ static void test_every_failed_allocation_of_a_whole_job_is_reported_and_leaks_no
         rt_status st;
         memset(&c, 0, sizeof c);
         c.fail_at = k;
-        st = seed_job(&c, path);
+        st = seed_job(&c, path, aa);
         if (c.live != 0 || c.bytes != 0 || c.bad_size) {
             printf("  allocation %ld failed: %ld blocks, %lld bytes left%s\n", k, c.live, c.bytes,
                    c.bad_size ? ", a wrong size was passed back" : "");
@@ -109,6 +111,16 @@ static void test_every_failed_allocation_of_a_whole_job_is_reported_and_leaks_no
     CHECK(wrong_status == 0);
     CHECK(leaks == 0);
     remove(path);
+}
+
+static void test_every_failed_allocation_of_a_whole_job_is_reported_and_leaks_nothing(void)
+{
+    every_failed_allocation(RT_AA_ADAPTIVE);
+}
+
+static void test_every_failed_allocation_of_a_stratified_job_and_its_stream_is_reported_and_leaks_nothing(void)
+{
+    every_failed_allocation(RT_AA_STRATIFIED);
 }
 
 static void test_a_failed_commit_leaves_the_scene_intact_and_committable(void)
@@ -189,6 +201,7 @@ static void test_a_failed_add_leaves_the_scene_unchanged(void)
 int main(void)
 {
     RUN(test_every_failed_allocation_of_a_whole_job_is_reported_and_leaks_nothing);
+    RUN(test_every_failed_allocation_of_a_stratified_job_and_its_stream_is_reported_and_leaks_nothing);
     RUN(test_a_failed_commit_leaves_the_scene_intact_and_committable);
     RUN(test_a_failed_add_leaves_the_scene_unchanged);
     return check_summary("test_alloc");
