@@ -148,10 +148,11 @@ RTI_INLINE void node_hit(const rti_bvh_node *n, const rti_query *q, rt_real entr
     }
 }
 
-/* Whether o + t d (a = d.d, inv_a = 1 / a) may meet the guard sphere
- * (centre, r2) of a single leaf within (t_min, t_max): only if its line
- * meets the sphere; then, for t_min >= 0, unless it starts outside moving
- * away (no root needed), else if a root lies in the interval. */
+/* The guard test, in steps that one ray and the lanes share: o + t d (a =
+ * d.d, inv_a = 1 / a) may meet the guard sphere (centre, r2) of a single
+ * leaf within (t_min, t_max) only if its line meets the sphere; then, for
+ * t_min >= 0, unless it starts outside moving away (no root needed), else
+ * if a root lies in the interval. */
 RTI_INLINE rti_quadric guard_setup(const rti_bvh *bvh, rt_vec3 o, rt_vec3 d, rt_real a, rt_real inv_a)
 {
     return rti_quadric_setup(rt_vec3_sub(o, bvh->guard_center), d, a, inv_a, bvh->guard_r2);
@@ -347,10 +348,10 @@ static void batch_update(rti_batch *b, size_t i, const rti_query *q)
  * parameters, so the loop can be vectorised): lanes that miss it become
  * inactive. */
 RTI_LANES static void guard_lanes(const rti_bvh *bvh, size_t lanes, const rt_real *restrict ox,
-                        const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
-                        const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict a,
-                        const rt_real *restrict inv_a, const rt_real *restrict t_min, const rt_real *restrict t_max,
-                        uint32_t *restrict active)
+                                  const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
+                                  const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict a,
+                                  const rt_real *restrict inv_a, const rt_real *restrict t_min,
+                                  const rt_real *restrict t_max, uint32_t *restrict active)
 {
     size_t i;
     RTI_SIMD
@@ -391,8 +392,8 @@ static void batch_kind(const rti_kind_accel *k, rti_batch *b, bool stats, uint64
     if (c->bounded && !tree) {
         if (stats)
             *boxes += active_count(b);
-        guard_lanes(&k->bvh, RTI_BATCH_LANES * b->groups, b->ox, b->oy, b->oz, b->dx,
-                    b->dy, b->dz, b->a, b->inv_a, b->t_min, b->t_max, b->active);
+        guard_lanes(&k->bvh, RTI_BATCH_LANES * b->groups, b->ox, b->oy, b->oz, b->dx, b->dy, b->dz, b->a, b->inv_a,
+                    b->t_min, b->t_max, b->active);
     }
     for (i = 0; i < b->n; i++) {
         rti_query q;

@@ -61,19 +61,19 @@ static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
 
 /* Shape k against every lane of a batch (the arrays of rti_batch, passed
  * as restrict parameters so the compiler knows they do not overlap). */
-RTI_LANES static void plane_lanes(const rt_plane *p, uint32_t k, size_t lanes, uint32_t stop, const rt_real *restrict ox,
-                       const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
-                       const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict t_min,
-                       rt_real *restrict t_max, uint32_t *restrict index, uint32_t *restrict hits,
-                       uint32_t *restrict active)
+RTI_LANES static void plane_lanes(const rt_plane *p, uint32_t k, size_t lanes, uint32_t stop,
+                                  const rt_real *restrict ox, const rt_real *restrict oy, const rt_real *restrict oz,
+                                  const rt_real *restrict dx, const rt_real *restrict dy, const rt_real *restrict dz,
+                                  const rt_real *restrict t_min, rt_real *restrict t_max, uint32_t *restrict index,
+                                  uint32_t *restrict hits, uint32_t *restrict active)
 {
     rt_vec3 normal = p->normal, point = p->point;
     size_t i;
     RTI_SIMD
     for (i = 0; i < lanes; i++) {
         rt_real t;
-        bool hit = nearest(normal, point, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]), t_min[i],
-                           t_max[i], &t);
+        bool hit = nearest(normal, point, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]),
+                           t_min[i], t_max[i], &t);
         rti_lane_hit(hit, t, k, stop, &t_max[i], &index[i], &hits[i], &active[i]);
     }
 }

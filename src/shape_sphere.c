@@ -75,10 +75,11 @@ static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
 /* Shape k against every lane of a batch (the arrays of rti_batch, passed
  * as restrict parameters so the compiler knows they do not overlap). */
 RTI_LANES static void sphere_lanes(packed p, uint32_t k, size_t lanes, uint32_t stop, const rt_real *restrict ox,
-                       const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
-                       const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict a,
-                       const rt_real *restrict inv_a, const rt_real *restrict t_min, rt_real *restrict t_max,
-                       uint32_t *restrict index, uint32_t *restrict hits, uint32_t *restrict active)
+                                   const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
+                                   const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict a,
+                                   const rt_real *restrict inv_a, const rt_real *restrict t_min,
+                                   rt_real *restrict t_max, uint32_t *restrict index, uint32_t *restrict hits,
+                                   uint32_t *restrict active)
 {
     size_t i;
     RTI_SIMD
