@@ -302,7 +302,8 @@ void rti_batch_set(rti_batch *b, size_t i, const rt_ray *r, rt_real t_min, rt_re
     b->t_max[i] = t_max;
 }
 
-void rti_batch_pad(rti_batch *b)
+/* Sets b->groups from b->n and the rays past n to an empty interval. */
+static void batch_pad(rti_batch *b)
 {
     size_t i;
     b->groups = (b->n + RTI_BATCH_LANES - 1) / RTI_BATCH_LANES;
@@ -444,7 +445,7 @@ void rti_accel_query_batch(const rti_accel *acc, rti_batch *b, rt_render_stats *
 {
     size_t i, lanes;
     int j;
-    rti_batch_pad(b);
+    batch_pad(b);
     lanes = RTI_BATCH_LANES * b->groups;
     for (i = 0; i < lanes; i++)
         b->found[i] = 0;

@@ -101,9 +101,6 @@ bool rti_accel_query(const rti_accel *acc, rti_query *q, rt_render_stats *stats)
  * t_max[i] where (active[] and hits[] are its scratch). */
 void rti_accel_query_batch(const rti_accel *acc, rti_batch *b, rt_render_stats *stats);
 
-/* Sets b->groups from b->n and the rays past n to an empty interval. */
-void rti_batch_pad(rti_batch *b);
-
 /* Sets ray i of the batch to r over (t_min, t_max), as rti_query_init does. */
 void rti_batch_set(rti_batch *b, size_t i, const rt_ray *r, rt_real t_min, rt_real t_max);
 

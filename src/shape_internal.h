@@ -56,7 +56,7 @@ typedef struct rti_batch {
     /* n rounded up to groups of RTI_BATCH_LANES rays: a leaf's loop runs
      * over all of them (a count the compiler sees as a multiple of the
      * vector width, so it needs no scalar tail); rays past n are set so
-     * that nothing can hit them (rti_batch_pad) */
+     * that nothing can hit them (rti_accel_query_batch) */
     size_t groups;
     bool any;
     rt_real *ox, *oy, *oz, *dx, *dy, *dz, *a, *inv_a, *t_min, *t_max;
