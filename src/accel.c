@@ -4,6 +4,7 @@
  * one leaf behind its guard sphere), then each unbounded kind in a loop. A
  * kind's leaf function tests a run of its shapes in order, shrinking
  * q->t_max with every closer hit: one call per leaf, never one per shape. */
+#include <stddef.h>
 #include <string.h>
 #include "accel_internal.h"
 #include "alloc_internal.h"
@@ -31,6 +32,39 @@ void rti_query_init(rti_query *q, const rt_ray *r, rt_real t_min, rt_real t_max,
     q->has_inv = false;
 }
 
+/* One axis of the float box test's ray (see node_hit_float): o and inv as
+ * floats, an inverse that overflowed (d's component 0) as an infinity;
+ * false if a value is out of the test's range. *oi is |o inv| (0 for the
+ * infinite inverse), for the pad. */
+RTI_INLINE bool axis_float(rt_real o, rt_real inv, float *fo, float *finv, rt_real *oi)
+{
+    rt_real ai = rt_real_fabs(inv);
+    bool flat = ai == RT_REAL_MAX;
+    bool ok = (rt_real_fabs(o) <= RTI_BOX_FLOAT_RANGE) &
+              (flat | ((ai >= 1 / RTI_INV_FLOAT_RANGE) & (ai <= RTI_INV_FLOAT_RANGE)));
+    *fo = ok ? (float)o : 0;
+    *finv = !ok ? 0 : flat ? (inv < 0 ? -HUGE_VALF : HUGE_VALF) : (float)inv;
+    *oi = ok & !flat ? rt_real_fabs(o * inv) : 0;
+    return ok;
+}
+
+/* The float box test's ray; box_float is false if a value is out of its
+ * range (then the rt_real test serves). t_min rounds down to a float
+ * (traverse rounds t_max up itself, as it shrinks); the pad is 4 (2^-24
+ * max |o inv| + 2^-64), at least 3.99 times every axis's P even rounded. */
+static void query_init_float(rti_query *q)
+{
+    rt_real m0, m1, m2, m;
+    bool ok = axis_float(q->org[0], q->inv[0], &q->forg[0], &q->finv[0], &m0) &
+              axis_float(q->org[1], q->inv[1], &q->forg[1], &q->finv[1], &m1) &
+              axis_float(q->org[2], q->inv[2], &q->forg[2], &q->finv[2], &m2);
+    m = m0 > m1 ? m0 : m1;
+    m = m > m2 ? m : m2;
+    q->box_float = ok;
+    q->fpad = ok ? (float)(4 * ((rt_real)0x1p-24 * m + (rt_real)0x1p-64)) : 0;
+    q->ft_min = rti_float_down(q->t_min);
+}
+
 /* Fills q->org, q->inv, q->near and q->far for box tests. */
 static void query_init_inv(rti_query *q)
 {
@@ -42,10 +76,11 @@ static void query_init_inv(rti_query *q)
     q->inv[1] = inverse(q->d.y);
     q->inv[2] = inverse(q->d.z);
     for (axis = 0; axis < 3; axis++) {
-        bool neg = q->inv[axis] < 0;
-        q->near[axis] = neg ? 3 + axis : axis;
-        q->far[axis] = neg ? axis : 3 + axis;
+        int neg = q->inv[axis] < 0;
+        q->near[axis] = axis + 3 * neg;
+        q->far[axis] = axis + 3 * !neg;
     }
+    query_init_float(q);
     q->has_inv = true;
 }
 
@@ -148,6 +183,70 @@ RTI_INLINE void node_hit(const rti_bvh_node *n, const rti_query *q, rt_real entr
     }
 }
 
+/* node_hit in float, whatever rt_real is: four children in one vector of
+ * floats. For a slab plane b (a float) the exact distance is T = (b - o)
+ * inv; the test computes t = fl(fl(b - o') inv') from o' and inv', o and
+ * inv rounded to float. With u = 2^-24, o' = o (1 + a) + z and inv' = inv
+ * (1 + e) (|a|, |e| <= u, |z| <= 2^-126, a flush to zero included), and the
+ * subtraction and product rounding by (1 + d) each and flushing at most
+ * 2^-126 more:
+ *   t = T (1 + h) + E',  |h| <= g3 = 3u / (1 - 3u),
+ *   |E'| <= E = u |o inv| (1 + g3) + 2^-64    (as |inv| <= 2^60),
+ * so T lies in [L(t), U(t)] with L(t) = t - c |t| - P, U(t) = t + c |t| + P,
+ * c = g3 / (1 - g3) < 3.01u, P = E / (1 - g3). L and U grow with t, so they
+ * bound the largest entry and smallest exit over the axes as well as each
+ * one: the pad is applied once, to those. In float, L is fl(fl(t k) - p)
+ * with k = 1 - 8u for t >= 0, 1 + 8u below, and p >= 4 max(P over the axes)
+ * (U alike, with the signs turned): its two roundings and flushes cost at
+ * most 2.01u |t| + u p + 2^-124, within the margins 8u - c and p - P. The
+ * interval ends round outwards to floats. So every box the exact test
+ * meets is met, and every entry is at most the exact one; the margin of
+ * about 5u |t| exceeds the rt_real test's own rounding (4 RT_REAL_EPSILON),
+ * so it also meets every box that test meets. A component of d that is 0
+ * has an infinite inverse: (b - o') is 0 (o rounded onto the plane: NaN,
+ * which the max and min below pass over, so the ray counts as inside that
+ * slab) or has the sign of (b - o) (rounding is monotonic), giving the
+ * infinity of the exact limit. No product overflows: |b - o'| <= 2^65, |inv'|
+ * <= 2^60. An inverted box gives entry +inf, exit -inf, and is missed. */
+/* The ray as node_hit_float reads it: a copy in traverse's own variables,
+ * which leaf calls cannot change, so it stays in registers. */
+typedef struct box_ray {
+    size_t near[3], far[3]; /* byte offsets of rows of rti_bvh_node.box */
+    float org[3], inv[3], pad, t_min, t_max;
+} box_ray;
+
+/* Row `offset` bytes into node n. */
+RTI_INLINE const float *box_row(const rti_bvh_node *n, size_t offset)
+{
+    return (const float *)(const void *)((const char *)n + offset);
+}
+
+RTI_INLINE void node_hit_float(const rti_bvh_node *n, const box_ray *r, float entry[RTI_BVH_WIDTH])
+{
+    const float *nx = box_row(n, r->near[0]), *ny = box_row(n, r->near[1]), *nz = box_row(n, r->near[2]);
+    const float *fx = box_row(n, r->far[0]), *fy = box_row(n, r->far[1]), *fz = box_row(n, r->far[2]);
+    float ox = r->org[0], oy = r->org[1], oz = r->org[2], ix = r->inv[0], iy = r->inv[1], iz = r->inv[2];
+    float t_min = r->t_min, t_max = r->t_max, pad = r->pad;
+    const float below = 1 - 0x1p-21f, above = 1 + 0x1p-21f;
+    int i;
+    RTI_SIMD
+    for (i = 0; i < RTI_BVH_WIDTH; i++) {
+        float t_near = t_min, t_far = t_max, t0, t1;
+        t0 = (nx[i] - ox) * ix, t1 = (fx[i] - ox) * ix;
+        t_near = t0 > t_near ? t0 : t_near;
+        t_far = t1 < t_far ? t1 : t_far;
+        t0 = (ny[i] - oy) * iy, t1 = (fy[i] - oy) * iy;
+        t_near = t0 > t_near ? t0 : t_near;
+        t_far = t1 < t_far ? t1 : t_far;
+        t0 = (nz[i] - oz) * iz, t1 = (fz[i] - oz) * iz;
+        t_near = t0 > t_near ? t0 : t_near;
+        t_far = t1 < t_far ? t1 : t_far;
+        t_near = t_near * (t_near >= 0 ? below : above) - pad;
+        t_far = t_far * (t_far >= 0 ? above : below) + pad;
+        entry[i] = t_near <= t_far ? t_near : HUGE_VALF;
+    }
+}
+
 /* The guard test, in steps that one ray and the lanes share: o + t d (a =
  * d.d, inv_a = 1 / a) may meet the guard sphere (centre, r2) of a single
  * leaf within (t_min, t_max) only if its line meets the sphere; then, for
@@ -182,6 +281,27 @@ static bool guard_hit(const rti_bvh *bvh, const rti_query *q)
 
 /* ---- queries ---- */
 
+/* The children of node that the ray meets, as entry distances (+inf for
+ * a miss), by the float test where it serves, else the rt_real one with
+ * its entries rounded down to floats (one beyond float's range to
+ * FLT_MAX, still a hit). */
+RTI_INLINE void children_hit(const rti_bvh_node *node, const rti_query *q, const box_ray *r, bool fast,
+                             float entry[RTI_BVH_WIDTH])
+{
+    int i;
+    if (fast) {
+        node_hit_float(node, r, entry);
+    } else {
+        rt_real dist[RTI_BVH_WIDTH];
+        node_hit(node, q, dist);
+        for (i = 0; i < RTI_BVH_WIDTH; i++)
+            entry[i] = dist[i] < RT_INFINITY ? rti_float_down(dist[i]) : HUGE_VALF;
+    }
+}
+
+/* The lowest bit set in a mask of RTI_BVH_WIDTH bits. */
+static const unsigned char lowest_bit[1 << RTI_BVH_WIDTH] = {0, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0};
+
 /* Ordered traversal: of a node's children hit, the nearest is visited next
  * and the others stay on the stack with their entry distances, to be skipped
  * if a hit found meanwhile is closer. */
@@ -189,30 +309,56 @@ RTI_LANES static void traverse(const rti_kind_accel *k, rti_query *q)
 {
     typedef struct entry {
         uint32_t child, count; /* as in rti_bvh_node */
-        rt_real entry;
+        float entry, unused; /* 16 bytes: entries never straddle a cache line */
     } entry;
     entry stack[(RTI_BVH_WIDTH - 1) * RTI_BVH_MAX_DEPTH + 1], cur;
-    int sp = 0;
+    const rti_bvh_node *node0 = k->bvh.nodes;
+    uint64_t boxes = 0, tests = 0;
+    box_ray r;
+    int sp = 0, axis;
+    bool fast;
     if (!q->has_inv)
         query_init_inv(q);
+    fast = q->box_float & k->bvh.float_boxes;
+    for (axis = 0; axis < 3; axis++) {
+        r.near[axis] = offsetof(rti_bvh_node, box) + (size_t)q->near[axis] * sizeof node0->box[0];
+        r.far[axis] = offsetof(rti_bvh_node, box) + (size_t)q->far[axis] * sizeof node0->box[0];
+        r.org[axis] = q->forg[axis];
+        r.inv[axis] = q->finv[axis];
+    }
+    r.pad = q->fpad;
+    r.t_min = q->ft_min;
+    r.t_max = rti_float_up(q->t_max); /* an earlier kind may have shrunk it */
     cur.child = 0;
     cur.count = 0;
     for (;;) {
         if (cur.count) {
-            q->tests += cur.count;
-            q->hits += k->cls->leaf(k->packed, q, cur.child, cur.count);
-            if (q->hits && q->any)
+            int hits = k->cls->leaf(k->packed, q, cur.child, cur.count);
+            tests += cur.count;
+            q->hits += hits;
+            if (hits && q->any)
                 break;
+            if (hits)
+                r.t_max = rti_float_up(q->t_max);
         } else {
-            const rti_bvh_node *node = &k->bvh.nodes[cur.child];
-            rt_real dist[RTI_BVH_WIDTH];
+            const rti_bvh_node *node = &node0[cur.child];
+            float dist[RTI_BVH_WIDTH];
             int base = sp, i, j;
-            node_hit(node, q, dist);
-            q->boxes += RTI_BVH_WIDTH;
+            unsigned hit = 0;
+            children_hit(node, q, &r, fast, dist);
+            boxes += RTI_BVH_WIDTH;
+            for (i = 0; i < RTI_BVH_WIDTH; i++)
+                hit |= (unsigned)(dist[i] < HUGE_VALF) << i;
+            if (hit && !(hit & (hit - 1))) { /* one child: no stack */
+                i = lowest_bit[hit];
+                cur.child = node->child[i];
+                cur.count = node->count[i];
+                continue;
+            }
             /* push the children hit, kept sorted nearest on top (equal
              * entries in child order), and take the top one */
             for (i = 0; i < RTI_BVH_WIDTH; i++) {
-                if (!(dist[i] < RT_INFINITY))
+                if (!(hit >> i & 1))
                     continue;
                 /* stack[0 .. sp) is always written; cppcheck cannot follow sp */
                 /* cppcheck-suppress uninitvar */
@@ -234,6 +380,8 @@ RTI_LANES static void traverse(const rti_kind_accel *k, rti_query *q)
             break;
         cur = stack[--sp];
     }
+    q->boxes += boxes;
+    q->tests += tests;
 }
 
 /* One bounded kind: a single leaf behind its guard sphere, or the hierarchy. */

@@ -199,24 +199,6 @@ static size_t sah_split(builder *b, size_t begin, size_t end, rti_box bounds, in
     }
 }
 
-/* v as a float no larger (float_down) or no smaller (float_up) than v;
- * beyond float's range, the infinity on that side. */
-static float float_down(rt_real v)
-{
-    float f;
-    if (!(v > -FLT_MAX))
-        return -HUGE_VALF;
-    if (v > FLT_MAX)
-        return FLT_MAX;
-    f = (float)v;
-    return (rt_real)f > v ? nextafterf(f, -HUGE_VALF) : f;
-}
-
-static float float_up(rt_real v)
-{
-    return -float_down(-v);
-}
-
 /* Sets the node's box to the bounds of order[begin, end) and returns them. */
 static rti_box bound(builder *b, size_t node, size_t begin, size_t end)
 {
@@ -225,12 +207,12 @@ static rti_box bound(builder *b, size_t node, size_t begin, size_t end)
     size_t i;
     for (i = begin; i < end; i++)
         bounds = box_union(bounds, b->boxes[b->bvh->order[i]]);
-    bn->lo[0] = float_down(bounds.lo.x);
-    bn->lo[1] = float_down(bounds.lo.y);
-    bn->lo[2] = float_down(bounds.lo.z);
-    bn->hi[0] = float_up(bounds.hi.x);
-    bn->hi[1] = float_up(bounds.hi.y);
-    bn->hi[2] = float_up(bounds.hi.z);
+    bn->lo[0] = rti_float_down(bounds.lo.x);
+    bn->lo[1] = rti_float_down(bounds.lo.y);
+    bn->lo[2] = rti_float_down(bounds.lo.z);
+    bn->hi[0] = rti_float_up(bounds.hi.x);
+    bn->hi[1] = rti_float_up(bounds.hi.y);
+    bn->hi[2] = rti_float_up(bounds.hi.z);
     return bounds;
 }
 
@@ -337,6 +319,7 @@ static void set_guard(rti_bvh *bvh, const rti_box *boxes, size_t n)
     r = rt_vec3_length(rt_vec3_sub(u.hi, u.lo)) / 2;
     r = r * (1 + 16 * RT_REAL_EPSILON) + 16 * RT_REAL_EPSILON * rt_vec3_max_abs(bvh->guard_center);
     bvh->guard_r2 = r * r;
+    bvh->float_boxes = rt_vec3_max_abs(u.lo) <= RTI_BOX_FLOAT_RANGE && rt_vec3_max_abs(u.hi) <= RTI_BOX_FLOAT_RANGE;
 }
 
 rt_status rti_bvh_build(rti_bvh *bvh, const rt_allocator *a, const rti_box *boxes, size_t n,

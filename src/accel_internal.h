@@ -7,6 +7,8 @@
 #ifndef RTI_ACCEL_INTERNAL_H
 #define RTI_ACCEL_INTERNAL_H
 
+#include <float.h>
+#include <math.h>
 #include "raytrace/alloc.h"
 #include "raytrace/ray.h"
 #include "raytrace/stats.h"
@@ -42,7 +44,35 @@ typedef struct rti_bvh {
      * division to test */
     rt_vec3 guard_center;
     rt_real guard_r2;
+    /* every box lies within RTI_BOX_FLOAT_RANGE of the origin, so the float
+     * box test may serve (accel.c) */
+    bool float_boxes;
 } rti_bvh;
+
+/* Bounds of the float box test (accel.c): boxes and ray origins within
+ * 2^64 of the origin, inverse directions between 2^-60 and 2^60 in
+ * magnitude, so no product overflows float. */
+#define RTI_BOX_FLOAT_RANGE 0x1p64
+#define RTI_INV_FLOAT_RANGE 0x1p60
+
+/* v as a float no larger (rti_float_down) or no smaller (rti_float_up)
+ * than v; beyond float's range, the infinity on that side (NaN gives -inf
+ * and +inf). */
+RTI_INLINE float rti_float_down(rt_real v)
+{
+    float f;
+    if (!(v > -FLT_MAX))
+        return -HUGE_VALF;
+    if (v > FLT_MAX)
+        return FLT_MAX;
+    f = (float)v;
+    return (rt_real)f > v ? nextafterf(f, -HUGE_VALF) : f;
+}
+
+RTI_INLINE float rti_float_up(rt_real v)
+{
+    return -rti_float_down(-v);
+}
 
 /* Deepest binary tree the builder makes; the hierarchy has at most as many
  * levels, so traversal stacks hold (RTI_BVH_WIDTH - 1) entries a level. */

@@ -39,6 +39,10 @@ typedef struct rti_query {
     rt_real org[3];       /* o per axis */
     rt_real inv[3];       /* 1 / d per axis; +-RT_REAL_MAX where that overflows */
     int near[3], far[3];  /* box rows where the ray enters and leaves each slab */
+    /* the float box test's ray, when it may serve (box_float): o and inv
+     * rounded to float, its pad, and t_min rounded down */
+    bool box_float;
+    float forg[3], finv[3], fpad, ft_min;
 } rti_query;
 
 /* Rays a group: a batch is a whole number of groups. */

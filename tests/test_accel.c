@@ -193,6 +193,103 @@ static void test_bvh_visits_fewer_boxes_than_shapes_per_ray(void)
     rt_scene_destroy(s);
 }
 
+/* A scene of n spheres of radius about `scale` around `offset`, in a BVH
+ * and in a flat loop. */
+static void edge_scenes(uint32_t seed, int n, double scale, double offset, rt_scene *out[2])
+{
+    rt_material m = rt_material_rough(rt_vec3_splat((rt_real)0.5), rt_vec3_splat(0), 1);
+    int k, i;
+    for (k = 0; k < 2; k++) {
+        uint32_t id;
+        rng_state = seed;
+        CHECK_STATUS(rt_scene_create(&out[k], NULL), RT_OK);
+        rt_scene_add_material(out[k], &m, &id);
+        for (i = 0; i < n; i++) {
+            rt_sphere sp;
+            rt_vec3 c = rng_vec(-10, 10);
+            sp.center = rt_vec3_make((rt_real)(offset + scale * c.x), (rt_real)(offset + scale * c.y),
+                                     (rt_real)(offset + scale * c.z));
+            sp.radius = (rt_real)(scale * (0.2 + rng01()));
+            sp.material = id;
+            CHECK_STATUS(rt_scene_add_sphere(out[k], sp), RT_OK);
+        }
+        rt_scene_set_accel(out[k], k ? RT_ACCEL_FLAT : RT_ACCEL_BVH);
+        CHECK_STATUS(rt_scene_commit(out[k]), RT_OK);
+    }
+}
+
+/* Component `axis` of v. */
+static rt_real *axis_of(rt_vec3 *v, int axis)
+{
+    return axis == 0 ? &v->x : axis == 1 ? &v->y : &v->z;
+}
+
+/* The box tests of the hierarchy (float, with a pad, wherever the values
+ * allow) may meet more boxes than exist, never fewer: rays at their edges
+ * find exactly the flat loop's hits. Each ray starts on a face plane of a
+ * sphere's box (c + r on an axis), runs in that plane or with a direction
+ * component of 0, 1e-30 or 1e-12 across it, along the plane past the
+ * sphere's extreme point (a tangent), or from 1e6 radii away; some over a
+ * negative t_min. Scenes: radius 1 at the origin, at 1e6 and at 1e12 (the
+ * origin's float rounding dominates the pad), tiny (1e-15) and beyond the
+ * float test's range (1e20, where the rt_real test serves). */
+static void test_bvh_misses_no_hit_at_box_edges(void)
+{
+    static const double cases[][2] = {{1, 0},     {1, 1e6},  {1e-3, 1e3}, {1, 1e12},
+                                      {1e-15, 0}, {1, 1e20}, {1e10, 0}};
+    size_t c;
+    for (c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        rt_scene *s[2];
+        const rt_sphere *sp;
+        size_t n;
+        int i, mismatches = 0, hits = 0;
+        double scale = cases[c][0], offset = cases[c][1];
+#ifdef RT_REAL_FLOAT /* float cannot place radius 1 at 1e12 or square 1e-15 */
+        if (offset / scale > 1e5 || scale < 1e-10 || scale > 1e8)
+            continue;
+#endif
+        edge_scenes((uint32_t)(31 + c), 300, scale, offset, s);
+        sp = rt_scene_spheres(s[1], &n);
+        rng_state = (uint32_t)(977 + c);
+        for (i = 0; i < 20000; i++) {
+            const rt_sphere *k = &sp[(size_t)(rng01() * (double)n)];
+            int face = (int)(rng01() * 3), along = (face + 1 + (int)(rng01() * 2)) % 3, kind = i % 6;
+            rt_real side = rng01() < 0.5 ? -1 : 1, r = k->radius, t_min = i % 7 == 0 ? -1e3 * r : 0;
+            rt_vec3 o = rt_vec3_add(k->center, rng_vec(-r, r)), d = rt_vec3_splat(0);
+            rt_hit a, b;
+            bool ha, hb;
+            rt_vec3 centre = k->center;
+            *axis_of(&o, face) = *axis_of(&centre, face) + side * r; /* on the face plane */
+            *axis_of(&d, along) = rng01() < 0.5 ? -1 : 1;
+            if (kind == 1 || kind == 2) /* across the plane, barely */
+                *axis_of(&d, face) = (rt_real)(kind == 1 ? 1e-30 : 1e-12) * (rng01() < 0.5 ? -1 : 1);
+            if (kind == 3) { /* past the extreme point: a tangent in the plane */
+                o = k->center;
+                *axis_of(&o, face) += side * r;
+                *axis_of(&o, along) -= 3 * r * *axis_of(&d, along);
+            }
+            if (kind == 4) /* from far away, at a point of the face */
+                o = rt_vec3_sub(o, rt_vec3_scale(rt_vec3_normalize(rt_vec3_add(d, rng_vec(-1, 1))), 1e6 * r));
+            if (kind == 5) /* any direction from the face */
+                d = rng_vec(-1, 1);
+            ha = rt_scene_intersect(s[1], rt_ray_make(o, d), t_min, RT_INFINITY, &a);
+            hb = rt_scene_intersect(s[0], rt_ray_make(o, d), t_min, RT_INFINITY, &b);
+            if (ha != hb || (ha && (a.t != b.t || a.shape != b.shape)))
+                mismatches++;
+            if (rt_scene_occluded(s[1], rt_ray_make(o, d), t_min, 4 * r) !=
+                rt_scene_occluded(s[0], rt_ray_make(o, d), t_min, 4 * r))
+                mismatches++;
+            hits += ha;
+        }
+        if (mismatches)
+            printf("  scale %g offset %g: %d mismatches in 20000 rays\n", scale, offset, mismatches);
+        CHECK(mismatches == 0);
+        CHECK(hits > 1000);
+        rt_scene_destroy(s[0]);
+        rt_scene_destroy(s[1]);
+    }
+}
+
 int main(void)
 {
     RUN(test_bvh_and_flat_loop_find_identical_hits_in_a_cloud);
@@ -200,5 +297,6 @@ int main(void)
     RUN(test_bvh_and_flat_loop_agree_on_every_small_scene);
     RUN(test_bvh_builds_with_a_sphere_at_the_edge_of_the_range);
     RUN(test_bvh_visits_fewer_boxes_than_shapes_per_ray);
+    RUN(test_bvh_misses_no_hit_at_box_edges);
     return check_summary("test_accel");
 }
