@@ -30,10 +30,18 @@ typedef struct bnode {
     uint32_t count;
 } bnode;
 
+/* A primitive as the build reads it: its box, the box's centre and its
+ * index. The builder moves these, not indices into other arrays, so every
+ * pass over a node's range reads memory in order. */
+typedef struct prim {
+    rti_box box;
+    rt_vec3 centroid;
+    uint32_t id;
+} prim;
+
 typedef struct builder {
     rti_bvh *bvh;
-    const rti_box *boxes;
-    rt_vec3 *centroids;
+    prim *prims; /* in the hierarchy's order as it is built */
     bnode *nodes; /* the binary tree */
     size_t n_nodes;
     rt_cancel_fn cancel; /* asked once a node; may be NULL */
@@ -69,27 +77,30 @@ static rt_real axis_of(rt_vec3 v, int axis)
     return axis == 0 ? v.x : axis == 1 ? v.y : v.z;
 }
 
-/* Moves the order[begin, end) entries with centroid below the k-th smallest
+static void prim_swap(prim *p, size_t i, size_t j)
+{
+    prim t = p[i];
+    p[i] = p[j];
+    p[j] = t;
+}
+
+/* Moves the prims[begin, end) with centroid below the k-th smallest
  * along axis in front of it (quickselect), so [begin, k) and [k, end) split
  * the range at its median. */
 static void select_median(builder *b, size_t begin, size_t end, size_t k, int axis)
 {
-    uint32_t *o = b->bvh->order;
+    prim *p = b->prims;
     while (end - begin > 1) {
-        rt_real pivot = axis_of(b->centroids[o[begin + (end - begin) / 2]], axis);
+        rt_real pivot = axis_of(p[begin + (end - begin) / 2].centroid, axis);
         size_t i = begin, j = end - 1;
         for (;;) {
-            while (axis_of(b->centroids[o[i]], axis) < pivot)
+            while (axis_of(p[i].centroid, axis) < pivot)
                 i++;
-            while (axis_of(b->centroids[o[j]], axis) > pivot)
+            while (axis_of(p[j].centroid, axis) > pivot)
                 j--;
             if (i >= j)
                 break;
-            {
-                uint32_t t = o[i];
-                o[i] = o[j];
-                o[j] = t;
-            }
+            prim_swap(p, i, j);
             i++;
             j--;
         }
@@ -118,7 +129,7 @@ static void make_leaf(bnode *node, size_t begin, size_t end)
  * to make a leaf. */
 static size_t sah_split(builder *b, size_t begin, size_t end, rti_box bounds, int depth)
 {
-    uint32_t *o = b->bvh->order;
+    prim *p = b->prims;
     size_t n = end - begin, i, count[BINS], left_n, mid;
     rti_box cbox = box_empty(), bin[BINS], right[BINS], acc;
     rt_real lo, extent, best_cost, scale;
@@ -128,7 +139,7 @@ static size_t sah_split(builder *b, size_t begin, size_t end, rti_box bounds, in
         return begin;
     for (i = begin; i < end; i++) {
         rti_box c;
-        c.lo = c.hi = b->centroids[o[i]];
+        c.lo = c.hi = p[i].centroid;
         cbox = box_union(cbox, c);
     }
     e = rt_vec3_sub(cbox.hi, cbox.lo);
@@ -148,10 +159,10 @@ static size_t sah_split(builder *b, size_t begin, size_t end, rti_box bounds, in
         bin[k] = box_empty();
     }
     for (i = begin; i < end; i++) {
-        rt_real c = (axis_of(b->centroids[o[i]], axis) - lo) * scale;
+        rt_real c = (axis_of(p[i].centroid, axis) - lo) * scale;
         k = c >= BINS ? BINS - 1 : c > 0 ? (int)c : 0;
         count[k]++;
-        bin[k] = box_union(bin[k], b->boxes[o[i]]);
+        bin[k] = box_union(bin[k], p[i].box);
     }
     acc = box_empty();
     for (k = BINS - 1; k > 0; k--) {
@@ -185,28 +196,25 @@ static size_t sah_split(builder *b, size_t begin, size_t end, rti_box bounds, in
     {
         size_t l = begin, r = end;
         while (l < r) {
-            rt_real c = (axis_of(b->centroids[o[l]], axis) - lo) * scale;
+            rt_real c = (axis_of(p[l].centroid, axis) - lo) * scale;
             k = c >= BINS ? BINS - 1 : c > 0 ? (int)c : 0;
-            if (k <= best) {
+            if (k <= best)
                 l++;
-            } else {
-                uint32_t t = o[l];
-                o[l] = o[--r];
-                o[r] = t;
-            }
+            else
+                prim_swap(p, l, --r);
         }
         return l;
     }
 }
 
-/* Sets the node's box to the bounds of order[begin, end) and returns them. */
+/* Sets the node's box to the bounds of prims[begin, end) and returns them. */
 static rti_box bound(builder *b, size_t node, size_t begin, size_t end)
 {
     bnode *bn = &b->nodes[node];
     rti_box bounds = box_empty();
     size_t i;
     for (i = begin; i < end; i++)
-        bounds = box_union(bounds, b->boxes[b->bvh->order[i]]);
+        bounds = box_union(bounds, b->prims[i].box);
     bn->lo[0] = rti_float_down(bounds.lo.x);
     bn->lo[1] = rti_float_down(bounds.lo.y);
     bn->lo[2] = rti_float_down(bounds.lo.z);
@@ -343,18 +351,23 @@ rt_status rti_bvh_build(rti_bvh *bvh, const rt_allocator *a, const rti_box *boxe
     if (single_leaf)
         return RT_OK;
     b.bvh = bvh;
-    b.boxes = boxes;
     b.cancel = cancel;
     b.cancel_ud = cancel_ud;
     b.cancelled = false;
-    b.centroids = rti_mem_alloc(a, n * sizeof *b.centroids);
+    b.prims = rti_mem_alloc(a, n * sizeof *b.prims);
     b.nodes = rti_mem_alloc(a, cap * sizeof *b.nodes);
-    if (b.centroids && b.nodes) {
-        for (i = 0; i < n; i++)
+    if (b.prims && b.nodes) {
+        for (i = 0; i < n; i++) {
+            b.prims[i].box = boxes[i];
             /* halves first: lo + hi overflows for boxes near the largest value */
-            b.centroids[i] = rt_vec3_add(rt_vec3_scale(boxes[i].lo, (rt_real)0.5), rt_vec3_scale(boxes[i].hi, (rt_real)0.5));
+            b.prims[i].centroid =
+                rt_vec3_add(rt_vec3_scale(boxes[i].lo, (rt_real)0.5), rt_vec3_scale(boxes[i].hi, (rt_real)0.5));
+            b.prims[i].id = (uint32_t)i;
+        }
         b.n_nodes = 1;
         build_node(&b, 0, 0, n, 0);
+        for (i = 0; i < n; i++)
+            bvh->order[i] = b.prims[i].id;
         if (b.cancelled) {
             st = RT_ERR_CANCELLED;
         } else if (b.nodes[0].count) {
@@ -375,7 +388,7 @@ rt_status rti_bvh_build(rti_bvh *bvh, const rt_allocator *a, const rti_box *boxe
         st = RT_ERR_NO_MEMORY;
     }
     rti_mem_free(a, b.nodes, cap * sizeof *b.nodes);
-    rti_mem_free(a, b.centroids, n * sizeof *b.centroids);
+    rti_mem_free(a, b.prims, n * sizeof *b.prims);
     if (st != RT_OK)
         rti_bvh_free(bvh, a);
     return st;
