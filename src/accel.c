@@ -49,7 +49,7 @@ RTI_INLINE bool axis_float(rt_real o, rt_real inv, float *fo, float *finv, rt_re
 }
 
 /* The float box test's ray; box_float is false if a value is out of its
- * range (then the rt_real test serves). t_min rounds down to a float
+ * range or t_min < 0 (then the rt_real test serves). t_min rounds down to a float
  * (traverse rounds t_max up itself, as it shrinks); the pad is 4 (2^-24
  * max |o inv| + 2^-64), at least 3.99 times every axis's P even rounded. */
 static void query_init_float(rti_query *q)
@@ -60,7 +60,7 @@ static void query_init_float(rti_query *q)
               axis_float(q->org[2], q->inv[2], &q->forg[2], &q->finv[2], &m2);
     m = m0 > m1 ? m0 : m1;
     m = m > m2 ? m : m2;
-    q->box_float = ok;
+    q->box_float = ok & (q->t_min >= 0);
     q->fpad = ok ? (float)(4 * ((rt_real)0x1p-24 * m + (rt_real)0x1p-64)) : 0;
     q->ft_min = rti_float_down(q->t_min);
 }
@@ -183,31 +183,6 @@ RTI_INLINE void node_hit(const rti_bvh_node *n, const rti_query *q, rt_real entr
     }
 }
 
-/* node_hit in float, whatever rt_real is: four children in one vector of
- * floats. For a slab plane b (a float) the exact distance is T = (b - o)
- * inv; the test computes t = fl(fl(b - o') inv') from o' and inv', o and
- * inv rounded to float. With u = 2^-24, o' = o (1 + a) + z and inv' = inv
- * (1 + e) (|a|, |e| <= u, |z| <= 2^-126, a flush to zero included), and the
- * subtraction and product rounding by (1 + d) each and flushing at most
- * 2^-126 more:
- *   t = T (1 + h) + E',  |h| <= g3 = 3u / (1 - 3u),
- *   |E'| <= E = u |o inv| (1 + g3) + 2^-64    (as |inv| <= 2^60),
- * so T lies in [L(t), U(t)] with L(t) = t - c |t| - P, U(t) = t + c |t| + P,
- * c = g3 / (1 - g3) < 3.01u, P = E / (1 - g3). L and U grow with t, so they
- * bound the largest entry and smallest exit over the axes as well as each
- * one: the pad is applied once, to those. In float, L is fl(fl(t k) - p)
- * with k = 1 - 8u for t >= 0, 1 + 8u below, and p >= 4 max(P over the axes)
- * (U alike, with the signs turned): its two roundings and flushes cost at
- * most 2.01u |t| + u p + 2^-124, within the margins 8u - c and p - P. The
- * interval ends round outwards to floats. So every box the exact test
- * meets is met, and every entry is at most the exact one; the margin of
- * about 5u |t| exceeds the rt_real test's own rounding (4 RT_REAL_EPSILON),
- * so it also meets every box that test meets. A component of d that is 0
- * has an infinite inverse: (b - o') is 0 (o rounded onto the plane: NaN,
- * which the max and min below pass over, so the ray counts as inside that
- * slab) or has the sign of (b - o) (rounding is monotonic), giving the
- * infinity of the exact limit. No product overflows: |b - o'| <= 2^65, |inv'|
- * <= 2^60. An inverted box gives entry +inf, exit -inf, and is missed. */
 /* The ray as node_hit_float reads it: a copy in traverse's own variables,
  * which leaf calls cannot change, so it stays in registers. */
 typedef struct box_ray {
@@ -221,6 +196,34 @@ RTI_INLINE const float *box_row(const rti_bvh_node *n, size_t offset)
     return (const float *)(const void *)((const char *)n + offset);
 }
 
+/* node_hit in float, whatever rt_real is: four children in one vector of
+ * floats, for rays with t_min >= 0. For a slab plane b (a float) the exact
+ * distance is T = (b - o) inv; the test computes t = fl(fl(b - o') inv')
+ * from o' and inv', o and inv rounded to float. With u = 2^-24, o' = o (1 +
+ * a) + z and inv' = inv (1 + e) (|a|, |e| <= u, |z| <= 2^-126, a flush to
+ * zero included), and the subtraction and product rounding by (1 + d) each
+ * and flushing at most 2^-126 more:
+ *   t = T (1 + h) + E',  |h| <= g3 = 3u / (1 - 3u),
+ *   |E'| <= E = u |o inv| (1 + g3) + 2^-64    (as |inv| <= 2^60),
+ * so T lies in [L(t), U(t)] with L(t) = t - c |t| - P, U(t) = t + c |t| + P,
+ * c = g3 / (1 - g3) < 3.01u, P = E / (1 - g3). L and U grow with t, so they
+ * bound the largest entry and smallest exit over the axes as well as each
+ * one: the pad is applied once, to those, with p >= 3.99 max(P over the
+ * axes). The entry starts from t_min >= 0, so it is >= 0 and L is fl(fl(t
+ * (1 - 8u)) - p): its two roundings and flushes cost at most 2.01u |t| + u p
+ * + 2^-124, within the margins 8u - c and p - P. The exit is fl(fl(t (1 +
+ * 8u)) + p), which bounds U(t) the same way for t >= 0; for t < 0 a box the
+ * exact test meets has exact exit >= 0, so |t| <= P / (1 - c), and the
+ * result is still >= 2.9 P, above the exact exit. t_min rounds down and
+ * t_max up to floats. So every box the exact test meets is met, and every
+ * entry is at most the exact one; the margin of about 5u |t| exceeds the
+ * rt_real test's own rounding (4 RT_REAL_EPSILON), so it also meets every
+ * box that test meets. A component of d that is 0 has an infinite inverse:
+ * (b - o') is 0 (o rounded onto the plane: NaN, which the max and min below
+ * pass over, so the ray counts as inside that slab) or has the sign of (b -
+ * o) (rounding is monotonic), giving the infinity of the exact limit. No
+ * product overflows: |b - o'| <= 2^65, |inv'| <= 2^60. An inverted box gives
+ * entry +inf, exit -inf, and is missed. */
 RTI_INLINE void node_hit_float(const rti_bvh_node *n, const box_ray *r, float entry[RTI_BVH_WIDTH])
 {
     const float *nx = box_row(n, r->near[0]), *ny = box_row(n, r->near[1]), *nz = box_row(n, r->near[2]);
@@ -241,8 +244,8 @@ RTI_INLINE void node_hit_float(const rti_bvh_node *n, const box_ray *r, float en
         t0 = (nz[i] - oz) * iz, t1 = (fz[i] - oz) * iz;
         t_near = t0 > t_near ? t0 : t_near;
         t_far = t1 < t_far ? t1 : t_far;
-        t_near = t_near * (t_near >= 0 ? below : above) - pad;
-        t_far = t_far * (t_far >= 0 ? above : below) + pad;
+        t_near = t_near * below - pad;
+        t_far = t_far * above + pad;
         entry[i] = t_near <= t_far ? t_near : HUGE_VALF;
     }
 }
