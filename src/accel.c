@@ -44,20 +44,22 @@ RTI_INLINE bool axis_float(rt_real o, rt_real inv, float *fo, float *finv, rt_re
               (flat | ((ai >= 1 / RTI_INV_FLOAT_RANGE) & (ai <= RTI_INV_FLOAT_RANGE)));
     *fo = ok ? (float)o : 0;
     *finv = !ok ? 0 : flat ? (inv < 0 ? -HUGE_VALF : HUGE_VALF) : (float)inv;
-    *oi = ok & !flat ? rt_real_fabs(o * inv) : 0;
+    *oi = ok && !flat ? rt_real_fabs(o * inv) : 0;
     return ok;
 }
 
 /* The float box test's ray; box_float is false if a value is out of its
- * range or t_min < 0 (then the rt_real test serves). t_min rounds down to a float
- * (traverse rounds t_max up itself, as it shrinks); the pad is 4 (2^-24
- * max |o inv| + 2^-64), at least 3.99 times every axis's P even rounded. */
+ * range or t_min < 0 (then the rt_real test serves). t_min rounds down to
+ * a float (traverse rounds t_max up itself, as it shrinks); the pad is 4
+ * (2^-24 max |o inv| + 2^-64), at least 3.99 times every axis's P even
+ * rounded. */
 static void query_init_float(rti_query *q)
 {
     rt_real m0, m1, m2, m;
-    bool ok = axis_float(q->org[0], q->inv[0], &q->forg[0], &q->finv[0], &m0) &
-              axis_float(q->org[1], q->inv[1], &q->forg[1], &q->finv[1], &m1) &
-              axis_float(q->org[2], q->inv[2], &q->forg[2], &q->finv[2], &m2);
+    bool ok0 = axis_float(q->org[0], q->inv[0], &q->forg[0], &q->finv[0], &m0);
+    bool ok1 = axis_float(q->org[1], q->inv[1], &q->forg[1], &q->finv[1], &m1);
+    bool ok2 = axis_float(q->org[2], q->inv[2], &q->forg[2], &q->finv[2], &m2);
+    bool ok = ok0 && ok1 && ok2;
     m = m0 > m1 ? m0 : m1;
     m = m > m2 ? m : m2;
     q->box_float = ok & (q->t_min >= 0);
@@ -183,11 +185,16 @@ RTI_INLINE void node_hit(const rti_bvh_node *n, const rti_query *q, rt_real entr
     }
 }
 
+/* A ray as the float box test reads it. */
+typedef struct float_ray {
+    float ox, oy, oz, ix, iy, iz, t_min, t_max, pad;
+} float_ray;
+
 /* The ray as node_hit_float reads it: a copy in traverse's own variables,
  * which leaf calls cannot change, so it stays in registers. */
 typedef struct box_ray {
     size_t near[3], far[3]; /* byte offsets of rows of rti_bvh_node.box */
-    float org[3], inv[3], pad, t_min, t_max;
+    float_ray f;
 } box_ray;
 
 /* Row `offset` bytes into node n. */
@@ -196,8 +203,9 @@ RTI_INLINE const float *box_row(const rti_bvh_node *n, size_t offset)
     return (const float *)(const void *)((const char *)n + offset);
 }
 
-/* node_hit in float, whatever rt_real is: four children in one vector of
- * floats, for rays with t_min >= 0. For a slab plane b (a float) the exact
+/* Where the ray enters the box with entry planes nx, ny, nz and exit
+ * planes fx, fy, fz, or +inf if it misses it: the slab test in float,
+ * whatever rt_real is, for rays with t_min >= 0. For a slab plane b (a float) the exact
  * distance is T = (b - o) inv; the test computes t = fl(fl(b - o') inv')
  * from o' and inv', o and inv rounded to float. With u = 2^-24, o' = o (1 +
  * a) + z and inv' = inv (1 + e) (|a|, |e| <= u, |z| <= 2^-126, a flush to
@@ -224,30 +232,35 @@ RTI_INLINE const float *box_row(const rti_bvh_node *n, size_t offset)
  * o) (rounding is monotonic), giving the infinity of the exact limit. No
  * product overflows: |b - o'| <= 2^65, |inv'| <= 2^60. An inverted box gives
  * entry +inf, exit -inf, and is missed. */
+RTI_INLINE float slab_entry(float nx, float ny, float nz, float fx, float fy, float fz, const float_ray *r)
+{
+    const float below = 1 - 0x1p-21f, above = 1 + 0x1p-21f;
+    float t_near = r->t_min, t_far = r->t_max, t0, t1;
+    t0 = (nx - r->ox) * r->ix, t1 = (fx - r->ox) * r->ix;
+    t_near = t0 > t_near ? t0 : t_near;
+    t_far = t1 < t_far ? t1 : t_far;
+    t0 = (ny - r->oy) * r->iy, t1 = (fy - r->oy) * r->iy;
+    t_near = t0 > t_near ? t0 : t_near;
+    t_far = t1 < t_far ? t1 : t_far;
+    t0 = (nz - r->oz) * r->iz, t1 = (fz - r->oz) * r->iz;
+    t_near = t0 > t_near ? t0 : t_near;
+    t_far = t1 < t_far ? t1 : t_far;
+    t_near = t_near * below - r->pad;
+    t_far = t_far * above + r->pad;
+    return t_near <= t_far ? t_near : HUGE_VALF;
+}
+
+/* The float test of the ray against the node's children: entry[i] for child
+ * i as slab_entry gives it, one child a lane. */
 RTI_INLINE void node_hit_float(const rti_bvh_node *n, const box_ray *r, float entry[RTI_BVH_WIDTH])
 {
     const float *nx = box_row(n, r->near[0]), *ny = box_row(n, r->near[1]), *nz = box_row(n, r->near[2]);
     const float *fx = box_row(n, r->far[0]), *fy = box_row(n, r->far[1]), *fz = box_row(n, r->far[2]);
-    float ox = r->org[0], oy = r->org[1], oz = r->org[2], ix = r->inv[0], iy = r->inv[1], iz = r->inv[2];
-    float t_min = r->t_min, t_max = r->t_max, pad = r->pad;
-    const float below = 1 - 0x1p-21f, above = 1 + 0x1p-21f;
+    float_ray f = r->f;
     int i;
     RTI_SIMD
-    for (i = 0; i < RTI_BVH_WIDTH; i++) {
-        float t_near = t_min, t_far = t_max, t0, t1;
-        t0 = (nx[i] - ox) * ix, t1 = (fx[i] - ox) * ix;
-        t_near = t0 > t_near ? t0 : t_near;
-        t_far = t1 < t_far ? t1 : t_far;
-        t0 = (ny[i] - oy) * iy, t1 = (fy[i] - oy) * iy;
-        t_near = t0 > t_near ? t0 : t_near;
-        t_far = t1 < t_far ? t1 : t_far;
-        t0 = (nz[i] - oz) * iz, t1 = (fz[i] - oz) * iz;
-        t_near = t0 > t_near ? t0 : t_near;
-        t_far = t1 < t_far ? t1 : t_far;
-        t_near = t_near * below - pad;
-        t_far = t_far * above + pad;
-        entry[i] = t_near <= t_far ? t_near : HUGE_VALF;
-    }
+    for (i = 0; i < RTI_BVH_WIDTH; i++)
+        entry[i] = slab_entry(nx[i], ny[i], nz[i], fx[i], fy[i], fz[i], &f);
 }
 
 /* The guard test, in steps that one ray and the lanes share: o + t d (a =
@@ -326,12 +339,12 @@ RTI_LANES static void traverse(const rti_kind_accel *k, rti_query *q)
     for (axis = 0; axis < 3; axis++) {
         r.near[axis] = offsetof(rti_bvh_node, box) + (size_t)q->near[axis] * sizeof node0->box[0];
         r.far[axis] = offsetof(rti_bvh_node, box) + (size_t)q->far[axis] * sizeof node0->box[0];
-        r.org[axis] = q->forg[axis];
-        r.inv[axis] = q->finv[axis];
     }
-    r.pad = q->fpad;
-    r.t_min = q->ft_min;
-    r.t_max = rti_float_up(q->t_max); /* an earlier kind may have shrunk it */
+    r.f.ox = q->forg[0], r.f.oy = q->forg[1], r.f.oz = q->forg[2];
+    r.f.ix = q->finv[0], r.f.iy = q->finv[1], r.f.iz = q->finv[2];
+    r.f.pad = q->fpad;
+    r.f.t_min = q->ft_min;
+    r.f.t_max = rti_float_up(q->t_max); /* an earlier kind may have shrunk it */
     cur.child = 0;
     cur.count = 0;
     for (;;) {
@@ -342,7 +355,7 @@ RTI_LANES static void traverse(const rti_kind_accel *k, rti_query *q)
             if (hits && q->any)
                 break;
             if (hits)
-                r.t_max = rti_float_up(q->t_max);
+                r.f.t_max = rti_float_up(q->t_max);
         } else {
             const rti_bvh_node *node = &node0[cur.child];
             float dist[RTI_BVH_WIDTH];
@@ -525,6 +538,218 @@ static uint64_t active_count(const rti_batch *b)
     return n;
 }
 
+/* ---- packets ---- */
+
+/* Rays a packet traverses the hierarchy with: two groups of
+ * RTI_BATCH_LANES (lane_bit has one entry a lane). */
+#define PACKET 8
+
+/* A packet's rays as the float box test reads them, lane by lane, as
+ * query_init_float makes them for one ray. */
+typedef struct packet {
+    float ox[PACKET], oy[PACKET], oz[PACKET], ix[PACKET], iy[PACKET], iz[PACKET];
+    float pad[PACKET], t_min[PACKET], t_max[PACKET];
+    int near[3], far[3]; /* the box rows every lane enters and leaves by */
+    bool signs;          /* near and far are set */
+} packet;
+
+/* The first lane of a mask that is not 0. */
+static int first_lane(uint32_t mask)
+{
+    return mask & 15 ? lowest_bit[mask & 15] : 4 + lowest_bit[mask >> 4 & 15];
+}
+
+/* The lanes of mask (bits of PACKET lanes), counted. */
+static int bit_count(uint32_t mask)
+{
+    int n = 0;
+    for (; mask; mask &= mask - 1)
+        n++;
+    return n;
+}
+
+/* The bit of each lane in a packet's masks. */
+static const uint32_t lane_bit[PACKET] = {1, 2, 4, 8, 16, 32, 64, 128};
+
+/* All ones where b holds, else 0: arithmetic, not a branch, so that gcc
+ * vectorises the loops below for SSE2 too. */
+RTI_INLINE uint32_t lane_mask(int b)
+{
+    return 0u - (uint32_t)(b != 0);
+}
+
+/* The node's children against the lanes of the packet in mask: entry[c][i]
+ * where lane i enters child c's box, +inf where it misses or is not in mask;
+ * per lane, node_hit_float's test (the lanes share their directions' signs,
+ * so the near and far planes are the packet's). met[c] is the mask of the
+ * lanes that meet child c. */
+RTI_LANES static void packet_node(const rti_bvh_node *restrict node, const packet *restrict p, uint32_t mask,
+                                  float (*restrict entry)[PACKET], uint32_t *restrict met)
+{
+    int c, i;
+    for (c = 0; c < RTI_BVH_WIDTH; c++) {
+        float nx = node->box[p->near[0]][c], ny = node->box[p->near[1]][c], nz = node->box[p->near[2]][c];
+        float fx = node->box[p->far[0]][c], fy = node->box[p->far[1]][c], fz = node->box[p->far[2]][c];
+        uint32_t m = 0;
+        RTI_SIMD_OR_M
+        for (i = 0; i < PACKET; i++) {
+            float_ray r;
+            float e;
+            uint32_t in;
+            r.ox = p->ox[i], r.oy = p->oy[i], r.oz = p->oz[i];
+            r.ix = p->ix[i], r.iy = p->iy[i], r.iz = p->iz[i];
+            r.t_min = p->t_min[i], r.t_max = p->t_max[i], r.pad = p->pad[i];
+            e = slab_entry(nx, ny, nz, fx, fy, fz, &r);
+            in = lane_mask(e < HUGE_VALF) & mask & lane_bit[i];
+            entry[c][i] = in ? e : HUGE_VALF;
+            m |= in;
+        }
+        met[c] = m;
+    }
+}
+
+/* The lanes whose t_max reaches their entry. */
+RTI_LANES static uint32_t packet_reach(const packet *restrict p, const float *restrict entry)
+{
+    uint32_t m = 0;
+    int i;
+    RTI_SIMD_OR_M
+    for (i = 0; i < PACKET; i++)
+        m |= lane_mask(p->t_max[i] >= entry[i]) & lane_bit[i];
+    return m;
+}
+
+/* Sets up lane i of the packet from ray j of the batch; false (and the lane
+ * empty) if the float box test cannot serve it or its direction's signs
+ * are not the packet's (the first lane's). */
+static bool packet_lane(packet *p, int i, const rti_batch *b, size_t j)
+{
+    rti_query q;
+    int axis;
+    batch_query(b, j, &q);
+    query_init_inv(&q);
+    if (q.box_float) {
+        if (!p->signs)
+            for (axis = 0; axis < 3; axis++) {
+                p->near[axis] = q.near[axis];
+                p->far[axis] = q.far[axis];
+            }
+        p->signs = true;
+        for (axis = 0; axis < 3; axis++)
+            q.box_float &= q.near[axis] == p->near[axis];
+    }
+    p->ox[i] = q.forg[0], p->oy[i] = q.forg[1], p->oz[i] = q.forg[2];
+    p->ix[i] = q.finv[0], p->iy[i] = q.finv[1], p->iz[i] = q.finv[2];
+    p->pad[i] = q.fpad;
+    p->t_min[i] = q.ft_min;
+    p->t_max[i] = q.box_float ? rti_float_up(q.t_max) : -HUGE_VALF;
+    return q.box_float;
+}
+
+/* Rays first .. first + n - 1 of the batch (n a whole number of groups, at
+ * most PACKET) through kind k's hierarchy together: a node's children are
+ * tested for every lane, a child is visited with the lanes that meet it
+ * (nearest child first, by its nearest lane), and a leaf is the kind's
+ * batch leaf over those lanes. A ray the float box test cannot serve is
+ * searched alone. The result is each ray's own search's. */
+static void packet_search(const rti_kind_accel *k, rti_batch *b, size_t first, size_t n, uint64_t *boxes,
+                          uint64_t *tests)
+{
+    /* a child to visit with its lanes and their entries; the stack is kept
+     * sorted by the entry of each one's first lane */
+    typedef struct entry {
+        uint32_t child, count, mask;
+        float entry[PACKET];
+    } entry;
+    entry stack[(RTI_BVH_WIDTH - 1) * RTI_BVH_MAX_DEPTH + 1], cur;
+    const rti_bvh_node *nodes = k->bvh.nodes;
+    uint32_t act[PACKET], before[PACKET], alive = 0;
+    rti_batch view = *b;
+    packet p;
+    int sp = 0, i, c;
+    p.signs = false;
+    for (i = 0; i < PACKET; i++) {
+        size_t j = first + (size_t)i;
+        if ((size_t)i >= n || !b->active[j]) {
+            p.ox[i] = p.oy[i] = p.oz[i] = p.pad[i] = p.t_min[i] = 0;
+            p.ix[i] = p.iy[i] = p.iz[i] = 1;
+            p.t_max[i] = -HUGE_VALF;
+        } else if (packet_lane(&p, i, b, j)) {
+            alive |= lane_bit[i];
+        } else {
+            rti_query q;
+            batch_query(b, j, &q);
+            q.boxes = q.tests = 0;
+            q.hits = 0;
+            traverse(k, &q);
+            batch_update(b, j, &q);
+            *boxes += q.boxes;
+            *tests += q.tests;
+        }
+    }
+    view.ox += first, view.oy += first, view.oz += first;
+    view.dx += first, view.dy += first, view.dz += first;
+    view.a += first, view.inv_a += first, view.t_min += first, view.t_max += first;
+    view.index += first, view.hits += first, view.part += first;
+    view.active = act;
+    view.n = n;
+    view.groups = n / RTI_BATCH_LANES;
+    cur.child = cur.count = 0;
+    cur.mask = alive;
+    while (alive) {
+        if (cur.count) {
+            for (i = 0; i < (int)n; i++) {
+                act[i] = (cur.mask & lane_bit[i]) != 0;
+                before[i] = view.hits[i];
+            }
+            k->cls->leaf_batch(k->packed, &view, cur.child, cur.count);
+            *tests += (uint64_t)cur.count * (uint64_t)bit_count(cur.mask);
+            for (i = 0; i < (int)n; i++)
+                if (view.hits[i] != before[i]) {
+                    p.t_max[i] = rti_float_up(view.t_max[i]);
+                    alive &= b->any ? ~lane_bit[i] : ~0u;
+                }
+        } else {
+            const rti_bvh_node *node = &nodes[cur.child];
+            float dist[RTI_BVH_WIDTH][PACKET];
+            uint32_t met[RTI_BVH_WIDTH];
+            int base = sp, j;
+            *boxes += (uint64_t)RTI_BVH_WIDTH * (uint64_t)bit_count(cur.mask);
+            packet_node(node, &p, cur.mask, dist, met);
+            for (c = 0; c < RTI_BVH_WIDTH; c++) {
+                entry *e = &stack[sp];
+                uint32_t m = met[c];
+                float key;
+                if (!m)
+                    continue;
+                e->child = node->child[c];
+                e->count = node->count[c];
+                e->mask = m;
+                memcpy(e->entry, dist[c], sizeof e->entry);
+                key = e->entry[first_lane(m)];
+                /* nearest on top, equal keys in child order */
+                /* cppcheck-suppress uninitvar */
+                for (j = sp; j > base && stack[j - 1].entry[first_lane(stack[j - 1].mask)] <= key; j--) {
+                    entry t = stack[j];
+                    stack[j] = stack[j - 1];
+                    stack[j - 1] = t;
+                }
+                sp++;
+            }
+        }
+        /* the next entry with a lane that is still searching and may have
+         * a hit in it */
+        for (;;) {
+            if (sp == 0)
+                return;
+            cur = stack[--sp];
+            cur.mask &= packet_reach(&p, cur.entry) & alive;
+            if (cur.mask)
+                break;
+        }
+    }
+}
+
 /* One kind for every active ray of the batch. A kind with a batch leaf
  * tests all of them against all its shapes, with no guard (the loop does
  * every lane whatever the guard says); one without is tested ray by ray,
@@ -535,6 +760,13 @@ static void batch_kind(const rti_kind_accel *k, rti_batch *b, bool stats, uint64
     const rti_shape_class *c = k->cls;
     bool tree = c->bounded && k->bvh.n_nodes > 0;
     size_t i;
+    if (c->leaf_batch && tree && b->coherent && k->bvh.float_boxes) {
+        for (i = 0; i < RTI_BATCH_LANES * b->groups; i += PACKET) {
+            size_t n = RTI_BATCH_LANES * b->groups - i;
+            packet_search(k, b, i, n < PACKET ? n : PACKET, boxes, tests);
+        }
+        return;
+    }
     if (c->leaf_batch && !tree) {
         if (stats)
             *tests += active_count(b) * k->count;

@@ -63,6 +63,9 @@ typedef struct rti_batch {
      * that nothing can hit them (rti_accel_query_batch) */
     size_t groups;
     bool any;
+    /* neighbouring rays are alike (a row's primary rays, their shadow
+     * rays): hierarchies are searched by packets of rays */
+    bool coherent;
     rt_real *ox, *oy, *oz, *dx, *dy, *dz, *a, *inv_a, *t_min, *t_max;
     uint32_t *index, *hits;
     /* as wide as index: a loop over mixed widths is not vectorised */

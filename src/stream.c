@@ -96,6 +96,7 @@ static void shadows_flush(rti_stream *st, const rti_tracer *tr)
         rti_batch_set(b, i, &st->shadows[i].ray, 0, st->shadows[i].dist);
     b->n = st->n_shadows;
     b->any = true;
+    b->coherent = true;
     rti_accel_query_batch(&tr->scene->accel, b, tr->stats);
     for (i = 0; i < st->n_shadows; i++)
         if (!b->found[i])
@@ -160,6 +161,7 @@ static bool level_trace(rti_stream *st, const rti_tracer *tr, int l)
     }
     b->n = n;
     b->any = false;
+    b->coherent = l == 0;
     rti_accel_query_batch(&tr->scene->accel, b, tr->stats);
     for (i = 0; i < n; i++)
         if ((nodes[i].found = b->found[i] != 0))
