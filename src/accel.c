@@ -315,9 +315,6 @@ RTI_INLINE void children_hit(const rti_bvh_node *node, const rti_query *q, const
     }
 }
 
-/* The lowest bit set in a mask of RTI_BVH_WIDTH bits. */
-static const unsigned char lowest_bit[1 << RTI_BVH_WIDTH] = {0, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0};
-
 /* Ordered traversal: of a node's children hit, the nearest is visited next
  * and the others stay on the stack with their entry distances, to be skipped
  * if a hit found meanwhile is closer. */
@@ -360,21 +357,12 @@ RTI_LANES static void traverse(const rti_kind_accel *k, rti_query *q)
             const rti_bvh_node *node = &node0[cur.child];
             float dist[RTI_BVH_WIDTH];
             int base = sp, i, j;
-            unsigned hit = 0;
             children_hit(node, q, &r, fast, dist);
             boxes += RTI_BVH_WIDTH;
-            for (i = 0; i < RTI_BVH_WIDTH; i++)
-                hit |= (unsigned)(dist[i] < HUGE_VALF) << i;
-            if (hit && !(hit & (hit - 1))) { /* one child: no stack */
-                i = lowest_bit[hit];
-                cur.child = node->child[i];
-                cur.count = node->count[i];
-                continue;
-            }
             /* push the children hit, kept sorted nearest on top (equal
              * entries in child order), and take the top one */
             for (i = 0; i < RTI_BVH_WIDTH; i++) {
-                if (!(hit >> i & 1))
+                if (!(dist[i] < HUGE_VALF))
                     continue;
                 /* stack[0 .. sp) is always written; cppcheck cannot follow sp */
                 /* cppcheck-suppress uninitvar */
@@ -552,6 +540,9 @@ typedef struct packet {
     int near[3], far[3]; /* the box rows every lane enters and leaves by */
     bool signs;          /* near and far are set */
 } packet;
+
+/* The lowest bit set in a 4-bit mask. */
+static const unsigned char lowest_bit[16] = {0, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0};
 
 /* The first lane of a mask that is not 0. */
 static int first_lane(uint32_t mask)
