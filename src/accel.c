@@ -32,38 +32,43 @@ void rti_query_init(rti_query *q, const rt_ray *r, rt_real t_min, rt_real t_max,
     q->has_inv = false;
 }
 
-/* One axis of the float box test's ray (see node_hit_float): o and inv as
- * floats, an inverse that overflowed (d's component 0) as an infinity;
- * false if a value is out of the test's range. *oi is |o inv| (0 for the
- * infinite inverse), for the pad. */
-RTI_INLINE bool axis_float(rt_real o, rt_real inv, float *fo, float *finv, rt_real *oi)
+/* Whether the float box test may serve the ray (slab_entry): t_min >= 0,
+ * |o| <= 2^64 on every axis, and each inverse an overflow (d's component
+ * 0, an infinity in float) or between 2^-60 and 2^60 in magnitude. */
+static bool float_serves(const rti_query *q)
 {
-    rt_real ai = rt_real_fabs(inv);
-    bool flat = ai == RT_REAL_MAX;
-    bool ok = (rt_real_fabs(o) <= RTI_BOX_FLOAT_RANGE) &
-              (flat | ((ai >= 1 / RTI_INV_FLOAT_RANGE) & (ai <= RTI_INV_FLOAT_RANGE)));
-    *fo = ok ? (float)o : 0;
-    *finv = !ok ? 0 : flat ? (inv < 0 ? -HUGE_VALF : HUGE_VALF) : (float)inv;
-    *oi = ok && !flat ? rt_real_fabs(o * inv) : 0;
-    return ok;
+    int axis;
+    if (!(q->t_min >= 0))
+        return false;
+    for (axis = 0; axis < 3; axis++) {
+        rt_real o = rt_real_fabs(q->org[axis]), i = rt_real_fabs(q->inv[axis]);
+        if (!(o <= RTI_BOX_FLOAT_RANGE) ||
+            (i != RT_REAL_MAX && !(i >= 1 / RTI_INV_FLOAT_RANGE && i <= RTI_INV_FLOAT_RANGE)))
+            return false;
+    }
+    return true;
 }
 
-/* The float box test's ray; box_float is false if a value is out of its
- * range or t_min < 0 (then the rt_real test serves). t_min rounds down to
- * a float (traverse rounds t_max up itself, as it shrinks); the pad is 4
- * (2^-24 max |o inv| + 2^-64), at least 3.99 times every axis's P even
- * rounded. */
+/* The float box test's ray where it serves (box_float): o and inv as
+ * floats (an overflowed inverse as an infinity), t_min rounded down
+ * (traverse rounds t_max up itself, as it shrinks), and the pad, 4 (2^-24
+ * max |o inv| + 2^-64) over the finite inverses: at least 3.99 times every
+ * axis's P even rounded. */
 static void query_init_float(rti_query *q)
 {
-    rt_real m0, m1, m2, m;
-    bool ok0 = axis_float(q->org[0], q->inv[0], &q->forg[0], &q->finv[0], &m0);
-    bool ok1 = axis_float(q->org[1], q->inv[1], &q->forg[1], &q->finv[1], &m1);
-    bool ok2 = axis_float(q->org[2], q->inv[2], &q->forg[2], &q->finv[2], &m2);
-    bool ok = ok0 && ok1 && ok2;
-    m = m0 > m1 ? m0 : m1;
-    m = m > m2 ? m : m2;
-    q->box_float = ok & (q->t_min >= 0);
-    q->fpad = ok ? (float)(4 * ((rt_real)0x1p-24 * m + (rt_real)0x1p-64)) : 0;
+    rt_real m = 0;
+    int axis;
+    q->box_float = float_serves(q);
+    if (!q->box_float)
+        return;
+    for (axis = 0; axis < 3; axis++) {
+        rt_real o = q->org[axis], inv = q->inv[axis], oi = rt_real_fabs(o * inv);
+        bool flat = rt_real_fabs(inv) == RT_REAL_MAX;
+        q->forg[axis] = (float)o;
+        q->finv[axis] = flat ? (inv < 0 ? -HUGE_VALF : HUGE_VALF) : (float)inv;
+        m = !flat && oi > m ? oi : m;
+    }
+    q->fpad = (float)(4 * ((rt_real)0x1p-24 * m + (rt_real)0x1p-64));
     q->ft_min = rti_float_down(q->t_min);
 }
 
