@@ -210,9 +210,9 @@ RTI_INLINE const float *box_row(const rti_bvh_node *n, size_t offset)
 
 /* Where the ray enters the box with entry planes nx, ny, nz and exit
  * planes fx, fy, fz, or +inf if it misses it: the slab test in float,
- * whatever rt_real is, for rays with t_min >= 0. For a slab plane b (a float) the exact
- * distance is T = (b - o) inv; the test computes t = fl(fl(b - o') inv')
- * from o' and inv', o and inv rounded to float. With u = 2^-24, o' = o (1 +
+ * whatever rt_real is, for rays with t_min >= 0. For a slab plane b (a
+ * float) the exact distance is T = (b - o) inv; the test computes t =
+ * fl(fl(b - o') inv') from o' and inv', o and inv rounded to float. With u = 2^-24, o' = o (1 +
  * a) + z and inv' = inv (1 + e) (|a|, |e| <= u, |z| <= 2^-126, a flush to
  * zero included), and the subtraction and product rounding by (1 + d) each
  * and flushing at most 2^-126 more:
@@ -576,7 +576,7 @@ RTI_INLINE uint32_t lane_mask(int b)
 
 /* The node's children against the lanes of the packet in mask: entry[c][i]
  * where lane i enters child c's box, +inf where it misses or is not in mask;
- * per lane, node_hit_float's test (the lanes share their directions' signs,
+ * per lane, slab_entry's test (the lanes share their directions' signs,
  * so the near and far planes are the packet's). met[c] is the mask of the
  * lanes that meet child c. */
 RTI_LANES static void packet_node(const rti_bvh_node *restrict node, const packet *restrict p, uint32_t mask,
