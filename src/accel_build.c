@@ -37,6 +37,7 @@ typedef struct prim {
     rti_box box;
     rt_vec3 centroid;
     uint32_t id;
+    uint32_t bin; /* in the last binning of its range (the struct's padding) */
 } prim;
 
 typedef struct builder {
@@ -125,23 +126,18 @@ static void make_leaf(bnode *node, size_t begin, size_t end)
     node->count = (uint32_t)(end - begin);
 }
 
-/* Chooses where to split [begin, end): returns the split position, or begin
- * to make a leaf. */
-static size_t sah_split(builder *b, size_t begin, size_t end, rti_box bounds, int depth)
+/* Chooses where to split [begin, end), whose boxes are bounded by bounds and
+ * centres by cbox: returns the split position, or begin to make a leaf. */
+static size_t sah_split(builder *b, size_t begin, size_t end, rti_box bounds, rti_box cbox, int depth)
 {
     prim *p = b->prims;
     size_t n = end - begin, i, count[BINS], left_n, mid;
-    rti_box cbox = box_empty(), bin[BINS], right[BINS], acc;
+    rti_box bin[BINS], right[BINS], acc;
     rt_real lo, extent, best_cost, scale;
     int axis = 0, best = -1, k;
     rt_vec3 e;
     if (n <= LEAF_MIN)
         return begin;
-    for (i = begin; i < end; i++) {
-        rti_box c;
-        c.lo = c.hi = p[i].centroid;
-        cbox = box_union(cbox, c);
-    }
     e = rt_vec3_sub(cbox.hi, cbox.lo);
     axis = e.x >= e.y && e.x >= e.z ? 0 : e.y >= e.z ? 1 : 2;
     lo = axis_of(cbox.lo, axis);
@@ -161,6 +157,7 @@ static size_t sah_split(builder *b, size_t begin, size_t end, rti_box bounds, in
     for (i = begin; i < end; i++) {
         rt_real c = (axis_of(p[i].centroid, axis) - lo) * scale;
         k = c >= BINS ? BINS - 1 : c > 0 ? (int)c : 0;
+        p[i].bin = (uint32_t)k;
         count[k]++;
         bin[k] = box_union(bin[k], p[i].box);
     }
@@ -196,9 +193,7 @@ static size_t sah_split(builder *b, size_t begin, size_t end, rti_box bounds, in
     {
         size_t l = begin, r = end;
         while (l < r) {
-            rt_real c = (axis_of(p[l].centroid, axis) - lo) * scale;
-            k = c >= BINS ? BINS - 1 : c > 0 ? (int)c : 0;
-            if (k <= best)
+            if (p[l].bin <= (uint32_t)best)
                 l++;
             else
                 prim_swap(p, l, --r);
@@ -207,14 +202,19 @@ static size_t sah_split(builder *b, size_t begin, size_t end, rti_box bounds, in
     }
 }
 
-/* Sets the node's box to the bounds of prims[begin, end) and returns them. */
-static rti_box bound(builder *b, size_t node, size_t begin, size_t end)
+/* Sets the node's box to the bounds of prims[begin, end) and returns them;
+ * the bounds of their centres go to *cbox. */
+static rti_box bound(builder *b, size_t node, size_t begin, size_t end, rti_box *cbox)
 {
     bnode *bn = &b->nodes[node];
-    rti_box bounds = box_empty();
+    rti_box bounds = box_empty(), c = box_empty();
     size_t i;
-    for (i = begin; i < end; i++)
+    for (i = begin; i < end; i++) {
         bounds = box_union(bounds, b->prims[i].box);
+        c.lo = rt_vec3_min(c.lo, b->prims[i].centroid);
+        c.hi = rt_vec3_max(c.hi, b->prims[i].centroid);
+    }
+    *cbox = c;
     bn->lo[0] = rti_float_down(bounds.lo.x);
     bn->lo[1] = rti_float_down(bounds.lo.y);
     bn->lo[2] = rti_float_down(bounds.lo.z);
@@ -226,14 +226,14 @@ static rti_box bound(builder *b, size_t node, size_t begin, size_t end)
 
 static void build_node(builder *b, size_t node, size_t begin, size_t end, int depth)
 {
-    rti_box bounds = bound(b, node, begin, end);
+    rti_box cbox, bounds = bound(b, node, begin, end, &cbox);
     size_t split;
     /* a node costs O(end - begin): asking at every one keeps a cancel prompt */
     if (b->cancelled || (b->cancel && (b->cancelled = b->cancel(b->cancel_ud) != 0))) {
         make_leaf(&b->nodes[node], begin, end);
         return;
     }
-    split = sah_split(b, begin, end, bounds, depth);
+    split = sah_split(b, begin, end, bounds, cbox, depth);
     if (split == begin || split == end) {
         make_leaf(&b->nodes[node], begin, end);
         return;
