@@ -615,31 +615,29 @@ RTI_LANES static uint32_t packet_reach(const packet *restrict p, const float *re
     return m;
 }
 
-/* Sets up lane i of the packet from ray j of the batch; false (and the lane
- * empty) if the float box test cannot serve it or its direction's signs
- * are not the packet's (the first lane's). */
-static bool packet_lane(packet *p, int i, const rti_batch *b, size_t j)
+/* Sets up lane i of the packet from q, ray j of the batch prepared for box
+ * tests; false (and the lane empty) if the float box test cannot serve it
+ * or its direction's signs are not the packet's (the first lane's). */
+static bool packet_lane(packet *p, int i, const rti_query *q)
 {
-    rti_query q;
+    bool served = q->box_float;
     int axis;
-    batch_query(b, j, &q);
-    query_init_inv(&q);
-    if (q.box_float) {
+    if (served) {
         if (!p->signs)
             for (axis = 0; axis < 3; axis++) {
-                p->near[axis] = q.near[axis];
-                p->far[axis] = q.far[axis];
+                p->near[axis] = q->near[axis];
+                p->far[axis] = q->far[axis];
             }
         p->signs = true;
         for (axis = 0; axis < 3; axis++)
-            q.box_float &= q.near[axis] == p->near[axis];
+            served &= q->near[axis] == p->near[axis];
     }
-    p->ox[i] = q.forg[0], p->oy[i] = q.forg[1], p->oz[i] = q.forg[2];
-    p->ix[i] = q.finv[0], p->iy[i] = q.finv[1], p->iz[i] = q.finv[2];
-    p->pad[i] = q.fpad;
-    p->t_min[i] = q.ft_min;
-    p->t_max[i] = q.box_float ? rti_float_up(q.t_max) : -HUGE_VALF;
-    return q.box_float;
+    p->ox[i] = q->forg[0], p->oy[i] = q->forg[1], p->oz[i] = q->forg[2];
+    p->ix[i] = q->finv[0], p->iy[i] = q->finv[1], p->iz[i] = q->finv[2];
+    p->pad[i] = q->fpad;
+    p->t_min[i] = q->ft_min;
+    p->t_max[i] = served ? rti_float_up(q->t_max) : -HUGE_VALF;
+    return served;
 }
 
 /* Rays first .. first + n - 1 of the batch (n a whole number of groups, at
@@ -670,11 +668,14 @@ static void packet_search(const rti_kind_accel *k, rti_batch *b, size_t first, s
             p.ox[i] = p.oy[i] = p.oz[i] = p.pad[i] = p.t_min[i] = 0;
             p.ix[i] = p.iy[i] = p.iz[i] = 1;
             p.t_max[i] = -HUGE_VALF;
-        } else if (packet_lane(&p, i, b, j)) {
-            alive |= lane_bit[i];
         } else {
             rti_query q;
             batch_query(b, j, &q);
+            query_init_inv(&q);
+            if (packet_lane(&p, i, &q)) {
+                alive |= lane_bit[i];
+                continue;
+            }
             q.boxes = q.tests = 0;
             q.hits = 0;
             traverse(k, &q);
