@@ -645,9 +645,10 @@ static bool packet_lane(packet *p, int i, const rti_query *q)
  * tested for every lane, a child is visited with the lanes that meet it
  * (nearest child first, by its nearest lane), and a leaf is the kind's
  * batch leaf over those lanes. A ray the float box test cannot serve is
- * searched alone. The result is each ray's own search's. */
-static void packet_search(const rti_kind_accel *k, rti_batch *b, size_t first, size_t n, uint64_t *boxes,
-                          uint64_t *tests)
+ * searched alone. The result is each ray's own search's; with stats the
+ * boxes and shapes tested are added to *boxes and *tests (a lane each). */
+static void packet_search(const rti_kind_accel *k, rti_batch *b, size_t first, size_t n, bool stats,
+                          uint64_t *boxes, uint64_t *tests)
 {
     /* a child to visit with its lanes and their entries; the stack is kept
      * sorted by the entry of each one's first lane */
@@ -700,7 +701,8 @@ static void packet_search(const rti_kind_accel *k, rti_batch *b, size_t first, s
                 before[i] = view.hits[i];
             }
             k->cls->leaf_batch(k->packed, &view, cur.child, cur.count);
-            *tests += (uint64_t)cur.count * (uint64_t)bit_count(cur.mask);
+            if (stats)
+                *tests += (uint64_t)cur.count * (uint64_t)bit_count(cur.mask);
             for (i = 0; i < (int)n; i++)
                 if (view.hits[i] != before[i]) {
                     p.t_max[i] = rti_float_up(view.t_max[i]);
@@ -711,7 +713,8 @@ static void packet_search(const rti_kind_accel *k, rti_batch *b, size_t first, s
             float dist[RTI_BVH_WIDTH][PACKET];
             uint32_t met[RTI_BVH_WIDTH];
             int base = sp, j;
-            *boxes += (uint64_t)RTI_BVH_WIDTH * (uint64_t)bit_count(cur.mask);
+            if (stats)
+                *boxes += (uint64_t)RTI_BVH_WIDTH * (uint64_t)bit_count(cur.mask);
             packet_node(node, &p, cur.mask, dist, met);
             for (c = 0; c < RTI_BVH_WIDTH; c++) {
                 entry *e = &stack[sp];
@@ -760,7 +763,7 @@ static void batch_kind(const rti_kind_accel *k, rti_batch *b, bool stats, uint64
     if (c->leaf_batch && tree && b->coherent && k->bvh.float_boxes) {
         for (i = 0; i < RTI_BATCH_LANES * b->groups; i += PACKET) {
             size_t n = RTI_BATCH_LANES * b->groups - i;
-            packet_search(k, b, i, n < PACKET ? n : PACKET, boxes, tests);
+            packet_search(k, b, i, n < PACKET ? n : PACKET, stats, boxes, tests);
         }
         return;
     }
