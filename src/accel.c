@@ -444,21 +444,6 @@ bool rti_accel_query(const rti_accel *acc, rti_query *q, rt_render_stats *stats)
 
 /* ---- batches ---- */
 
-void rti_batch_set(rti_batch *b, size_t i, const rt_ray *r, rt_real t_min, rt_real t_max)
-{
-    rt_vec3 d = r->direction;
-    b->ox[i] = r->origin.x;
-    b->oy[i] = r->origin.y;
-    b->oz[i] = r->origin.z;
-    b->dx[i] = d.x;
-    b->dy[i] = d.y;
-    b->dz[i] = d.z;
-    b->a[i] = rt_vec3_dot(d, d);
-    b->inv_a[i] = 1 / b->a[i];
-    b->t_min[i] = t_min;
-    b->t_max[i] = t_max;
-}
-
 /* Sets b->groups from b->n and the rays past n to an empty interval. */
 static void batch_pad(rti_batch *b)
 {

@@ -131,9 +131,6 @@ bool rti_accel_query(const rti_accel *acc, rti_query *q, rt_render_stats *stats)
  * t_max[i] where (active[] and hits[] are its scratch). */
 void rti_accel_query_batch(const rti_accel *acc, rti_batch *b, rt_render_stats *stats);
 
-/* Sets ray i of the batch to r over (t_min, t_max), as rti_query_init does. */
-void rti_batch_set(rti_batch *b, size_t i, const rt_ray *r, rt_real t_min, rt_real t_max);
-
 /* Prepares q for the ray over (t_min, t_max). */
 void rti_query_init(rti_query *q, const rt_ray *r, rt_real t_min, rt_real t_max, bool any);
 

@@ -8,6 +8,9 @@
 #ifndef RTI_HIDDEN_INTERNAL_H
 #define RTI_HIDDEN_INTERNAL_H
 
+/* a C library header first, so that its macros (__GLIBC__) are known below */
+#include <limits.h>
+
 #if defined(__GNUC__) && __GNUC__ >= 4 && !defined(__TINYC__) && !defined(_WIN32)
 #define RTI_HIDDEN_BEGIN _Pragma("GCC visibility push(hidden)")
 #define RTI_HIDDEN_END _Pragma("GCC visibility pop")

@@ -1,4 +1,5 @@
-/* Material constructors and the Fresnel equations. */
+/* Material constructors, checks and scene-file keys; the Fresnel calls
+ * (their formulas are in material_internal.h). */
 #include <string.h>
 #include "material_internal.h"
 
@@ -59,62 +60,32 @@ const char *rt_material_kind_name(rt_material_kind kind)
 
 rt_real rt_fresnel_schlick(rt_real f0, rt_real cos_theta)
 {
-    rt_real m = 1 - cos_theta;
-    rt_real m2 = m * m;
-    return f0 + (1 - f0) * (m2 * m2 * m);
+    return rti_fresnel_schlick(f0, cos_theta);
 }
 
 rt_vec3 rt_fresnel_schlick_rgb(rt_vec3 f0, rt_real cos_theta)
 {
-    return rt_vec3_make(rt_fresnel_schlick(f0.x, cos_theta), rt_fresnel_schlick(f0.y, cos_theta),
-                        rt_fresnel_schlick(f0.z, cos_theta));
+    return rti_fresnel_schlick_rgb(f0, cos_theta);
 }
 
 void rt_fresnel_dielectric_sp(rt_real cos_i, rt_real eta, rt_real *rs, rt_real *rp)
 {
-    rt_real sin2_t = eta * eta * (1 - cos_i * cos_i);
-    rt_real cos_t, s, p;
-    if (sin2_t >= 1) {
-        *rs = *rp = 1;
-        return;
-    }
-    cos_t = rt_real_sqrt(1 - sin2_t);
-    /* amplitude ratios with eta = n_i / n_t, divided through by n_t */
-    s = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
-    p = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
-    *rs = s * s;
-    *rp = p * p;
+    rti_fresnel_dielectric_sp(cos_i, eta, rs, rp);
 }
 
 rt_real rt_fresnel_dielectric(rt_real cos_i, rt_real eta)
 {
-    rt_real rs, rp;
-    rt_fresnel_dielectric_sp(cos_i, eta, &rs, &rp);
-    return (rs + rp) / 2;
+    return rti_fresnel_dielectric(cos_i, eta);
 }
 
-/* The conductor's reflectances from a^2 + b^2 = |(n + i k)^2 - sin^2| and
- * a = Re sqrt((n + i k)^2 - sin^2) (the standard closed form, as in pbrt). */
 rt_real rt_fresnel_conductor(rt_real cos_i, rt_real n, rt_real kappa)
 {
-    rt_real cos2 = cos_i * cos_i, sin2 = 1 - cos2;
-    rt_real t0 = n * n - kappa * kappa - sin2;
-    rt_real a2b2 = rt_real_sqrt(t0 * t0 + 4 * n * n * kappa * kappa);
-    rt_real a = rt_real_sqrt((a2b2 + t0) / 2);
-    rt_real t1 = a2b2 + cos2, t2 = 2 * cos_i * a;
-    /* 0 / 0 only for n = 1, kappa = 0 at grazing incidence: take the
-     * grazing limit of every other interface, as the dielectric does */
-    rt_real rs = t1 + t2 > 0 ? (t1 - t2) / (t1 + t2) : 1;
-    rt_real t3 = cos2 * a2b2 + sin2 * sin2, t4 = t2 * sin2;
-    rt_real rp = rs * (t3 - t4) / (t3 + t4);
-    return (rs + rp) / 2;
+    return rti_fresnel_conductor(cos_i, n, kappa);
 }
 
 rt_vec3 rt_fresnel_conductor_rgb(rt_real cos_i, rt_vec3 n, rt_vec3 kappa)
 {
-    return rt_vec3_make(rt_fresnel_conductor(cos_i, n.x, kappa.x),
-                        rt_fresnel_conductor(cos_i, n.y, kappa.y),
-                        rt_fresnel_conductor(cos_i, n.z, kappa.z));
+    return rti_fresnel_conductor_rgb(cos_i, n, kappa);
 }
 
 /* ---- checks ---- */

@@ -175,7 +175,7 @@ static rt_status render_stratified(const renderer *rr, const rt_scene *scene, rt
     char *block;
     rt_status st;
     int y;
-    if ((st = rti_stream_init(&sf.stream, a, BATCH, o->max_depth)) != RT_OK)
+    if ((st = rti_stream_init(&sf.stream, scene, BATCH, o->max_depth)) != RT_OK)
         return st;
     if (!(block = rti_mem_alloc(a, bytes))) {
         rti_stream_free(&sf.stream);

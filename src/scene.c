@@ -203,16 +203,24 @@ bool rt_scene_is_committed(const rt_scene *s)
 
 /* ---- queries ---- */
 
-/* Searches the kinds, then fills the hit from the winning shape (the one
- * shape a query finishes). */
+/* The index within its kind of the shape at leaf position `at`. */
+static uint32_t shape_index(const rt_scene *s, rt_shape_kind kind, uint32_t at)
+{
+    return rti_shape_classes[kind]->bounded ? s->accel.kinds[kind].bvh.order[at] : at;
+}
+
+static const char *shape_at(const rt_scene *s, rt_shape_kind kind, uint32_t index)
+{
+    return (const char *)s->shapes[kind].data + (size_t)index * rti_shape_classes[kind]->size;
+}
+
 /* The hit at t on part `part` of the shape at leaf position `at` of the
- * kind. */
+ * kind (the one shape a query finishes). */
 static void hit_finish(const rt_scene *s, rt_shape_kind kind, uint32_t at, int part, const rt_ray *r, rt_real t,
                        rt_hit *hit)
 {
-    const rti_shape_class *c = rti_shape_classes[kind];
-    uint32_t index = c->bounded ? s->accel.kinds[kind].bvh.order[at] : at;
-    c->finish((const char *)s->shapes[kind].data + (size_t)index * c->size, r, t, part, hit);
+    uint32_t index = shape_index(s, kind, at);
+    rti_shape_classes[kind]->finish(shape_at(s, kind, index), r, t, part, hit);
     hit->shape = index;
 }
 
@@ -232,6 +240,15 @@ bool rti_scene_intersect(const rt_scene *s, const rt_ray *r, rt_real t_min, rt_r
 void rti_scene_hit(const rt_scene *s, const rti_batch *b, size_t i, const rt_ray *r, rt_hit *hit)
 {
     hit_finish(s, (rt_shape_kind)b->kind[i], b->index[i], b->part[i], r, b->t_max[i], hit);
+}
+
+uint32_t rti_scene_hit_material(const rt_scene *s, const rti_batch *b, size_t i)
+{
+    rt_shape_kind kind = (rt_shape_kind)b->kind[i];
+    uint32_t m;
+    memcpy(&m, shape_at(s, kind, shape_index(s, kind, b->index[i])) + rti_shape_classes[kind]->material_offset,
+           sizeof m);
+    return m;
 }
 
 bool rti_scene_occluded(const rt_scene *s, const rt_ray *r, rt_real t_min, rt_real t_max, rt_render_stats *stats)

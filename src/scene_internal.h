@@ -57,6 +57,9 @@ bool rti_scene_occluded(const rt_scene *scene, const rt_ray *r, rt_real t_min, r
  * it; r is that ray. */
 void rti_scene_hit(const rt_scene *scene, const rti_batch *b, size_t i, const rt_ray *r, rt_hit *hit);
 
+/* The material index of that hit's shape (without finishing the hit). */
+uint32_t rti_scene_hit_material(const rt_scene *scene, const rti_batch *b, size_t i);
+
 RTI_HIDDEN_END
 
 #endif

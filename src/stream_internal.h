@@ -5,8 +5,9 @@
  * its shadow rays (one batch) and reflected and refracted rays (the next
  * level) queued, with the weights for the cutoff. Once the deepest level is
  * done, the radiance of each ray is made from its branches', deepest level
- * first, with the same shading steps (trace.c) as the recursive tracer, so
- * the result equals rti_trace_ray's bit for bit. A level that is full, or a
+ * first. Each step is a loop over a level's lanes (stream.c) on the same
+ * inline formulas (shade_internal.h, ray_internal.h) as the recursive
+ * tracer's, so the result equals rti_trace_ray's bit for bit. A level that is full, or a
  * branch deeper than the stream keeps, is traced recursively at once.
  * Buffers are sized once, when the stream is made. */
 #ifndef RTI_STREAM_INTERNAL_H
@@ -22,26 +23,70 @@ RTI_HIDDEN_BEGIN
 /* Depth levels a stream keeps at most; deeper branches are recursive. */
 #define RTI_STREAM_LEVELS 16
 
-typedef struct rti_stream_node rti_stream_node;
-typedef struct rti_stream_shadow rti_stream_shadow;
+/* Lane i of a depth level, from its ray's spawning to its radiance: the
+ * ray's weight, the parent lane (level above) and branch slot its radiance
+ * goes to, what ends its shading (a material kind, or RT_MATERIAL_KIND_COUNT
+ * for a miss) with the values that shading left (f: rough, the lights' sum
+ * so far; reflective, the Fresnel factor; refractive, the reflected share in
+ * fx) and its branches' radiance (La until a traced one comes back). */
+typedef struct rti_stream_level {
+    rt_real *weight;
+    uint32_t *parent, *slot; /* in the order the rays were spawned */
+    uint32_t *lane;          /* lane j (sorted by kind) is ray lane[j] */
+    uint32_t *shade, *refracts;
+    rt_real *fx, *fy, *fz;
+    rt_real *bx[RTI_MAX_BRANCHES], *by[RTI_MAX_BRANCHES], *bz[RTI_MAX_BRANCHES];
+} rti_stream_level;
+
+/* The lanes of the level being shaded, reused level after level: its hits
+ * (point, outward normal g, error bound, normal n turned against the ray),
+ * its branches (direction, weight, asked for, traced, spawned origin), one
+ * light's sample, test and term at a time, and the radiance made at the
+ * end. */
+typedef struct rti_stream_lanes {
+    rt_real *px, *py, *pz, *gx, *gy, *gz, *ex, *ey, *ez, *nx, *ny, *nz;
+    rt_real *ux, *uy, *uz, *ws; /* the ray's unit direction and weight */
+    uint32_t *outside, *mat, *lit, *key;
+    rt_real *dx[RTI_MAX_BRANCHES], *dy[RTI_MAX_BRANCHES], *dz[RTI_MAX_BRANCHES], *w[RTI_MAX_BRANCHES];
+    rt_real *ox[RTI_MAX_BRANCHES], *oy[RTI_MAX_BRANCHES], *oz[RTI_MAX_BRANCHES];
+    uint32_t *want[RTI_MAX_BRANCHES], *traced[RTI_MAX_BRANCHES];
+    rt_real *lx, *ly, *lz, *dist, *rx, *ry, *rz, *ndl, *nh, *pw, *tx, *ty, *tz, *sx, *sy, *sz;
+    uint32_t *sampled, *pass, *powed;
+    rt_real *vx, *vy, *vz;
+} rti_stream_lanes;
+
+/* The scene's materials as a table of reals, a row per material, so a loop
+ * over lanes reads them by material index: a material's parameters in the
+ * order of its kind's struct (rough: ka, kd, ks, shininess, then 1 where it
+ * has a specular part and 1 where the lights can add anything, else 0;
+ * reflective: n, kappa, f0; refractive: n, f0). */
+#define RTI_MATERIAL_REALS 12
+#define RTI_ROUGH_SPECULAR 10
+#define RTI_ROUGH_LIT 11
 
 typedef struct rti_stream {
     const rt_allocator *alloc;
     size_t batch;        /* primary rays a call takes at most */
     int levels;          /* depth levels kept: 0 .. levels - 1 */
-    size_t cap;          /* nodes a level holds (the first: batch) */
+    size_t cap;          /* lanes a level holds (the first: batch) */
     size_t cap_shadows;  /* shadow rays queued before they are traced */
-    rti_stream_node *nodes[RTI_STREAM_LEVELS];
     size_t count[RTI_STREAM_LEVELS];
-    rti_stream_shadow *shadows;
+    rti_stream_level level[RTI_STREAM_LEVELS];
+    rti_stream_lanes lanes;
+    rt_real *materials;  /* RTI_MATERIAL_REALS per material */
+    size_t n_materials;
+    rti_batch rays[2];   /* level l's rays are rays[l % 2] */
+    rti_batch shadow;    /* the queued shadow rays */
     size_t n_shadows;
-    rti_batch rays;      /* a level's rays, or the shadow rays, as queries */
-    void *batch_block;   /* the arrays of rays */
-    size_t batch_bytes;
+    uint32_t *shadow_lane;            /* the lane each adds its term to */
+    rt_real *qx, *qy, *qz;            /* and that term */
+    void *block;         /* every array above */
+    size_t bytes;
 } rti_stream;
 
-/* Buffers for batches of up to `batch` primary rays traced to max_depth. */
-rt_status rti_stream_init(rti_stream *st, const rt_allocator *a, size_t batch, int max_depth);
+/* Buffers for batches of up to `batch` primary rays traced to max_depth in
+ * the scene, whose materials it copies. */
+rt_status rti_stream_init(rti_stream *st, const rt_scene *scene, size_t batch, int max_depth);
 void rti_stream_free(rti_stream *st);
 
 /* The radiance along each of the n <= st->batch primary rays (unit

@@ -4,6 +4,7 @@
  * shadow rays come back unblocked, and it is ended with the radiance of the
  * branches it asked for, so both tracers compute every value the same way. */
 #include "scene_internal.h"
+#include "shade_internal.h"
 #include "trace_internal.h"
 
 void rti_poll_init(rti_poll *p, const rt_render_options *o)
@@ -12,26 +13,6 @@ void rti_poll_init(rti_poll *p, const rt_render_options *o)
     p->ud = o->cancel_ud;
     p->countdown = RT_CANCEL_POLL_RAYS;
     p->cancelled = false;
-}
-
-static bool vec3_is_zero(rt_vec3 v)
-{
-    return v.x == 0 && v.y == 0 && v.z == 0;
-}
-
-/* Radiance is a sum of non-negative terms, so overflow only ever gives +inf:
- * clamping it keeps every result finite and brighter never darker (a NaN
- * would need inf * 0, which clamping the factors first rules out). The
- * clamp changes nothing below RT_REAL_MAX. */
-static rt_vec3 saturate(rt_vec3 v)
-{
-    return rt_vec3_min(v, rt_vec3_splat(RT_REAL_MAX));
-}
-
-static rt_real vec3_max_component(rt_vec3 v)
-{
-    rt_real m = v.x > v.y ? v.x : v.y;
-    return m > v.z ? m : v.z;
 }
 
 /* Asks for a reflected or refracted branch of the given weight at recursion
@@ -73,7 +54,7 @@ static void begin_rough(const rti_tracer *tr, rti_shade *s, int depth, rt_real w
     const rt_rough *m = &s->m->as.rough;
     (void)depth, (void)weight;
     s->c = rt_vec3_mul(m->ka, tr->scene->ambient);
-    s->lights = !vec3_is_zero(m->ks) || !vec3_is_zero(m->kd);
+    s->lights = !rti_vec3_is_zero(m->ks) || !rti_vec3_is_zero(m->kd);
     if (!s->lights && tr->stats)
         tr->stats->shadow_skipped_material += tr->scene->n_lights;
 }
@@ -81,49 +62,36 @@ static void begin_rough(const rti_tracer *tr, rti_shade *s, int depth, rt_real w
 static rt_vec3 end_rough(const rti_shade *s, const rt_vec3 *branch)
 {
     (void)branch;
-    return saturate(s->c);
+    return rti_saturate(s->c);
 }
 
 static void begin_reflective(const rti_tracer *tr, rti_shade *s, int depth, rt_real weight)
 {
     const rt_reflective *m = &s->m->as.reflective;
-    rt_vec3 d = s->d, n = s->n;
-    rt_real cos_i = -rt_vec3_dot(d, n);
-    rt_vec3 f = tr->opts->fresnel == RT_FRESNEL_EXACT ? rt_fresnel_conductor_rgb(cos_i, m->n, m->kappa)
-                                                      : rt_fresnel_schlick_rgb(m->f0, cos_i);
+    rt_vec3 f = rti_reflective_f(m->n, m->kappa, m->f0, -rt_vec3_dot(s->d, s->n), tr->opts->fresnel == RT_FRESNEL_EXACT);
     s->f = f;
-    branch_add(tr, s, rt_vec3_reflect(d, n), depth + 1, weight * vec3_max_component(f), false);
+    branch_add(tr, s, rt_vec3_reflect(s->d, s->n), depth + 1, weight * rti_vec3_max_component(f), false);
 }
 
 static rt_vec3 end_reflective(const rti_shade *s, const rt_vec3 *branch)
 {
-    return saturate(rt_vec3_mul(s->f, branch[0]));
+    return rti_reflective_end(s->f, branch[0]);
 }
 
 static void begin_refractive(const rti_tracer *tr, rti_shade *s, int depth, rt_real weight)
 {
     const rt_refractive *m = &s->m->as.refractive;
-    rt_real eta = s->outside ? 1 / m->n : m->n;
-    rt_real cos_i = -rt_vec3_dot(s->d, s->n), f;
-    rt_vec3 t;
-    s->refracts = rt_vec3_refract(s->d, s->n, eta, &t);
-    if (!s->refracts)
-        f = 1;
-    else if (tr->opts->fresnel == RT_FRESNEL_EXACT)
-        f = rt_fresnel_dielectric(cos_i, eta);
-    else /* Schlick's cosine is the one on the less dense (outer) side */
-        f = rt_fresnel_schlick(m->f0, s->outside ? cos_i : -rt_vec3_dot(t, s->n));
-    s->f.x = f;
-    branch_add(tr, s, rt_vec3_reflect(s->d, s->n), depth + 1, weight * f, false);
-    if (s->refracts)
-        branch_add(tr, s, t, depth + 1, weight * (1 - f), true);
+    rti_refraction r = rti_refractive_f(m->n, m->f0, s->d, s->n, s->outside, tr->opts->fresnel == RT_FRESNEL_EXACT);
+    s->f.x = r.f;
+    s->refracts = r.refracts;
+    branch_add(tr, s, rt_vec3_reflect(s->d, s->n), depth + 1, weight * r.f, false);
+    if (r.refracts)
+        branch_add(tr, s, r.t, depth + 1, weight * (1 - r.f), true);
 }
 
 static rt_vec3 end_refractive(const rti_shade *s, const rt_vec3 *branch)
 {
-    rt_real f = s->f.x;
-    rt_vec3 c = rt_vec3_scale(branch[0], f);
-    return s->refracts ? saturate(rt_vec3_add_scaled(c, branch[1], 1 - f)) : c;
+    return rti_refractive_end(s->f.x, s->refracts, branch[0], branch[1]);
 }
 
 void rti_shade_begin(const rti_tracer *tr, const rt_hit *hit, rt_vec3 d, int depth, rt_real weight, rti_shade *s)
@@ -154,7 +122,7 @@ bool rti_shade_light(const rti_tracer *tr, const rti_shade *s, const rt_hit *hit
     rt_render_stats *stats = tr->stats;
     rt_vec3 l, le, spec = rt_vec3_splat(0);
     rt_real ndl;
-    if (!rt_light_sample(&tr->scene->lights[i], hit->point, &l, dist, &le) || vec3_is_zero(le)) {
+    if (!rt_light_sample(&tr->scene->lights[i], hit->point, &l, dist, &le) || rti_vec3_is_zero(le)) {
         if (stats)
             stats->shadow_skipped_dark++;
         return false;
@@ -167,13 +135,12 @@ bool rti_shade_light(const rti_tracer *tr, const rti_shade *s, const rt_hit *hit
     }
     if (stats)
         stats->shadow_rays++;
-    if (!vec3_is_zero(m->ks)) {
-        rt_vec3 h = rt_vec3_normalize(rt_vec3_sub(l, s->d));
-        rt_real nh = rt_vec3_dot(s->n, h);
+    if (!rti_vec3_is_zero(m->ks)) {
+        rt_real nh = rti_rough_half(s->n, s->d, l);
         if (nh > 0)
             spec = rt_vec3_scale(m->ks, rt_real_pow(nh, m->shininess));
     }
-    *term = rt_vec3_mul(le, saturate(rt_vec3_add(rt_vec3_scale(m->kd, ndl), spec)));
+    *term = rti_rough_term(m->kd, le, ndl, spec);
     *shadow = rt_ray_spawn(hit, l);
     return true;
 }
