@@ -237,18 +237,41 @@ bool rti_scene_intersect(const rt_scene *s, const rt_ray *r, rt_real t_min, rt_r
     return true;
 }
 
-void rti_scene_hit(const rt_scene *s, const rti_batch *b, size_t i, const rt_ray *r, rt_hit *hit)
+void rti_scene_hit_lanes(const rt_scene *s, const rti_batch *b, const rti_surface_lanes *out)
 {
-    hit_finish(s, (rt_shape_kind)b->kind[i], b->index[i], b->part[i], r, b->t_max[i], hit);
-}
-
-uint32_t rti_scene_hit_material(const rt_scene *s, const rti_batch *b, size_t i)
-{
-    rt_shape_kind kind = (rt_shape_kind)b->kind[i];
-    uint32_t m;
-    memcpy(&m, shape_at(s, kind, shape_index(s, kind, b->index[i])) + rti_shape_classes[kind]->material_offset,
-           sizeof m);
-    return m;
+    size_t i, count[RT_SHAPE_KIND_COUNT] = {0};
+    int k;
+    for (i = 0; i < b->n; i++) {
+        rt_shape_kind kind = (rt_shape_kind)b->kind[i];
+        uint32_t index;
+        if (!b->found[i]) {
+            out->shape[i] = out->material[i] = 0;
+            continue;
+        }
+        index = out->shape[i] = shape_index(s, kind, b->index[i]);
+        memcpy(&out->material[i], shape_at(s, kind, index) + rti_shape_classes[kind]->material_offset,
+               sizeof(uint32_t));
+        count[kind]++;
+    }
+    for (k = 0; k < RT_SHAPE_KIND_COUNT; k++) {
+        const rti_shape_class *c = rti_shape_classes[k];
+        if (!count[k])
+            continue;
+        if (c->finish_batch) {
+            c->finish_batch(s->shapes[k].data, b, (uint32_t)k, out);
+            continue;
+        }
+        for (i = 0; i < b->n; i++)
+            if (b->found[i] && b->kind[i] == (uint32_t)k) {
+                rt_vec3 d = rt_vec3_make(b->dx[i], b->dy[i], b->dz[i]);
+                rt_ray r = rt_ray_make(rt_vec3_make(b->ox[i], b->oy[i], b->oz[i]), d);
+                rti_surface at;
+                rt_hit h;
+                hit_finish(s, (rt_shape_kind)k, b->index[i], b->part[i], &r, b->t_max[i], &h);
+                at.point = h.point, at.normal = h.normal, at.error = h.error;
+                rti_surface_put(*out, i, at, d, 1);
+            }
+    }
 }
 
 bool rti_scene_occluded(const rt_scene *s, const rt_ray *r, rt_real t_min, rt_real t_max, rt_render_stats *stats)

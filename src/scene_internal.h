@@ -53,12 +53,10 @@ bool rti_scene_intersect(const rt_scene *scene, const rt_ray *r, rt_real t_min, 
 bool rti_scene_occluded(const rt_scene *scene, const rt_ray *r, rt_real t_min, rt_real t_max,
                         rt_render_stats *stats);
 
-/* The hit of ray i of a batch, after rti_accel_query_batch found one for
- * it; r is that ray. */
-void rti_scene_hit(const rt_scene *scene, const rti_batch *b, size_t i, const rt_ray *r, rt_hit *hit);
-
-/* The material index of that hit's shape (without finishing the hit). */
-uint32_t rti_scene_hit_material(const rt_scene *scene, const rti_batch *b, size_t i);
+/* The hits of a batch, after rti_accel_query_batch: each lane that found
+ * one gets its surface and material in out (the others are left as they
+ * are); a loop over lanes per kind with a finish_batch. */
+void rti_scene_hit_lanes(const rt_scene *scene, const rti_batch *b, const rti_surface_lanes *out);
 
 RTI_HIDDEN_END
 

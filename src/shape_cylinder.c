@@ -242,7 +242,7 @@ static void from_values(void *shape, const rti_value *v)
 
 const rti_shape_class rti_shape_cylinder = {
     "cylinder", sizeof(rt_cylinder), sizeof(rt_cylinder), offsetof(rt_cylinder, material), true,
-    prepare, box, pack, leaf, NULL, finish, keys, sizeof keys / sizeof keys[0], from_values,
+    prepare, box, pack, leaf, NULL, finish, NULL, keys, sizeof keys / sizeof keys[0], from_values,
 };
 
 /* rt_scene_add_cylinder, rt_scene_cylinders */

@@ -86,6 +86,16 @@ RTI_INLINE void rti_lane_hit(bool hit, rt_real t, uint32_t k, uint32_t stop, rt_
     *active &= ~(hit * stop);
 }
 
+/* Where a batch's hits are finished to, lane by lane: the index of the
+ * shape within its kind and its material index, then the point, the unit
+ * outward normal, the error bound and whether the ray arrived from the
+ * outward side (1). */
+typedef struct rti_surface_lanes {
+    uint32_t *shape, *material;
+    rt_real *px, *py, *pz, *nx, *ny, *nz, *ex, *ey, *ez;
+    uint32_t *outside;
+} rti_surface_lanes;
+
 typedef struct rti_shape_class {
     const char *name;    /* the scene-file keyword; names the kind in messages */
     size_t size;         /* of the public struct (rt_sphere, ...) */
@@ -106,6 +116,10 @@ typedef struct rti_shape_class {
     void (*leaf_batch)(const void *packed, rti_batch *b, uint32_t first, uint32_t count);
     /* The hit at t on part `part` of the shape (as given, not packed). */
     void (*finish)(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit);
+    /* The same for every lane of a batch that found a shape of the kind
+     * (the shapes as given; out->shape holds each lane's), as a loop over
+     * the lanes with no branch; NULL: finish, lane by lane. */
+    void (*finish_batch)(const void *shapes, const rti_batch *b, uint32_t kind, const rti_surface_lanes *out);
     /* The scene-file statement: its keys, and the shape they make (a
      * material name's value holds the material index in id). */
     const rti_key *keys;
@@ -262,6 +276,13 @@ typedef struct rti_surface {
     rt_vec3 point, normal, error;
 } rti_surface;
 
+/* True if a ray of direction dir meets a surface of outward normal n from
+ * the outward side. */
+RTI_INLINE bool rti_arrives_outside(rt_vec3 dir, rt_vec3 n)
+{
+    return rt_vec3_dot(dir, n) < 0;
+}
+
 /* Fills the hit from what a kind's finish found. */
 static inline void rti_hit_set(rt_hit *hit, rt_real t, const rti_surface *at, uint32_t material, rt_shape_kind kind,
                                rt_vec3 dir)
@@ -273,8 +294,66 @@ static inline void rti_hit_set(rt_hit *hit, rt_real t, const rti_surface *at, ui
     hit->material = material;
     hit->shape = 0;
     hit->kind = kind;
-    hit->outside = rt_vec3_dot(dir, at->normal) < 0;
+    hit->outside = rti_arrives_outside(dir, at->normal);
 }
+
+/* The surface at lane i into out where keep (else the lane as it was), as
+ * rti_hit_set fills a hit. */
+RTI_INLINE void rti_surface_put(rti_surface_lanes out, size_t i, rti_surface at, rt_vec3 dir, uint32_t keep)
+{
+    out.px[i] = keep ? at.point.x : out.px[i];
+    out.py[i] = keep ? at.point.y : out.py[i];
+    out.pz[i] = keep ? at.point.z : out.pz[i];
+    out.nx[i] = keep ? at.normal.x : out.nx[i];
+    out.ny[i] = keep ? at.normal.y : out.ny[i];
+    out.nz[i] = keep ? at.normal.z : out.nz[i];
+    out.ex[i] = keep ? at.error.x : out.ex[i];
+    out.ey[i] = keep ? at.error.y : out.ey[i];
+    out.ez[i] = keep ? at.error.z : out.ez[i];
+    out.outside[i] = keep ? rti_arrives_outside(dir, at.normal) : out.outside[i];
+}
+
+/* The lanes of a batch as a kind's finish_batch reads them, in locals. */
+typedef struct rti_finish_lanes {
+    const rt_real *ox, *oy, *oz, *dx, *dy, *dz, *t;
+    const uint32_t *found, *kind;
+} rti_finish_lanes;
+
+RTI_INLINE rti_finish_lanes rti_finish_lanes_of(const rti_batch *b)
+{
+    rti_finish_lanes f;
+    f.ox = b->ox, f.oy = b->oy, f.oz = b->oz, f.dx = b->dx, f.dy = b->dy, f.dz = b->dz, f.t = b->t_max;
+    f.found = b->found, f.kind = b->kind;
+    return f;
+}
+
+/* 1 if lane i found a shape of the kind, else 0 (without &&, for the loops
+ * over lanes). */
+RTI_INLINE uint32_t rti_lane_of(rti_finish_lanes f, size_t i, uint32_t kind)
+{
+    return (f.found[i] != 0) & (f.kind[i] == kind);
+}
+
+/* The shape lane i found if of the kind, else 0 (an index every kind that
+ * was hit has), so that a kind's finish_batch reads only its own shapes; a
+ * product, not a choice, so that the load is made on every lane. */
+RTI_INLINE uint32_t rti_lane_shape(rti_finish_lanes f, rti_surface_lanes out, size_t i, uint32_t kind)
+{
+    return out.shape[i] * rti_lane_of(f, i, kind);
+}
+
+/* The rt_real member `offset` of shape k of an array of public shape structs
+ * of `size` bytes, indexing the array as one of rt_reals: the gather a loop
+ * over lanes vectorises (an index into a struct array it does not). Size
+ * and offset are multiples of sizeof(rt_real), which RTI_SHAPE_GATHERS
+ * checks at compile time for the size. */
+RTI_INLINE rt_real rti_shape_real(const void *shapes, size_t size, size_t offset, uint32_t k)
+{
+    return ((const rt_real *)shapes)[(size_t)k * (size / sizeof(rt_real)) + offset / sizeof(rt_real)];
+}
+
+/* Fails to compile unless the public struct T can be read so. */
+#define RTI_SHAPE_GATHERS(T) typedef char rti_gathers_##T[sizeof(T) % sizeof(rt_real) == 0 ? 1 : -1]
 
 /* A radius in [RT_RADIUS_MIN, RT_RADIUS_MAX] (> 0 checked first). */
 bool rti_check_radius(rt_real r, const char *field, rti_refusal *why);

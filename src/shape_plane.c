@@ -12,11 +12,12 @@ RTI_INLINE bool nearest(rt_vec3 normal, rt_vec3 point, rt_vec3 o, rt_vec3 d, rt_
     return (denom != 0) & (tt > t_min) & (tt < t_max);
 }
 
-static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
+/* The surface where the ray o + t d meets the plane through point of
+ * normal n. */
+RTI_INLINE rti_surface surface(rt_vec3 point, rt_vec3 n, rt_vec3 o, rt_vec3 dir, rt_real t)
 {
-    const rt_plane *p = shape;
     rti_surface at;
-    rt_vec3 q = rt_ray_at(*r, t), n = p->normal, d = rt_vec3_sub(q, p->point), e;
+    rt_vec3 q = rt_vec3_add_scaled(o, dir, t), d = rt_vec3_sub(q, point);
     rt_real s = rt_vec3_dot(n, d), spread;
     q = rt_vec3_add_scaled(q, n, -s);
     /* The point, against the exact projection of the first q onto the
@@ -25,13 +26,42 @@ static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_h
      * once on |q|. The query's n.(point - o) is off by gamma(4) of the same
      * spread: gamma(9) on it in all. */
     spread = rt_vec3_dot(rt_vec3_abs(n), rt_vec3_abs(d));
-    e = rti_error_sum3(rti_gamma(1), q, rti_gamma(9) * spread + rti_gamma(34) * rt_real_fabs(s), n, 0, n);
-    (void)part;
     at.point = q;
     at.normal = n;
-    at.error = e;
+    at.error = rti_error_sum3(rti_gamma(1), q, rti_gamma(9) * spread + rti_gamma(34) * rt_real_fabs(s), n, 0, n);
+    return at;
+}
+
+static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
+{
+    const rt_plane *p = shape;
+    rti_surface at = surface(p->point, p->normal, r->origin, r->direction, t);
+    (void)part;
     rti_hit_set(hit, t, &at, p->material, RT_SHAPE_PLANE, r->direction);
 }
+
+RTI_SHAPE_GATHERS(rt_plane);
+
+/* Member m of plane k, read for a loop over lanes. */
+#define MEMBER(k, m) rti_shape_real(shapes, sizeof(rt_plane), offsetof(rt_plane, m), k)
+
+RTI_LANES static void finish_batch(const void *shapes, const rti_batch *b, uint32_t kind, const rti_surface_lanes *out)
+{
+    rti_finish_lanes f = rti_finish_lanes_of(b);
+    rti_surface_lanes o = *out;
+    size_t i;
+    RTI_SIMD
+    for (i = 0; i < b->n; i++) {
+        uint32_t k = rti_lane_shape(f, o, i, kind);
+        rt_vec3 point = rt_vec3_make(MEMBER(k, point.x), MEMBER(k, point.y), MEMBER(k, point.z));
+        rt_vec3 n = rt_vec3_make(MEMBER(k, normal.x), MEMBER(k, normal.y), MEMBER(k, normal.z));
+        rt_vec3 d = rt_vec3_make(f.dx[i], f.dy[i], f.dz[i]);
+        rti_surface at = surface(point, n, rt_vec3_make(f.ox[i], f.oy[i], f.oz[i]), d, f.t[i]);
+        rti_surface_put(o, i, at, d, rti_lane_of(f, i, kind));
+    }
+}
+
+#undef MEMBER
 
 bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)
 {
@@ -119,7 +149,7 @@ static void from_values(void *shape, const rti_value *v)
 
 const rti_shape_class rti_shape_plane = {
     "plane", sizeof(rt_plane), sizeof(rt_plane), offsetof(rt_plane, material), false,
-    prepare, NULL, pack, leaf, leaf_batch, finish, keys, sizeof keys / sizeof keys[0], from_values,
+    prepare, NULL, pack, leaf, leaf_batch, finish, finish_batch, keys, sizeof keys / sizeof keys[0], from_values,
 };
 
 /* rt_scene_add_plane, rt_scene_planes */

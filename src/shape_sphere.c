@@ -18,25 +18,53 @@ static bool nearest(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, 
     return rti_roots_nearest_of(rt_sphere_roots(s, r, root), root, t_min, t_max, t);
 }
 
-static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
+/* The surface where the ray o + t d meets the sphere of centre c. */
+RTI_INLINE rti_surface surface(rt_vec3 c, rt_real radius, rt_vec3 o, rt_vec3 d, rt_real t)
 {
-    const rt_sphere *s = shape;
     rti_surface at;
-    rt_vec3 v = rt_vec3_sub(rt_ray_at(*r, t), s->center);
+    rt_vec3 v = rt_vec3_sub(rt_vec3_add_scaled(o, d, t), c);
     rt_real len = rt_vec3_length(v);
     rt_vec3 n = len > 0 ? rt_vec3_scale(v, 1 / len) : rt_vec3_make(0, 0, 1);
-    rt_vec3 p = rt_vec3_add_scaled(s->center, n, s->radius);
+    rt_vec3 p = rt_vec3_add_scaled(c, n, radius);
     /* The point, against centre + radius v/|v| (on the sphere): |v| and 1/|v|
      * round n by gamma(5), the product by the radius adds one, the sum with
      * the centre one on |p|. The query rounds o - centre and |f|^2 - r^2 by
      * gamma(6) r^2, gamma(3) r as a distance: gamma(10) on radius n in all. */
-    rt_vec3 e = rti_error_sum3(rti_gamma(10), rt_vec3_scale(n, s->radius), rti_gamma(1), p, 0, p);
-    (void)part;
     at.point = p;
     at.normal = n;
-    at.error = e;
+    at.error = rti_error_sum3(rti_gamma(10), rt_vec3_scale(n, radius), rti_gamma(1), p, 0, p);
+    return at;
+}
+
+static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
+{
+    const rt_sphere *s = shape;
+    rti_surface at = surface(s->center, s->radius, r->origin, r->direction, t);
+    (void)part;
     rti_hit_set(hit, t, &at, s->material, RT_SHAPE_SPHERE, r->direction);
 }
+
+RTI_SHAPE_GATHERS(rt_sphere);
+
+/* Member m of sphere k, read for a loop over lanes. */
+#define MEMBER(k, m) rti_shape_real(shapes, sizeof(rt_sphere), offsetof(rt_sphere, m), k)
+
+RTI_LANES static void finish_batch(const void *shapes, const rti_batch *b, uint32_t kind, const rti_surface_lanes *out)
+{
+    rti_finish_lanes f = rti_finish_lanes_of(b);
+    rti_surface_lanes o = *out;
+    size_t i;
+    RTI_SIMD
+    for (i = 0; i < b->n; i++) {
+        uint32_t k = rti_lane_shape(f, o, i, kind);
+        rt_vec3 c = rt_vec3_make(MEMBER(k, center.x), MEMBER(k, center.y), MEMBER(k, center.z));
+        rt_vec3 d = rt_vec3_make(f.dx[i], f.dy[i], f.dz[i]);
+        rti_surface at = surface(c, MEMBER(k, radius), rt_vec3_make(f.ox[i], f.oy[i], f.oz[i]), d, f.t[i]);
+        rti_surface_put(o, i, at, d, rti_lane_of(f, i, kind));
+    }
+}
+
+#undef MEMBER
 
 bool rt_sphere_intersect(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)
 {
@@ -145,7 +173,7 @@ static void from_values(void *shape, const rti_value *v)
 
 const rti_shape_class rti_shape_sphere = {
     "sphere", sizeof(rt_sphere), sizeof(packed), offsetof(rt_sphere, material), true,
-    prepare, box, pack, leaf, leaf_batch, finish, keys, sizeof keys / sizeof keys[0], from_values,
+    prepare, box, pack, leaf, leaf_batch, finish, finish_batch, keys, sizeof keys / sizeof keys[0], from_values,
 };
 
 /* rt_scene_add_sphere, rt_scene_spheres */

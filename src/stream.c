@@ -83,6 +83,10 @@ static size_t layout(rti_stream *st, char *base)
     TAKE_REALS(t->sx, n), TAKE_REALS(t->sy, n), TAKE_REALS(t->sz, n);
     TAKE_U32(t->sampled, n), TAKE_U32(t->pass, n), TAKE_U32(t->powed, n);
     TAKE_REALS(t->vx, n), TAKE_REALS(t->vy, n), TAKE_REALS(t->vz, n);
+    TAKE_REALS(t->found.px, n), TAKE_REALS(t->found.py, n), TAKE_REALS(t->found.pz, n);
+    TAKE_REALS(t->found.nx, n), TAKE_REALS(t->found.ny, n), TAKE_REALS(t->found.nz, n);
+    TAKE_REALS(t->found.ex, n), TAKE_REALS(t->found.ey, n), TAKE_REALS(t->found.ez, n);
+    TAKE_U32(t->found.outside, n), TAKE_U32(t->found.material, n), TAKE_U32(t->found.shape, n);
     TAKE_REALS(st->materials, st->n_materials * RTI_MATERIAL_REALS);
     batch_layout(&st->rays[0], base, &off, groups);
     batch_layout(&st->rays[1], base, &off, groups);
@@ -213,18 +217,20 @@ static void shadows_flush(rti_stream *st, const rti_tracer *tr, const rti_stream
 
 #define SEGMENTS (RT_MATERIAL_KIND_COUNT + 1)
 
-/* Sorts level l's n lanes by kind and finishes each hit in its place; the
- * range of each kind into seg. */
-static void level_hits(rti_stream *st, const rti_tracer *tr, int l, size_t n, size_t seg[SEGMENTS + 1])
+/* Finishes level l's n hits, and sorts its lanes by kind; the range of
+ * each kind into seg. */
+static void level_hits(rti_stream *st, const rti_tracer *tr, int l, size_t n, size_t *seg)
 {
     const rt_scene *s = tr->scene;
     const rti_batch *b = &st->rays[l % 2];
     const rti_stream_lanes *t = &st->lanes;
+    const rti_surface_lanes *f = &t->found;
     rti_stream_level *v = &st->level[l];
     size_t i, at[SEGMENTS] = {0};
     int k;
+    rti_scene_hit_lanes(s, b, f);
     for (i = 0; i < n; i++) {
-        t->key[i] = b->found[i] ? (uint32_t)s->materials[rti_scene_hit_material(s, b, i)].kind : MISS;
+        t->key[i] = b->found[i] ? (uint32_t)s->materials[f->material[i]].kind : MISS;
         at[t->key[i]]++;
     }
     seg[0] = 0;
@@ -234,21 +240,17 @@ static void level_hits(rti_stream *st, const rti_tracer *tr, int l, size_t n, si
     }
     for (i = 0; i < n; i++) {
         size_t j = at[t->key[i]]++;
-        rt_ray r;
-        rt_hit h;
         v->lane[j] = (uint32_t)i;
         v->shade[j] = t->key[i];
         if (t->key[i] == MISS)
             continue;
-        r = rt_ray_make(get3(b->ox, b->oy, b->oz, i), get3(b->dx, b->dy, b->dz, i));
-        rti_scene_hit(s, b, i, &r, &h);
-        put3(t->px, t->py, t->pz, j, h.point, true);
-        put3(t->gx, t->gy, t->gz, j, h.normal, true);
-        put3(t->ex, t->ey, t->ez, j, h.error, true);
-        put3(t->ux, t->uy, t->uz, j, r.direction, true);
+        t->px[j] = f->px[i], t->py[j] = f->py[i], t->pz[j] = f->pz[i];
+        t->gx[j] = f->nx[i], t->gy[j] = f->ny[i], t->gz[j] = f->nz[i];
+        t->ex[j] = f->ex[i], t->ey[j] = f->ey[i], t->ez[j] = f->ez[i];
+        t->ux[j] = b->dx[i], t->uy[j] = b->dy[i], t->uz[j] = b->dz[i];
         t->ws[j] = v->weight[i];
-        t->outside[j] = h.outside;
-        t->mat[j] = h.material;
+        t->outside[j] = f->outside[i];
+        t->mat[j] = f->material[i];
     }
 }
 
@@ -563,7 +565,7 @@ static bool level_trace(rti_stream *st, const rti_tracer *tr, int l)
 {
     const rt_scene *s = tr->scene;
     rti_batch *b = &st->rays[l % 2];
-    size_t i, n = st->count[l], seg[SEGMENTS + 1];
+    size_t i, n = st->count[l], *seg = st->seg[l];
     const int reflective = RT_MATERIAL_REFLECTIVE, refractive = RT_MATERIAL_REFRACTIVE;
     if (tr->stats && l > tr->stats->deepest)
         tr->stats->deepest = l;
@@ -597,29 +599,40 @@ static bool level_trace(rti_stream *st, const rti_tracer *tr, int l)
     return !(tr->poll && tr->poll->cancelled);
 }
 
-/* The radiance of each lane of level l, from what its shading left and its
- * branches'. */
-RTI_LANES static void level_end(rti_stream *st, const rti_tracer *tr, int l, size_t n)
+/* The radiance of lanes from .. to - 1 of level l, all of material kind k
+ * (or misses), from what their shading left and their branches'. */
+RTI_INLINE void end_lanes(rti_stream *st, const rti_tracer *tr, int l, size_t from, size_t to, uint32_t k)
 {
     const rti_stream_level *v = &st->level[l];
     const rti_stream_lanes *t = &st->lanes;
     const rt_real *restrict fx = v->fx, *restrict fy = v->fy, *restrict fz = v->fz;
     const rt_real *restrict b0x = v->bx[0], *restrict b0y = v->by[0], *restrict b0z = v->bz[0];
     const rt_real *restrict b1x = v->bx[1], *restrict b1y = v->by[1], *restrict b1z = v->bz[1];
-    const uint32_t *restrict shade = v->shade, *restrict refracts = v->refracts;
+    const uint32_t *restrict refracts = v->refracts;
     rt_real *restrict vx = t->vx, *restrict vy = t->vy, *restrict vz = t->vz;
     rt_vec3 background = tr->scene->background;
     size_t i;
     RTI_SIMD
-    for (i = 0; i < n; i++) {
-        rt_vec3 f = rt_vec3_make(fx[i], fy[i], fz[i]);
-        rt_vec3 b0 = rt_vec3_make(b0x[i], b0y[i], b0z[i]), b1 = rt_vec3_make(b1x[i], b1y[i], b1z[i]);
-        rt_vec3 rough = rti_saturate(f), reflective = rti_reflective_end(f, b0);
-        rt_vec3 refractive = rti_refractive_end(f.x, refracts[i] != 0, b0, b1);
-        uint32_t k = shade[i];
-        rt_vec3 c = k == RT_MATERIAL_ROUGH ? rough : k == RT_MATERIAL_REFLECTIVE ? reflective : refractive;
-        put3(vx, vy, vz, i, k == MISS ? background : c, true);
+    for (i = from; i < to; i++) {
+        rt_vec3 c = background;
+        if (k == RT_MATERIAL_ROUGH)
+            c = rti_saturate(rt_vec3_make(fx[i], fy[i], fz[i]));
+        else if (k == RT_MATERIAL_REFLECTIVE)
+            c = rti_reflective_end(rt_vec3_make(fx[i], fy[i], fz[i]), rt_vec3_make(b0x[i], b0y[i], b0z[i]));
+        else if (k == RT_MATERIAL_REFRACTIVE)
+            c = rti_refractive_end(fx[i], refracts[i] != 0, rt_vec3_make(b0x[i], b0y[i], b0z[i]),
+                                   rt_vec3_make(b1x[i], b1y[i], b1z[i]));
+        put3(vx, vy, vz, i, c, true);
     }
+}
+
+RTI_LANES static void level_end(rti_stream *st, const rti_tracer *tr, int l)
+{
+    const size_t *seg = st->seg[l];
+    end_lanes(st, tr, l, seg[RT_MATERIAL_ROUGH], seg[RT_MATERIAL_ROUGH + 1], RT_MATERIAL_ROUGH);
+    end_lanes(st, tr, l, seg[RT_MATERIAL_REFLECTIVE], seg[RT_MATERIAL_REFLECTIVE + 1], RT_MATERIAL_REFLECTIVE);
+    end_lanes(st, tr, l, seg[RT_MATERIAL_REFRACTIVE], seg[RT_MATERIAL_REFRACTIVE + 1], RT_MATERIAL_REFRACTIVE);
+    end_lanes(st, tr, l, seg[MISS], seg[MISS + 1], MISS);
 }
 
 bool rti_stream_trace(rti_stream *st, const rti_tracer *tr, const rt_ray *rays, size_t n, rt_vec3 *out)
@@ -643,7 +656,7 @@ bool rti_stream_trace(rti_stream *st, const rti_tracer *tr, const rt_ray *rays, 
     deepest = l - 1;
     for (l = deepest; l >= 0; l--) {
         const rti_stream_level *v = &st->level[l];
-        level_end(st, tr, l, st->count[l]);
+        level_end(st, tr, l);
         for (i = 0; i < st->count[l]; i++) {
             rt_vec3 c = get3(t->vx, t->vy, t->vz, i);
             uint32_t k = v->lane[i];

@@ -53,6 +53,7 @@ typedef struct rti_stream_lanes {
     rt_real *lx, *ly, *lz, *dist, *rx, *ry, *rz, *ndl, *nh, *pw, *tx, *ty, *tz, *sx, *sy, *sz;
     uint32_t *sampled, *pass, *powed;
     rt_real *vx, *vy, *vz;
+    rti_surface_lanes found; /* the hits as the batch holds them, unsorted */
 } rti_stream_lanes;
 
 /* The scene's materials as a table of reals, a row per material, so a loop
@@ -71,6 +72,9 @@ typedef struct rti_stream {
     size_t cap;          /* lanes a level holds (the first: batch) */
     size_t cap_shadows;  /* shadow rays queued before they are traced */
     size_t count[RTI_STREAM_LEVELS];
+    /* a level's lanes of material kind k (misses: k = RT_MATERIAL_KIND_COUNT)
+     * are seg[l][k] .. seg[l][k + 1] - 1 */
+    size_t seg[RTI_STREAM_LEVELS][RT_MATERIAL_KIND_COUNT + 2];
     rti_stream_level level[RTI_STREAM_LEVELS];
     rti_stream_lanes lanes;
     rt_real *materials;  /* RTI_MATERIAL_REALS per material */
