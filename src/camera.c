@@ -86,13 +86,42 @@ rt_status rt_camera_set(rt_camera *cam, rt_vec3 eye, rt_vec3 lookat, rt_vec3 up,
     return rti_camera_set(cam, eye, lookat, up, fov_deg, NULL);
 }
 
-rt_ray rt_camera_ray(const rt_camera *cam, rt_real px, rt_real py, int width, int height)
+/* The unit direction through image position (px, py) of a camera whose
+ * basis is u, v, w. */
+RTI_INLINE rt_vec3 direction(rt_vec3 u, rt_vec3 v, rt_vec3 w, rt_real tan_half, rt_real px, rt_real py, int width,
+                             int height)
 {
     rt_real aspect = (rt_real)width / (rt_real)height;
-    rt_real sx = (2 * px / (rt_real)width - 1) * cam->tan_half * aspect;
-    rt_real sy = (1 - 2 * py / (rt_real)height) * cam->tan_half;
-    rt_vec3 d = rt_vec3_sub(rt_vec3_add(rt_vec3_scale(cam->u, sx), rt_vec3_scale(cam->v, sy)), cam->w);
-    return rt_ray_make(cam->eye, rt_vec3_normalize(d));
+    rt_real sx = (2 * px / (rt_real)width - 1) * tan_half * aspect;
+    rt_real sy = (1 - 2 * py / (rt_real)height) * tan_half;
+    rt_vec3 d = rt_vec3_sub(rt_vec3_add(rt_vec3_scale(u, sx), rt_vec3_scale(v, sy)), w);
+    return rt_vec3_normalize(d);
+}
+
+rt_ray rt_camera_ray(const rt_camera *cam, rt_real px, rt_real py, int width, int height)
+{
+    return rt_ray_make(cam->eye, direction(cam->u, cam->v, cam->w, cam->tan_half, px, py, width, height));
+}
+
+RTI_LANES static void rays(const rt_camera *cam, int width, int height, size_t n, const rt_real *restrict px,
+                           const rt_real *restrict py, rt_real *restrict ox, rt_real *restrict oy, rt_real *restrict oz,
+                           rt_real *restrict dx, rt_real *restrict dy, rt_real *restrict dz)
+{
+    rt_vec3 u = cam->u, v = cam->v, w = cam->w, eye = cam->eye;
+    rt_real tan_half = cam->tan_half;
+    size_t i;
+    RTI_SIMD
+    for (i = 0; i < n; i++) {
+        rt_vec3 d = direction(u, v, w, tan_half, px[i], py[i], width, height);
+        ox[i] = eye.x, oy[i] = eye.y, oz[i] = eye.z;
+        dx[i] = d.x, dy[i] = d.y, dz[i] = d.z;
+    }
+}
+
+void rti_camera_rays(const rt_camera *cam, int width, int height, size_t n, const rt_real *px, const rt_real *py,
+                     rt_real *ox, rt_real *oy, rt_real *oz, rt_real *dx, rt_real *dy, rt_real *dz)
+{
+    rays(cam, width, height, n, px, py, ox, oy, oz, dx, dy, dz);
 }
 
 /* Rodrigues' rotation of d about the unit axis k by angle a, with the

@@ -1,6 +1,7 @@
 /* The image loop: samples, pixels and rows of a render job. */
 #include <string.h>
 #include "alloc_internal.h"
+#include "camera_internal.h"
 #include "image_internal.h"
 #include "raytrace/render.h"
 #include "scene_internal.h"
@@ -124,11 +125,13 @@ static rt_status render_adaptive(const renderer *rr, const rt_scene *scene, rt_i
 /* Primary rays a stream batch takes. */
 #define BATCH 256
 
-/* What the stratified loop holds besides the stream: a batch's rays and
- * their radiance, and the sums of a row's pixels. */
+/* What the stratified loop holds besides the stream: a batch's image
+ * positions, the pixel of each and their radiance, and the sums of a row's
+ * pixels. */
 typedef struct stratified {
     rti_stream stream;
-    rt_ray *rays;
+    rt_real *px, *py;
+    int *pixel;
     rt_vec3 *radiance, *sums;
 } stratified;
 
@@ -139,27 +142,31 @@ static bool render_row_stream(const renderer *rr, stratified *sf, rt_image *out,
 {
     const rt_render_options *o = rr->tr.opts;
     uint64_t n = (uint64_t)rr->width * (uint64_t)o->spp, j;
-    size_t i;
-    int x;
+    int x, k = 0;
+    size_t i, count;
     for (x = 0; x < rr->width; x++)
         sf->sums[x] = rt_vec3_splat(0);
-    for (j = 0; j < n; j += i) {
-        size_t count = n - j < BATCH ? (size_t)(n - j) : BATCH;
+    x = 0;
+    for (j = 0; j < n; j += count) {
+        rti_batch *b = rti_stream_primary(&sf->stream);
+        count = n - j < BATCH ? (size_t)(n - j) : BATCH;
         for (i = 0; i < count; i++) {
-            int k = (int)((j + i) % (uint64_t)o->spp);
             rt_real ox, oy;
-            x = (int)((j + i) / (uint64_t)o->spp);
             rt_sample_offset(k, o->spp, (uint32_t)y * (uint32_t)rr->width + (uint32_t)x, o->seed, &ox, &oy);
-            sf->rays[i] = rt_camera_ray(rr->cam, (rt_real)x + ox, (rt_real)y + oy, rr->width, rr->height);
+            sf->px[i] = (rt_real)x + ox;
+            sf->py[i] = (rt_real)y + oy;
+            sf->pixel[i] = x;
+            if (++k == o->spp)
+                k = 0, x++;
         }
+        rti_camera_rays(rr->cam, rr->width, rr->height, count, sf->px, sf->py, b->ox, b->oy, b->oz, b->dx, b->dy,
+                        b->dz);
         if (rr->tr.stats)
             rr->tr.stats->primary_rays += count;
-        if (!rti_stream_trace(&sf->stream, &rr->tr, sf->rays, count, sf->radiance))
+        if (!rti_stream_trace(&sf->stream, &rr->tr, count, sf->radiance))
             return false;
-        for (i = 0; i < count; i++) {
-            x = (int)((j + i) / (uint64_t)o->spp);
-            sf->sums[x] = rt_vec3_add(sf->sums[x], sf->radiance[i]);
-        }
+        for (i = 0; i < count; i++)
+            sf->sums[sf->pixel[i]] = rt_vec3_add(sf->sums[sf->pixel[i]], sf->radiance[i]);
     }
     for (x = 0; x < rr->width; x++)
         pixel_store(rt_image_at(out, x, y), rt_vec3_scale(sf->sums[x], 1 / (rt_real)o->spp));
@@ -170,7 +177,7 @@ static rt_status render_stratified(const renderer *rr, const rt_scene *scene, rt
 {
     const rt_render_options *o = rr->tr.opts;
     const rt_allocator *a = &scene->alloc;
-    size_t bytes = BATCH * (sizeof(rt_ray) + sizeof(rt_vec3)) + (size_t)rr->width * sizeof(rt_vec3);
+    size_t bytes = BATCH * (2 * sizeof(rt_real) + sizeof(int) + sizeof(rt_vec3)) + (size_t)rr->width * sizeof(rt_vec3);
     stratified sf;
     char *block;
     rt_status st;
@@ -181,9 +188,12 @@ static rt_status render_stratified(const renderer *rr, const rt_scene *scene, rt
         rti_stream_free(&sf.stream);
         return RT_ERR_NO_MEMORY;
     }
-    sf.rays = (rt_ray *)(void *)block;
-    sf.radiance = (rt_vec3 *)(void *)(block + BATCH * sizeof(rt_ray));
+    /* the vectors first, then the reals, then the ints: each aligned */
+    sf.radiance = (rt_vec3 *)(void *)block;
     sf.sums = sf.radiance + BATCH;
+    sf.px = (rt_real *)(void *)(sf.sums + rr->width);
+    sf.py = sf.px + BATCH;
+    sf.pixel = (int *)(void *)(sf.py + BATCH);
     for (y = 0; y < rr->height && st == RT_OK; y++)
         if (!render_row_stream(rr, &sf, out, y) || (o->progress && o->progress(o->progress_ud, y + 1, rr->height)))
             st = RT_ERR_CANCELLED;

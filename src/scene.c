@@ -237,41 +237,60 @@ bool rti_scene_intersect(const rt_scene *s, const rt_ray *r, rt_real t_min, rt_r
     return true;
 }
 
-void rti_scene_hit_lanes(const rt_scene *s, const rti_batch *b, const rti_surface_lanes *out)
+void rti_scene_hits_sorted(const rt_scene *s, const rti_batch *b, uint32_t *scratch, uint32_t *lane,
+                           const rti_surface_lanes *out, size_t *seg)
 {
-    size_t i, count[RT_SHAPE_KIND_COUNT] = {0};
-    int k;
+    /* bucket m * S + k holds the hits of material kind m on shape kind k;
+     * the last one the misses */
+    enum { S = RT_SHAPE_KIND_COUNT, M = RT_MATERIAL_KIND_COUNT, BUCKETS = M * S + 1 };
+    uint32_t *key = scratch, *shape = scratch + b->n, *material = scratch + 2 * b->n;
+    size_t i, j, m, k, at[BUCKETS] = {0}, start[BUCKETS + 1];
     for (i = 0; i < b->n; i++) {
         rt_shape_kind kind = (rt_shape_kind)b->kind[i];
-        uint32_t index;
-        if (!b->found[i]) {
-            out->shape[i] = out->material[i] = 0;
-            continue;
+        key[i] = BUCKETS - 1;
+        if (b->found[i]) {
+            shape[i] = shape_index(s, kind, b->index[i]);
+            memcpy(&material[i], shape_at(s, kind, shape[i]) + rti_shape_classes[kind]->material_offset,
+                   sizeof(uint32_t));
+            key[i] = (uint32_t)s->materials[material[i]].kind * S + (uint32_t)kind;
         }
-        index = out->shape[i] = shape_index(s, kind, b->index[i]);
-        memcpy(&out->material[i], shape_at(s, kind, index) + rti_shape_classes[kind]->material_offset,
-               sizeof(uint32_t));
-        count[kind]++;
+        at[key[i]]++;
     }
-    for (k = 0; k < RT_SHAPE_KIND_COUNT; k++) {
-        const rti_shape_class *c = rti_shape_classes[k];
-        if (!count[k])
-            continue;
-        if (c->finish_batch) {
-            c->finish_batch(s->shapes[k].data, b, (uint32_t)k, out);
-            continue;
-        }
-        for (i = 0; i < b->n; i++)
-            if (b->found[i] && b->kind[i] == (uint32_t)k) {
-                rt_vec3 d = rt_vec3_make(b->dx[i], b->dy[i], b->dz[i]);
-                rt_ray r = rt_ray_make(rt_vec3_make(b->ox[i], b->oy[i], b->oz[i]), d);
+    start[0] = 0;
+    for (k = 0; k < BUCKETS; k++) {
+        start[k + 1] = start[k] + at[k];
+        at[k] = start[k];
+    }
+    for (m = 0; m <= M; m++)
+        seg[m] = start[m * S];
+    seg[M + 1] = b->n;
+    for (i = 0; i < b->n; i++) {
+        j = at[key[i]]++;
+        lane[j] = (uint32_t)i;
+        if (key[i] != BUCKETS - 1)
+            out->shape[j] = shape[i], out->material[j] = material[i];
+    }
+    for (m = 0; m < M; m++)
+        for (k = 0; k < S; k++) {
+            const rti_shape_class *c = rti_shape_classes[k];
+            size_t from = start[m * S + k], to = start[m * S + k + 1];
+            if (from == to)
+                continue;
+            if (c->finish_batch) {
+                c->finish_batch(s->shapes[k].data, b, lane, from, to, out);
+                continue;
+            }
+            for (j = from; j < to; j++) {
+                rt_ray r;
                 rti_surface at;
                 rt_hit h;
+                i = lane[j];
+                r = rt_ray_make(rt_vec3_make(b->ox[i], b->oy[i], b->oz[i]), rt_vec3_make(b->dx[i], b->dy[i], b->dz[i]));
                 hit_finish(s, (rt_shape_kind)k, b->index[i], b->part[i], &r, b->t_max[i], &h);
                 at.point = h.point, at.normal = h.normal, at.error = h.error;
-                rti_surface_put(*out, i, at, d, 1);
+                rti_surface_put(*out, j, at, r.direction);
             }
-    }
+        }
 }
 
 bool rti_scene_occluded(const rt_scene *s, const rt_ray *r, rt_real t_min, rt_real t_max, rt_render_stats *stats)

@@ -53,10 +53,15 @@ bool rti_scene_intersect(const rt_scene *scene, const rt_ray *r, rt_real t_min, 
 bool rti_scene_occluded(const rt_scene *scene, const rt_ray *r, rt_real t_min, rt_real t_max,
                         rt_render_stats *stats);
 
-/* The hits of a batch, after rti_accel_query_batch: each lane that found
- * one gets its surface and material in out (the others are left as they
- * are); a loop over lanes per kind with a finish_batch. */
-void rti_scene_hit_lanes(const rt_scene *scene, const rti_batch *b, const rti_surface_lanes *out);
+/* The hits of a batch after rti_accel_query_batch, sorted by the material
+ * kind of the shape hit (misses last): hit j is the batch's lane[j], and
+ * out gets its shape, material and surface at j (a miss's are left as they
+ * are); the hits of material kind m are seg[m] .. seg[m + 1] - 1, the
+ * misses seg[RT_MATERIAL_KIND_COUNT] .. b->n - 1. Within a kind they are
+ * sorted by shape kind, so each shape kind's finish_batch runs over a range.
+ * scratch holds 3 b->n values. */
+void rti_scene_hits_sorted(const rt_scene *scene, const rti_batch *b, uint32_t *scratch, uint32_t *lane,
+                           const rti_surface_lanes *out, size_t *seg);
 
 RTI_HIDDEN_END
 

@@ -86,14 +86,15 @@ RTI_INLINE void rti_lane_hit(bool hit, rt_real t, uint32_t k, uint32_t stop, rt_
     *active &= ~(hit * stop);
 }
 
-/* Where a batch's hits are finished to, lane by lane: the index of the
- * shape within its kind and its material index, then the point, the unit
- * outward normal, the error bound and whether the ray arrived from the
- * outward side (1). */
+/* Where a batch's hits are finished to, in an order of the caller's: at j,
+ * the index of the shape within its kind and its material index, then the
+ * point, the unit outward normal, the error bound, whether the ray arrived
+ * from the outward side (1) and the ray's direction. */
 typedef struct rti_surface_lanes {
     uint32_t *shape, *material;
     rt_real *px, *py, *pz, *nx, *ny, *nz, *ex, *ey, *ez;
     uint32_t *outside;
+    rt_real *dx, *dy, *dz;
 } rti_surface_lanes;
 
 typedef struct rti_shape_class {
@@ -116,10 +117,12 @@ typedef struct rti_shape_class {
     void (*leaf_batch)(const void *packed, rti_batch *b, uint32_t first, uint32_t count);
     /* The hit at t on part `part` of the shape (as given, not packed). */
     void (*finish)(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit);
-    /* The same for every lane of a batch that found a shape of the kind
-     * (the shapes as given; out->shape holds each lane's), as a loop over
-     * the lanes with no branch; NULL: finish, lane by lane. */
-    void (*finish_batch)(const void *shapes, const rti_batch *b, uint32_t kind, const rti_surface_lanes *out);
+    /* The same for hits j = from .. to - 1 of out, all on shapes of the
+     * kind: hit j is the batch's ray lane[j] on shape out->shape[j] (the
+     * shapes as given); a loop over them with no branch. NULL: finish, hit
+     * by hit. */
+    void (*finish_batch)(const void *shapes, const rti_batch *b, const uint32_t *lane, size_t from, size_t to,
+                         const rti_surface_lanes *out);
     /* The scene-file statement: its keys, and the shape they make (a
      * material name's value holds the material index in id). */
     const rti_key *keys;
@@ -297,63 +300,67 @@ static inline void rti_hit_set(rt_hit *hit, rt_real t, const rti_surface *at, ui
     hit->outside = rti_arrives_outside(dir, at->normal);
 }
 
-/* The surface at lane i into out where keep (else the lane as it was), as
- * rti_hit_set fills a hit. */
-RTI_INLINE void rti_surface_put(rti_surface_lanes out, size_t i, rti_surface at, rt_vec3 dir, uint32_t keep)
+/* Hit j of a kind's finish_batch: its ray (lane[j] of the batch) and t, in
+ * locals; then its surface into out, as rti_hit_set fills a hit. */
+typedef struct rti_finish_ray {
+    rt_vec3 o, d;
+    rt_real t;
+} rti_finish_ray;
+
+RTI_INLINE rti_finish_ray rti_finish_ray_of(const rt_real *restrict ox, const rt_real *restrict oy,
+                                            const rt_real *restrict oz, const rt_real *restrict dx,
+                                            const rt_real *restrict dy, const rt_real *restrict dz,
+                                            const rt_real *restrict t, uint32_t i)
 {
-    out.px[i] = keep ? at.point.x : out.px[i];
-    out.py[i] = keep ? at.point.y : out.py[i];
-    out.pz[i] = keep ? at.point.z : out.pz[i];
-    out.nx[i] = keep ? at.normal.x : out.nx[i];
-    out.ny[i] = keep ? at.normal.y : out.ny[i];
-    out.nz[i] = keep ? at.normal.z : out.nz[i];
-    out.ex[i] = keep ? at.error.x : out.ex[i];
-    out.ey[i] = keep ? at.error.y : out.ey[i];
-    out.ez[i] = keep ? at.error.z : out.ez[i];
-    out.outside[i] = keep ? rti_arrives_outside(dir, at.normal) : out.outside[i];
+    rti_finish_ray r;
+    r.o = rt_vec3_make(ox[i], oy[i], oz[i]);
+    r.d = rt_vec3_make(dx[i], dy[i], dz[i]);
+    r.t = t[i];
+    return r;
 }
 
-/* The lanes of a batch as a kind's finish_batch reads them, in locals. */
-typedef struct rti_finish_lanes {
-    const rt_real *ox, *oy, *oz, *dx, *dy, *dz, *t;
-    const uint32_t *found, *kind;
-} rti_finish_lanes;
-
-RTI_INLINE rti_finish_lanes rti_finish_lanes_of(const rti_batch *b)
+RTI_INLINE void rti_surface_put(rti_surface_lanes out, size_t j, rti_surface at, rt_vec3 dir)
 {
-    rti_finish_lanes f;
-    f.ox = b->ox, f.oy = b->oy, f.oz = b->oz, f.dx = b->dx, f.dy = b->dy, f.dz = b->dz, f.t = b->t_max;
-    f.found = b->found, f.kind = b->kind;
-    return f;
+    out.px[j] = at.point.x, out.py[j] = at.point.y, out.pz[j] = at.point.z;
+    out.nx[j] = at.normal.x, out.ny[j] = at.normal.y, out.nz[j] = at.normal.z;
+    out.ex[j] = at.error.x, out.ey[j] = at.error.y, out.ez[j] = at.error.z;
+    out.outside[j] = rti_arrives_outside(dir, at.normal);
+    out.dx[j] = dir.x, out.dy[j] = dir.y, out.dz[j] = dir.z;
 }
 
-/* 1 if lane i found a shape of the kind, else 0 (without &&, for the loops
- * over lanes). */
-RTI_INLINE uint32_t rti_lane_of(rti_finish_lanes f, size_t i, uint32_t kind)
-{
-    return (f.found[i] != 0) & (f.kind[i] == kind);
-}
-
-/* The shape lane i found if of the kind, else 0 (an index every kind that
- * was hit has), so that a kind's finish_batch reads only its own shapes; a
- * product, not a choice, so that the load is made on every lane. */
-RTI_INLINE uint32_t rti_lane_shape(rti_finish_lanes f, rti_surface_lanes out, size_t i, uint32_t kind)
-{
-    return out.shape[i] * rti_lane_of(f, i, kind);
-}
+/* The loop of a kind's finish_batch over hits from .. to - 1: declares the
+ * locals it reads and, for each hit j, r (its ray) and k (its shape), then
+ * runs BODY, which puts at (an rti_surface) for hit j. */
+#define RTI_FINISH_LANES(b, lane, from, to, out, BODY)                                                        \
+    do {                                                                                                      \
+        const rt_real *restrict ox_ = (b)->ox, *restrict oy_ = (b)->oy, *restrict oz_ = (b)->oz;              \
+        const rt_real *restrict dx_ = (b)->dx, *restrict dy_ = (b)->dy, *restrict dz_ = (b)->dz;              \
+        const rt_real *restrict t_ = (b)->t_max;                                                              \
+        const uint32_t *restrict lane_ = (lane), *restrict shape_ = (out)->shape;                             \
+        rti_surface_lanes out_ = *(out);                                                                      \
+        size_t j;                                                                                             \
+        RTI_SIMD                                                                                              \
+        for (j = (from); j < (to); j++) {                                                                     \
+            rti_finish_ray r = rti_finish_ray_of(ox_, oy_, oz_, dx_, dy_, dz_, t_, lane_[j]);                 \
+            uint32_t k = shape_[j];                                                                           \
+            rti_surface at;                                                                                   \
+            BODY                                                                                              \
+            rti_surface_put(out_, j, at, r.d);                                                                \
+        }                                                                                                     \
+    } while (0)
 
 /* The rt_real member `offset` of shape k of an array of public shape structs
- * of `size` bytes, indexing the array as one of rt_reals: the gather a loop
- * over lanes vectorises (an index into a struct array it does not). Size
- * and offset are multiples of sizeof(rt_real), which RTI_SHAPE_GATHERS
- * checks at compile time for the size. */
+ * of `size` bytes. Where the struct's size is a whole number of rt_reals
+ * (on every 64-bit target), the array is indexed as one of rt_reals: a
+ * gather, which a loop over lanes vectorises (an index into an array of
+ * structs it does not); elsewhere (i686 aligns a double in a struct to 4
+ * bytes) the member is addressed in bytes. Both read the same value. */
 RTI_INLINE rt_real rti_shape_real(const void *shapes, size_t size, size_t offset, uint32_t k)
 {
-    return ((const rt_real *)shapes)[(size_t)k * (size / sizeof(rt_real)) + offset / sizeof(rt_real)];
+    if (size % sizeof(rt_real) == 0 && offset % sizeof(rt_real) == 0)
+        return ((const rt_real *)shapes)[(size_t)k * (size / sizeof(rt_real)) + offset / sizeof(rt_real)];
+    return *(const rt_real *)(const void *)((const char *)shapes + (size_t)k * size + offset);
 }
-
-/* Fails to compile unless the public struct T can be read so. */
-#define RTI_SHAPE_GATHERS(T) typedef char rti_gathers_##T[sizeof(T) % sizeof(rt_real) == 0 ? 1 : -1]
 
 /* A radius in [RT_RADIUS_MIN, RT_RADIUS_MAX] (> 0 checked first). */
 bool rti_check_radius(rt_real r, const char *field, rti_refusal *why);

@@ -40,25 +40,17 @@ static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_h
     rti_hit_set(hit, t, &at, p->material, RT_SHAPE_PLANE, r->direction);
 }
 
-RTI_SHAPE_GATHERS(rt_plane);
-
 /* Member m of plane k, read for a loop over lanes. */
 #define MEMBER(k, m) rti_shape_real(shapes, sizeof(rt_plane), offsetof(rt_plane, m), k)
 
-RTI_LANES static void finish_batch(const void *shapes, const rti_batch *b, uint32_t kind, const rti_surface_lanes *out)
+RTI_LANES static void finish_batch(const void *shapes, const rti_batch *b, const uint32_t *lane, size_t from,
+                                   size_t to, const rti_surface_lanes *out)
 {
-    rti_finish_lanes f = rti_finish_lanes_of(b);
-    rti_surface_lanes o = *out;
-    size_t i;
-    RTI_SIMD
-    for (i = 0; i < b->n; i++) {
-        uint32_t k = rti_lane_shape(f, o, i, kind);
+    RTI_FINISH_LANES(b, lane, from, to, out, {
         rt_vec3 point = rt_vec3_make(MEMBER(k, point.x), MEMBER(k, point.y), MEMBER(k, point.z));
         rt_vec3 n = rt_vec3_make(MEMBER(k, normal.x), MEMBER(k, normal.y), MEMBER(k, normal.z));
-        rt_vec3 d = rt_vec3_make(f.dx[i], f.dy[i], f.dz[i]);
-        rti_surface at = surface(point, n, rt_vec3_make(f.ox[i], f.oy[i], f.oz[i]), d, f.t[i]);
-        rti_surface_put(o, i, at, d, rti_lane_of(f, i, kind));
-    }
+        at = surface(point, n, r.o, r.d, r.t);
+    });
 }
 
 #undef MEMBER

@@ -59,7 +59,7 @@ static size_t layout(rti_stream *st, char *base)
     int l, s;
     for (l = 0; l < st->levels; l++) {
         rti_stream_level *v = &st->level[l];
-        TAKE_REALS(v->weight, n), TAKE_U32(v->parent, n), TAKE_U32(v->slot, n), TAKE_U32(v->shade, n);
+        TAKE_REALS(v->weight, n), TAKE_U32(v->parent, n), TAKE_U32(v->slot, n);
         TAKE_U32(v->lane, n);
         TAKE_U32(v->refracts, n), TAKE_REALS(v->fx, n), TAKE_REALS(v->fy, n), TAKE_REALS(v->fz, n);
         for (s = 0; s < RTI_MAX_BRANCHES; s++)
@@ -70,7 +70,8 @@ static size_t layout(rti_stream *st, char *base)
     TAKE_REALS(t->ex, n), TAKE_REALS(t->ey, n), TAKE_REALS(t->ez, n);
     TAKE_REALS(t->nx, n), TAKE_REALS(t->ny, n), TAKE_REALS(t->nz, n);
     TAKE_REALS(t->ux, n), TAKE_REALS(t->uy, n), TAKE_REALS(t->uz, n), TAKE_REALS(t->ws, n);
-    TAKE_U32(t->outside, n), TAKE_U32(t->mat, n), TAKE_U32(t->lit, n), TAKE_U32(t->key, n);
+    TAKE_U32(t->outside, n), TAKE_U32(t->mat, n), TAKE_U32(t->shape, n), TAKE_U32(t->lit, n);
+    TAKE_U32(t->scratch, 3 * n);
     for (s = 0; s < RTI_MAX_BRANCHES; s++) {
         TAKE_REALS(t->dx[s], n), TAKE_REALS(t->dy[s], n), TAKE_REALS(t->dz[s], n), TAKE_REALS(t->w[s], n);
         TAKE_REALS(t->ox[s], n), TAKE_REALS(t->oy[s], n), TAKE_REALS(t->oz[s], n);
@@ -83,10 +84,6 @@ static size_t layout(rti_stream *st, char *base)
     TAKE_REALS(t->sx, n), TAKE_REALS(t->sy, n), TAKE_REALS(t->sz, n);
     TAKE_U32(t->sampled, n), TAKE_U32(t->pass, n), TAKE_U32(t->powed, n);
     TAKE_REALS(t->vx, n), TAKE_REALS(t->vy, n), TAKE_REALS(t->vz, n);
-    TAKE_REALS(t->found.px, n), TAKE_REALS(t->found.py, n), TAKE_REALS(t->found.pz, n);
-    TAKE_REALS(t->found.nx, n), TAKE_REALS(t->found.ny, n), TAKE_REALS(t->found.nz, n);
-    TAKE_REALS(t->found.ex, n), TAKE_REALS(t->found.ey, n), TAKE_REALS(t->found.ez, n);
-    TAKE_U32(t->found.outside, n), TAKE_U32(t->found.material, n), TAKE_U32(t->found.shape, n);
     TAKE_REALS(st->materials, st->n_materials * RTI_MATERIAL_REALS);
     batch_layout(&st->rays[0], base, &off, groups);
     batch_layout(&st->rays[1], base, &off, groups);
@@ -211,51 +208,27 @@ static void shadows_flush(rti_stream *st, const rti_tracer *tr, const rti_stream
  *
  * A level's hits are sorted by material kind as they are finished, rough
  * lanes first, then reflective, refractive, and the misses last, so each
- * kind's steps run over one range of lanes: seg[k] .. seg[k + 1]. The
+ * kind's steps run over one range of lanes: seg[k] .. seg[k + 1] - 1. The
  * level's lanes keep that order (level->lane[j] is the ray it came from);
  * its rays' children point back to it. */
 
-#define SEGMENTS (RT_MATERIAL_KIND_COUNT + 1)
-
-/* Finishes level l's n hits, and sorts its lanes by kind; the range of
- * each kind into seg. */
-static void level_hits(rti_stream *st, const rti_tracer *tr, int l, size_t n, size_t *seg)
+/* Finishes level l's hits, sorted by material kind (scene.c). */
+static void level_hits(rti_stream *st, const rti_tracer *tr, int l)
 {
-    const rt_scene *s = tr->scene;
-    const rti_batch *b = &st->rays[l % 2];
     const rti_stream_lanes *t = &st->lanes;
-    const rti_surface_lanes *f = &t->found;
-    rti_stream_level *v = &st->level[l];
-    size_t i, at[SEGMENTS] = {0};
-    int k;
-    rti_scene_hit_lanes(s, b, f);
-    for (i = 0; i < n; i++) {
-        t->key[i] = b->found[i] ? (uint32_t)s->materials[f->material[i]].kind : MISS;
-        at[t->key[i]]++;
-    }
-    seg[0] = 0;
-    for (k = 0; k < SEGMENTS; k++) {
-        seg[k + 1] = seg[k] + at[k];
-        at[k] = seg[k];
-    }
-    for (i = 0; i < n; i++) {
-        size_t j = at[t->key[i]]++;
-        v->lane[j] = (uint32_t)i;
-        v->shade[j] = t->key[i];
-        if (t->key[i] == MISS)
-            continue;
-        t->px[j] = f->px[i], t->py[j] = f->py[i], t->pz[j] = f->pz[i];
-        t->gx[j] = f->nx[i], t->gy[j] = f->ny[i], t->gz[j] = f->nz[i];
-        t->ex[j] = f->ex[i], t->ey[j] = f->ey[i], t->ez[j] = f->ez[i];
-        t->ux[j] = b->dx[i], t->uy[j] = b->dy[i], t->uz[j] = b->dz[i];
-        t->ws[j] = v->weight[i];
-        t->outside[j] = f->outside[i];
-        t->mat[j] = f->material[i];
-    }
+    rti_surface_lanes out;
+    out.shape = t->shape, out.material = t->mat;
+    out.px = t->px, out.py = t->py, out.pz = t->pz;
+    out.nx = t->gx, out.ny = t->gy, out.nz = t->gz;
+    out.ex = t->ex, out.ey = t->ey, out.ez = t->ez;
+    out.outside = t->outside;
+    out.dx = t->ux, out.dy = t->uy, out.dz = t->uz;
+    rti_scene_hits_sorted(tr->scene, &st->rays[l % 2], t->scratch, st->level[l].lane, &out, st->seg[l]);
 }
 
-/* What every hit starts from: the normal turned against the ray, nothing
- * asked for (a branch of direction 0 and weight 0), La for every branch. */
+/* What every hit starts from: its ray's weight, the normal turned against
+ * the ray, nothing asked for (a branch of direction 0 and weight 0), La for
+ * every branch. */
 RTI_LANES static void level_begin(rti_stream *st, const rti_tracer *tr, int l, size_t from, size_t to)
 {
     const rti_stream_lanes *t = &st->lanes;
@@ -269,11 +242,15 @@ RTI_LANES static void level_begin(rti_stream *st, const rti_tracer *tr, int l, s
     uint32_t *restrict refracts = v->refracts, *restrict want0 = t->want[0], *restrict want1 = t->want[1];
     rt_real *restrict d0x = t->dx[0], *restrict d0y = t->dy[0], *restrict d0z = t->dz[0], *restrict w0 = t->w[0];
     rt_real *restrict d1x = t->dx[1], *restrict d1y = t->dy[1], *restrict d1z = t->dz[1], *restrict w1 = t->w[1];
+    const rt_real *restrict weight = v->weight;
+    const uint32_t *restrict lane = v->lane;
+    rt_real *restrict ws = t->ws;
     rt_vec3 la = tr->scene->ambient;
     size_t i;
     RTI_SIMD
     for (i = from; i < to; i++) {
         rt_vec3 g = rt_vec3_make(gx[i], gy[i], gz[i]);
+        ws[i] = weight[lane[i]];
         put3(d0x, d0y, d0z, i, rt_vec3_splat(0), true);
         put3(d1x, d1y, d1z, i, rt_vec3_splat(0), true);
         w0[i] = w1[i] = 0;
@@ -569,14 +546,13 @@ static bool level_trace(rti_stream *st, const rti_tracer *tr, int l)
     const int reflective = RT_MATERIAL_REFLECTIVE, refractive = RT_MATERIAL_REFRACTIVE;
     if (tr->stats && l > tr->stats->deepest)
         tr->stats->deepest = l;
-    for (i = 0; tr->poll && i < n; i++)
-        if (rti_poll_stop(tr->poll))
-            return false;
+    if (rti_poll_stop_n(tr->poll, n))
+        return false;
     batch_prepare(b, n, false);
     b->any = false;
     b->coherent = l == 0;
     rti_accel_query_batch(&s->accel, b, tr->stats);
-    level_hits(st, tr, l, n, seg);
+    level_hits(st, tr, l);
     level_begin(st, tr, l, 0, seg[MISS]);
     if (seg[RT_MATERIAL_ROUGH] < seg[RT_MATERIAL_ROUGH + 1]) {
         size_t from = seg[RT_MATERIAL_ROUGH], to = seg[RT_MATERIAL_ROUGH + 1];
@@ -635,19 +611,20 @@ RTI_LANES static void level_end(rti_stream *st, const rti_tracer *tr, int l)
     end_lanes(st, tr, l, seg[MISS], seg[MISS + 1], MISS);
 }
 
-bool rti_stream_trace(rti_stream *st, const rti_tracer *tr, const rt_ray *rays, size_t n, rt_vec3 *out)
+rti_batch *rti_stream_primary(rti_stream *st)
 {
-    rti_batch *b = &st->rays[0];
+    return &st->rays[0];
+}
+
+bool rti_stream_trace(rti_stream *st, const rti_tracer *tr, size_t n, rt_vec3 *out)
+{
     const rti_stream_lanes *t = &st->lanes;
     int l, deepest;
     size_t i;
     for (l = 0; l < st->levels; l++)
         st->count[l] = 0;
-    for (i = 0; i < n; i++) {
-        b->ox[i] = rays[i].origin.x, b->oy[i] = rays[i].origin.y, b->oz[i] = rays[i].origin.z;
-        b->dx[i] = rays[i].direction.x, b->dy[i] = rays[i].direction.y, b->dz[i] = rays[i].direction.z;
+    for (i = 0; i < n; i++)
         st->level[0].weight[i] = 1;
-    }
     st->count[0] = n;
     for (l = 0; l < st->levels && st->count[l] > 0; l++)
         if (!level_trace(st, tr, l))

@@ -33,7 +33,7 @@ typedef struct rti_stream_level {
     rt_real *weight;
     uint32_t *parent, *slot; /* in the order the rays were spawned */
     uint32_t *lane;          /* lane j (sorted by kind) is ray lane[j] */
-    uint32_t *shade, *refracts;
+    uint32_t *refracts;
     rt_real *fx, *fy, *fz;
     rt_real *bx[RTI_MAX_BRANCHES], *by[RTI_MAX_BRANCHES], *bz[RTI_MAX_BRANCHES];
 } rti_stream_level;
@@ -46,14 +46,13 @@ typedef struct rti_stream_level {
 typedef struct rti_stream_lanes {
     rt_real *px, *py, *pz, *gx, *gy, *gz, *ex, *ey, *ez, *nx, *ny, *nz;
     rt_real *ux, *uy, *uz, *ws; /* the ray's unit direction and weight */
-    uint32_t *outside, *mat, *lit, *key;
+    uint32_t *outside, *mat, *shape, *lit, *scratch;
     rt_real *dx[RTI_MAX_BRANCHES], *dy[RTI_MAX_BRANCHES], *dz[RTI_MAX_BRANCHES], *w[RTI_MAX_BRANCHES];
     rt_real *ox[RTI_MAX_BRANCHES], *oy[RTI_MAX_BRANCHES], *oz[RTI_MAX_BRANCHES];
     uint32_t *want[RTI_MAX_BRANCHES], *traced[RTI_MAX_BRANCHES];
     rt_real *lx, *ly, *lz, *dist, *rx, *ry, *rz, *ndl, *nh, *pw, *tx, *ty, *tz, *sx, *sy, *sz;
     uint32_t *sampled, *pass, *powed;
     rt_real *vx, *vy, *vz;
-    rti_surface_lanes found; /* the hits as the batch holds them, unsorted */
 } rti_stream_lanes;
 
 /* The scene's materials as a table of reals, a row per material, so a loop
@@ -93,10 +92,13 @@ typedef struct rti_stream {
 rt_status rti_stream_init(rti_stream *st, const rt_scene *scene, size_t batch, int max_depth);
 void rti_stream_free(rti_stream *st);
 
-/* The radiance along each of the n <= st->batch primary rays (unit
- * directions, depth 0, weight 1) into out; false if the tracer's cancel
- * asked to stop (out is then undefined). */
-bool rti_stream_trace(rti_stream *st, const rti_tracer *tr, const rt_ray *rays, size_t n, rt_vec3 *out);
+/* Where the caller writes the primary rays of a call: origins and unit
+ * directions of rays 0 .. n - 1 (n <= st->batch) into ox .. dz. */
+rti_batch *rti_stream_primary(rti_stream *st);
+
+/* The radiance along each of those n rays (depth 0, weight 1) into out;
+ * false if the tracer's cancel asked to stop (out is then undefined). */
+bool rti_stream_trace(rti_stream *st, const rti_tracer *tr, size_t n, rt_vec3 *out);
 
 RTI_HIDDEN_END
 

@@ -26,17 +26,27 @@ typedef struct rti_tracer {
 /* Starts polling o->cancel (not NULL). */
 void rti_poll_init(rti_poll *p, const rt_render_options *o);
 
-/* Counts one ray traced (p may be NULL: never stops); true once the
- * callback has asked to stop, and from then on. */
-static inline bool rti_poll_stop(rti_poll *p)
+/* Counts n rays traced (p may be NULL: never stops), asking the callback
+ * each time the count passes a multiple of RT_CANCEL_POLL_RAYS, as counting
+ * them one by one would; true once it has asked to stop, and from then on. */
+static inline bool rti_poll_stop_n(rti_poll *p, size_t n)
 {
     if (!p)
         return false;
-    if (!p->cancelled && --p->countdown == 0) {
+    while (!p->cancelled && n >= p->countdown) {
+        n -= p->countdown;
         p->countdown = RT_CANCEL_POLL_RAYS;
         p->cancelled = p->fn(p->ud) != 0;
     }
+    if (!p->cancelled)
+        p->countdown -= (unsigned)n;
     return p->cancelled;
+}
+
+/* Counts one ray traced. */
+static inline bool rti_poll_stop(rti_poll *p)
+{
+    return rti_poll_stop_n(p, 1);
 }
 
 /* A reflected or refracted ray a hit asks for: traced, or (beyond the depth
