@@ -56,16 +56,39 @@ void rt_image_free(rt_image *img)
 
 /* ---- 8-bit encodings ---- */
 
+/* The code of an encoded x in (0, 1), rounded to nearest. */
+RTI_INLINE unsigned char code_of(double x)
+{
+    return (unsigned char)(x * 255 + 0.5);
+}
+
+/* rt_encode_8bit's linear code, without a branch (for a loop over a row). */
+RTI_INLINE unsigned char linear_code(float v)
+{
+    double x = v;
+    unsigned char c = code_of(x > 0 && x < 1 ? x : 0);
+    return x >= 1 ? 255 : c;
+}
+
 unsigned char rt_encode_8bit(float v, rt_encoding enc)
 {
     double x = v;
+    if (enc != RT_ENCODING_SRGB)
+        return linear_code(v);
     if (!(x > 0))
         return 0;
     if (x >= 1)
         return 255;
-    if (enc == RT_ENCODING_SRGB)
-        x = x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1 / 2.4) - 0.055;
-    return (unsigned char)(x * 255 + 0.5);
+    return code_of(x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1 / 2.4) - 0.055);
+}
+
+/* The linear codes of n values. */
+RTI_LANES static void linear_codes(const float *restrict v, size_t n, unsigned char *restrict out)
+{
+    size_t i;
+    RTI_SIMD
+    for (i = 0; i < n; i++)
+        out[i] = linear_code(v[i]);
 }
 
 /* rt_encode_8bit by table for sRGB, whose pow costs some 150 instructions
@@ -76,16 +99,19 @@ unsigned char rt_encode_8bit(float v, rt_encoding enc)
  * gives, since the encoding never decreases with v (tested over a dense
  * sweep and around every threshold). To find it fast, start[b] is the code
  * of the smallest float whose bit pattern has b in its upper bits (the
- * floats of (0, 1) fall in ENCODER_BUCKETS buckets of 2^18 patterns, and
- * span at most a few codes each). 255 x 30 evaluations a table: one per
- * image written. */
-#define ENCODER_SHIFT 18
+ * floats of (0, 1) fall in ENCODER_BUCKETS buckets of 2^16 patterns, and
+ * span at most a few codes each). The bisection starts from a bracket of
+ * a few dozen patterns around the curve's inverse (widened until it holds),
+ * so a table costs some 255 x 8 evaluations: one per image written; the
+ * result is the same from any bracket. */
+#define ENCODER_SHIFT 16
 #define ENCODER_BUCKETS ((0x3f800000u >> ENCODER_SHIFT) + 1)
 
 typedef struct encoder {
     rt_encoding enc;
     float lo[257]; /* sRGB; lo[0] unused, lo[256] beyond 1 */
     unsigned char start[ENCODER_BUCKETS];
+    bool one_step; /* no bucket holds more than one lo[k] past its first */
 } encoder;
 
 static float float_of_bits(uint32_t u)
@@ -102,13 +128,28 @@ static uint32_t bits_of_float(float f)
     return u;
 }
 
-/* The sRGB code of v in (0, 1): from its bucket's first code up. */
+/* The sRGB code of v in (0, 1): from its bucket's first code up (one step
+ * at most, where the buckets are that fine, which encoder_init checks). */
 static unsigned char encode_srgb(const encoder *e, float v)
 {
     unsigned k = e->start[bits_of_float(v) >> ENCODER_SHIFT];
-    while (v >= e->lo[k + 1])
+    k += v >= e->lo[k + 1];
+    while (!e->one_step && v >= e->lo[k + 1])
         k++;
     return (unsigned char)k;
+}
+
+/* The sRGB curve's inverse: the linear value of an encoded x in [0, 1]. */
+static double srgb_decode(double x)
+{
+    return x <= 0.04045 ? x / 12.92 : pow((x + 0.055) / 1.055, 2.4);
+}
+
+/* Near the bit pattern of the smallest float of sRGB code k: the curve's
+ * inverse at the code's lower edge, (k - 1/2) / 255. */
+static uint32_t guess_bits(int k)
+{
+    return bits_of_float((float)srgb_decode((k - 0.5) / 255));
 }
 
 static void encoder_init(encoder *e, rt_encoding enc)
@@ -122,7 +163,15 @@ static void encoder_init(encoder *e, rt_encoding enc)
     e->lo[0] = 0;
     e->lo[256] = 2;
     for (k = 1; k < 256; k++) {
-        uint32_t lo = 0, hi = one; /* code(lo) < k <= code(hi) */
+        uint32_t lo, hi, guess = guess_bits(k), step = 16;
+        /* a bracket code(lo) < k <= code(hi) around the guess, widened
+         * until it holds (0 and 1 always do) */
+        do {
+            lo = guess > step ? guess - step : 0;
+            hi = one - guess > step ? guess + step : one;
+            step *= 2;
+        } while ((lo > 0 && rt_encode_8bit(float_of_bits(lo), enc) >= k) ||
+                 (hi < one && rt_encode_8bit(float_of_bits(hi), enc) < k));
         while (hi - lo > 1) {
             uint32_t mid = lo + (hi - lo) / 2;
             if (rt_encode_8bit(float_of_bits(mid), enc) >= k)
@@ -132,11 +181,14 @@ static void encoder_init(encoder *e, rt_encoding enc)
         }
         e->lo[k] = float_of_bits(hi);
     }
+    e->one_step = true;
     for (b = 0, k = 0; b < ENCODER_BUCKETS; b++) {
-        float first = float_of_bits(b << ENCODER_SHIFT);
+        float first = float_of_bits(b << ENCODER_SHIFT), last = float_of_bits(((b + 1) << ENCODER_SHIFT) - 1);
         while (k < 255 && first >= e->lo[k + 1])
             k++;
         e->start[b] = (unsigned char)k;
+        if (k < 254 && last >= e->lo[k + 2])
+            e->one_step = false;
     }
 }
 
@@ -147,12 +199,36 @@ static unsigned char encode(const encoder *e, float v)
     return encode_srgb(e, v);
 }
 
+/* The codes of n values, as encode gives them: the table's one step read
+ * through locals (out, bytes, could otherwise alias the encoder). */
+static void encode_row(const encoder *e, const float *v, size_t n, unsigned char *restrict out)
+{
+    const unsigned char *start = e->start;
+    const float *lo = e->lo;
+    size_t i;
+    if (e->enc != RT_ENCODING_SRGB) {
+        linear_codes(v, n, out);
+        return;
+    }
+    for (i = 0; i < n; i++) {
+        float x = v[i];
+        uint32_t b = bits_of_float(x);
+        unsigned k;
+        /* x in (0, 1): its pattern in 1 .. 0x3f7fffff (one unsigned test
+         * leaves out 0, -0, the negatives, 1 and beyond, and NaN) */
+        if (b - 1 >= 0x3f7fffffu || !e->one_step) {
+            out[i] = encode(e, x);
+            continue;
+        }
+        k = start[b >> ENCODER_SHIFT];
+        out[i] = (unsigned char)(k + (x >= lo[k + 1]));
+    }
+}
+
 float rt_decode_8bit(unsigned char c, rt_encoding enc)
 {
     double x = c / 255.0;
-    if (enc == RT_ENCODING_SRGB)
-        x = x <= 0.04045 ? x / 12.92 : pow((x + 0.055) / 1.055, 2.4);
-    return (float)x;
+    return (float)(enc == RT_ENCODING_SRGB ? srgb_decode(x) : x);
 }
 
 /* ---- writing ---- */
@@ -166,7 +242,7 @@ rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding en
 {
     unsigned char row[3 * 1024];
     encoder e;
-    int y, x0, x, c;
+    int y, x0;
     if (fprintf(f, "P6\n%d %d\n255\n", img->width, img->height) < 0)
         return RT_ERR_IO;
     encoder_init(&e, enc);
@@ -174,9 +250,7 @@ rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding en
         for (x0 = 0; x0 < img->width; x0 += 1024) {
             int n = img->width - x0 < 1024 ? img->width - x0 : 1024;
             const float *p = rt_image_at(img, x0, y);
-            for (x = 0; x < n; x++)
-                for (c = 0; c < 3; c++)
-                    row[3 * x + c] = encode(&e, p[3 * x + c]);
+            encode_row(&e, p, 3 * (size_t)n, row);
             if (put(f, row, (size_t)n * 3) != RT_OK)
                 return RT_ERR_IO;
         }
