@@ -88,7 +88,7 @@ static size_t layout(rti_stream *st, char *base)
     batch_layout(&st->rays[0], base, &off, groups);
     batch_layout(&st->rays[1], base, &off, groups);
     batch_layout(&st->shadow, base, &off, st->cap_shadows + RTI_BATCH_LANES);
-    TAKE_U32(st->shadow_lane, st->cap_shadows);
+    TAKE_U32(st->shadow_level, st->cap_shadows), TAKE_U32(st->shadow_lane, st->cap_shadows);
     TAKE_REALS(st->qx, st->cap_shadows), TAKE_REALS(st->qy, st->cap_shadows), TAKE_REALS(st->qz, st->cap_shadows);
     return off;
 }
@@ -184,9 +184,11 @@ RTI_LANES static void batch_prepare(rti_batch *b, size_t n, bool with_t_max)
     b->n = n;
 }
 
-/* Traces the queued shadow rays and adds the terms of those unblocked, in
- * queue order (so each lane's lights in their order). */
-static void shadows_flush(rti_stream *st, const rti_tracer *tr, const rti_stream_level *v)
+/* Traces the queued shadow rays and adds the terms of those unblocked to
+ * their lanes, in queue order (so each lane's lights in their order). The
+ * queue holds the shadow rays of every level until it is full or the last
+ * level is done, so that a batch is not one level's few. */
+static void shadows_flush(rti_stream *st, const rti_tracer *tr)
 {
     rti_batch *b = &st->shadow;
     size_t k;
@@ -196,6 +198,7 @@ static void shadows_flush(rti_stream *st, const rti_tracer *tr, const rti_stream
     rti_accel_query_batch(&tr->scene->accel, b, tr->stats);
     for (k = 0; k < st->n_shadows; k++)
         if (!b->found[k]) {
+            const rti_stream_level *v = &st->level[st->shadow_level[k]];
             uint32_t i = st->shadow_lane[k];
             v->fx[i] += st->qx[k];
             v->fy[i] += st->qy[k];
@@ -382,10 +385,11 @@ static bool level_lights(rti_stream *st, const rti_tracer *tr, int l, size_t fro
             q->ox[k] = t->sx[i], q->oy[k] = t->sy[i], q->oz[k] = t->sz[i];
             q->dx[k] = t->lx[i], q->dy[k] = t->ly[i], q->dz[k] = t->lz[i];
             q->t_max[k] = t->dist[i];
+            st->shadow_level[k] = (uint32_t)l;
             st->shadow_lane[k] = (uint32_t)i;
             st->qx[k] = t->tx[i], st->qy[k] = t->ty[i], st->qz[k] = t->tz[i];
             if (++st->n_shadows == st->cap_shadows)
-                shadows_flush(st, tr, &st->level[l]);
+                shadows_flush(st, tr);
         }
     }
     return true;
@@ -571,7 +575,6 @@ static bool level_trace(rti_stream *st, const rti_tracer *tr, int l)
         refractive_begin(st, tr, l, seg[refractive], seg[refractive + 1]);
         level_branches(st, tr, l, seg[refractive], seg[refractive + 1], 2);
     }
-    shadows_flush(st, tr, &st->level[l]);
     return !(tr->poll && tr->poll->cancelled);
 }
 
@@ -623,12 +626,14 @@ bool rti_stream_trace(rti_stream *st, const rti_tracer *tr, size_t n, rt_vec3 *o
     size_t i;
     for (l = 0; l < st->levels; l++)
         st->count[l] = 0;
+    st->n_shadows = 0; /* a cancelled call may have left some */
     for (i = 0; i < n; i++)
         st->level[0].weight[i] = 1;
     st->count[0] = n;
     for (l = 0; l < st->levels && st->count[l] > 0; l++)
         if (!level_trace(st, tr, l))
             return false;
+    shadows_flush(st, tr);
     /* each lane's radiance, from the deepest level up */
     deepest = l - 1;
     for (l = deepest; l >= 0; l--) {

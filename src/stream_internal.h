@@ -81,7 +81,7 @@ typedef struct rti_stream {
     rti_batch rays[2];   /* level l's rays are rays[l % 2] */
     rti_batch shadow;    /* the queued shadow rays */
     size_t n_shadows;
-    uint32_t *shadow_lane;            /* the lane each adds its term to */
+    uint32_t *shadow_level, *shadow_lane; /* the lane each adds its term to */
     rt_real *qx, *qy, *qz;            /* and that term */
     void *block;         /* every array above */
     size_t bytes;
