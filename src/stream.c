@@ -1,9 +1,8 @@
-/* The stream tracer (stream_internal.h). A level's lanes go through each
- * step in a loop over all of them: a step for one material kind runs over
- * every lane and keeps its results only where the lane's hit is of that
- * kind, so the loop has no branch and the compiler vectorises it. What
- * cannot be a vector (a shape's finish, pow, a point light's sample, the
- * queues) runs lane by lane in between. */
+/* The stream tracer (stream_internal.h). A level's hits are sorted by
+ * material kind, and each kind's steps are loops over its range of lanes
+ * with no branch, which the compiler vectorises. What cannot be a vector
+ * (pow, a point light's sample, the queues, the scatter to the parents)
+ * runs lane by lane in between. */
 #include "alloc_internal.h"
 #include "scene_internal.h"
 #include "shade_internal.h"
@@ -17,12 +16,11 @@ RTI_INLINE rt_vec3 get3(const rt_real *x, const rt_real *y, const rt_real *z, si
     return rt_vec3_make(x[i], y[i], z[i]);
 }
 
-/* v into lane i where keep, else the lane as it was (a blend, no branch). */
-RTI_INLINE void put3(rt_real *x, rt_real *y, rt_real *z, size_t i, rt_vec3 v, bool keep)
+RTI_INLINE void put3(rt_real *x, rt_real *y, rt_real *z, size_t i, rt_vec3 v)
 {
-    x[i] = keep ? v.x : x[i];
-    y[i] = keep ? v.y : y[i];
-    z[i] = keep ? v.z : z[i];
+    x[i] = v.x;
+    y[i] = v.y;
+    z[i] = v.z;
 }
 
 /* ---- the arrays, in one block ---- */
@@ -254,14 +252,14 @@ RTI_LANES static void level_begin(rti_stream *st, const rti_tracer *tr, int l, s
     for (i = from; i < to; i++) {
         rt_vec3 g = rt_vec3_make(gx[i], gy[i], gz[i]);
         ws[i] = weight[lane[i]];
-        put3(d0x, d0y, d0z, i, rt_vec3_splat(0), true);
-        put3(d1x, d1y, d1z, i, rt_vec3_splat(0), true);
+        put3(d0x, d0y, d0z, i, rt_vec3_splat(0));
+        put3(d1x, d1y, d1z, i, rt_vec3_splat(0));
         w0[i] = w1[i] = 0;
-        put3(nx, ny, nz, i, outside[i] ? g : rt_vec3_neg(g), true);
+        put3(nx, ny, nz, i, outside[i] ? g : rt_vec3_neg(g));
         fx[i] = fy[i] = fz[i] = 0;
         refracts[i] = want0[i] = want1[i] = 0;
-        put3(b0x, b0y, b0z, i, la, true);
-        put3(b1x, b1y, b1z, i, la, true);
+        put3(b0x, b0y, b0z, i, la);
+        put3(b1x, b1y, b1z, i, la);
     }
 }
 
@@ -277,7 +275,7 @@ RTI_LANES static void rough_begin(rti_stream *st, const rti_tracer *tr, int l, s
     size_t i;
     RTI_SIMD
     for (i = from; i < to; i++) {
-        put3(fx, fy, fz, i, rt_vec3_mul(mat3(mats, mat[i], 0), la), true);
+        put3(fx, fy, fz, i, rt_vec3_mul(mat3(mats, mat[i], 0), la));
         lit[i] = mat1(mats, mat[i], RTI_ROUGH_LIT) != 0;
     }
 }
@@ -291,8 +289,8 @@ static void light_sample(rti_stream *st, size_t from, size_t to, const rt_light 
         rt_vec3 l = rt_vec3_splat(0), le = rt_vec3_splat(0);
         rt_real dist = 0;
         t->sampled[i] = t->lit[i] && rt_light_sample(light, get3(t->px, t->py, t->pz, i), &l, &dist, &le);
-        put3(t->lx, t->ly, t->lz, i, l, true);
-        put3(t->rx, t->ry, t->rz, i, le, true);
+        put3(t->lx, t->ly, t->lz, i, l);
+        put3(t->rx, t->ry, t->rz, i, le);
         t->dist[i] = dist;
     }
 }
@@ -343,18 +341,16 @@ RTI_LANES static void light_term(rti_stream *st, size_t from, size_t to)
         rt_vec3 l = rt_vec3_make(lx[i], ly[i], lz[i]);
         rt_vec3 ks_pw = rt_vec3_scale(mat3(mats, mat[i], 6), pw[i]);
         rt_vec3 spec = powed[i] ? ks_pw : rt_vec3_splat(0);
-        put3(tx, ty, tz, i, rti_rough_term(mat3(mats, mat[i], 3), rt_vec3_make(rx[i], ry[i], rz[i]), ndl[i], spec),
-             true);
+        put3(tx, ty, tz, i, rti_rough_term(mat3(mats, mat[i], 3), rt_vec3_make(rx[i], ry[i], rz[i]), ndl[i], spec));
         put3(sx, sy, sz, i,
              rti_spawn_origin(rt_vec3_make(px[i], py[i], pz[i]), rt_vec3_make(gx[i], gy[i], gz[i]),
-                              rt_vec3_make(ex[i], ey[i], ez[i]), l),
-             true);
+                              rt_vec3_make(ex[i], ey[i], ez[i]), l));
     }
 }
 
 /* The rough lanes' lights, light by light: each lane's passing lights queue
- * a shadow ray (traced when the queue is full, and at the level's end);
- * false if cancelled. Skipped lights are counted. */
+ * a shadow ray (shadows_flush); false if cancelled. Skipped lights are
+ * counted. */
 static bool level_lights(rti_stream *st, const rti_tracer *tr, int l, size_t from, size_t to)
 {
     const rt_scene *s = tr->scene;
@@ -413,8 +409,8 @@ RTI_INLINE void reflective_lanes(rti_stream *st, int l, size_t from, size_t to, 
         rt_vec3 d = rt_vec3_make(ux[i], uy[i], uz[i]), nn = rt_vec3_make(nx[i], ny[i], nz[i]);
         rt_vec3 f = rti_reflective_f(mat3(mats, mat[i], 0), mat3(mats, mat[i], 3), mat3(mats, mat[i], 6),
                                      -rt_vec3_dot(d, nn), exact);
-        put3(fx, fy, fz, i, f, true);
-        put3(rx, ry, rz, i, rt_vec3_reflect(d, nn), true);
+        put3(fx, fy, fz, i, f);
+        put3(rx, ry, rz, i, rt_vec3_reflect(d, nn));
         w[i] = ws[i] * rti_vec3_max_component(f);
         want[i] = 1;
     }
@@ -450,10 +446,10 @@ RTI_INLINE void refractive_lanes(rti_stream *st, int l, size_t from, size_t to, 
         rti_refraction r = rti_refractive_f(mat1(mats, mat[i], 0), mat1(mats, mat[i], 1), d, nn, outside[i] != 0, exact);
         fx[i] = r.f;
         refracts[i] = r.refracts;
-        put3(rx, ry, rz, i, rt_vec3_reflect(d, nn), true);
+        put3(rx, ry, rz, i, rt_vec3_reflect(d, nn));
         w0[i] = ws[i] * r.f;
         want0[i] = 1;
-        put3(sx, sy, sz, i, r.t, true);
+        put3(sx, sy, sz, i, r.t);
         w1[i] = ws[i] * (1 - r.f);
         want1[i] = r.refracts;
     }
@@ -487,8 +483,7 @@ RTI_LANES static void branch_spawn(rti_stream *st, const rti_tracer *tr, int l, 
         traced[i] = want[i] & deep_enough & !(w[i] < cutoff);
         put3(ox, oy, oz, i,
              rti_spawn_origin(rt_vec3_make(px[i], py[i], pz[i]), rt_vec3_make(gx[i], gy[i], gz[i]),
-                              rt_vec3_make(ex[i], ey[i], ez[i]), rt_vec3_make(dx[i], dy[i], dz[i])),
-             true);
+                              rt_vec3_make(ex[i], ey[i], ez[i]), rt_vec3_make(dx[i], dy[i], dz[i])));
     }
 }
 
@@ -533,7 +528,7 @@ static void level_branches(rti_stream *st, const rti_tracer *tr, int l, size_t f
                 k++;
             } else {
                 rt_ray r = rt_ray_make(get3(ox, oy, oz, i), get3(dx, dy, dz, i));
-                put3(v->bx[s], v->by[s], v->bz[s], i, rti_trace_ray(tr, &r, l + 1, w[i]), true);
+                put3(v->bx[s], v->by[s], v->bz[s], i, rti_trace_ray(tr, &r, l + 1, w[i]));
             }
         }
     }
@@ -601,7 +596,7 @@ RTI_INLINE void end_lanes(rti_stream *st, const rti_tracer *tr, int l, size_t fr
         else if (k == RT_MATERIAL_REFRACTIVE)
             c = rti_refractive_end(fx[i], refracts[i] != 0, rt_vec3_make(b0x[i], b0y[i], b0z[i]),
                                    rt_vec3_make(b1x[i], b1y[i], b1z[i]));
-        put3(vx, vy, vz, i, c, true);
+        put3(vx, vy, vz, i, c);
     }
 }
 
@@ -645,7 +640,7 @@ bool rti_stream_trace(rti_stream *st, const rti_tracer *tr, size_t n, rt_vec3 *o
             if (l > 0) {
                 const rti_stream_level *p = &st->level[l - 1];
                 uint32_t s = v->slot[k];
-                put3(p->bx[s], p->by[s], p->bz[s], v->parent[k], c, true);
+                put3(p->bx[s], p->by[s], p->bz[s], v->parent[k], c);
             } else {
                 out[k] = c;
             }

@@ -7,8 +7,9 @@
  * done, the radiance of each ray is made from its branches', deepest level
  * first. Each step is a loop over a level's lanes (stream.c) on the same
  * inline formulas (shade_internal.h, ray_internal.h) as the recursive
- * tracer's, so the result equals rti_trace_ray's bit for bit. A level that is full, or a
- * branch deeper than the stream keeps, is traced recursively at once.
+ * tracer's, so the result equals rti_trace_ray's bit for bit. A level that
+ * is full, or a branch deeper than the stream keeps, is traced recursively
+ * at once.
  * Buffers are sized once, when the stream is made. */
 #ifndef RTI_STREAM_INTERNAL_H
 #define RTI_STREAM_INTERNAL_H
@@ -23,12 +24,13 @@ RTI_HIDDEN_BEGIN
 /* Depth levels a stream keeps at most; deeper branches are recursive. */
 #define RTI_STREAM_LEVELS 16
 
-/* Lane i of a depth level, from its ray's spawning to its radiance: the
- * ray's weight, the parent lane (level above) and branch slot its radiance
- * goes to, what ends its shading (a material kind, or RT_MATERIAL_KIND_COUNT
- * for a miss) with the values that shading left (f: rough, the lights' sum
- * so far; reflective, the Fresnel factor; refractive, the reflected share in
- * fx) and its branches' radiance (La until a traced one comes back). */
+/* A depth level's rays, from their spawning to their radiance. In the order
+ * they were spawned: each ray's weight, and the parent lane (level above)
+ * and branch slot its radiance goes to. Once the level's hits are sorted by
+ * material kind (rti_stream.seg), lane j is ray lane[j], and holds what its
+ * shading left (f: rough, the lights' sum so far; reflective, the Fresnel
+ * factor; refractive, the reflected share in fx) and its branches' radiance
+ * (La until a traced one comes back). */
 typedef struct rti_stream_level {
     rt_real *weight;
     uint32_t *parent, *slot; /* in the order the rays were spawned */
