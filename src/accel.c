@@ -489,22 +489,25 @@ static void batch_update(rti_batch *b, size_t i, const rti_query *q)
 
 /* The guard test for every lane (the arrays of rti_batch as restrict
  * parameters, so the loop can be vectorised): lanes that miss it become
- * inactive. */
-RTI_LANES static void guard_lanes(const rti_bvh *bvh, size_t lanes, const rt_real *restrict ox,
+ * inactive; the number still active. */
+RTI_LANES static uint32_t guard_lanes(const rti_bvh *bvh, size_t lanes, const rt_real *restrict ox,
                                   const rt_real *restrict oy, const rt_real *restrict oz, const rt_real *restrict dx,
                                   const rt_real *restrict dy, const rt_real *restrict dz, const rt_real *restrict a,
                                   const rt_real *restrict inv_a, const rt_real *restrict t_min,
                                   const rt_real *restrict t_max, uint32_t *restrict active)
 {
+    uint32_t m = 0;
     size_t i;
-    RTI_SIMD
+    RTI_SIMD_SUM_M
     for (i = 0; i < lanes; i++) {
         rti_quadric qd = guard_setup(bvh, rt_vec3_make(ox[i], oy[i], oz[i]), rt_vec3_make(dx[i], dy[i], dz[i]), a[i],
                                      inv_a[i]);
         bool forward = t_min[i] >= 0, ahead = guard_ahead(bvh, &qd), within = guard_within(&qd, t_min[i], t_max[i]);
         bool pass = (qd.disc >= 0) & ((forward & ahead) | (!forward & within));
         active[i] = pass & (active[i] != 0);
+        m += active[i];
     }
+    return m;
 }
 
 static uint64_t active_count(const rti_batch *b)
@@ -735,11 +738,13 @@ static void packet_search(const rti_kind_accel *k, rti_batch *b, size_t first, s
     }
 }
 
-/* One kind for every active ray of the batch. A kind with a batch leaf
- * tests all of them against all its shapes, with no guard (the loop does
- * every lane whatever the guard says); one without is tested ray by ray,
- * behind its guard if it is a single leaf; a hierarchy is searched ray by
- * ray. With stats, counts go to *boxes and *tests. */
+/* One kind for every active ray of the batch. A single leaf whose batch
+ * leaf is about as cheap as the guard (leaf_batch_unguarded) tests all of
+ * them against all its shapes, with no guard (the loop does every lane
+ * whatever the guard says); another is tested ray by ray, behind its guard;
+ * a hierarchy is searched by packets where the batch is coherent and the
+ * kind has a batch leaf, else ray by ray. With stats, counts go to *boxes
+ * and *tests. */
 static void batch_kind(const rti_kind_accel *k, rti_batch *b, bool stats, uint64_t *boxes, uint64_t *tests)
 {
     const rti_shape_class *c = k->cls;
@@ -752,17 +757,27 @@ static void batch_kind(const rti_kind_accel *k, rti_batch *b, bool stats, uint64
         }
         return;
     }
-    if (c->leaf_batch && !tree) {
+    if (c->leaf_batch && c->leaf_batch_unguarded && !tree) {
         if (stats)
             *tests += active_count(b) * k->count;
         c->leaf_batch(k->packed, b, 0, (uint32_t)k->count);
         return;
     }
     if (c->bounded && !tree) {
+        uint32_t through;
         if (stats)
             *boxes += active_count(b);
-        guard_lanes(&k->bvh, RTI_BATCH_LANES * b->groups, b->ox, b->oy, b->oz, b->dx, b->dy, b->dz, b->a, b->inv_a,
-                    b->t_min, b->t_max, b->active);
+        through = guard_lanes(&k->bvh, RTI_BATCH_LANES * b->groups, b->ox, b->oy, b->oz, b->dx, b->dy, b->dz, b->a,
+                              b->inv_a, b->t_min, b->t_max, b->active);
+        /* where the guard lets a third of the lanes or more through, the
+         * batch leaf over all of them is the cheaper (the lanes it stopped
+         * stay inactive, so the results are the same) */
+        if (c->leaf_batch && 3 * (size_t)through >= RTI_BATCH_LANES * b->groups) {
+            if (stats)
+                *tests += (uint64_t)through * k->count;
+            c->leaf_batch(k->packed, b, 0, (uint32_t)k->count);
+            return;
+        }
     }
     for (i = 0; i < b->n; i++) {
         rti_query q;

@@ -33,9 +33,12 @@
 #define RTI_SIMD _Pragma("omp simd")
 /* the same for a loop that ors lanes' bits into the variable m */
 #define RTI_SIMD_OR_M _Pragma("omp simd reduction(|:m)")
+/* and one that adds them into m */
+#define RTI_SIMD_SUM_M _Pragma("omp simd reduction(+:m)")
 #else
 #define RTI_SIMD
 #define RTI_SIMD_OR_M
+#define RTI_SIMD_SUM_M
 #endif
 
 /* RTI_LANES marks the loops over a batch's lanes. On x86-64 with gcc and

@@ -33,50 +33,71 @@ int rt_cylinder_roots(const rt_cylinder *c, rt_ray r, rt_real t[2])
     return side_roots(f, d, rt_vec3_dot(r.direction, r.direction), c->radius * c->radius, t);
 }
 
+/* The nearest hit of o + t d in (t_min, t_max) on the side or a cap, as
+ * the ray-by-ray leaf and the loop over lanes both find it: with no branch
+ * (every test is made, and the first that holds in the order side, base,
+ * top is kept as the scalar order would). */
+typedef struct cylinder_hit {
+    rt_real t;
+    int part;
+    bool found;
+} cylinder_hit;
+
+/* The cap at height h along the axis (part BASE_CAP or TOP_CAP) against
+ * the ray, given its offset f from the base, f.a = fa, d.a = da and both
+ * across the axis (fp, dp): it replaces hit if nearer. */
+RTI_INLINE void cap_test(cylinder_hit *hit, int part, rt_real h, rt_vec3 f, rt_real fa, rt_real da, rt_vec3 fp,
+                         rt_vec3 dp, rt_real radius, rt_real r2, rt_real t_min)
+{
+    rt_real tc = (h - fa) / da;
+    rt_vec3 v = rt_vec3_add_scaled(fp, dp, tc);
+    rt_real tol = 8 * RT_REAL_EPSILON * (r2 + radius * (rt_vec3_max_abs(f) + rt_real_fabs(tc) * rt_vec3_max_abs(dp)));
+    bool in = (da != 0) & (tc > t_min) & (tc < hit->t) & (rt_vec3_dot(v, v) <= r2 + tol);
+    hit->t = in ? tc : hit->t;
+    hit->part = in ? part : hit->part;
+    hit->found |= in;
+}
+
+RTI_INLINE cylinder_hit nearest_hit(rt_vec3 base, rt_vec3 axis, rt_real radius, rt_real height, rt_vec3 o, rt_vec3 d,
+                                    rt_real t_min, rt_real t_max)
+{
+    const rt_real tol = 16 * RT_REAL_EPSILON;
+    cylinder_hit hit;
+    rt_vec3 f = rt_vec3_sub(o, base);
+    rt_real fa = rt_vec3_dot(f, axis), da = rt_vec3_dot(d, axis);
+    rt_vec3 fp = rt_vec3_add_scaled(f, axis, -fa);
+    rt_vec3 dp = rt_vec3_add_scaled(d, axis, -da);
+    rt_real r2 = radius * radius, a = rt_vec3_dot(dp, dp);
+    /* Rounding slack at the rims, so a ray through an edge hits one side of it. */
+    rt_real slack = 8 * RT_REAL_EPSILON * (height + rt_real_fabs(fa));
+    /* the side's roots, unless the direction is within rounding of the axis
+     * (its across part no larger than the few ulps that removing the axial
+     * part leaves): rti_quadric_roots_any's */
+    rti_quadric qd = rti_quadric_setup(fp, dp, a, 1 / a, r2);
+    rti_roots r = rti_quadric_solve(&qd);
+    bool real = rti_quadric_real(&qd), side = (a > tol * tol * rt_vec3_dot(d, d)) & real;
+    rt_real h0 = fa + r.lo * da, h1 = fa + r.hi * da;
+    /* only an entering ray needs it; it covers the rounding of h */
+    rt_real s0 = slack + 8 * RT_REAL_EPSILON * rt_real_fabs(r.lo * da);
+    bool in0 = side & (r.lo > t_min) & (r.lo < t_max) & (h0 >= -s0) & (h0 <= height + s0);
+    bool in1 = side & !in0 & (r.hi > t_min) & (r.hi < t_max) & (h1 >= 0) & (h1 <= height);
+    hit.t = in0 ? r.lo : in1 ? r.hi : t_max;
+    hit.found = in0 | in1;
+    hit.part = SIDE;
+    /* the caps, base then top (written out: a loop inside the loop over
+     * lanes would keep it from being vectorised) */
+    cap_test(&hit, BASE_CAP, 0, f, fa, da, fp, dp, radius, r2, t_min);
+    cap_test(&hit, TOP_CAP, height, f, fa, da, fp, dp, radius, r2, t_min);
+    return hit;
+}
+
 static bool nearest(const rt_cylinder *c, const rt_ray *ray, rt_real t_min, rt_real t_max, rt_real *t,
                     int *part)
 {
-    rt_ray r = *ray;
-    rt_vec3 f = rt_vec3_sub(r.origin, c->base);
-    rt_real fa = rt_vec3_dot(f, c->axis), da = rt_vec3_dot(r.direction, c->axis);
-    rt_vec3 fp = rt_vec3_add_scaled(f, c->axis, -fa);
-    rt_vec3 dp = rt_vec3_add_scaled(r.direction, c->axis, -da);
-    rt_real r2 = c->radius * c->radius;
-    /* Rounding slack at the rims, so a ray through an edge hits one side of it. */
-    rt_real slack = 8 * RT_REAL_EPSILON * (c->height + rt_real_fabs(fa));
-    rt_real root[2], best = t_max;
-    int i, found = 0;
-    if (side_roots(fp, dp, rt_vec3_dot(r.direction, r.direction), r2, root)) {
-        for (i = 0; i < 2; i++) {
-            rt_real h = fa + root[i] * da;
-            /* only an entering ray needs it; it covers the rounding of h */
-            rt_real s = i == 0 ? slack + 8 * RT_REAL_EPSILON * rt_real_fabs(root[i] * da) : 0;
-            if (root[i] > t_min && root[i] < best && h >= -s && h <= c->height + s) {
-                best = root[i];
-                *part = SIDE;
-                found = 1;
-                break;
-            }
-        }
-    }
-    if (da != 0) {
-        for (i = 0; i < 2; i++) {
-            rt_real tc = ((i ? c->height : 0) - fa) / da;
-            if (tc > t_min && tc < best) {
-                rt_vec3 v = rt_vec3_add_scaled(fp, dp, tc);
-                rt_real tol = 8 * RT_REAL_EPSILON *
-                              (r2 + c->radius * (rt_vec3_max_abs(f) + rt_real_fabs(tc) * rt_vec3_max_abs(dp)));
-                if (rt_vec3_dot(v, v) <= r2 + tol) {
-                    best = tc;
-                    *part = i ? TOP_CAP : BASE_CAP;
-                    found = 1;
-                }
-            }
-        }
-    }
-    if (found)
-        *t = best;
-    return found;
+    cylinder_hit hit = nearest_hit(c->base, c->axis, c->radius, c->height, ray->origin, ray->direction, t_min, t_max);
+    if (hit.found)
+        *t = hit.t, *part = hit.part;
+    return hit.found;
 }
 
 /* What rounding can do to a point b + a h + e of the cylinder, h in
@@ -190,6 +211,37 @@ static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
     return hits;
 }
 
+/* Shape k against every lane of a batch (the arrays of rti_batch, passed
+ * as restrict parameters so the compiler knows they do not overlap). */
+RTI_LANES static void cylinder_lanes(const rt_cylinder *c, uint32_t k, size_t lanes, uint32_t stop,
+                                     const rt_real *restrict ox, const rt_real *restrict oy,
+                                     const rt_real *restrict oz, const rt_real *restrict dx,
+                                     const rt_real *restrict dy, const rt_real *restrict dz,
+                                     const rt_real *restrict t_min, rt_real *restrict t_max,
+                                     uint32_t *restrict index, uint32_t *restrict hits, uint32_t *restrict active,
+                                     int *restrict part)
+{
+    rt_vec3 base = c->base, axis = c->axis;
+    rt_real radius = c->radius, height = c->height;
+    size_t i;
+    RTI_SIMD
+    for (i = 0; i < lanes; i++) {
+        cylinder_hit h = nearest_hit(base, axis, radius, height, rt_vec3_make(ox[i], oy[i], oz[i]),
+                                     rt_vec3_make(dx[i], dy[i], dz[i]), t_min[i], t_max[i]);
+        part[i] = (h.found & (active[i] != 0)) ? h.part : part[i];
+        rti_lane_hit(h.found, h.t, k, stop, &t_max[i], &index[i], &hits[i], &active[i]);
+    }
+}
+
+static void leaf_batch(const void *data, rti_batch *b, uint32_t first, uint32_t count)
+{
+    const rt_cylinder *cylinders = data;
+    uint32_t k;
+    for (k = first; k < first + count; k++)
+        cylinder_lanes(&cylinders[k], k, RTI_BATCH_LANES * b->groups, b->any, b->ox, b->oy, b->oz, b->dx, b->dy,
+                       b->dz, b->t_min, b->t_max, b->index, b->hits, b->active, b->part);
+}
+
 static void pack(void *to, const void *shape)
 {
     *(rt_cylinder *)to = *(const rt_cylinder *)shape;
@@ -242,7 +294,7 @@ static void from_values(void *shape, const rti_value *v)
 
 const rti_shape_class rti_shape_cylinder = {
     "cylinder", sizeof(rt_cylinder), sizeof(rt_cylinder), offsetof(rt_cylinder, material), true,
-    prepare, box, pack, leaf, NULL, finish, NULL, keys, sizeof keys / sizeof keys[0], from_values,
+    prepare, box, pack, leaf, leaf_batch, false, finish, NULL, keys, sizeof keys / sizeof keys[0], from_values,
 };
 
 /* rt_scene_add_cylinder, rt_scene_cylinders */

@@ -115,6 +115,11 @@ typedef struct rti_shape_class {
     /* The same for every active ray of a batch, shape by shape, as a loop
      * over the rays with no branch; NULL: the leaf above, ray by ray. */
     void (*leaf_batch)(const void *packed, rti_batch *b, uint32_t first, uint32_t count);
+    /* The batch leaf costs about what the guard sphere's test does, so a
+     * kind held as a single leaf runs it over every lane, with no guard;
+     * else (a test several times the guard's) the guard goes first, and the
+     * batch leaf runs only where it lets many rays through (accel.c). */
+    bool leaf_batch_unguarded;
     /* The hit at t on part `part` of the shape (as given, not packed). */
     void (*finish)(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit);
     /* The same for hits j = from .. to - 1 of out, all on shapes of the

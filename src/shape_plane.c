@@ -141,7 +141,7 @@ static void from_values(void *shape, const rti_value *v)
 
 const rti_shape_class rti_shape_plane = {
     "plane", sizeof(rt_plane), sizeof(rt_plane), offsetof(rt_plane, material), false,
-    prepare, NULL, pack, leaf, leaf_batch, finish, finish_batch, keys, sizeof keys / sizeof keys[0], from_values,
+    prepare, NULL, pack, leaf, leaf_batch, true, finish, finish_batch, keys, sizeof keys / sizeof keys[0], from_values,
 };
 
 /* rt_scene_add_plane, rt_scene_planes */

@@ -165,7 +165,7 @@ static void from_values(void *shape, const rti_value *v)
 
 const rti_shape_class rti_shape_sphere = {
     "sphere", sizeof(rt_sphere), sizeof(packed), offsetof(rt_sphere, material), true,
-    prepare, box, pack, leaf, leaf_batch, finish, finish_batch, keys, sizeof keys / sizeof keys[0], from_values,
+    prepare, box, pack, leaf, leaf_batch, true, finish, finish_batch, keys, sizeof keys / sizeof keys[0], from_values,
 };
 
 /* rt_scene_add_sphere, rt_scene_spheres */
