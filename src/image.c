@@ -199,30 +199,20 @@ static unsigned char encode(const encoder *e, float v)
     return encode_srgb(e, v);
 }
 
-/* The codes of n values, as encode gives them: the table's one step read
- * through locals (out, bytes, could otherwise alias the encoder). */
+/* The codes of n values, as encode gives them (out restrict: bytes could
+ * otherwise alias the encoder, whose tables would be read again each
+ * value). */
 static void encode_row(const encoder *e, const float *v, size_t n, unsigned char *restrict out)
 {
-    const unsigned char *start = e->start;
-    const float *lo = e->lo;
     size_t i;
     if (e->enc != RT_ENCODING_SRGB) {
         linear_codes(v, n, out);
         return;
     }
-    for (i = 0; i < n; i++) {
-        float x = v[i];
-        uint32_t b = bits_of_float(x);
-        unsigned k;
-        /* x in (0, 1): its pattern in 1 .. 0x3f7fffff (one unsigned test
-         * leaves out 0, -0, the negatives, 1 and beyond, and NaN) */
-        if (b - 1 >= 0x3f7fffffu || !e->one_step) {
-            out[i] = encode(e, x);
-            continue;
-        }
-        k = start[b >> ENCODER_SHIFT];
-        out[i] = (unsigned char)(k + (x >= lo[k + 1]));
-    }
+    /* x in (0, 1): its pattern in 1 .. 0x3f7fffff (one unsigned test leaves
+     * out 0, -0, the negatives, 1 and beyond, and NaN) */
+    for (i = 0; i < n; i++)
+        out[i] = bits_of_float(v[i]) - 1 < 0x3f7fffffu ? encode_srgb(e, v[i]) : encode(e, v[i]);
 }
 
 float rt_decode_8bit(unsigned char c, rt_encoding enc)
