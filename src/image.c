@@ -97,21 +97,29 @@ RTI_LANES static void linear_codes(const float *restrict v, size_t n, unsigned c
  * patterns of the floats in (0, 1], which order as the floats do; the code
  * of v is the number of lo[k] <= v, and the same byte as rt_encode_8bit
  * gives, since the encoding never decreases with v (tested over a dense
- * sweep and around every threshold). To find it fast, start[b] is the code
- * of the smallest float whose bit pattern has b in its upper bits (the
- * floats of (0, 1) fall in ENCODER_BUCKETS buckets of 2^16 patterns, and
- * span at most a few codes each). The bisection starts from a bracket of
+ * sweep and around every threshold). The bisection starts from a bracket of
  * a few dozen patterns around the curve's inverse (widened until it holds),
- * so a table costs some 255 x 8 evaluations: one per image written; the
- * result is the same from any bracket. */
+ * so the thresholds cost some 255 x 8 evaluations: one set per image.
+ *
+ * To find the code fast, the patterns from ENCODER_BASE (2^-13) up to 1
+ * fall into buckets of 2^16 (1/128 of an octave). Entry b holds the code of
+ * bucket b's smallest float (above bit 16) and the offset in the bucket of
+ * the threshold above it (bits 0 to 16; 2^16 where it lies beyond). Where
+ * no bucket holds two thresholds and lo[1] lies beyond bucket 0
+ * (encoder_init checks), the code of a pattern u in (0, 1) is its entry's
+ * code plus whether u's offset reaches the entry's, with u below the base
+ * taken into bucket 0: a loop of integer operations and one table load,
+ * which vectorises. */
 #define ENCODER_SHIFT 16
-#define ENCODER_BUCKETS ((0x3f800000u >> ENCODER_SHIFT) + 1)
+#define ENCODER_BASE 0x39000000u /* 2^-13 */
+#define ENCODER_ONE 0x3f800000u  /* 1 */
+#define ENCODER_BUCKETS ((ENCODER_ONE - ENCODER_BASE) >> ENCODER_SHIFT)
 
 typedef struct encoder {
     rt_encoding enc;
+    bool one_step; /* no bucket holds two thresholds, and lo[1] is past bucket 0 */
     float lo[257]; /* sRGB; lo[0] unused, lo[256] beyond 1 */
-    unsigned char start[ENCODER_BUCKETS];
-    bool one_step; /* no bucket holds more than one lo[k] past its first */
+    uint32_t entry[ENCODER_BUCKETS];
 } encoder;
 
 static float float_of_bits(uint32_t u)
@@ -128,13 +136,19 @@ static uint32_t bits_of_float(float f)
     return u;
 }
 
-/* The sRGB code of v in (0, 1): from its bucket's first code up (one step
- * at most, where the buckets are that fine, which encoder_init checks). */
+/* The bucket of a pattern u in (0, 1); patterns below the base in the first. */
+RTI_INLINE uint32_t encoder_bucket(uint32_t u)
+{
+    return ((u > ENCODER_BASE ? u : ENCODER_BASE) - ENCODER_BASE) >> ENCODER_SHIFT;
+}
+
+/* The sRGB code of v in (0, 1), whatever the buckets hold: from the code
+ * below v's bucket (0 below the base) up. */
 static unsigned char encode_srgb(const encoder *e, float v)
 {
-    unsigned k = e->start[bits_of_float(v) >> ENCODER_SHIFT];
-    k += v >= e->lo[k + 1];
-    while (!e->one_step && v >= e->lo[k + 1])
+    uint32_t u = bits_of_float(v);
+    unsigned k = u < ENCODER_BASE ? 0 : e->entry[encoder_bucket(u)] >> (ENCODER_SHIFT + 1);
+    while (v >= e->lo[k + 1])
         k++;
     return (unsigned char)k;
 }
@@ -154,7 +168,7 @@ static uint32_t guess_bits(int k)
 
 static void encoder_init(encoder *e, rt_encoding enc)
 {
-    const uint32_t one = 0x3f800000u; /* 1.0f: code 255 */
+    const uint32_t one = ENCODER_ONE; /* code 255 */
     uint32_t b;
     int k;
     e->enc = enc;
@@ -181,13 +195,14 @@ static void encoder_init(encoder *e, rt_encoding enc)
         }
         e->lo[k] = float_of_bits(hi);
     }
-    e->one_step = true;
+    e->one_step = bits_of_float(e->lo[1]) >= ENCODER_BASE + (1u << ENCODER_SHIFT);
     for (b = 0, k = 0; b < ENCODER_BUCKETS; b++) {
-        float first = float_of_bits(b << ENCODER_SHIFT), last = float_of_bits(((b + 1) << ENCODER_SHIFT) - 1);
-        while (k < 255 && first >= e->lo[k + 1])
+        uint32_t first = ENCODER_BASE + (b << ENCODER_SHIFT), size = 1u << ENCODER_SHIFT, next;
+        while (k < 255 && float_of_bits(first) >= e->lo[k + 1])
             k++;
-        e->start[b] = (unsigned char)k;
-        if (k < 254 && last >= e->lo[k + 2])
+        next = bits_of_float(e->lo[k + 1]) - first;
+        e->entry[b] = (uint32_t)k << (ENCODER_SHIFT + 1) | (next < size ? next : size);
+        if (k < 254 && bits_of_float(e->lo[k + 2]) - first < size)
             e->one_step = false;
     }
 }
@@ -199,20 +214,38 @@ static unsigned char encode(const encoder *e, float v)
     return encode_srgb(e, v);
 }
 
+/* The sRGB codes of n values by one step from the bucket's code. A pattern
+ * u is in (0, 1) when u - 1 < 0x3f7fffff (one unsigned test leaves out 0,
+ * -0, the negatives, 1 and beyond, and NaN); outside, 1 up to +infinity is
+ * 255 and the rest 0, as in rt_encode_8bit. */
+RTI_LANES static void srgb_codes(const encoder *e, const float *restrict v, size_t n, unsigned char *restrict out)
+{
+    const uint32_t *restrict entry = e->entry, low = (1u << ENCODER_SHIFT) - 1;
+    size_t i;
+    RTI_SIMD
+    for (i = 0; i < n; i++) {
+        uint32_t u, t, c;
+        memcpy(&u, v + i, sizeof u);
+        t = entry[(int)encoder_bucket(u < ENCODER_ONE ? u : ENCODER_ONE - 1)];
+        c = (t >> (ENCODER_SHIFT + 1)) + ((u & low) >= (t & (2 * low + 1)));
+        c = u - 1 < ENCODER_ONE - 1 ? c : u >= ENCODER_ONE && u <= 0x7f800000u ? 255 : 0;
+        out[i] = (unsigned char)c;
+    }
+}
+
 /* The codes of n values, as encode gives them (out restrict: bytes could
  * otherwise alias the encoder, whose tables would be read again each
  * value). */
 static void encode_row(const encoder *e, const float *v, size_t n, unsigned char *restrict out)
 {
     size_t i;
-    if (e->enc != RT_ENCODING_SRGB) {
+    if (e->enc != RT_ENCODING_SRGB)
         linear_codes(v, n, out);
-        return;
-    }
-    /* x in (0, 1): its pattern in 1 .. 0x3f7fffff (one unsigned test leaves
-     * out 0, -0, the negatives, 1 and beyond, and NaN) */
-    for (i = 0; i < n; i++)
-        out[i] = bits_of_float(v[i]) - 1 < 0x3f7fffffu ? encode_srgb(e, v[i]) : encode(e, v[i]);
+    else if (e->one_step)
+        srgb_codes(e, v, n, out);
+    else
+        for (i = 0; i < n; i++)
+            out[i] = encode(e, v[i]);
 }
 
 float rt_decode_8bit(unsigned char c, rt_encoding enc)

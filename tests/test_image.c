@@ -845,13 +845,17 @@ static size_t encoding_sweep(rt_encoding enc, float *v, size_t cap)
             if ((int64_t)hi + d > 0)
                 v[n++] = float_from_bits((uint32_t)((int64_t)hi + d));
     }
-    if (n + 6 <= cap) {
+    if (n + 10 <= cap) {
         v[n++] = 0;
         v[n++] = -0.0f;
         v[n++] = -1;
         v[n++] = 1;
         v[n++] = 2;
         v[n++] = float_from_bits(0x7fc00000u); /* NaN */
+        v[n++] = float_from_bits(0xffc00000u); /* NaN with the sign bit */
+        v[n++] = float_from_bits(0x7f800000u); /* +infinity */
+        v[n++] = float_from_bits(0x7f7fffffu); /* the largest float */
+        v[n++] = float_from_bits(0xff800000u); /* -infinity */
     }
     return n;
 }
