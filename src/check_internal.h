@@ -29,6 +29,7 @@ typedef enum rti_rule {
     RTI_RULE_DIFFERENT,   /* differs from the value named by note */
     RTI_RULE_APART,       /* a distance (value) from the value named by note in [lo, hi] */
     RTI_RULE_PARALLEL,    /* not parallel to what note names */
+    RTI_RULE_COLLINEAR,   /* not on the line through the points note names */
     RTI_RULE_IMAGE_SIZE   /* width x height within the image limits */
 } rti_rule;
 

@@ -51,7 +51,8 @@
  *       sphere     center X Y Z  radius R  material NAME
  *       plane      point X Y Z  normal X Y Z  material NAME
  *       cylinder   base X Y Z  axis X Y Z  radius R  height H  material NAME
- *   - camera is required, and at least one sphere, plane or cylinder. Every
+ *       triangle   a X Y Z  b X Y Z  c X Y Z  material NAME
+ *   - camera is required, and at least one sphere, plane, cylinder or triangle. Every
  *     other statement is optional; lights are optional too (the scene is
  *     then lit by the ambient term alone).
  *   - camera, image, render, ambient and background may each appear at most
@@ -768,6 +769,8 @@ static rt_status refused(parser *p, const rti_refusal *why, const rti_key *keys,
                        limit_text(why->value, f, sizeof f));
     case RTI_RULE_PARALLEL:
         return fail(p, t->column, "%s is parallel to %s", what, why->note);
+    case RTI_RULE_COLLINEAR:
+        return fail(p, t->column, "%s lies on the line through %s: no area", what, why->note);
     case RTI_RULE_IMAGE_SIZE:
         return image_too_large(p, t, keys, n, v);
     case RTI_RULE_MATERIAL:

@@ -136,4 +136,51 @@ rt_status rt_cylinder_check(const rt_cylinder *c);
 rt_status rt_scene_add_cylinder(struct rt_scene *scene, rt_cylinder cylinder);
 const rt_cylinder *rt_scene_cylinders(const struct rt_scene *scene, size_t *count);
 
+/* ---- triangle: flat, one-sided in its normal only: its outward side is
+ * the one from which a, b, c run counter-clockwise, normal (b - a) x (c - a)
+ * (src/shape_triangle.c) ---- */
+
+/* The largest coordinate of a triangle's vertex, so that the products of
+ * three coordinates the intersection takes stay finite (with room for ray
+ * origins far beyond the triangle). */
+#ifdef RT_REAL_FLOAT
+#define RT_TRIANGLE_MAX ((rt_real)1e12)
+#else
+#define RT_TRIANGLE_MAX ((rt_real)1e30)
+#endif
+
+typedef struct rt_triangle {
+    rt_vec3 a, b, c;
+    uint32_t material;
+} rt_triangle;
+
+static inline rt_triangle rt_triangle_make(rt_vec3 a, rt_vec3 b, rt_vec3 c, uint32_t material)
+{
+    rt_triangle t;
+    t.a = a;
+    t.b = b;
+    t.c = c;
+    t.material = material;
+    return t;
+}
+
+/* Nearest hit with t_min < t < t_max, by the watertight test (Woop, Benthin
+ * and Wald 2013): a ray through an edge or a vertex shared by two triangles
+ * hits at least one of them, at any scale. A hit whose |t| is within the
+ * test's own rounding bound (a ray starting on the triangle) is refused. */
+bool rt_triangle_intersect(const rt_triangle *tri, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
+
+/* The same test for 0 < t: true on a hit, with its t and the barycentric
+ * coordinates of the hit point (the weights of a, b, c, each in [0, 1],
+ * summing to 1 within rounding). */
+bool rt_triangle_barycentrics(const rt_triangle *tri, rt_ray r, rt_real *t, rt_real b[3]);
+
+/* RT_OK if every coordinate is in [-RT_TRIANGLE_MAX, RT_TRIANGLE_MAX] and
+ * the triangle has an area: (b - a) x (c - a) is not zero in rt_real
+ * (three vertices on one line, or two equal, are refused). */
+rt_status rt_triangle_check(const rt_triangle *tri);
+
+rt_status rt_scene_add_triangle(struct rt_scene *scene, rt_triangle triangle);
+const rt_triangle *rt_scene_triangles(const struct rt_scene *scene, size_t *count);
+
 #endif

@@ -10,7 +10,7 @@
 #ifndef RAYTRACE_SHAPE_KINDS_H
 #define RAYTRACE_SHAPE_KINDS_H
 
-#define RT_SHAPE_KINDS(X) X(SPHERE, sphere) X(PLANE, plane) X(CYLINDER, cylinder)
+#define RT_SHAPE_KINDS(X) X(SPHERE, sphere) X(PLANE, plane) X(CYLINDER, cylinder) X(TRIANGLE, triangle)
 
 typedef enum rt_shape_kind {
 #define RT_SHAPE_KIND_ENUM_(KIND, name) RT_SHAPE_##KIND,
