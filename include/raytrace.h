@@ -24,6 +24,8 @@
 #include "raytrace/render_options.h"
 #include "raytrace/trace.h"
 #include "raytrace/render.h"
+#include "raytrace/load_options.h"
 #include "raytrace/scene_file.h"
+#include "raytrace/mesh.h"
 
 #endif

@@ -52,7 +52,8 @@
  *       plane      point X Y Z  normal X Y Z  material NAME
  *       cylinder   base X Y Z  axis X Y Z  radius R  height H  material NAME
  *       triangle   a X Y Z  b X Y Z  c X Y Z  material NAME
- *   - camera is required, and at least one sphere, plane, cylinder or triangle. Every
+ *       mesh       file PATH  material NAME  [scale S | scale X Y Z]  [rotate X Y Z DEGREES]  [translate X Y Z]
+ *   - camera is required, and at least one sphere, plane, cylinder, triangle or mesh face. Every
  *     other statement is optional; lights are optional too (the scene is
  *     then lit by the ambient term alone).
  *   - camera, image, render, ambient and background may each appear at most
@@ -110,15 +111,15 @@
 #include "material_internal.h"
 #include "render_options_internal.h"
 #include "scene_internal.h"
+#include "text_internal.h"
 #include "raytrace/image.h"
 #include "raytrace/render.h"
 #include "raytrace/scene_file.h"
+#include "raytrace/mesh.h"
 
-#define NUMBER_MAX 256 /* longest number token accepted */
 #define QUOTE_MAX 40   /* token bytes shown in a message */
 #define QUOTE_SIZE (4 * (QUOTE_MAX + 3) + 8)
 #define INT_SATURATE 1000000000L /* integers beyond this are kept at it */
-#define READ_CHUNK 4096
 /* Lines parsed between two calls of the cancel callback (about a millisecond). */
 #define CANCEL_LINES 4096
 
@@ -147,29 +148,11 @@ typedef struct parser {
     size_t objects;
     rt_cancel_fn cancel; /* may be NULL */
     void *cancel_ud;
+    const char *name;   /* of the scene, whose directory model files are found from */
+    size_t max_bytes;   /* for each model file read */
 } parser;
 
 /* ---- bytes and tokens ---- */
-
-static bool is_blank(unsigned char c)
-{
-    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
-}
-
-static bool is_digit(unsigned char c)
-{
-    return c >= '0' && c <= '9';
-}
-
-static bool is_hex(unsigned char c)
-{
-    return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
-}
-
-static bool is_alpha(unsigned char c)
-{
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
-}
 
 static int column(const parser *p, const char *c)
 {
@@ -181,14 +164,14 @@ static int column(const parser *p, const char *c)
  * comment. */
 static bool next_token(parser *p, rti_token *t)
 {
-    while (p->cur < p->end && is_blank((unsigned char)*p->cur))
+    while (p->cur < p->end && rti_is_blank((unsigned char)*p->cur))
         p->cur++;
     if (p->cur == p->end || *p->cur == '#') {
         p->cur = p->end;
         return false;
     }
     t->s = p->cur;
-    while (p->cur < p->end && !is_blank((unsigned char)*p->cur) && *p->cur != '#')
+    while (p->cur < p->end && !rti_is_blank((unsigned char)*p->cur) && *p->cur != '#')
         p->cur++;
     t->len = (size_t)(p->cur - t->s);
     t->column = column(p, t->s);
@@ -301,32 +284,12 @@ static const char *quote(const rti_token *t, char *buf)
 
 /* ---- errors ---- */
 
-static void error_init(rt_error *err, const char *name)
-{
-    size_t i;
-    if (!name)
-        name = "<input>";
-    for (i = 0; i + 1 < sizeof err->file && name[i]; i++)
-        err->file[i] = name[i];
-    err->file[i] = '\0';
-    err->line = 0;
-    err->column = 0;
-    err->message[0] = '\0';
-}
-
-static void error_vset(rt_error *err, int line, int column, const char *fmt, va_list ap)
-{
-    err->line = line;
-    err->column = column;
-    vsnprintf(err->message, sizeof err->message, fmt, ap);
-}
-
 /* Reports a problem at column of the current line; returns RT_ERR_PARSE. */
 static rt_status fail(parser *p, int column, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    error_vset(p->err, p->line, column, fmt, ap);
+    rti_error_vset(p->err, p->line, column, fmt, ap);
     va_end(ap);
     return RT_ERR_PARSE;
 }
@@ -336,25 +299,9 @@ static rt_status fail_file(parser *p, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    error_vset(p->err, 0, 0, fmt, ap);
+    rti_error_vset(p->err, 0, 0, fmt, ap);
     va_end(ap);
     return RT_ERR_PARSE;
-}
-
-static rt_status out_of_memory(rt_error *err)
-{
-    err->line = 0;
-    err->column = 0;
-    snprintf(err->message, sizeof err->message, "out of memory");
-    return RT_ERR_NO_MEMORY;
-}
-
-static rt_status cancelled(rt_error *err)
-{
-    err->line = 0;
-    err->column = 0;
-    snprintf(err->message, sizeof err->message, "cancelled");
-    return RT_ERR_CANCELLED;
 }
 
 /* A failure of the scene API other than a refused value (which refused()
@@ -364,133 +311,31 @@ static rt_status added(parser *p, rt_status st, const rti_token *kw, const char 
     if (st == RT_OK)
         return RT_OK;
     if (st == RT_ERR_NO_MEMORY)
-        return out_of_memory(p->err);
+        return rti_out_of_memory(p->err);
     return fail(p, kw->column, "invalid %s: a value is too large or too small to use", what);
 }
 
 /* ---- numbers ---- */
 
-typedef enum number_kind {
-    NUMBER_OK,
-    NUMBER_NONE,      /* not a number at all: a word */
-    NUMBER_MALFORMED,
-    NUMBER_NONFINITE,
-    NUMBER_RANGE
-} number_kind;
-
-static bool equal_nocase(const char *s, size_t n, const char *lit)
+/* The token as a number (rti_number_scan). */
+static rti_number number_scan(const rti_token *t, rt_real *out)
 {
-    size_t i;
-    if (strlen(lit) != n)
-        return false;
-    for (i = 0; i < n; i++) {
-        unsigned char c = (unsigned char)s[i];
-        if (c >= 'A' && c <= 'Z')
-            c = (unsigned char)(c - 'A' + 'a');
-        if (c != (unsigned char)lit[i])
-            return false;
-    }
-    return true;
+    return rti_number_scan(t->s, t->len, out);
 }
 
-/* [+-]? (inf | infinity | nan | nan(...)), any case: what strtod reads as
- * non-finite. */
-static bool is_nonfinite_word(const char *s, size_t n)
-{
-    if (n && (*s == '+' || *s == '-')) {
-        s++;
-        n--;
-    }
-    if (equal_nocase(s, n, "inf") || equal_nocase(s, n, "infinity") || equal_nocase(s, n, "nan"))
-        return true;
-    return n >= 5 && equal_nocase(s, 4, "nan(") && s[n - 1] == ')';
-}
-
-static size_t skip_digits(const char *s, size_t i, size_t n, bool hex)
-{
-    while (i < n && (hex ? is_hex((unsigned char)s[i]) : is_digit((unsigned char)s[i])))
-        i++;
-    return i;
-}
-
-/* True if s[0..n) is exactly a C floating constant or integer, optionally
- * signed: so strtod is only ever asked about text it reads to the end. */
-static bool number_syntax(const char *s, size_t n)
-{
-    size_t i = 0, j, digits;
-    bool hex;
-    char exp;
-    if (i < n && (s[i] == '+' || s[i] == '-'))
-        i++;
-    hex = i + 1 < n && s[i] == '0' && (s[i + 1] == 'x' || s[i + 1] == 'X');
-    if (hex)
-        i += 2;
-    j = skip_digits(s, i, n, hex);
-    digits = j - i;
-    i = j;
-    if (i < n && s[i] == '.') {
-        j = skip_digits(s, i + 1, n, hex);
-        digits += j - i - 1;
-        i = j;
-    }
-    if (digits == 0)
-        return false;
-    exp = hex ? 'p' : 'e';
-    if (i < n && (s[i] == exp || s[i] == exp - 'a' + 'A')) {
-        i++;
-        if (i < n && (s[i] == '+' || s[i] == '-'))
-            i++;
-        j = skip_digits(s, i, n, false);
-        if (j == i)
-            return false;
-        i = j;
-    }
-    return i == n;
-}
-
-/* Reads the token as a number into *out. strtod sees a NUL-terminated copy
- * whose syntax was checked first, with '.' replaced by the locale's decimal
- * point (strtod follows LC_NUMERIC; the format does not). */
-static number_kind number_scan(const rti_token *t, rt_real *out)
-{
-    char buf[NUMBER_MAX + 1];
-    char *end, *dot;
-    const char *point;
-    unsigned char c0 = (unsigned char)t->s[0];
-    double d;
-    if (is_nonfinite_word(t->s, t->len))
-        return NUMBER_NONFINITE;
-    if (!is_digit(c0) && c0 != '+' && c0 != '-' && c0 != '.')
-        return NUMBER_NONE;
-    if (t->len > NUMBER_MAX || !number_syntax(t->s, t->len))
-        return NUMBER_MALFORMED;
-    memcpy(buf, t->s, t->len);
-    buf[t->len] = '\0';
-    point = localeconv()->decimal_point;
-    if (point && point[0] && point[0] != '.' && !point[1] && (dot = strchr(buf, '.')) != NULL)
-        *dot = point[0];
-    d = strtod(buf, &end);
-    if (end != buf + t->len)
-        return NUMBER_MALFORMED;
-    if (!(fabs(d) <= (double)RT_REAL_MAX))
-        return NUMBER_RANGE;
-    *out = (rt_real)d;
-    return NUMBER_OK;
-}
-
-static rt_status number_error(parser *p, const rti_token *t, number_kind kind, const char *key)
+static rt_status number_error(parser *p, const rti_token *t, rti_number kind, const char *key)
 {
     char q[QUOTE_SIZE];
     quote(t, q);
     switch (kind) {
-    case NUMBER_NONFINITE:
+    case RTI_NUMBER_NONFINITE:
         return fail(p, t->column, "non-finite number %s for '%s'", q, key);
-    case NUMBER_RANGE:
+    case RTI_NUMBER_RANGE:
         return fail(p, t->column, "number %s for '%s' is out of range", q, key);
     default:
-        if (t->len > NUMBER_MAX)
+        if (t->len > RTI_NUMBER_MAX)
             return fail(p, t->column, "malformed number %s for '%s' (longer than %d characters)",
-                           q, key, NUMBER_MAX);
+                           q, key, RTI_NUMBER_MAX);
         return fail(p, t->column, "malformed number %s for '%s'", q, key);
     }
 }
@@ -520,10 +365,10 @@ static rt_status numbers_parse(parser *p, const char *key, int lo, int hi, rti_v
     bool more = false;
     int n;
     for (n = 0; n < hi; n++) {
-        number_kind kind = NUMBER_NONE;
-        if (!(more = peek(p, &t)) || (kind = number_scan(&t, &x[n])) == NUMBER_NONE)
+        rti_number kind = RTI_NUMBER_NONE;
+        if (!(more = peek(p, &t)) || (kind = number_scan(&t, &x[n])) == RTI_NUMBER_NONE)
             break;
-        if (kind != NUMBER_OK)
+        if (kind != RTI_NUMBER_OK)
             return number_error(p, &t, kind, key);
         next_token(p, &v->tok[n]);
     }
@@ -550,20 +395,20 @@ static rt_status int_parse(parser *p, const char *key, rti_value *v)
     size_t i = 0;
     long x = 0;
     rt_real r;
-    number_kind kind;
+    rti_number kind;
     if (!next_token(p, &t))
         return fail(p, v->key.column, "expected an integer for '%s', found end of line", key);
     v->tok[0] = v->tok[1] = v->tok[2] = t;
     if (t.s[0] == '+' || t.s[0] == '-')
         i++;
-    if (i < t.len && skip_digits(t.s, i, t.len, false) == t.len) {
+    if (i < t.len && rti_skip_digits(t.s, i, t.len, false) == t.len) {
         for (; i < t.len; i++)
             x = x >= INT_SATURATE ? INT_SATURATE : x * 10 + (t.s[i] - '0');
         v->i = t.s[0] == '-' ? -x : x;
         return RT_OK;
     }
     kind = number_scan(&t, &r);
-    if (kind != NUMBER_OK && kind != NUMBER_NONE)
+    if (kind != RTI_NUMBER_OK && kind != RTI_NUMBER_NONE)
         return number_error(p, &t, kind, key);
     return fail(p, t.column, "expected an integer for '%s', found %s", key, quote(&t, q));
 }
@@ -572,11 +417,11 @@ static bool name_syntax(const rti_token *t)
 {
     size_t i;
     unsigned char c = (unsigned char)t->s[0];
-    if (!is_alpha(c) && c != '_')
+    if (!rti_is_alpha(c) && c != '_')
         return false;
     for (i = 1; i < t->len; i++) {
         c = (unsigned char)t->s[i];
-        if (!is_alpha(c) && !is_digit(c) && c != '_' && c != '-')
+        if (!rti_is_alpha(c) && !rti_is_digit(c) && c != '_' && c != '-')
             return false;
     }
     return true;
@@ -590,6 +435,31 @@ static rt_status name_check(parser *p, const rti_token *t)
     return fail(p, t->column,
                    "invalid material name %s (a name is a letter or '_' followed by letters, digits, '_' or '-')",
                    quote(t, q));
+}
+
+/* A file name: the next token, or from a '"' to the next '"' on the line. */
+static rt_status path_parse(parser *p, const char *key, rti_value *v)
+{
+    rti_token t;
+    const char *close;
+    if (!peek(p, &t))
+        return fail(p, v->key.column, "expected a file name for '%s', found end of line", key);
+    if (t.s[0] != '"') {
+        next_token(p, &v->tok[0]);
+        return RT_OK;
+    }
+    close = memchr(t.s + 1, '"', (size_t)(p->end - t.s - 1));
+    if (!close)
+        return fail(p, t.column, "unterminated file name for '%s': no closing '\"' on the line", key);
+    v->tok[0].s = t.s + 1;
+    v->tok[0].len = (size_t)(close - t.s - 1);
+    v->tok[0].column = t.column;
+    p->cur = close + 1;
+    if (p->cur < p->end && !rti_is_blank((unsigned char)*p->cur) && *p->cur != '#')
+        return fail(p, column(p, p->cur), "expected a space after the file name of '%s'", key);
+    if (v->tok[0].len == 0)
+        return fail(p, t.column, "empty file name for '%s'", key);
+    return RT_OK;
 }
 
 static rt_status value_parse(parser *p, const rti_key *key, rti_value *v)
@@ -623,6 +493,16 @@ static rt_status value_parse(parser *p, const rti_key *key, rti_value *v)
                 return RT_OK;
             }
         return fail(p, t.column, "expected %s for '%s', found %s", list, key->name, quote(&t, q));
+    case RTI_VALUE_PATH:
+        return path_parse(p, key->name, v);
+    case RTI_VALUE_ROTATION: {
+        rti_value angle = *v;
+        rt_status st = numbers_parse(p, key->name, 3, 3, v);
+        if (st == RT_OK)
+            st = numbers_parse(p, key->name, 1, 1, &angle);
+        v->w = angle.v.x;
+        return st;
+    }
     }
     return RT_ERR_PARSE;
 }
@@ -650,7 +530,7 @@ static rt_status keys_parse(parser *p, const char *label, const rti_token *kw, c
             ;
         if (k == nkeys) {
             quote(&t, q);
-            if (last && number_scan(&t, &x) != NUMBER_NONE)
+            if (last && number_scan(&t, &x) != RTI_NUMBER_NONE)
                 return fail(p, t.column, "unexpected number %s after the value of '%s'", q, last->name);
             return fail(p, t.column, "unknown key %s in %s (expected %s)", q, label,
                            words_join(names, ", ", list, sizeof list));
@@ -1038,7 +918,7 @@ static rt_status statement_material(parser *p, const rti_token *kw)
                        quote(&name, q), material_words(words, sizeof words));
     if ((st = material_parse(p, kw, &kind, &id)) != RT_OK)
         return st;
-    return names_add(p, &name, id) == RT_OK ? RT_OK : out_of_memory(p->err);
+    return names_add(p, &name, id) == RT_OK ? RT_OK : rti_out_of_memory(p->err);
 }
 
 /* A material name's value: the index of the material, or UINT32_MAX (which
@@ -1070,6 +950,114 @@ static rt_status statement_shape(parser *p, const rti_token *kw, rt_shape_kind k
     if (st == RT_ERR_INVALID_ARGUMENT)
         return refused(p, &why, c->keys, c->n_keys, v, kw);
     return added(p, st, kw, c->name);
+}
+
+enum { MESH_FILE, MESH_MATERIAL, MESH_SCALE, MESH_ROTATE, MESH_TRANSLATE };
+static const rti_key mesh_keys[] = {{"file", RTI_VALUE_PATH, true, NULL},
+                                    {"material", RTI_VALUE_NAME, true, NULL},
+                                    {"scale", RTI_VALUE_IOR, false, NULL},
+                                    {"rotate", RTI_VALUE_ROTATION, false, NULL},
+                                    {"translate", RTI_VALUE_VEC3, false, NULL}};
+#define MESH_KEYS (sizeof mesh_keys / sizeof mesh_keys[0])
+
+/* The model file named by tok, found from the scene's directory (the part
+ * of its name up to the last '/') unless it starts with '/'. */
+static bool mesh_path(const parser *p, const rti_token *tok, char *buf, size_t n)
+{
+    const char *slash = p->name && tok->s[0] != '/' ? strrchr(p->name, '/') : NULL;
+    size_t dir = slash ? (size_t)(slash - p->name) + 1 : 0;
+    if (dir + tok->len + 1 > n || memchr(tok->s, '\0', tok->len))
+        return false;
+    memcpy(buf, p->name, dir);
+    memcpy(buf + dir, tok->s, tok->len);
+    buf[dir + tok->len] = '\0';
+    return true;
+}
+
+/* The scene material of each of the mesh's groups of that name, or
+ * UINT32_MAX; into an array of n_groups from the parser's allocator. */
+static rt_status group_materials(parser *p, const rt_mesh *m, uint32_t **out)
+{
+    size_t g;
+    *out = NULL;
+    if (m->n_groups == 0)
+        return RT_OK;
+    *out = rti_mem_alloc(&p->alloc, m->n_groups * sizeof **out);
+    if (!*out)
+        return RT_ERR_NO_MEMORY;
+    for (g = 0; g < m->n_groups; g++) {
+        rti_token t;
+        const defined_name *d;
+        t.s = rt_mesh_group_name(m, g);
+        t.len = strlen(t.s);
+        t.column = 0;
+        d = name_syntax(&t) ? names_find(p, &t) : NULL;
+        (*out)[g] = d ? d->material : UINT32_MAX;
+    }
+    return RT_OK;
+}
+
+static rt_status statement_mesh(parser *p, const rti_token *kw)
+{
+    rti_value v[MESH_KEYS];
+    rt_transform xf = rt_transform_identity();
+    rt_load_options lo;
+    rt_mesh m;
+    rt_error merr;
+    rti_refusal why;
+    char path[1024], q[QUOTE_SIZE];
+    uint32_t *groups;
+    size_t face = 0;
+    rt_status st;
+    if ((st = keys_parse(p, "mesh", kw, mesh_keys, MESH_KEYS, v)) != RT_OK)
+        return st;
+    material_resolve(p, &v[MESH_MATERIAL]);
+    if (v[MESH_MATERIAL].id == UINT32_MAX)
+        return fail(p, v[MESH_MATERIAL].tok[0].column, "undefined material %s", quote(&v[MESH_MATERIAL].tok[0], q));
+    if (v[MESH_SCALE].set) {
+        xf.scale = v[MESH_SCALE].v;
+        if (xf.scale.x == 0 || xf.scale.y == 0 || xf.scale.z == 0)
+            return fail(p, v[MESH_SCALE].tok[0].column, "scale must not be 0");
+    }
+    if (v[MESH_ROTATE].set) {
+        xf.axis = v[MESH_ROTATE].v;
+        xf.angle_deg = v[MESH_ROTATE].w;
+        if (rt_vec3_max_abs(xf.axis) == 0)
+            return fail(p, v[MESH_ROTATE].tok[0].column, "rotate's axis must not be zero-length");
+    }
+    if (v[MESH_TRANSLATE].set)
+        xf.translate = v[MESH_TRANSLATE].v;
+    if (!mesh_path(p, &v[MESH_FILE].tok[0], path, sizeof path))
+        return fail(p, v[MESH_FILE].tok[0].column, "file name too long or holding a NUL byte");
+    memset(&lo, 0, sizeof lo);
+    lo.alloc = &p->alloc;
+    lo.max_bytes = p->max_bytes;
+    lo.cancel = p->cancel;
+    lo.cancel_ud = p->cancel_ud;
+    st = rt_mesh_load(path, &lo, &m, &merr);
+    if (st != RT_OK) {
+        rt_mesh_free(&m);
+        if (merr.line > 0) { /* the model file's own error, where it is */
+            *p->err = merr;
+            return st;
+        }
+        if (st == RT_ERR_NO_MEMORY || st == RT_ERR_CANCELLED) {
+            *p->err = merr;
+            return st;
+        }
+        return fail(p, v[MESH_FILE].tok[0].column, "%s: %s", quote(&v[MESH_FILE].tok[0], q), merr.message);
+    }
+    st = group_materials(p, &m, &groups);
+    if (st == RT_OK)
+        st = rti_scene_add_mesh(p->scene, &m, &xf, v[MESH_MATERIAL].id, groups, NULL, &face, &why);
+    rti_mem_free(&p->alloc, groups, m.n_groups * sizeof *groups);
+    if (st == RT_OK && m.n_faces > 0)
+        p->objects++;
+    rt_mesh_free(&m);
+    if (st == RT_ERR_INVALID_ARGUMENT)
+        return fail(p, kw->column, "face %lu of %s, once placed: %s is beyond the largest coordinate a face may have",
+                    (unsigned long)face + 1, quote(&v[MESH_FILE].tok[0], q), why.field ? why.field : "a corner");
+    return added(p, st, kw, "mesh");
 }
 
 /* Statements allowed once: the index into first_line, or -1. */
@@ -1104,7 +1092,7 @@ static rt_status line_parse(parser *p)
     int once, k;
     for (c = p->cur; c < p->end && *c != '#'; c++) {
         unsigned char b = (unsigned char)*c;
-        if ((b < 0x20 && !is_blank(b)) || b == 0x7f)
+        if ((b < 0x20 && !rti_is_blank(b)) || b == 0x7f)
             return fail(p, column(p, c), "unexpected control character \\x%02X (is this a text file?)", b);
     }
     if (!next_token(p, &kw))
@@ -1128,11 +1116,13 @@ static rt_status line_parse(parser *p)
         return statement_light(p, &kw);
     if (token_is(&kw, "material"))
         return statement_material(p, &kw);
+    if (token_is(&kw, "mesh"))
+        return statement_mesh(p, &kw);
     for (k = 0; k < RT_SHAPE_KIND_COUNT; k++)
         if (token_is(&kw, rti_shape_classes[k]->name))
             return statement_shape(p, &kw, (rt_shape_kind)k);
     return fail(p, kw.column,
-                   "unknown keyword %s (expected camera, image, render, ambient, background, light, material, %s)",
+                   "unknown keyword %s (expected camera, image, render, ambient, background, light, material, mesh, %s)",
                    quote(&kw, q), shape_words(words, sizeof words));
 }
 
@@ -1148,7 +1138,7 @@ static rt_status lines_parse(parser *p, const char *data, size_t size)
         if (p->line < INT_MAX)
             p->line++;
         if (p->cancel && p->line % CANCEL_LINES == 0 && p->cancel(p->cancel_ud))
-            return cancelled(p->err);
+            return rti_cancelled(p->err);
         p->line_start = p->cur = data + pos;
         p->end = data + end;
         if ((st = line_parse(p)) != RT_OK)
@@ -1174,9 +1164,9 @@ static rt_status parser_finish(parser *p)
         return fail_file(p, "invalid image or render settings (%s)", rt_status_string(st));
     st = rt_scene_commit_with(p->scene, p->cancel, p->cancel_ud);
     if (st == RT_ERR_NO_MEMORY)
-        return out_of_memory(p->err);
+        return rti_out_of_memory(p->err);
     if (st == RT_ERR_CANCELLED)
-        return cancelled(p->err);
+        return rti_cancelled(p->err);
     if (st != RT_OK)
         return fail_file(p, "the scene cannot be prepared for tracing (%s)", rt_status_string(st));
     return RT_OK;
@@ -1192,7 +1182,7 @@ static rt_status buffer_parse(const char *data, size_t size, const char *name, c
     int i;
     if (!err)
         err = &scratch;
-    error_init(err, name);
+    rti_error_init(err, name);
     if (!out)
         return RT_ERR_INVALID_ARGUMENT;
     *out = NULL;
@@ -1203,6 +1193,8 @@ static rt_status buffer_parse(const char *data, size_t size, const char *name, c
     p.alloc = rti_allocator_resolve(opts->alloc);
     p.cancel = opts->cancel;
     p.cancel_ud = opts->cancel_ud;
+    p.name = name;
+    p.max_bytes = opts->max_bytes;
     p.err = err;
     for (i = 0; i < ONCE_COUNT; i++)
         p.first_line[i] = 0;
@@ -1210,7 +1202,7 @@ static rt_status buffer_parse(const char *data, size_t size, const char *name, c
     p.names_cap = p.names_count = 0;
     p.objects = 0;
     if (rt_scene_create(&p.scene, &p.alloc) != RT_OK)
-        return out_of_memory(err);
+        return rti_out_of_memory(err);
     rt_render_job_default(&p.job);
     st = lines_parse(&p, data ? data : "", size);
     if (st == RT_OK)
@@ -1239,7 +1231,7 @@ rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_
 {
     if (!text) {
         if (err)
-            error_init(err, name);
+            rti_error_init(err, name);
         if (out)
             *out = NULL;
         return RT_ERR_INVALID_ARGUMENT;
@@ -1250,52 +1242,16 @@ rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_
 /* Reads the whole stream into a buffer from the allocator, doubling it as
  * needed up to max + 1 bytes; *cap receives its size (for freeing), *len
  * the bytes read. Past max bytes it stops: RT_ERR_INPUT_TOO_LARGE. */
-static rt_status file_read_all(FILE *f, const rt_load_options *opts, const rt_allocator *a, char **data,
-                                  size_t *len, size_t *cap, rt_error *err)
-{
-    size_t max = opts->max_bytes ? opts->max_bytes : RT_SCENE_MAX_BYTES;
-    *data = NULL;
-    *len = *cap = 0;
-    for (;;) {
-        size_t n;
-        if (*len == *cap) {
-            size_t new_cap = *cap ? (*cap <= max / 2 ? *cap * 2 : max + 1) : READ_CHUNK;
-            char *p = new_cap > *cap ? a->fn(a->ud, *data, *cap, new_cap) : NULL;
-            if (!p)
-                return out_of_memory(err);
-            *data = p;
-            *cap = new_cap;
-        }
-        if (opts->cancel && opts->cancel(opts->cancel_ud))
-            return cancelled(err);
-        errno = 0;
-        n = fread(*data + *len, 1, *cap - *len, f);
-        *len += n;
-        if (ferror(f)) {
-            snprintf(err->message, sizeof err->message, "cannot read: %s",
-                     errno ? strerror(errno) : "read error");
-            return RT_ERR_IO;
-        }
-        if (*len > max) {
-            snprintf(err->message, sizeof err->message,
-                     "larger than the limit of %lu bytes for a scene file", (unsigned long)max);
-            return RT_ERR_INPUT_TOO_LARGE;
-        }
-        if (feof(f))
-            return RT_OK;
-    }
-}
-
 rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_scene **out, rt_render_job *job,
                              rt_error *err)
 {
     rt_load_options defaults;
+    rti_file_limits lim;
     rt_allocator a;
     rt_error scratch;
-    char *data;
-    size_t len, cap;
+    char *data = NULL;
+    size_t len = 0, cap = 0;
     rt_status st;
-    FILE *f;
     if (!opts) {
         memset(&defaults, 0, sizeof defaults);
         opts = &defaults;
@@ -1303,20 +1259,16 @@ rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_s
     a = rti_allocator_resolve(opts->alloc);
     if (!err)
         err = &scratch;
-    error_init(err, path);
+    rti_error_init(err, path);
     if (!out)
         return RT_ERR_INVALID_ARGUMENT;
     *out = NULL;
     if (!path)
         return RT_ERR_INVALID_ARGUMENT;
-    errno = 0;
-    f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err->message, sizeof err->message, "cannot open: %s", errno ? strerror(errno) : "unknown error");
-        return RT_ERR_IO;
-    }
-    st = file_read_all(f, opts, &a, &data, &len, &cap, err);
-    fclose(f); /* read-only: nothing to lose if closing fails */
+    lim.max = opts->max_bytes ? opts->max_bytes : RT_SCENE_MAX_BYTES;
+    lim.cancel = opts->cancel;
+    lim.cancel_ud = opts->cancel_ud;
+    st = rti_file_read(path, &lim, &a, "a scene file", &data, &len, &cap, err);
     if (st == RT_OK) {
         rt_load_options with_alloc = *opts;
         with_alloc.alloc = &a;

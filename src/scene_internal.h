@@ -43,6 +43,13 @@ rt_status rti_scene_set_background(rt_scene *scene, rt_vec3 bg, rti_refusal *why
  * *why (may be NULL) says what, and the scene is unchanged. */
 rt_status rti_scene_add_shape(rt_scene *scene, rt_shape_kind kind, const void *shape, rti_refusal *why);
 
+/* rt_scene_add_mesh (shape.h), saying which face (*face) is refused and why. */
+struct rt_mesh;
+struct rt_transform;
+rt_status rti_scene_add_mesh(rt_scene *scene, const struct rt_mesh *mesh, const struct rt_transform *xf,
+                             uint32_t material, const uint32_t *group_material, size_t *dropped, size_t *face,
+                             rti_refusal *why);
+
 /* The shapes of one kind, in the order added; *count receives the number. */
 const void *rti_scene_shapes(const rt_scene *scene, rt_shape_kind kind, size_t *count);
 

@@ -13,7 +13,9 @@
  * one or the other, or on the edge of both, and never passes between them,
  * at any scale. A zero edge function counts as inside. */
 #include <stddef.h>
+#include "alloc_internal.h"
 #include "scene_internal.h"
+#include "raytrace/mesh.h"
 
 /* A triangle as the leaf reads it: a, b, c. */
 typedef struct packed {
@@ -205,17 +207,22 @@ static rti_box box(const void *shape)
     return rti_box_around(rt_vec3_min(rt_vec3_min(tr->a, tr->b), tr->c), rt_vec3_max(rt_vec3_max(tr->a, tr->b), tr->c));
 }
 
+static bool in_range(const rt_triangle *tr, rti_refusal *why)
+{
+    return rti_check_each_range(tr->a, -RT_TRIANGLE_MAX, RT_TRIANGLE_MAX, "a", "", why) &&
+           rti_check_each_range(tr->b, -RT_TRIANGLE_MAX, RT_TRIANGLE_MAX, "b", "", why) &&
+           rti_check_each_range(tr->c, -RT_TRIANGLE_MAX, RT_TRIANGLE_MAX, "c", "", why);
+}
+
+/* An area (in rt_real): else no normal, and no ray could hit it. */
+static bool has_area(const rt_triangle *tr)
+{
+    return rt_vec3_max_abs(rt_vec3_cross(rt_vec3_sub(tr->b, tr->a), rt_vec3_sub(tr->c, tr->a))) > 0;
+}
+
 static bool valid(const rt_triangle *tr, rti_refusal *why)
 {
-    const char *note = "";
-    rt_vec3 n;
-    if (!rti_check_each_range(tr->a, -RT_TRIANGLE_MAX, RT_TRIANGLE_MAX, "a", note, why) ||
-        !rti_check_each_range(tr->b, -RT_TRIANGLE_MAX, RT_TRIANGLE_MAX, "b", note, why) ||
-        !rti_check_each_range(tr->c, -RT_TRIANGLE_MAX, RT_TRIANGLE_MAX, "c", note, why))
-        return false;
-    /* no area (in rt_real): no normal, and no ray could hit it */
-    n = rt_vec3_cross(rt_vec3_sub(tr->b, tr->a), rt_vec3_sub(tr->c, tr->a));
-    return rt_vec3_max_abs(n) > 0 || rti_refuse(why, "c", 0, true, RTI_RULE_COLLINEAR, 0, 0, "a and b");
+    return in_range(tr, why) && (has_area(tr) || rti_refuse(why, "c", 0, true, RTI_RULE_COLLINEAR, 0, 0, "a and b"));
 }
 
 static bool prepare(void *shape, rti_refusal *why)
@@ -246,3 +253,63 @@ const rti_shape_class rti_shape_triangle = {
 
 /* rt_scene_add_triangle, rt_scene_triangles */
 RTI_SHAPE_SCENE_CALLS(TRIANGLE, triangle)
+
+/* Face f of mesh m over the placed vertices p, wound back if mirrored. */
+static rt_triangle mesh_face(const rt_mesh *m, const rt_vec3 *p, size_t f, bool mirror, uint32_t material,
+                             const uint32_t *group_material)
+{
+    const uint32_t *v = m->faces + 3 * f;
+    uint32_t g = m->face_group ? m->face_group[f] : UINT32_MAX, mat = material;
+    if (group_material && g < m->n_groups && group_material[g] != UINT32_MAX)
+        mat = group_material[g];
+    return rt_triangle_make(p[v[0]], p[mirror ? v[2] : v[1]], p[mirror ? v[1] : v[2]], mat);
+}
+
+rt_status rti_scene_add_mesh(rt_scene *s, const rt_mesh *m, const rt_transform *xf, uint32_t material,
+                             const uint32_t *group_material, size_t *dropped, size_t *face, rti_refusal *why)
+{
+    rti_shape_array *arr = &s->shapes[RT_SHAPE_TRIANGLE];
+    size_t before = arr->count, i, n_dropped = 0;
+    rt_transform id = rt_transform_identity();
+    rt_status st = RT_OK;
+    rt_vec3 *p;
+    bool mirror;
+    if (!xf)
+        xf = &id;
+    if (rt_transform_check(xf) != RT_OK)
+        return RT_ERR_INVALID_ARGUMENT;
+    for (i = 0; i < 3 * m->n_faces; i++)
+        if (m->faces[i] >= m->n_vertices)
+            return RT_ERR_INVALID_ARGUMENT;
+    mirror = (xf->scale.x < 0) ^ (xf->scale.y < 0) ^ (xf->scale.z < 0);
+    p = m->n_vertices ? rti_mem_alloc(&s->alloc, m->n_vertices * sizeof *p) : NULL;
+    if (m->n_vertices && !p)
+        return RT_ERR_NO_MEMORY;
+    for (i = 0; i < m->n_vertices; i++)
+        p[i] = rt_transform_point(xf, m->vertices[i]);
+    for (i = 0; i < m->n_faces && st == RT_OK; i++) {
+        rt_triangle t = mesh_face(m, p, i, mirror, material, group_material);
+        if (face)
+            *face = i;
+        if (!in_range(&t, why))
+            st = RT_ERR_INVALID_ARGUMENT;
+        else if (!has_area(&t))
+            n_dropped++;
+        else
+            st = rti_scene_add_shape(s, RT_SHAPE_TRIANGLE, &t, why);
+    }
+    rti_mem_free(&s->alloc, p, m->n_vertices * sizeof *p);
+    if (st != RT_OK) {
+        arr->count = before;
+        return st;
+    }
+    if (dropped)
+        *dropped = n_dropped;
+    return RT_OK;
+}
+
+rt_status rt_scene_add_mesh(rt_scene *s, const rt_mesh *m, const rt_transform *xf, uint32_t material,
+                            const uint32_t *group_material, size_t *dropped)
+{
+    return rti_scene_add_mesh(s, m, xf, material, group_material, dropped, NULL, NULL);
+}

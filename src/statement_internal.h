@@ -21,7 +21,9 @@ typedef enum rti_value_kind {
     RTI_VALUE_REAL, /* one number */
     RTI_VALUE_INT,  /* a decimal integer */
     RTI_VALUE_NAME, /* a material name */
-    RTI_VALUE_WORD  /* one of key->words */
+    RTI_VALUE_WORD, /* one of key->words */
+    RTI_VALUE_PATH, /* a file name: one token, or "..." with spaces (no quote inside) */
+    RTI_VALUE_ROTATION /* an axis (three numbers) and an angle in degrees */
 } rti_value_kind;
 
 typedef struct rti_key {
@@ -35,7 +37,8 @@ typedef struct rti_value {
     long i;           /* RTI_VALUE_INT: the integer, saturated; RTI_VALUE_WORD: its index */
     rti_token key;    /* the key as written */
     rt_vec3 v;        /* numbers; a single one is in v.x (and copied to y, z) */
-    rti_token tok[3]; /* the value's tokens */
+    rt_real w;        /* RTI_VALUE_ROTATION: the angle */
+    rti_token tok[3]; /* the value's tokens; RTI_VALUE_PATH: tok[0] is the name, unquoted */
     uint32_t id;      /* RTI_VALUE_NAME: the material's index (UINT32_MAX if undefined) */
     bool set;
 } rti_value;

@@ -274,7 +274,7 @@ static void test_seed_scene_parses_to_the_seed_objects(void)
 }
 
 static const char *const example_scenes[] = {
-    "seed.scene", "tir.scene", "point_lights.scene", "oblique_cylinders.scene", "many_spheres.scene",
+    "seed.scene", "tir.scene", "point_lights.scene", "oblique_cylinders.scene", "many_spheres.scene", "mesh.scene",
 };
 
 /* On POSIX systems: every *.scene file in dir is listed in names, so a new

@@ -13,6 +13,7 @@
 #define RAYTRACE_SCENE_FILE_H
 
 #include <stddef.h>
+#include "load_options.h"
 #include "render.h"
 #include "scene.h"
 
@@ -24,23 +25,6 @@ rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_
 rt_status rt_scene_parse_buffer(const char *data, size_t size, const char *name,
                                 const rt_allocator *alloc, rt_scene **out, rt_render_job *job,
                                 rt_error *err);
-
-/* The largest scene file read by default: 1 GiB, some 15 million spheres of
- * the bench scenes' 70-byte lines, far beyond any hand-made or generated
- * scene this format serves; raise it with rt_load_options.max_bytes. */
-#define RT_SCENE_MAX_BYTES ((size_t)1 << 30)
-
-/* How rt_scene_load_with reads a file. Zero it for the defaults. */
-typedef struct rt_load_options {
-    const rt_allocator *alloc; /* NULL: the default allocator */
-    size_t max_bytes;          /* 0: RT_SCENE_MAX_BYTES; reading stops with
-                                  RT_ERR_INPUT_TOO_LARGE as soon as the file is
-                                  longer (so /dev/zero is refused at once) */
-    rt_cancel_fn cancel;       /* asked while reading, every few thousand
-                                  lines parsed, and while committing; may be
-                                  NULL */
-    void *cancel_ud;
-} rt_load_options;
 
 /* Reads and parses the file at path. RT_ERR_IO if it cannot be read,
  * RT_ERR_INPUT_TOO_LARGE beyond the size limit, RT_ERR_CANCELLED if opts->cancel

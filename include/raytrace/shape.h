@@ -183,4 +183,21 @@ rt_status rt_triangle_check(const rt_triangle *tri);
 rt_status rt_scene_add_triangle(struct rt_scene *scene, rt_triangle triangle);
 const rt_triangle *rt_scene_triangles(const struct rt_scene *scene, size_t *count);
 
+struct rt_mesh;
+struct rt_transform;
+
+/* Adds every face of the mesh (mesh.h) as a triangle, in the mesh's order,
+ * each vertex placed by xf (NULL: as it is; a transform that mirrors, with
+ * an odd number of negative scales, reverses each face's winding, so the
+ * outward side stays outward). A face's material is group_material[g] for
+ * a face of group g when group_material (n_groups entries) is not NULL and
+ * that entry is not UINT32_MAX, else material. Faces with no area once
+ * placed (rt_triangle_check) are dropped and counted in *dropped (may be
+ * NULL). RT_ERR_INVALID_ARGUMENT for a transform rt_transform_check
+ * refuses, a vertex index out of range, a coordinate beyond
+ * RT_TRIANGLE_MAX once placed, or an undefined material; RT_ERR_NO_MEMORY;
+ * on error the scene is unchanged. */
+rt_status rt_scene_add_mesh(struct rt_scene *scene, const struct rt_mesh *mesh, const struct rt_transform *xf,
+                            uint32_t material, const uint32_t *group_material, size_t *dropped);
+
 #endif

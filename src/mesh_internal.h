@@ -1,0 +1,31 @@
+/* Building an rt_mesh, for the model-file readers (mesh_obj.c): vertices,
+ * faces, polygons split into faces, and material groups. Every call leaves
+ * the mesh as it was on failure (RT_ERR_NO_MEMORY, RT_ERR_TOO_LARGE). */
+#ifndef RTI_MESH_INTERNAL_H
+#define RTI_MESH_INTERNAL_H
+
+#include "raytrace/mesh.h"
+#include "hidden_internal.h"
+
+RTI_HIDDEN_BEGIN
+
+/* An empty mesh allocating through alloc (NULL: the default). */
+void rti_mesh_init(rt_mesh *m, const rt_allocator *alloc);
+
+rt_status rti_mesh_add_vertex(rt_mesh *m, rt_vec3 v);
+
+/* The polygon of vertex indices v[0..n) (n >= 3, each < n_vertices), in the
+ * group given (UINT32_MAX: none), as faces: a fan from v[0] where the
+ * polygon is convex in the plane that fits it best, else by cutting ears
+ * off it one at a time, so a concave polygon is covered exactly. */
+rt_status rti_mesh_add_polygon(rt_mesh *m, const uint32_t *v, size_t n, uint32_t group);
+
+/* The index of the group called name[0..len), added if new. */
+rt_status rti_mesh_group(rt_mesh *m, const char *name, size_t len, uint32_t *group);
+
+/* Once every face is in: drops face_group if no face has a group. */
+void rti_mesh_finish(rt_mesh *m);
+
+RTI_HIDDEN_END
+
+#endif

@@ -1,0 +1,303 @@
+/* Tests of meshes: the OBJ reader (every statement and corner form,
+ * negative indices, CRLF, continuations, no final newline, polygons split
+ * into faces that cover them exactly, convex or not, usemtl groups), the
+ * corpus of broken files in tests/models/bad/ (each names its expected
+ * LINE:COLUMN: message on its first line), the transform's order, and
+ * rt_scene_add_mesh (faces with no area dropped and counted, mirroring
+ * keeps the outward side, a refused mesh leaves the scene unchanged), and
+ * the scene file's mesh statement. */
+#include <stdio.h>
+#include <string.h>
+#include "raytrace.h"
+#include "check.h"
+#include "shorthand.h"
+
+static rt_status parse(const char *text, rt_mesh *m, rt_error *e)
+{
+    return rt_mesh_parse_obj(text, strlen(text), "t.obj", NULL, m, e);
+}
+
+/* Twice the area of face f of m projected on z = 0, signed (> 0 seen from +z
+ * counter-clockwise). */
+static double face_turn(const rt_mesh *m, size_t f)
+{
+    rt_vec3 a = m->vertices[m->faces[3 * f]], b = m->vertices[m->faces[3 * f + 1]], c = m->vertices[m->faces[3 * f + 2]];
+    return ((double)b.x - a.x) * ((double)c.y - a.y) - ((double)b.y - a.y) * ((double)c.x - a.x);
+}
+
+static void test_obj_reads_vertices_faces_and_every_corner_form(void)
+{
+    const char *text = "# a comment\r\n"
+                       "v 0 0 0\r\n"
+                       "v 1 0 0 1\r\n"       /* w, ignored */
+                       "v 1 1 0 0.5 0.5 0.5\r\n" /* a colour, ignored */
+                       "v 0 1 0\r\n"
+                       "vt 0 0\nvt 1 0 0\nvn 0 0 1\n"
+                       "o thing\ng part\ns 1\nmtllib x.mtl\n"
+                       "f 1 2 3\n"
+                       "f 1/1 3/2 4/1\n"
+                       "f 1//1 2//1 \\\n 4//1\n" /* continued */
+                       "f -4/-2/-1 -3/2/1 -1/1/1"; /* no final newline */
+    rt_mesh m;
+    rt_error e;
+    CHECK_STATUS(parse(text, &m, &e), RT_OK);
+    CHECK(m.n_vertices == 4 && m.n_faces == 4 && m.face_group == NULL && m.n_groups == 0);
+    CHECK(m.vertices[2].x == 1 && m.vertices[2].y == 1 && m.vertices[2].z == 0);
+    CHECK(m.ignored_line == 12);
+    if (m.n_faces == 4) {
+        CHECK(m.faces[0] == 0 && m.faces[1] == 1 && m.faces[2] == 2);
+        CHECK(m.faces[3] == 0 && m.faces[4] == 2 && m.faces[5] == 3);
+        CHECK(m.faces[6] == 0 && m.faces[7] == 1 && m.faces[8] == 3);
+        CHECK(m.faces[9] == 0 && m.faces[10] == 1 && m.faces[11] == 3);
+    }
+    rt_mesh_free(&m);
+}
+
+/* A convex hexagon is a fan of 4 faces; a concave "L" of 6 corners is 4
+ * faces too, each turning the polygon's way, whose areas sum to the L's (3). */
+static void test_obj_polygons_become_faces_that_cover_them(void)
+{
+    const char *hex = "v 2 0 0\nv 1 1.7 0\nv -1 1.7 0\nv -2 0 0\nv -1 -1.7 0\nv 1 -1.7 0\nf 1 2 3 4 5 6\n";
+    const char *ell = "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n";
+    rt_mesh m;
+    rt_error e;
+    size_t f;
+    double sum = 0;
+    CHECK_STATUS(parse(hex, &m, &e), RT_OK);
+    CHECK(m.n_faces == 4);
+    for (f = 0; f < m.n_faces; f++)
+        CHECK(m.faces[3 * f] == 0);
+    rt_mesh_free(&m);
+    CHECK_STATUS(parse(ell, &m, &e), RT_OK);
+    CHECK(m.n_faces == 4);
+    for (f = 0; f < m.n_faces; f++) {
+        CHECK(face_turn(&m, f) > 0);
+        sum += face_turn(&m, f) / 2;
+    }
+    CHECK(sum == 3);
+    rt_mesh_free(&m);
+}
+
+/* A concave polygon of 8 corners, four of them reflex, whose fan from its
+ * first corner (itself reflex) would leave it: its 6 faces all turn the
+ * polygon's way and cover its area (shoelace: 8). */
+static void test_obj_concave_polygon_wound_the_other_way(void)
+{
+    const char *arrow = "v 1 1 0\nv 0 3 0\nv 2 2 0\nv 4 3 0\nv 3 1 0\nv 4 -1 0\nv 2 0 0\nv 0 -1 0\n"
+                        "f 1 8 7 6 5 4 3 2\n";
+    rt_mesh m;
+    rt_error e;
+    size_t f;
+    double sum = 0;
+    CHECK_STATUS(parse(arrow, &m, &e), RT_OK);
+    CHECK(m.n_faces == 6);
+    for (f = 0; f < m.n_faces; f++) {
+        CHECK(face_turn(&m, f) > 0);
+        sum += face_turn(&m, f) / 2;
+    }
+    CHECK(sum == 8);
+    rt_mesh_free(&m);
+}
+
+static void test_obj_usemtl_groups_the_faces_that_follow(void)
+{
+    const char *text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nusemtl red\nf 1 2 3\nusemtl blue\nf 3 2 1\n"
+                       "usemtl red\nf 1 3 2\n";
+    rt_mesh m;
+    rt_error e;
+    CHECK_STATUS(parse(text, &m, &e), RT_OK);
+    CHECK(m.n_faces == 4 && m.n_groups == 2 && m.face_group != NULL);
+    if (m.face_group && m.n_groups == 2) {
+        CHECK(m.face_group[0] == UINT32_MAX && m.face_group[1] == 0 && m.face_group[2] == 1 && m.face_group[3] == 0);
+        CHECK(strcmp(rt_mesh_group_name(&m, 0), "red") == 0 && strcmp(rt_mesh_group_name(&m, 1), "blue") == 0);
+    }
+    rt_mesh_free(&m);
+}
+
+/* ---- the broken-file corpus ---- */
+
+static const char *const bad_models[] = {
+    "continuation_column.obj", "corner_four_parts.obj",   "index_not_a_number.obj",  "index_out_of_range.obj",
+    "index_zero.obj",          "malformed_number.obj",    "negative_index_out_of_range.obj",
+    "normal_out_of_range.obj", "texture_out_of_range.obj", "too_few_corners.obj",    "unknown_statement.obj",
+    "usemtl_no_name.obj",      "vertex_eight_numbers.obj", "vertex_nan.obj",         "vertex_two_numbers.obj",
+};
+
+static void test_each_broken_model_gives_its_error(void)
+{
+    size_t i;
+    for (i = 0; i < sizeof bad_models / sizeof bad_models[0]; i++) {
+        char path[256], first[256], want[256], got[512];
+        int line = 0, col = 0, off = 0;
+        FILE *f;
+        rt_mesh m;
+        rt_error e;
+        snprintf(path, sizeof path, "tests/models/bad/%s", bad_models[i]);
+        f = fopen(path, "rb");
+        CHECK(f != NULL);
+        if (!f)
+            continue;
+        first[0] = '\0';
+        if (!fgets(first, sizeof first, f))
+            first[0] = '\0';
+        fclose(f);
+        first[strcspn(first, "\n")] = '\0';
+        CHECK(sscanf(first, "# expect: %d:%d: %n", &line, &col, &off) == 2 && off > 0);
+        snprintf(want, sizeof want, "%s", first + off);
+        CHECK_STATUS(rt_mesh_load(path, NULL, &m, &e), RT_ERR_PARSE);
+        CHECK(m.n_vertices == 0 && m.n_faces == 0 && m.vertices == NULL);
+        rt_error_format(&e, got, sizeof got);
+        if (e.line != line || e.column != col || strncmp(e.message, want, strlen(want)) != 0) {
+            CHECK(!"the error is as expected");
+            printf("  %s: got '%s', want %d:%d: %s\n", path, got, line, col, want);
+        }
+        rt_mesh_free(&m);
+    }
+}
+
+static void test_mesh_load_refuses_unknown_formats_and_missing_files(void)
+{
+    rt_mesh m;
+    rt_error e;
+    CHECK_STATUS(rt_mesh_load("tests/models/bad/none.obj", NULL, &m, &e), RT_ERR_IO);
+    CHECK(strncmp(e.message, "cannot open", 11) == 0);
+    CHECK_STATUS(rt_mesh_load("examples/scenes/seed.scene", NULL, &m, &e), RT_ERR_IO);
+    CHECK(strstr(e.message, "unknown model format") != NULL);
+    CHECK_STATUS(rt_mesh_load("examples/models/torus.obj", NULL, &m, &e), RT_OK);
+    CHECK(m.n_vertices == 48 * 24 && m.n_faces == 2 * 48 * 24 && m.n_groups == 2);
+    rt_mesh_free(&m);
+}
+
+/* ---- transforms and the scene ---- */
+
+/* Scale, then rotate, then translate: (1, 0, 0) scaled by 2 is (2, 0, 0),
+ * turned 90 degrees about +z is (0, 2, 0), moved by (0, 0, 5): (0, 2, 5),
+ * exactly (the multiples of 90 degrees have exact sines). */
+static void test_transform_scales_then_rotates_then_translates(void)
+{
+    rt_transform t = rt_transform_identity();
+    rt_vec3 p;
+    t.scale = v3(2, 3, 4);
+    t.axis = v3(0, 0, 7);
+    t.angle_deg = 90;
+    t.translate = v3(0, 0, 5);
+    p = rt_transform_point(&t, v3(1, 0, 0));
+    CHECK(p.x == 0 && p.y == 2 && p.z == 5);
+    p = rt_transform_point(&t, v3(0, 1, 1)); /* (0, 3, 4) -> (-3, 0, 4) -> (-3, 0, 9) */
+    CHECK(p.x == -3 && p.y == 0 && p.z == 9);
+    t.angle_deg = -270; /* the same turn */
+    p = rt_transform_point(&t, v3(1, 0, 0));
+    CHECK(p.x == 0 && p.y == 2 && p.z == 5);
+    t.angle_deg = 30;
+    t.axis = v3(1, 0, 0);
+    t.scale = v3(1, 1, 1);
+    t.translate = v3(0, 0, 0);
+    p = rt_transform_point(&t, v3(0, 1, 0));
+    CHECK_NEAR(p.y, 0.8660254037844386, 4 * RT_REAL_EPSILON);
+    CHECK_NEAR(p.z, 0.5, 4 * RT_REAL_EPSILON);
+    t.scale.y = 0;
+    CHECK_STATUS(rt_transform_check(&t), RT_ERR_INVALID_ARGUMENT);
+}
+
+static void test_scene_add_mesh_drops_faces_with_no_area_and_keeps_outward_sides(void)
+{
+    /* a unit square facing +z as two faces, and a face on a line */
+    const char *text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 2 0\nf 1 2 3 4\nf 1 3 5\n";
+    rt_material mat = rt_material_rough(v3(0.5, 0.5, 0.5), v3(0, 0, 0), 1);
+    rt_transform mirror = rt_transform_identity();
+    rt_scene *s = NULL;
+    rt_mesh m;
+    rt_error e;
+    rt_hit h;
+    size_t dropped = 99, n;
+    CHECK_STATUS(parse(text, &m, &e), RT_OK);
+    CHECK_STATUS(rt_scene_create(&s, NULL), RT_OK);
+    if (!s) {
+        rt_mesh_free(&m);
+        return;
+    }
+    CHECK_STATUS(rt_scene_add_material(s, &mat, NULL), RT_OK);
+    CHECK_STATUS(rt_scene_add_mesh(s, &m, NULL, 0, NULL, &dropped), RT_OK);
+    CHECK(dropped == 1);
+    CHECK(rt_scene_triangles(s, &n) != NULL && n == 2);
+    /* mirrored in x: the square lies at x in [-1, 0] and still faces +z */
+    mirror.scale = v3(-1, 1, 1);
+    mirror.translate = v3(0, 0, -1);
+    CHECK_STATUS(rt_scene_add_mesh(s, &m, &mirror, 0, NULL, &dropped), RT_OK);
+    CHECK_STATUS(rt_scene_commit(s), RT_OK);
+    CHECK(rt_scene_intersect(s, rt_ray_make(v3(-0.3, 0.4, 5), v3(0, 0, -1)), 0, RT_INFINITY, &h));
+    CHECK_NEAR(h.t, 6, 8 * RT_REAL_EPSILON);
+    CHECK(h.outside && h.normal.z == 1);
+    CHECK(rt_scene_intersect(s, rt_ray_make(v3(0.3, 0.4, 5), v3(0, 0, -1)), 0, RT_INFINITY, &h));
+    CHECK_NEAR(h.t, 5, 8 * RT_REAL_EPSILON);
+    CHECK(h.outside && h.normal.z == 1);
+    /* an undefined material, or a corner placed beyond RT_TRIANGLE_MAX: the
+     * scene keeps its four faces */
+    CHECK_STATUS(rt_scene_add_mesh(s, &m, NULL, 7, NULL, NULL), RT_ERR_INVALID_ARGUMENT);
+    mirror.scale = v3(RT_TRIANGLE_MAX, 1, 1);
+    CHECK_STATUS(rt_scene_add_mesh(s, &m, &mirror, 0, NULL, NULL), RT_ERR_INVALID_ARGUMENT);
+    CHECK(rt_scene_triangles(s, &n) != NULL && n == 4);
+    rt_scene_destroy(s);
+    rt_mesh_free(&m);
+}
+
+/* examples/scenes/mesh.scene finds its model from its own directory; the
+ * inner halves take the scene's material "inner", the outer the mesh's. */
+static void test_scene_file_mesh_statement_places_the_model(void)
+{
+    rt_scene *s = NULL;
+    rt_error e;
+    size_t n = 0;
+    const rt_triangle *t;
+    CHECK_STATUS(rt_scene_load("examples/scenes/mesh.scene", &s, NULL, &e), RT_OK);
+    if (!s)
+        return;
+    t = rt_scene_triangles(s, &n);
+    CHECK(n == 2 * 2 * 48 * 24);
+    if (n == 2 * 2 * 48 * 24) {
+        /* file order: the outer group first (material glass, 0), then inner (2) */
+        CHECK(t[0].material == 0 && t[n / 2 - 1].material == 2);
+        CHECK(t[n / 2].material == 1 && t[n - 1].material == 2);
+    }
+    rt_scene_destroy(s);
+}
+
+static void test_scene_file_mesh_errors_name_the_file_or_the_statement(void)
+{
+    const char *head = "camera eye 0 0 5 lookat 0 0 0 up 0 1 0 fov 40\n"
+                       "material m rough kd 1 1 1 ks 0 0 0 shininess 1\n";
+    char text[512];
+    rt_scene *s = NULL;
+    rt_error e;
+    snprintf(text, sizeof text, "%smesh file nowhere.obj material m\n", head);
+    CHECK_STATUS(rt_scene_parse(text, "tests/x.scene", &s, NULL, &e), RT_ERR_PARSE);
+    CHECK(e.line == 3 && e.column == 11 && strncmp(e.message, "'nowhere.obj': cannot open", 26) == 0);
+    snprintf(text, sizeof text, "%smesh file \"../examples/models/torus.obj\" material m scale 0\n", head);
+    CHECK_STATUS(rt_scene_parse(text, "tests/x.scene", &s, NULL, &e), RT_ERR_PARSE);
+    CHECK(e.line == 3 && strcmp(e.message, "scale must not be 0") == 0);
+    snprintf(text, sizeof text, "%smesh file ../examples/models/torus.obj material q\n", head);
+    CHECK_STATUS(rt_scene_parse(text, "tests/x.scene", &s, NULL, &e), RT_ERR_PARSE);
+    CHECK(e.line == 3 && strncmp(e.message, "undefined material", 18) == 0);
+    snprintf(text, sizeof text, "%smesh file ../examples/models/torus.obj material m rotate 0 0 0 45\n", head);
+    CHECK_STATUS(rt_scene_parse(text, "tests/x.scene", &s, NULL, &e), RT_ERR_PARSE);
+    CHECK(e.line == 3 && strncmp(e.message, "rotate's axis", 13) == 0);
+    snprintf(text, sizeof text, "%smesh file models/bad/index_zero.obj material m\n", head);
+    CHECK_STATUS(rt_scene_parse(text, "tests/x.scene", &s, NULL, &e), RT_ERR_PARSE);
+    CHECK(e.line == 4 && e.column == 7 && strcmp(e.file, "tests/models/bad/index_zero.obj") == 0);
+    CHECK(s == NULL);
+}
+
+int main(void)
+{
+    RUN(test_obj_reads_vertices_faces_and_every_corner_form);
+    RUN(test_obj_polygons_become_faces_that_cover_them);
+    RUN(test_obj_concave_polygon_wound_the_other_way);
+    RUN(test_obj_usemtl_groups_the_faces_that_follow);
+    RUN(test_each_broken_model_gives_its_error);
+    RUN(test_mesh_load_refuses_unknown_formats_and_missing_files);
+    RUN(test_transform_scales_then_rotates_then_translates);
+    RUN(test_scene_add_mesh_drops_faces_with_no_area_and_keeps_outward_sides);
+    RUN(test_scene_file_mesh_statement_places_the_model);
+    RUN(test_scene_file_mesh_errors_name_the_file_or_the_statement);
+    return check_summary("test_mesh");
+}
