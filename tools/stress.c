@@ -4,14 +4,17 @@
  * With fixed seeds (printed, or --seed N), random rays are fired at spheres
  * and capped cylinders of radius 1e-6 ... 1e6 (log-uniform) from up to 1e7
  * radii away, including grazing, tangent, axis-parallel, perpendicular,
- * inside-origin and denormal cases, and five things are measured, each as
+ * inside-origin and denormal cases, and six things are measured, each as
  * rows of one table, per shape and for this build's precision:
  *  1. the error in ulps of rt_sphere_roots / rt_cylinder_roots against the
  *     roots of the same rt_real inputs computed in long double;
  *  2. self-intersections of rays spawned with rt_ray_spawn;
  *  3. misses of rays aimed at a surface from just outside it;
  *  4. non-finite radiance from rt_trace, degenerate rays included;
- *  5. scale invariance of the seed scene, scaled 1e-4 ... 1e6 and translated.
+ *  5. scale invariance of the seed scene, scaled 1e-4 ... 1e6 and translated;
+ *  6. watertightness: rays from inside closed triangle meshes at their
+ *     edges and vertices, at scales 1e-4 ... 1e6 and offsets up to 1e5
+ *     sizes, and the rays spawned from their exits.
  * Every bound is derived from RT_REAL_EPSILON (or is exactly 0) and prints
  * PASS or FAIL; the exit status is non-zero if any bound is broken, and the
  * output ends with "N passed, M failed" (check.h). Failing cases are printed
@@ -53,6 +56,7 @@ typedef struct config {
     long radiance;  /* rays into the seed scene per Fresnel mode */
     int scenes;     /* random scenes */
     long scene_rays; /* rays per random scene and Fresnel mode */
+    long mesh_rays;  /* rays per closed mesh, scale and offset */
     int width, height;
 } config;
 
@@ -1812,6 +1816,277 @@ static double seconds_since(clock_t start)
     return (double)(clock() - start) / CLOCKS_PER_SEC;
 }
 
+/* ---- 6. watertight meshes ---- */
+
+/* A closed convex mesh at unit size around the origin, built here: its
+ * vertices (shared between faces, so an edge's two faces name the same
+ * coordinates) and faces wound outward. */
+typedef struct closed_mesh {
+    const char *name;
+    rt_vec3 v[1024];
+    uint32_t f[3 * 2048];
+    size_t nv, nf;
+} closed_mesh;
+
+static uint32_t mesh_vertex(closed_mesh *m, rt_vec3 p)
+{
+    size_t i;
+    for (i = 0; i < m->nv; i++)
+        if (m->v[i].x == p.x && m->v[i].y == p.y && m->v[i].z == p.z)
+            return (uint32_t)i;
+    m->v[m->nv] = p;
+    return (uint32_t)m->nv++;
+}
+
+/* The face a, b, c, wound so its normal points away from the centroid c0
+ * (the meshes are convex). */
+static void mesh_face(closed_mesh *m, uint32_t a, uint32_t b, uint32_t c, rt_vec3 c0)
+{
+    rt_vec3 n = rt_vec3_cross(rt_vec3_sub(m->v[b], m->v[a]), rt_vec3_sub(m->v[c], m->v[a]));
+    bool flip = rt_vec3_dot(n, rt_vec3_sub(m->v[a], c0)) < 0;
+    m->f[3 * m->nf] = a;
+    m->f[3 * m->nf + 1] = flip ? c : b;
+    m->f[3 * m->nf + 2] = flip ? b : c;
+    m->nf++;
+}
+
+/* An icosahedron subdivided three times onto the unit sphere: 1280 faces. */
+static void mesh_icosphere(closed_mesh *m)
+{
+    static const int ico[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                                   {11, 10, 2}, {10, 7, 6}, {7, 1, 8},   {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                                   {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+    static uint32_t faces[3 * 1280], next[3 * 1280];
+    const double t = (1 + sqrt(5.0)) / 2;
+    const double base[12][3] = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    size_t n = 20, i, level;
+    memset(m, 0, sizeof *m);
+    m->name = "icosphere";
+    for (i = 0; i < 12; i++) {
+        double l = sqrt(base[i][0] * base[i][0] + base[i][1] * base[i][1] + base[i][2] * base[i][2]);
+        mesh_vertex(m, rt_vec3_make((rt_real)(base[i][0] / l), (rt_real)(base[i][1] / l), (rt_real)(base[i][2] / l)));
+    }
+    for (i = 0; i < 20; i++)
+        faces[3 * i] = (uint32_t)ico[i][0], faces[3 * i + 1] = (uint32_t)ico[i][1], faces[3 * i + 2] = (uint32_t)ico[i][2];
+    for (level = 0; level < 3; level++) {
+        size_t k = 0;
+        for (i = 0; i < n; i++) {
+            uint32_t c[3], mid[3];
+            int e;
+            for (e = 0; e < 3; e++)
+                c[e] = faces[3 * i + e];
+            for (e = 0; e < 3; e++) {
+                /* the midpoint from the two ends in a fixed order, so both faces of the edge compute it alike */
+                rt_vec3 p = m->v[c[e] < c[(e + 1) % 3] ? c[e] : c[(e + 1) % 3]];
+                rt_vec3 q = m->v[c[e] < c[(e + 1) % 3] ? c[(e + 1) % 3] : c[e]];
+                mid[e] = mesh_vertex(m, rt_vec3_normalize(rt_vec3_add(p, q)));
+            }
+            next[k++] = c[0], next[k++] = mid[0], next[k++] = mid[2];
+            next[k++] = c[1], next[k++] = mid[1], next[k++] = mid[0];
+            next[k++] = c[2], next[k++] = mid[2], next[k++] = mid[1];
+            next[k++] = mid[0], next[k++] = mid[1], next[k++] = mid[2];
+        }
+        n *= 4;
+        memcpy(faces, next, n * 3 * sizeof *faces);
+    }
+    for (i = 0; i < n; i++)
+        mesh_face(m, faces[3 * i], faces[3 * i + 1], faces[3 * i + 2], rt_vec3_splat(0));
+}
+
+/* The cube [-1, 1]^3, each side a 4 x 4 grid of squares: 192 faces, many
+ * of them in one plane with their neighbours. */
+static void mesh_cube(closed_mesh *m)
+{
+    int axis, side, i, j;
+    memset(m, 0, sizeof *m);
+    m->name = "cube";
+    for (axis = 0; axis < 3; axis++)
+        for (side = -1; side <= 1; side += 2)
+            for (i = 0; i < 4; i++)
+                for (j = 0; j < 4; j++) {
+                    uint32_t q[4];
+                    int c;
+                    for (c = 0; c < 4; c++) {
+                        rt_real u = (rt_real)((i + (c == 1 || c == 2)) / 2.0 - 1), w = (rt_real)((j + (c >= 2)) / 2.0 - 1);
+                        rt_real x[3];
+                        x[axis] = (rt_real)side;
+                        x[(axis + 1) % 3] = u;
+                        x[(axis + 2) % 3] = w;
+                        q[c] = mesh_vertex(m, rt_vec3_make(x[0], x[1], x[2]));
+                    }
+                    mesh_face(m, q[0], q[1], q[2], rt_vec3_splat(0));
+                    mesh_face(m, q[0], q[2], q[3], rt_vec3_splat(0));
+                }
+}
+
+/* A prism 2 long and 2e-3 across, its triangular section's sides cut 8
+ * times along its length: slivers of aspect 1000, closed by two caps. */
+static void mesh_sliver(closed_mesh *m)
+{
+    const rt_real h = (rt_real)2e-3;
+    rt_vec3 c0 = rt_vec3_make(0, h / 3, h / 3);
+    uint32_t ring[9][3];
+    int i, k;
+    memset(m, 0, sizeof *m);
+    m->name = "sliver";
+    for (i = 0; i <= 8; i++) {
+        rt_real x = (rt_real)(i / 4.0 - 1);
+        ring[i][0] = mesh_vertex(m, rt_vec3_make(x, 0, 0));
+        ring[i][1] = mesh_vertex(m, rt_vec3_make(x, h, 0));
+        ring[i][2] = mesh_vertex(m, rt_vec3_make(x, 0, h));
+    }
+    for (i = 0; i < 8; i++)
+        for (k = 0; k < 3; k++) {
+            mesh_face(m, ring[i][k], ring[i][(k + 1) % 3], ring[i + 1][(k + 1) % 3], c0);
+            mesh_face(m, ring[i][k], ring[i + 1][(k + 1) % 3], ring[i + 1][k], c0);
+        }
+    mesh_face(m, ring[0][0], ring[0][1], ring[0][2], c0);
+    mesh_face(m, ring[8][0], ring[8][1], ring[8][2], c0);
+}
+
+/* True if, in long double, the placed mesh (rounded to rt_real) is still a
+ * solid around centre: centre at least 1e-5 size inside every face's
+ * plane, and no vertex more than 1e-6 size outside one (size: the mesh's
+ * extent; rounding at large offsets can flatten or dent it). */
+static bool placed_convex(const rt_triangle *tri, size_t nt, rt_vec3 centre, ld size)
+{
+    size_t i, j;
+    for (i = 0; i < nt; i++) {
+        lv a = lv_of(tri[i].a), n = lv_cross(lv_sub(lv_of(tri[i].b), a), lv_sub(lv_of(tri[i].c), a));
+        ld len = lv_len(n);
+        if (!(lv_dot(n, lv_sub(lv_of(centre), a)) < -1e-5L * size * len))
+            return false;
+        for (j = 0; j < nt; j++)
+            if (lv_dot(n, lv_sub(lv_of(tri[j].a), a)) > 1e-6L * size * len)
+                return false;
+    }
+    return true;
+}
+
+/* t where the ray meets the plane of t, in long double. */
+static ld ld_triangle_t(const rt_triangle *tr, rt_vec3 o, rt_vec3 d, ld *cosine)
+{
+    lv a = lv_of(tr->a), n = lv_cross(lv_sub(lv_of(tr->b), a), lv_sub(lv_of(tr->c), a)), dd = lv_of(d);
+    ld nd = lv_dot(n, dd);
+    *cosine = fabsl(nd) / (lv_len(n) * lv_len(dd));
+    return lv_dot(n, lv_sub(a, lv_of(o))) / nd;
+}
+
+/* Rays from inside closed convex meshes (placed at scales 1e-4 .. 1e6 and
+ * offsets up to 1e5 sizes, through the scene's hierarchy) aimed at points
+ * of random faces' edges and at their vertices: none may miss (pass
+ * between two faces); each leaves from the inner side; a ray spawned
+ * onwards from the exit finds nothing, one spawned back finds the far
+ * side, not the surface it left; t agrees with long double. */
+static void mesh_run(const config *cfg, uint64_t seed, bool ld_ok)
+{
+    static closed_mesh meshes[3];
+    static const double scales[] = {1e-4, 1e-2, 1, 1e2, 1e4, 1e6}, offsets[] = {0, 1e2, 1e5};
+    rng g;
+    long rays = 0, through = 0, outside = 0, self_out = 0, self_same = 0, back_miss = 0, wc[3] = {0, 0, 0}, skipped = 0;
+    long neighbour[3] = {0, 0, 0};
+    double worst[3] = {0, 0, 0};
+    int k, si, oi;
+    g.s = seed;
+    mesh_icosphere(&meshes[0]);
+    mesh_cube(&meshes[1]);
+    mesh_sliver(&meshes[2]);
+    for (k = 0; k < 3; k++)
+        for (si = 0; si < 6; si++)
+            for (oi = 0; oi < 3; oi++) {
+                closed_mesh *cm = &meshes[k];
+                rt_material mat = rt_material_rough(rt_vec3_splat(0.5f), rt_vec3_splat(0), 1);
+                rt_transform xf = rt_transform_identity();
+                rt_real sc = (rt_real)scales[si];
+                rt_scene *s = NULL;
+                rt_mesh m;
+                const rt_triangle *tri;
+                size_t nt, dropped = 0;
+                rt_vec3 centre = rt_vec3_make(0, 0, 0);
+                long i;
+                memset(&m, 0, sizeof m);
+                m.vertices = cm->v;
+                m.n_vertices = cm->nv;
+                m.faces = cm->f;
+                m.n_faces = cm->nf;
+                xf.scale = rt_vec3_splat(sc);
+                xf.translate = rt_vec3_scale(rt_vec3_make((rt_real)0.8, (rt_real)0.5, (rt_real)0.33),
+                                             (rt_real)(offsets[oi] * scales[si]));
+                if (rt_scene_create(&s, NULL) != RT_OK || rt_scene_add_material(s, &mat, NULL) != RT_OK ||
+                    rt_scene_add_mesh(s, &m, &xf, 0, NULL, &dropped) != RT_OK || rt_scene_commit(s) != RT_OK) {
+                    row("closed mesh scene built", cm->name, 1, 1, 0, ROW_BOUND);
+                    rt_scene_destroy(s);
+                    continue;
+                }
+                tri = rt_scene_triangles(s, &nt);
+                for (i = 0; i < (long)nt; i++)
+                    centre = rt_vec3_add(centre, rt_vec3_add(rt_vec3_add(tri[i].a, tri[i].b), tri[i].c));
+                centre = rt_vec3_scale(centre, (rt_real)(1.0 / (3.0 * (double)nt)));
+                if (dropped || !placed_convex(tri, nt, centre, 2 * scales[si])) {
+                    skipped++; /* rounding at this offset lost faces, or the solid */
+                    rt_scene_destroy(s);
+                    continue;
+                }
+                for (i = 0; i < cfg->mesh_rays; i++) {
+                    const rt_triangle *f = &tri[rng_int(&g, (int)nt)];
+                    rt_real w = (rt_real)rng_u(&g), lift = (rt_real)rng_range(&g, 0.3, 1);
+                    int e = rng_int(&g, 3);
+                    rt_vec3 p0 = e == 0 ? f->a : e == 1 ? f->b : f->c, p1 = e == 0 ? f->b : e == 1 ? f->c : f->a;
+                    rt_vec3 target = i % 8 == 0 ? p0 : rt_vec3_add(rt_vec3_scale(p0, 1 - w), rt_vec3_scale(p1, w));
+                    /* inside: between the centre and the face's centre, nearer the centre */
+                    rt_vec3 fc = rt_vec3_scale(rt_vec3_add(rt_vec3_add(f->a, f->b), f->c), (rt_real)(1.0 / 3));
+                    rt_vec3 o = rt_vec3_add(rt_vec3_scale(centre, lift), rt_vec3_scale(fc, 1 - lift));
+                    rt_vec3 d = rt_vec3_sub(target, o);
+                    rt_hit h, h2;
+                    rays++;
+                    if (!rt_scene_intersect(s, rt_ray_make(o, d), 0, RT_INFINITY, &h)) {
+                        through++;
+                        continue;
+                    }
+                    outside += h.outside;
+                    if (ld_ok) {
+                        ld cosine, tr = ld_triangle_t(&tri[h.shape], o, d, &cosine);
+                        if (cosine >= 0.17L) {
+                            double u = (double)(fabsl((ld)h.t - tr) / (EPS * fabsl(tr)));
+                            worst[k] = u > worst[k] ? u : worst[k];
+                            wc[k]++;
+                        }
+                    }
+                    self_out += rt_scene_intersect(s, rt_ray_spawn(&h, d), 0, RT_INFINITY, &h2);
+                    if (!rt_scene_intersect(s, rt_ray_spawn(&h, rt_vec3_neg(d)), 0, RT_INFINITY, &h2))
+                        back_miss++;
+                    else if (h2.t < (rt_real)0.999) { /* back the way it came: it should pass the origin */
+                        self_same += h2.shape == h.shape;
+                        neighbour[k] += h2.shape != h.shape;
+                    }
+                }
+                rt_scene_destroy(s);
+            }
+    row("rays from inside closed meshes passing between faces", "triangle", rays, (double)through, 0, ROW_BOUND);
+    row("  of the hits, seen from the outward side", "triangle", rays, (double)outside, 0, ROW_BOUND);
+    row("self-hits of spawned rays leaving a convex mesh", "triangle", rays, (double)self_out, 0, ROW_BOUND);
+    row("spawned rays back inside hitting the face they left", "triangle", rays, (double)self_same, 0, ROW_BOUND);
+    /* From an exit at an edge, the origin moved inward along the face's
+     * normal by its error bound (a few ulps of the coordinates) can cross
+     * the plane of the neighbour where the two meet at 90 degrees or less;
+     * a ray nearly along that face then meets it again within that bound
+     * over the sine of the angle. Counted, not bounded: */
+    row("  back rays from an edge meeting its other face: icosphere", "triangle", rays, (double)neighbour[0], 0,
+        ROW_INFO);
+    row("  the same: cube (90-degree edges)", "triangle", rays, (double)neighbour[1], 0, ROW_INFO);
+    row("  the same: sliver (45- and 90-degree edges)", "triangle", rays, (double)neighbour[2], 0, ROW_INFO);
+    row("spawned rays back inside missing the far side", "triangle", rays, (double)back_miss, 0, ROW_BOUND);
+    /* t's error grows as the face's size^2 over its area: slivers of
+     * aspect 1000 are reported, not bounded */
+    row("t error vs long double, >= 10 deg: max [ulp] icosphere", "triangle", wc[0], worst[0], 64,
+        ld_ok ? ROW_BOUND : ROW_SKIP);
+    row("t error vs long double, >= 10 deg: max [ulp] cube", "triangle", wc[1], worst[1], 64,
+        ld_ok ? ROW_BOUND : ROW_SKIP);
+    row("t error vs long double, >= 10 deg: max [ulp] sliver", "triangle", wc[2], worst[2], 0, ROW_INFO);
+    row("mesh placements skipped: rounding lost faces or convexity", "triangle", 54, (double)skipped, 0, ROW_INFO);
+}
+
 int main(int argc, char **argv)
 {
     config cfg;
@@ -1822,7 +2097,7 @@ int main(int argc, char **argv)
     rt_error err;
     rt_status st;
     clock_t t0 = clock(), t;
-    double times[5];
+    double times[6];
     int i;
     memset(&cfg, 0, sizeof cfg);
     cfg.seed = 20240604;
@@ -1843,6 +2118,7 @@ int main(int argc, char **argv)
         cfg.radiance = 1000000;
         cfg.scenes = 500;
         cfg.scene_rays = 2000;
+        cfg.mesh_rays = 200000;
         cfg.width = 320;
         cfg.height = 240;
     } else {
@@ -1852,6 +2128,7 @@ int main(int argc, char **argv)
         cfg.radiance = 10000;
         cfg.scenes = 20;
         cfg.scene_rays = 500;
+        cfg.mesh_rays = 2000;
         cfg.width = 80;
         cfg.height = 60;
     }
@@ -1898,9 +2175,12 @@ int main(int argc, char **argv)
     else
         row("seed scene loaded", "scene", 0, 1, 0, ROW_BOUND);
     times[4] = seconds_since(t);
+    t = clock();
+    mesh_run(&cfg, cfg.seed * 4 + 5, ld_ok);
+    times[5] = seconds_since(t);
     roots_breakdown();
-    printf("\ntime: roots %.2f s, spawn %.2f s, miss %.2f s, radiance %.2f s, scale %.2f s, total %.2f s\n",
-           times[0], times[1], times[2], times[3], times[4], seconds_since(t0));
+    printf("\ntime: roots %.2f s, spawn %.2f s, miss %.2f s, radiance %.2f s, scale %.2f s, meshes %.2f s, total %.2f s\n",
+           times[0], times[1], times[2], times[3], times[4], times[5], seconds_since(t0));
     rt_scene_destroy(seed_scene);
     return check_summary("stress");
 }
