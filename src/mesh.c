@@ -324,15 +324,15 @@ rt_status rt_mesh_load(const char *path, const rt_load_options *opts, rt_mesh *o
     rti_mesh_init(out, opts ? opts->alloc : NULL);
     if (!path)
         return RT_ERR_INVALID_ARGUMENT;
-    if (!has_extension(path, ".obj"))
-        return rti_error_at(err, 0, 0, RT_ERR_IO, "unknown model format: expected a .obj file");
+    if (!has_extension(path, ".obj") && !has_extension(path, ".ply"))
+        return rti_error_at(err, 0, 0, RT_ERR_IO, "unknown model format: expected a .obj or .ply file");
     a = out->alloc;
     lim.max = opts && opts->max_bytes ? opts->max_bytes : RT_SCENE_MAX_BYTES;
     lim.cancel = opts ? opts->cancel : NULL;
     lim.cancel_ud = opts ? opts->cancel_ud : NULL;
     st = rti_file_read(path, &lim, &a, "a model file", &data, &len, &cap, err);
     if (st == RT_OK)
-        st = rt_mesh_parse_obj(data, len, path, &a, out, err);
+        st = (has_extension(path, ".obj") ? rt_mesh_parse_obj : rt_mesh_parse_ply)(data, len, path, &a, out, err);
     rti_mem_free(&a, data, cap);
     return st;
 }

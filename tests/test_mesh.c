@@ -1,4 +1,6 @@
-/* Tests of meshes: the OBJ reader (every statement and corner form,
+/* Tests of meshes: the PLY reader (text and both byte orders read alike,
+ * elements and properties skipped, errors at a line and column or a byte,
+ * data cut short anywhere), the OBJ reader (every statement and corner form,
  * negative indices, CRLF, continuations, no final newline, polygons split
  * into faces that cover them exactly, convex or not, usemtl groups), the
  * corpus of broken files in tests/models/bad/ (each names its expected
@@ -168,6 +170,162 @@ static void test_mesh_load_refuses_unknown_formats_and_missing_files(void)
     rt_mesh_free(&m);
 }
 
+/* ---- PLY ---- */
+
+/* A PLY file of 5 vertices (with a skipped colour and a signed byte) and
+ * two faces, a triangle and a quad, then an element the reader skips; as
+ * text or as binary of either byte order. */
+static size_t ply_file(int fmt, char *buf, size_t cap)
+{
+    static const double xyz[5][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, -2.25}};
+    static const int face[2][5] = {{3, 0, 1, 4}, {4, 0, 1, 2, 3}};
+    const char *fmts[3] = {"ascii", "binary_little_endian", "binary_big_endian"};
+    size_t n = (size_t)snprintf(buf, cap,
+                                "ply\r\nformat %s 1.0\ncomment made by test_mesh\nelement vertex 5\nproperty double x\n"
+                                "property float y\nproperty uchar red\nproperty float z\nproperty char s\n"
+                                "element face 2\nproperty list uchar uint vertex_index\nelement edge 1\n"
+                                "property int a\nproperty list ushort short b\nend_header\n",
+                                fmts[fmt]);
+    int i, j;
+    for (i = 0; i < 5; i++) {
+        if (fmt == 0)
+            n += (size_t)snprintf(buf + n, cap - n, "%g %g 200 %g -3\n", xyz[i][0], xyz[i][1], xyz[i][2]);
+        else {
+            unsigned char b[8 + 4 + 1 + 4 + 1];
+            double d = xyz[i][0];
+            float fy = (float)xyz[i][1], fz = (float)xyz[i][2];
+            unsigned char raw[8];
+            int k;
+            memcpy(raw, &d, 8);
+            for (k = 0; k < 8; k++)
+                b[k] = raw[fmt == 1 ? k : 7 - k];
+            memcpy(raw, &fy, 4);
+            for (k = 0; k < 4; k++)
+                b[8 + k] = raw[fmt == 1 ? k : 3 - k];
+            b[12] = 200;
+            memcpy(raw, &fz, 4);
+            for (k = 0; k < 4; k++)
+                b[13 + k] = raw[fmt == 1 ? k : 3 - k];
+            b[17] = (unsigned char)0xfd; /* -3 */
+            memcpy(buf + n, b, sizeof b);
+            n += sizeof b;
+        }
+    }
+    for (i = 0; i < 2; i++) {
+        if (fmt == 0) {
+            n += (size_t)snprintf(buf + n, cap - n, "%d", face[i][0]);
+            for (j = 1; j <= face[i][0]; j++)
+                n += (size_t)snprintf(buf + n, cap - n, " %d", face[i][j]);
+            n += (size_t)snprintf(buf + n, cap - n, "\n");
+        } else {
+            buf[n++] = (char)face[i][0];
+            for (j = 1; j <= face[i][0]; j++) {
+                uint32_t u = (uint32_t)face[i][j];
+                int k;
+                for (k = 0; k < 4; k++)
+                    buf[n++] = (char)((u >> (8 * (fmt == 1 ? k : 3 - k))) & 0xff);
+            }
+        }
+    }
+    if (fmt == 0)
+        n += (size_t)snprintf(buf + n, cap - n, "7 2 -1 -2\n");
+    else {
+        static const unsigned char le[] = {7, 0, 0, 0, 2, 0, 0xff, 0xff, 0xfe, 0xff};
+        static const unsigned char be[] = {0, 0, 0, 7, 0, 2, 0xff, 0xff, 0xff, 0xfe};
+        memcpy(buf + n, fmt == 1 ? le : be, sizeof le);
+        n += sizeof le;
+    }
+    return n;
+}
+
+static void test_ply_text_and_both_byte_orders_read_the_same_mesh(void)
+{
+    char buf[1024];
+    int fmt;
+    for (fmt = 0; fmt < 3; fmt++) {
+        size_t n = ply_file(fmt, buf, sizeof buf);
+        rt_mesh m;
+        rt_error e;
+        char msg[600];
+        rt_status st = rt_mesh_parse_ply(buf, n, "t.ply", NULL, &m, &e);
+        CHECK_STATUS(st, RT_OK);
+        if (st != RT_OK) {
+            rt_error_format(&e, msg, sizeof msg);
+            printf("  format %d: %s\n", fmt, msg);
+            continue;
+        }
+        CHECK(m.n_vertices == 5 && m.n_faces == 3 && m.face_group == NULL);
+        if (m.n_vertices == 5 && m.n_faces == 3) {
+            CHECK(m.vertices[4].x == 0.5 && m.vertices[4].y == 0.5 && m.vertices[4].z == -2.25);
+            CHECK(m.faces[0] == 0 && m.faces[1] == 1 && m.faces[2] == 4);
+            CHECK(m.faces[3] == 0 && m.faces[4] == 1 && m.faces[5] == 2);
+            CHECK(m.faces[6] == 0 && m.faces[7] == 2 && m.faces[8] == 3);
+        }
+        /* cut short anywhere in the data (text: by more than its last
+         * newline and digit): an error, never a read past the end */
+        for (n -= fmt == 0 ? 3 : 1; n > 300; n -= 7)
+            CHECK_STATUS(rt_mesh_parse_ply(buf, n, "t.ply", NULL, &m, &e), RT_ERR_PARSE);
+        rt_mesh_free(&m);
+    }
+}
+
+static void test_ply_errors_name_the_line_column_or_byte(void)
+{
+    static const struct {
+        const char *text;
+        int line, column;
+        const char *message;
+    } bad[] = {
+        {"plx\n", 1, 1, "not a PLY file"},
+        {"ply\nformat ascii 2.0\n", 2, 14, "expected the format version 1.0"},
+        {"ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\n", 4, 10, "unknown property type"},
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
+         13, 7, "vertex index out of range"},
+        {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+         "end_header\n0 zero 0\n", 8, 3, "expected a finite number"},
+        {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n0 0\n", 0, 0,
+         "the vertex element needs x, y and z"},
+        {"ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\nelement vertex 1\n"
+         "property float x\nproperty float y\nproperty float z\nend_header\n3 0 0 0\n0 0 0\n", 0, 0,
+         "the face element must come after the vertex element"},
+        {"ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+         "property float z\nend_header\n\1\2\3\4\5", 0, 0, "at byte 119: the data ends early"},
+        {"ply\nformat ascii 1.0\nelement vertex 1\n", 4, 1, "no end_header"},
+    };
+    size_t i;
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        rt_mesh m;
+        rt_error e;
+        CHECK_STATUS(rt_mesh_parse_ply(bad[i].text, strlen(bad[i].text), "b.ply", NULL, &m, &e), RT_ERR_PARSE);
+        if (e.line != bad[i].line || e.column != bad[i].column ||
+            strncmp(e.message, bad[i].message, strlen(bad[i].message)) != 0) {
+            CHECK(!"the error is as expected");
+            printf("  case %lu: got %d:%d: %s\n", (unsigned long)i, e.line, e.column, e.message);
+        }
+        CHECK(m.n_vertices == 0 && m.vertices == NULL);
+    }
+}
+
+/* examples/models/icosphere.ply: 162 vertices on the unit sphere (to float
+ * rounding), 320 faces, each wound outward. */
+static void test_ply_example_icosphere_is_a_closed_outward_sphere(void)
+{
+    rt_mesh m;
+    rt_error e;
+    size_t i, outward = 0;
+    CHECK_STATUS(rt_mesh_load("examples/models/icosphere.ply", NULL, &m, &e), RT_OK);
+    CHECK(m.n_vertices == 162 && m.n_faces == 320);
+    for (i = 0; i < m.n_vertices; i++)
+        CHECK_NEAR(rt_vec3_length(m.vertices[i]), 1, 1e-6);
+    for (i = 0; i < m.n_faces; i++) {
+        rt_vec3 a = m.vertices[m.faces[3 * i]], b = m.vertices[m.faces[3 * i + 1]], c = m.vertices[m.faces[3 * i + 2]];
+        outward += rt_vec3_dot(rt_vec3_cross(rt_vec3_sub(b, a), rt_vec3_sub(c, a)), a) > 0;
+    }
+    CHECK(outward == m.n_faces);
+    rt_mesh_free(&m);
+}
+
 /* ---- transforms and the scene ---- */
 
 /* Scale, then rotate, then translate: (1, 0, 0) scaled by 2 is (2, 0, 0),
@@ -253,11 +411,11 @@ static void test_scene_file_mesh_statement_places_the_model(void)
     if (!s)
         return;
     t = rt_scene_triangles(s, &n);
-    CHECK(n == 2 * 2 * 48 * 24);
-    if (n == 2 * 2 * 48 * 24) {
+    CHECK(n == 2 * 2 * 48 * 24 + 320);
+    if (n == 2 * 2 * 48 * 24 + 320) {
         /* file order: the outer group first (material glass, 0), then inner (2) */
-        CHECK(t[0].material == 0 && t[n / 2 - 1].material == 2);
-        CHECK(t[n / 2].material == 1 && t[n - 1].material == 2);
+        CHECK(t[0].material == 0 && t[2 * 48 * 24 - 1].material == 2);
+        CHECK(t[2 * 48 * 24].material == 1 && t[2 * 2 * 48 * 24 - 1].material == 2 && t[n - 1].material == 4);
     }
     rt_scene_destroy(s);
 }
@@ -295,6 +453,9 @@ int main(void)
     RUN(test_obj_usemtl_groups_the_faces_that_follow);
     RUN(test_each_broken_model_gives_its_error);
     RUN(test_mesh_load_refuses_unknown_formats_and_missing_files);
+    RUN(test_ply_text_and_both_byte_orders_read_the_same_mesh);
+    RUN(test_ply_errors_name_the_line_column_or_byte);
+    RUN(test_ply_example_icosphere_is_a_closed_outward_sphere);
     RUN(test_transform_scales_then_rotates_then_translates);
     RUN(test_scene_add_mesh_drops_faces_with_no_area_and_keeps_outward_sides);
     RUN(test_scene_file_mesh_statement_places_the_model);

@@ -1,6 +1,7 @@
 /* Meshes: flat faces over shared vertices, as model files hold them.
  *
- * The library reads Wavefront OBJ files (rt_mesh_parse_obj, rt_mesh_load;
+ * The library reads Wavefront OBJ and PLY files (rt_mesh_parse_obj,
+ * rt_mesh_parse_ply, rt_mesh_load;
  * see README, "Meshes") into an rt_mesh, splitting every polygon into
  * faces of three vertices; rt_scene_add_mesh (shape.h) then adds a mesh to
  * a scene, placed by an rt_transform. A mesh owns its arrays, allocated
@@ -44,7 +45,14 @@ typedef struct rt_mesh {
 rt_status rt_mesh_parse_obj(const char *data, size_t size, const char *name, const rt_allocator *alloc,
                             rt_mesh *out, rt_error *err);
 
-/* Reads the model file at path by its extension (.obj, any case), with
+/* The same for PLY (ASCII, binary little- or big-endian): the vertex
+ * element's x, y, z and the face element's vertex_indices (or
+ * vertex_index) list; every other element and property is read past.
+ * Errors in a binary body name the byte offset. */
+rt_status rt_mesh_parse_ply(const char *data, size_t size, const char *name, const rt_allocator *alloc,
+                            rt_mesh *out, rt_error *err);
+
+/* Reads the model file at path by its extension (.obj or .ply, any case), with
  * opts' allocator, size limit and cancel callback (opts may be NULL):
  * RT_ERR_IO if it cannot be read or its format is not known, as
  * rt_scene_load_with otherwise. */
