@@ -241,7 +241,7 @@ portable:
 # CLI's option parser, instrumented, in $(BUILD)/fuzz.
 FUZZ_SECONDS ?= 60
 FUZZ_CC ?= clang
-FUZZ_TARGETS = scene image args
+FUZZ_TARGETS = scene image args obj ply
 FUZZ_LINK = -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 fuzz:
 	@$(MAKE) --no-print-directory CC=$(FUZZ_CC) SAN=fuzz OPT=-O1 BUILD=$(BUILD)/fuzz fuzz-build
