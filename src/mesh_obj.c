@@ -262,7 +262,7 @@ static rt_status statement(reader *r)
 {
     static const char *const skipped[] = {"o", "g", "s", "l", "p", "mtllib", NULL};
     token kw;
-    rt_vec3 v;
+    rt_vec3 v = rt_vec3_make(0, 0, 0);
     rt_status st;
     size_t i;
     char q[QUOTE_BYTES + 3];

@@ -320,7 +320,7 @@ static rt_status item(reader *r, const element *el, bool vertex, bool face)
     for (k = 0; k < el->n; k++) {
         const property *p = &el->p[k];
         const unsigned char *at, *vat;
-        double v, count;
+        double v = 0, count = 0;
         size_t i;
         if (p->count_t == T_NONE) {
             if ((st = value(r, p->t, &v, &at)) != RT_OK)

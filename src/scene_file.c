@@ -968,7 +968,8 @@ static bool mesh_path(const parser *p, const rti_token *tok, char *buf, size_t n
     size_t dir = slash ? (size_t)(slash - p->name) + 1 : 0;
     if (dir + tok->len + 1 > n || memchr(tok->s, '\0', tok->len))
         return false;
-    memcpy(buf, p->name, dir);
+    if (dir)
+        memcpy(buf, p->name, dir);
     memcpy(buf + dir, tok->s, tok->len);
     buf[dir + tok->len] = '\0';
     return true;

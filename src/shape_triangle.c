@@ -167,7 +167,7 @@ bool rt_triangle_barycentrics(const rt_triangle *tr, rt_ray r, rt_real *t, rt_re
     return true;
 }
 
-RTI_INLINE rt_vec3 vertex(const packed *p, int i)
+RTI_INLINE rt_vec3 vertex(const packed *p, size_t i)
 {
     return rt_vec3_make(p->v[3 * i], p->v[3 * i + 1], p->v[3 * i + 2]);
 }
@@ -281,9 +281,13 @@ rt_status rti_scene_add_mesh(rt_scene *s, const rt_mesh *m, const rt_transform *
     for (i = 0; i < 3 * m->n_faces; i++)
         if (m->faces[i] >= m->n_vertices)
             return RT_ERR_INVALID_ARGUMENT;
+    if (dropped)
+        *dropped = 0;
+    if (m->n_faces == 0) /* and with faces, the check above saw vertices */
+        return RT_OK;
     mirror = (xf->scale.x < 0) ^ (xf->scale.y < 0) ^ (xf->scale.z < 0);
-    p = m->n_vertices ? rti_mem_alloc(&s->alloc, m->n_vertices * sizeof *p) : NULL;
-    if (m->n_vertices && !p)
+    p = rti_mem_alloc(&s->alloc, m->n_vertices * sizeof *p);
+    if (!p)
         return RT_ERR_NO_MEMORY;
     for (i = 0; i < m->n_vertices; i++)
         p[i] = rt_transform_point(xf, m->vertices[i]);
