@@ -252,7 +252,7 @@ fuzz-build: $(FUZZ_TARGETS:%=$(BUILD)/fuzz_%)
 $(BUILD)/fuzz_args: tests/fuzz/fuzz_args.c cli/options.c cli/options.h cli/escape.c cli/escape.h $(LIB) $(HDRS)
 	$(CC) $(CFLAGS_ALL) -Icli -o $@ tests/fuzz/fuzz_args.c cli/options.c cli/escape.c $(LIB) $(FUZZ_LINK) $(LDLIBS_ALL)
 
-$(BUILD)/fuzz_%: tests/fuzz/fuzz_%.c $(LIB) $(HDRS)
+$(BUILD)/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_mesh.h $(LIB) $(HDRS)
 	$(CC) $(CFLAGS_ALL) -o $@ $< $(LIB) $(FUZZ_LINK) $(LDLIBS_ALL)
 
 # Line coverage of src/ by make test (unit tests, quick stress, examples, CLI).

@@ -29,6 +29,7 @@ void rt_mesh_free(rt_mesh *m)
     rti_mem_free(&a, m->faces, m->cap_faces * 3 * sizeof *m->faces);
     rti_mem_free(&a, m->face_group, m->cap_face_group * sizeof *m->face_group);
     rti_mem_free(&a, m->group_names, m->cap_names);
+    rti_mem_free(&a, m->scratch, m->cap_scratch * sizeof *m->scratch);
     memset(m, 0, sizeof *m);
     m->alloc = a;
 }
@@ -243,13 +244,39 @@ rt_status rti_mesh_group(rt_mesh *m, const char *name, size_t len, uint32_t *gro
     return RT_OK;
 }
 
-void rti_mesh_finish(rt_mesh *m)
+uint32_t *rti_mesh_corners(rt_mesh *m, size_t n)
 {
-    if (m->n_groups == 0) {
-        rti_mem_free(&m->alloc, m->face_group, m->cap_face_group * sizeof *m->face_group);
-        m->face_group = NULL;
-        m->cap_face_group = 0;
+    return grow(&m->alloc, (void **)&m->scratch, &m->cap_scratch, n, sizeof *m->scratch) == RT_OK ? m->scratch : NULL;
+}
+
+rt_status rti_mesh_read(const char *data, size_t size, const char *name, const rt_allocator *alloc, rt_mesh *out,
+                        rt_error *err, rti_mesh_body body)
+{
+    rt_error scratch;
+    rt_status st;
+    if (!err)
+        err = &scratch;
+    rti_error_init(err, name);
+    if (!out)
+        return RT_ERR_INVALID_ARGUMENT;
+    rti_mesh_init(out, alloc);
+    if (!data && size)
+        return RT_ERR_INVALID_ARGUMENT;
+    st = body(data ? data : "", size, out, err);
+    rti_mem_free(&out->alloc, out->scratch, out->cap_scratch * sizeof *out->scratch);
+    out->scratch = NULL;
+    out->cap_scratch = 0;
+    if (st != RT_OK) {
+        rt_mesh_free(out);
+        return st;
     }
+    /* no face has a group: no face_group */
+    if (out->n_groups == 0) {
+        rti_mem_free(&out->alloc, out->face_group, out->cap_face_group * sizeof *out->face_group);
+        out->face_group = NULL;
+        out->cap_face_group = 0;
+    }
+    return RT_OK;
 }
 
 /* ---- transforms ---- */

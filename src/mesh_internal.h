@@ -23,8 +23,20 @@ rt_status rti_mesh_add_polygon(rt_mesh *m, const uint32_t *v, size_t n, uint32_t
 /* The index of the group called name[0..len), added if new. */
 rt_status rti_mesh_group(rt_mesh *m, const char *name, size_t len, uint32_t *group);
 
-/* Once every face is in: drops face_group if no face has a group. */
-void rti_mesh_finish(rt_mesh *m);
+/* Room for n polygon corners in the mesh's scratch (kept until the read
+ * ends; the block may move as it grows), or NULL if there is no memory. */
+uint32_t *rti_mesh_corners(rt_mesh *m, size_t n);
+
+/* What a model-file reader does with size bytes: fills m, begun empty, or
+ * says why not in err. */
+typedef rt_status (*rti_mesh_body)(const char *data, size_t size, rt_mesh *m, rt_error *err);
+
+/* A reader's public call around its body: err named and out begun empty
+ * (RT_ERR_INVALID_ARGUMENT for a NULL out, or NULL data of non-zero
+ * size); after the body, the scratch freed and, on failure, the mesh
+ * emptied. */
+rt_status rti_mesh_read(const char *data, size_t size, const char *name, const rt_allocator *alloc, rt_mesh *out,
+                        rt_error *err, rti_mesh_body body);
 
 RTI_HIDDEN_END
 

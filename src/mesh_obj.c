@@ -14,7 +14,6 @@
 #include <limits.h>
 #include <stdio.h>
 #include <string.h>
-#include "alloc_internal.h"
 #include "mesh_internal.h"
 #include "text_internal.h"
 #include "raytrace/scene_file.h"
@@ -34,8 +33,6 @@ typedef struct reader {
     rt_mesh *m;
     size_t n_normals, n_texcoords;
     uint32_t group; /* of the faces that follow; UINT32_MAX: none */
-    uint32_t *corners;
-    size_t cap_corners;
 } reader;
 
 static int column_of(const reader *r, const char *c)
@@ -214,13 +211,11 @@ static rt_status face(reader *r, const token *kw)
     size_t n = 0;
     token t;
     rt_status st;
+    uint32_t *corners = NULL;
     while (next_token(r, &t)) {
-        if (n == r->cap_corners) {
-            st = rti_array_reserve_one(&r->m->alloc, (void **)&r->corners, n, &r->cap_corners, sizeof *r->corners);
-            if (st != RT_OK)
-                return rti_out_of_memory(r->err);
-        }
-        st = corner(r, &t, &r->corners[n]);
+        if ((corners = rti_mesh_corners(r->m, n + 1)) == NULL)
+            return rti_out_of_memory(r->err);
+        st = corner(r, &t, &corners[n]);
         if (st != RT_OK)
             return st;
         n++;
@@ -230,7 +225,7 @@ static rt_status face(reader *r, const token *kw)
         snprintf(n_text, sizeof n_text, "%lu", (unsigned long)n);
         return fail(r, kw, "a face needs at least 3 corners, found %s%s", n_text, "");
     }
-    st = rti_mesh_add_polygon(r->m, r->corners, n, r->group);
+    st = rti_mesh_add_polygon(r->m, corners, n, r->group);
     if (st == RT_ERR_NO_MEMORY)
         return rti_out_of_memory(r->err);
     if (st != RT_OK)
@@ -299,37 +294,27 @@ static rt_status statement(reader *r)
                 quote(&kw, q), "");
 }
 
-rt_status rt_mesh_parse_obj(const char *data, size_t size, const char *name, const rt_allocator *alloc,
-                            rt_mesh *out, rt_error *err)
+static rt_status read_obj(const char *data, size_t size, rt_mesh *m, rt_error *err)
 {
-    rt_error scratch;
     reader r;
     rt_status st = RT_OK;
-    if (!err)
-        err = &scratch;
-    rti_error_init(err, name);
-    if (!out)
-        return RT_ERR_INVALID_ARGUMENT;
-    rti_mesh_init(out, alloc);
-    if (!data && size)
-        return RT_ERR_INVALID_ARGUMENT;
     memset(&r, 0, sizeof r);
     r.cur = r.line_start = data;
     r.end = data + size;
     r.line = 1;
     r.err = err;
-    r.m = out;
+    r.m = m;
     r.group = UINT32_MAX;
     while (st == RT_OK && r.cur < r.end) {
         st = statement(&r);
         if (st == RT_OK)
             end_statement(&r);
     }
-    rti_mem_free(&out->alloc, r.corners, r.cap_corners * sizeof *r.corners);
-    if (st != RT_OK) {
-        rt_mesh_free(out);
-        return st;
-    }
-    rti_mesh_finish(out);
-    return RT_OK;
+    return st;
+}
+
+rt_status rt_mesh_parse_obj(const char *data, size_t size, const char *name, const rt_allocator *alloc,
+                            rt_mesh *out, rt_error *err)
+{
+    return rti_mesh_read(data, size, name, alloc, out, err, read_obj);
 }

@@ -12,7 +12,6 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include "alloc_internal.h"
 #include "mesh_internal.h"
 #include "text_internal.h"
 
@@ -57,8 +56,6 @@ typedef struct reader {
     rt_mesh *m;
     element e[MAX_ELEMENTS];
     int n_elements;
-    uint32_t *corners;
-    size_t cap_corners;
 } reader;
 
 static int column_of(const reader *r, const unsigned char *c)
@@ -320,6 +317,7 @@ static rt_status item(reader *r, const element *el, bool vertex, bool face)
     for (k = 0; k < el->n; k++) {
         const property *p = &el->p[k];
         const unsigned char *at, *vat;
+        uint32_t *corners = NULL;
         double v = 0, count = 0;
         size_t i;
         if (p->count_t == T_NONE) {
@@ -347,14 +345,12 @@ static rt_status item(reader *r, const element *el, bool vertex, bool face)
                 return fail(r, vat, "vertex indices must be integers%s", "");
             if (v < 0 || v >= (double)r->m->n_vertices)
                 return fail(r, vat, "vertex index out of range (counting from 0)%s", "");
-            if (i == r->cap_corners &&
-                rti_array_reserve_one(&r->m->alloc, (void **)&r->corners, i, &r->cap_corners, sizeof *r->corners) !=
-                    RT_OK)
+            if ((corners = rti_mesh_corners(r->m, i + 1)) == NULL)
                 return rti_out_of_memory(r->err);
-            r->corners[i] = (uint32_t)v;
+            corners[i] = (uint32_t)v;
         }
         if (face && k == el->indices) {
-            st = rti_mesh_add_polygon(r->m, r->corners, (size_t)count, UINT32_MAX);
+            st = rti_mesh_add_polygon(r->m, corners, (size_t)count, UINT32_MAX);
             if (st == RT_ERR_NO_MEMORY)
                 return rti_out_of_memory(r->err);
             if (st != RT_OK)
@@ -397,34 +393,22 @@ static rt_status body(reader *r)
     return RT_OK;
 }
 
-rt_status rt_mesh_parse_ply(const char *data, size_t size, const char *name, const rt_allocator *alloc,
-                            rt_mesh *out, rt_error *err)
+static rt_status read_ply(const char *data, size_t size, rt_mesh *m, rt_error *err)
 {
-    rt_error scratch;
     reader r;
     rt_status st;
-    if (!err)
-        err = &scratch;
-    rti_error_init(err, name);
-    if (!out)
-        return RT_ERR_INVALID_ARGUMENT;
-    rti_mesh_init(out, alloc);
-    if (!data && size)
-        return RT_ERR_INVALID_ARGUMENT;
     memset(&r, 0, sizeof r);
-    r.data = r.cur = r.line_start = (const unsigned char *)(data ? data : "");
+    r.data = r.cur = r.line_start = (const unsigned char *)data;
     r.end = r.data + size;
     r.line = 1;
     r.err = err;
-    r.m = out;
+    r.m = m;
     st = header(&r);
-    if (st == RT_OK)
-        st = body(&r);
-    rti_mem_free(&out->alloc, r.corners, r.cap_corners * sizeof *r.corners);
-    if (st != RT_OK) {
-        rt_mesh_free(out);
-        return st;
-    }
-    rti_mesh_finish(out);
-    return RT_OK;
+    return st == RT_OK ? body(&r) : st;
+}
+
+rt_status rt_mesh_parse_ply(const char *data, size_t size, const char *name, const rt_allocator *alloc,
+                            rt_mesh *out, rt_error *err)
+{
+    return rti_mesh_read(data, size, name, alloc, out, err, read_ply);
 }

@@ -76,6 +76,28 @@ static rt_triangle rng_triangle(uint64_t *s, rt_vec3 centre, rt_real sc)
     }
 }
 
+/* A random triangle of size sc at up to offset sizes from the origin, and
+ * a ray's origin 0.5 to 5 sizes from its point of weights (1 - w1 - w2, w1,
+ * w2), each weight at least margin. */
+typedef struct aimed {
+    rt_triangle t;
+    rt_vec3 o, target;
+} aimed;
+
+static aimed rng_aimed(uint64_t *rng, rt_real sc, double offset, double margin)
+{
+    aimed a;
+    rt_vec3 centre = rt_vec3_scale(rng_unit(rng), sc * rng_range(rng, 0, offset));
+    rt_real w1, w2;
+    a.t = rng_triangle(rng, centre, sc);
+    w1 = rng_range(rng, margin, 1 - 2 * margin);
+    w2 = rng_range(rng, margin, 1 - margin - w1);
+    a.target = rt_vec3_add(rt_vec3_add(rt_vec3_scale(a.t.a, 1 - w1 - w2), rt_vec3_scale(a.t.b, w1)),
+                           rt_vec3_scale(a.t.c, w2));
+    a.o = rt_vec3_add_scaled(a.target, rng_unit(rng), sc * rng_range(rng, 0.5, 5));
+    return a;
+}
+
 /* Where the ray o + t d meets the plane of triangle tr, in long double from
  * the same rt_real inputs: t = n.(a - o) / n.d with n = (b - a) x (c - a),
  * given in n. */
@@ -208,14 +230,9 @@ static void test_triangle_t_matches_long_double_and_the_point_is_within_its_boun
     double worst = 0;
     for (k = 0; k < 6; k++)
         for (i = 0; i < 2000; i++) {
-            rt_real sc = scales[k];
-            rt_vec3 centre = rt_vec3_scale(rng_unit(&rng), sc * rng_range(&rng, 0, 100));
-            rt_triangle t = rng_triangle(&rng, centre, sc);
-            rt_real w1 = rng_range(&rng, 0.01, 0.98), w2 = rng_range(&rng, 0.01, 0.99 - w1);
-            rt_vec3 target = rt_vec3_add(rt_vec3_add(rt_vec3_scale(t.a, 1 - w1 - w2), rt_vec3_scale(t.b, w1)),
-                                         rt_vec3_scale(t.c, w2));
-            rt_vec3 o = rt_vec3_add_scaled(target, rng_unit(&rng), sc * rng_range(&rng, 0.5, 5));
-            rt_vec3 d = rt_vec3_sub(target, o);
+            aimed a = rng_aimed(&rng, scales[k], 100, 0.01);
+            rt_triangle t = a.t;
+            rt_vec3 o = a.o, d = rt_vec3_sub(a.target, o);
             rt_hit h;
             ld tr, n[3], len, dist, bound, cosine;
             if (!rt_triangle_intersect(&t, rt_ray_make(o, d), 0, RT_INFINITY, &h)) {
@@ -344,13 +361,9 @@ static void test_spawned_ray_does_not_hit_its_own_triangle(void)
     int k, i, again = 0, n = 0;
     for (k = 0; k < 6; k++)
         for (i = 0; i < 2000; i++) {
-            rt_real sc = scales[k];
-            rt_vec3 centre = rt_vec3_scale(rng_unit(&rng), sc * rng_range(&rng, 0, 1000));
-            rt_triangle t = rng_triangle(&rng, centre, sc);
-            rt_real w1 = rng_range(&rng, 0, 1), w2 = rng_range(&rng, 0, 1 - w1);
-            rt_vec3 target = rt_vec3_add(rt_vec3_add(rt_vec3_scale(t.a, 1 - w1 - w2), rt_vec3_scale(t.b, w1)),
-                                         rt_vec3_scale(t.c, w2));
-            rt_vec3 o = rt_vec3_add_scaled(target, rng_unit(&rng), sc * rng_range(&rng, 0.5, 5));
+            aimed a = rng_aimed(&rng, scales[k], 1000, 0);
+            rt_triangle t = a.t;
+            rt_vec3 o = a.o, target = a.target;
             rt_hit h, h2;
             int j;
             if (!rt_triangle_intersect(&t, rt_ray_make(o, rt_vec3_sub(target, o)), 0, RT_INFINITY, &h))

@@ -32,8 +32,10 @@ typedef struct rt_mesh {
     /* the line of the file's first statement read and ignored on purpose
      * (OBJ mtllib: materials come from the scene, by usemtl name), 0 if none */
     int ignored_line;
-    /* private: sizes of the allocations */
+    /* private: sizes of the allocations, and the readers' scratch */
     size_t cap_vertices, cap_faces, cap_face_group, size_names, cap_names;
+    uint32_t *scratch;
+    size_t cap_scratch;
     rt_allocator alloc;
 } rt_mesh;
 
