@@ -192,6 +192,35 @@ static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
     return hits;
 }
 
+/* Triangle k against every lane of a batch (the arrays of rti_batch, passed
+ * as restrict parameters so the compiler knows they do not overlap): each
+ * lane's shear, then the same test as the ray-by-ray leaf, to the bit. */
+RTI_LANES static void triangle_lanes(const packed *p, uint32_t k, size_t lanes, uint32_t stop,
+                                     const rt_real *restrict ox, const rt_real *restrict oy,
+                                     const rt_real *restrict oz, const rt_real *restrict dx,
+                                     const rt_real *restrict dy, const rt_real *restrict dz,
+                                     const rt_real *restrict t_min, rt_real *restrict t_max,
+                                     uint32_t *restrict index, uint32_t *restrict hits, uint32_t *restrict active)
+{
+    rt_vec3 a = vertex(p, 0), b = vertex(p, 1), c = vertex(p, 2);
+    size_t i;
+    RTI_SIMD
+    for (i = 0; i < lanes; i++) {
+        crossing x = crossing_of(a, b, c, rt_vec3_make(ox[i], oy[i], oz[i]),
+                                 shear_of(rt_vec3_make(dx[i], dy[i], dz[i])), t_min[i], t_max[i]);
+        rti_lane_hit(x.hit, x.t, k, stop, &t_max[i], &index[i], &hits[i], &active[i]);
+    }
+}
+
+static void leaf_batch(const void *data, rti_batch *b, uint32_t first, uint32_t count)
+{
+    const packed *tris = data;
+    uint32_t k;
+    for (k = first; k < first + count; k++)
+        triangle_lanes(&tris[k], k, RTI_BATCH_LANES * b->groups, b->any, b->ox, b->oy, b->oz, b->dx, b->dy, b->dz,
+                       b->t_min, b->t_max, b->index, b->hits, b->active);
+}
+
 static void pack(void *to, const void *shape)
 {
     const rt_triangle *tr = shape;
@@ -248,7 +277,7 @@ static void from_values(void *shape, const rti_value *v)
 
 const rti_shape_class rti_shape_triangle = {
     "triangle", sizeof(rt_triangle), sizeof(packed), offsetof(rt_triangle, material), true,
-    prepare, box, pack, leaf, NULL, false, finish, NULL, keys, sizeof keys / sizeof keys[0], from_values,
+    prepare, box, pack, leaf, leaf_batch, false, finish, NULL, keys, sizeof keys / sizeof keys[0], from_values,
 };
 
 /* rt_scene_add_triangle, rt_scene_triangles */
