@@ -191,21 +191,24 @@ static size_t ply_file(int fmt, char *buf, size_t cap)
         if (fmt == 0)
             n += (size_t)snprintf(buf + n, cap - n, "%g %g 200 %g -3\n", xyz[i][0], xyz[i][1], xyz[i][2]);
         else {
+            /* bytes from the values' bit patterns, by shifts: the same
+             * file whatever the host's byte order */
             unsigned char b[8 + 4 + 1 + 4 + 1];
             double d = xyz[i][0];
             float fy = (float)xyz[i][1], fz = (float)xyz[i][2];
-            unsigned char raw[8];
+            uint64_t u64;
+            uint32_t u32;
             int k;
-            memcpy(raw, &d, 8);
+            memcpy(&u64, &d, 8);
             for (k = 0; k < 8; k++)
-                b[k] = raw[fmt == 1 ? k : 7 - k];
-            memcpy(raw, &fy, 4);
+                b[fmt == 1 ? k : 7 - k] = (unsigned char)(u64 >> (8 * k));
+            memcpy(&u32, &fy, 4);
             for (k = 0; k < 4; k++)
-                b[8 + k] = raw[fmt == 1 ? k : 3 - k];
+                b[8 + (fmt == 1 ? k : 3 - k)] = (unsigned char)(u32 >> (8 * k));
             b[12] = 200;
-            memcpy(raw, &fz, 4);
+            memcpy(&u32, &fz, 4);
             for (k = 0; k < 4; k++)
-                b[13 + k] = raw[fmt == 1 ? k : 3 - k];
+                b[13 + (fmt == 1 ? k : 3 - k)] = (unsigned char)(u32 >> (8 * k));
             b[17] = (unsigned char)0xfd; /* -3 */
             memcpy(buf + n, b, sizeof b);
             n += sizeof b;
@@ -261,11 +264,11 @@ static void test_ply_text_and_both_byte_orders_read_the_same_mesh(void)
             CHECK(m.faces[3] == 0 && m.faces[4] == 1 && m.faces[5] == 2);
             CHECK(m.faces[6] == 0 && m.faces[7] == 2 && m.faces[8] == 3);
         }
+        rt_mesh_free(&m);
         /* cut short anywhere in the data (text: by more than its last
          * newline and digit): an error, never a read past the end */
         for (n -= fmt == 0 ? 3 : 1; n > 300; n -= 7)
             CHECK_STATUS(rt_mesh_parse_ply(buf, n, "t.ply", NULL, &m, &e), RT_ERR_PARSE);
-        rt_mesh_free(&m);
     }
 }
 
