@@ -139,8 +139,15 @@ static int load_scene(render_run *r)
         st = rt_scene_load_with(r->o->scene, &lo, &r->scene, &r->job, &e);
     else
         st = rt_scene_parse(rt_cli_seed_scene, RT_CLI_SEED_NAME, &r->scene, &r->job, &e);
-    if (st == RT_OK)
+    if (st == RT_OK) {
+        size_t dropped = rt_scene_dropped_faces(r->scene);
+        if (dropped && !r->o->quiet) {
+            rt_cli_escape(r->o->scene ? r->o->scene : RT_CLI_SEED_NAME, shown, sizeof shown);
+            fprintf(stderr, "raytrace-cli: %s: %lu mesh face%s with no area dropped\n", shown, (unsigned long)dropped,
+                    dropped == 1 ? "" : "s");
+        }
         return 0;
+    }
     r->scene = NULL;
     if (st == RT_ERR_CANCELLED)
         return 1; /* the caller sees the signal */

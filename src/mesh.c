@@ -26,7 +26,9 @@ void rt_mesh_free(rt_mesh *m)
         return;
     a = m->alloc.fn ? m->alloc : rti_allocator_resolve(NULL);
     rti_mem_free(&a, m->vertices, m->cap_vertices * sizeof *m->vertices);
+    rti_mem_free(&a, m->normals, m->cap_normals * sizeof *m->normals);
     rti_mem_free(&a, m->faces, m->cap_faces * 3 * sizeof *m->faces);
+    rti_mem_free(&a, m->face_normals, m->cap_face_normals * 3 * sizeof *m->face_normals);
     rti_mem_free(&a, m->face_group, m->cap_face_group * sizeof *m->face_group);
     rti_mem_free(&a, m->group_names, m->cap_names);
     rti_mem_free(&a, m->scratch, m->cap_scratch * sizeof *m->scratch);
@@ -42,15 +44,26 @@ const char *rt_mesh_group_name(const rt_mesh *m, size_t g)
     return s;
 }
 
-rt_status rti_mesh_add_vertex(rt_mesh *m, rt_vec3 v)
+/* v appended to the array *p of *n points (*cap of room). */
+static rt_status point_add(rt_mesh *m, rt_vec3 **p, size_t *n, size_t *cap, rt_vec3 v)
 {
     rt_status st;
-    if (m->n_vertices >= MESH_MAX)
+    if (*n >= MESH_MAX)
         return RT_ERR_TOO_LARGE;
-    st = rti_array_reserve_one(&m->alloc, (void **)&m->vertices, m->n_vertices, &m->cap_vertices, sizeof v);
+    st = rti_array_reserve_one(&m->alloc, (void **)p, *n, cap, sizeof v);
     if (st == RT_OK)
-        m->vertices[m->n_vertices++] = v;
+        (*p)[(*n)++] = v;
     return st;
+}
+
+rt_status rti_mesh_add_vertex(rt_mesh *m, rt_vec3 v)
+{
+    return point_add(m, &m->vertices, &m->n_vertices, &m->cap_vertices, v);
+}
+
+rt_status rti_mesh_add_normal(rt_mesh *m, rt_vec3 n)
+{
+    return point_add(m, &m->normals, &m->n_normals, &m->cap_normals, n);
 }
 
 /* Room for need items of elem bytes at *p (of *cap items), doubling. */
@@ -70,7 +83,7 @@ static rt_status grow(const rt_allocator *a, void **p, size_t *cap, size_t need,
     return RT_OK;
 }
 
-/* Room for one more face in faces (3 indices) and face_group. */
+/* Room for one more face in faces (3 indices), face_normals and face_group. */
 static rt_status face_reserve(rt_mesh *m)
 {
     rt_status st;
@@ -78,18 +91,26 @@ static rt_status face_reserve(rt_mesh *m)
         return RT_ERR_TOO_LARGE;
     st = grow(&m->alloc, (void **)&m->faces, &m->cap_faces, m->n_faces + 1, 3 * sizeof *m->faces);
     if (st == RT_OK)
+        st = grow(&m->alloc, (void **)&m->face_normals, &m->cap_face_normals, m->n_faces + 1,
+                  3 * sizeof *m->face_normals);
+    if (st == RT_OK)
         st = grow(&m->alloc, (void **)&m->face_group, &m->cap_face_group, m->n_faces + 1, sizeof *m->face_group);
     return st;
 }
 
-static rt_status face_add(rt_mesh *m, uint32_t a, uint32_t b, uint32_t c, uint32_t group)
+/* The face of the polygon's corners i, j, k (of v and nrm, as
+ * rti_mesh_add_polygon takes them). */
+static rt_status face_add(rt_mesh *m, const uint32_t *v, const uint32_t *nrm, size_t i, size_t j, size_t k,
+                          uint32_t group)
 {
     rt_status st = face_reserve(m);
+    uint32_t *f = m->faces + 3 * m->n_faces, *fn = m->face_normals + 3 * m->n_faces;
     if (st != RT_OK)
         return st;
-    m->faces[3 * m->n_faces] = a;
-    m->faces[3 * m->n_faces + 1] = b;
-    m->faces[3 * m->n_faces + 2] = c;
+    f[0] = v[i], f[1] = v[j], f[2] = v[k];
+    fn[0] = nrm ? nrm[i] : UINT32_MAX;
+    fn[1] = nrm ? nrm[j] : UINT32_MAX;
+    fn[2] = nrm ? nrm[k] : UINT32_MAX;
     m->face_group[m->n_faces++] = group;
     return RT_OK;
 }
@@ -152,7 +173,8 @@ static bool convex(const flat *f, size_t n)
  * turns left and whose triangle holds no other corner. A polygon with no
  * such corner left (it folds onto itself or is degenerate) is finished as
  * a fan; rt_scene_add_mesh drops the faces with no area. */
-static rt_status ear_clip(rt_mesh *m, const uint32_t *idx, const flat *f, size_t *left, size_t n, uint32_t group)
+static rt_status ear_clip(rt_mesh *m, const uint32_t *idx, const uint32_t *nrm, const flat *f, size_t *left, size_t n,
+                          uint32_t group)
 {
     rt_status st;
     while (n > 3) {
@@ -169,24 +191,24 @@ static rt_status ear_clip(rt_mesh *m, const uint32_t *idx, const flat *f, size_t
         }
         if (cut == n)
             break;
-        st = face_add(m, idx[left[(cut + n - 1) % n]], idx[left[cut]], idx[left[(cut + 1) % n]], group);
+        st = face_add(m, idx, nrm, left[(cut + n - 1) % n], left[cut], left[(cut + 1) % n], group);
         if (st != RT_OK)
             return st;
         memmove(left + cut, left + cut + 1, (n - cut - 1) * sizeof *left);
         n--;
     }
     for (st = RT_OK; n >= 3 && st == RT_OK; n--)
-        st = face_add(m, idx[left[0]], idx[left[n - 2]], idx[left[n - 1]], group);
+        st = face_add(m, idx, nrm, left[0], left[n - 2], left[n - 1], group);
     return st;
 }
 
-rt_status rti_mesh_add_polygon(rt_mesh *m, const uint32_t *idx, size_t n, uint32_t group)
+rt_status rti_mesh_add_polygon(rt_mesh *m, const uint32_t *idx, const uint32_t *nrm, size_t n, uint32_t group)
 {
     flat f_stack[POLYGON_STACK], *f = f_stack;
     size_t left_stack[POLYGON_STACK], *left = left_stack, i, before = m->n_faces;
     rt_status st = RT_OK;
     if (n == 3)
-        return face_add(m, idx[0], idx[1], idx[2], group);
+        return face_add(m, idx, nrm, 0, 1, 2, group);
     if (n > POLYGON_STACK) {
         if (n > (size_t)-1 / (sizeof *f + sizeof *left))
             return RT_ERR_NO_MEMORY;
@@ -199,11 +221,11 @@ rt_status rti_mesh_add_polygon(rt_mesh *m, const uint32_t *idx, size_t n, uint32
         polygon_flatten(m, idx, n, f);
         if (convex(f, n)) {
             for (i = 1; i + 1 < n && st == RT_OK; i++)
-                st = face_add(m, idx[0], idx[i], idx[i + 1], group);
+                st = face_add(m, idx, nrm, 0, i, i + 1, group);
         } else {
             for (i = 0; i < n; i++)
                 left[i] = i;
-            st = ear_clip(m, idx, f, left, n, group);
+            st = ear_clip(m, idx, nrm, f, left, n, group);
         }
     }
     if (n > POLYGON_STACK) {
@@ -254,6 +276,7 @@ rt_status rti_mesh_read(const char *data, size_t size, const char *name, const r
 {
     rt_error scratch;
     rt_status st;
+    size_t i;
     if (!err)
         err = &scratch;
     rti_error_init(err, name);
@@ -270,7 +293,14 @@ rt_status rti_mesh_read(const char *data, size_t size, const char *name, const r
         rt_mesh_free(out);
         return st;
     }
-    /* no face has a group: no face_group */
+    /* no face has normals: no face_normals; no face has a group: no face_group */
+    for (i = 0; i < 3 * out->n_faces && out->face_normals[i] == UINT32_MAX; i++)
+        ;
+    if (i == 3 * out->n_faces) {
+        rti_mem_free(&out->alloc, out->face_normals, out->cap_face_normals * 3 * sizeof *out->face_normals);
+        out->face_normals = NULL;
+        out->cap_face_normals = 0;
+    }
     if (out->n_groups == 0) {
         rti_mem_free(&out->alloc, out->face_group, out->cap_face_group * sizeof *out->face_group);
         out->face_group = NULL;
@@ -315,15 +345,25 @@ static void angle_cos_sin(rt_real deg, rt_real *c, rt_real *s)
     *s = (rt_real)sin(r);
 }
 
-rt_vec3 rt_transform_point(const rt_transform *t, rt_vec3 p)
+/* v turned by the transform's rotation. */
+static rt_vec3 rotate(const rt_transform *t, rt_vec3 v)
 {
-    rt_vec3 k = rti_direction(t->axis), v = rt_vec3_mul(t->scale, p), r;
+    rt_vec3 k = rti_direction(t->axis);
     rt_real c, s;
     angle_cos_sin(t->angle_deg, &c, &s);
     /* Rodrigues: v cos + (k x v) sin + k (k.v)(1 - cos) */
-    r = rt_vec3_add(rt_vec3_add(rt_vec3_scale(v, c), rt_vec3_scale(rt_vec3_cross(k, v), s)),
-                    rt_vec3_scale(k, rt_vec3_dot(k, v) * (1 - c)));
-    return rt_vec3_add(r, t->translate);
+    return rt_vec3_add(rt_vec3_add(rt_vec3_scale(v, c), rt_vec3_scale(rt_vec3_cross(k, v), s)),
+                       rt_vec3_scale(k, rt_vec3_dot(k, v) * (1 - c)));
+}
+
+rt_vec3 rt_transform_point(const rt_transform *t, rt_vec3 p)
+{
+    return rt_vec3_add(rotate(t, rt_vec3_mul(t->scale, p)), t->translate);
+}
+
+rt_vec3 rt_transform_normal(const rt_transform *t, rt_vec3 n)
+{
+    return rotate(t, rt_vec3_make(n.x / t->scale.x, n.y / t->scale.y, n.z / t->scale.z));
 }
 
 /* ---- files ---- */

@@ -13,12 +13,15 @@ RTI_HIDDEN_BEGIN
 void rti_mesh_init(rt_mesh *m, const rt_allocator *alloc);
 
 rt_status rti_mesh_add_vertex(rt_mesh *m, rt_vec3 v);
+rt_status rti_mesh_add_normal(rt_mesh *m, rt_vec3 n);
 
-/* The polygon of vertex indices v[0..n) (n >= 3, each < n_vertices), in the
- * group given (UINT32_MAX: none), as faces: a fan from v[0] where the
- * polygon is convex in the plane that fits it best, else by cutting ears
- * off it one at a time, so a concave polygon is covered exactly. */
-rt_status rti_mesh_add_polygon(rt_mesh *m, const uint32_t *v, size_t n, uint32_t group);
+/* The polygon of vertex indices v[0..n) (n >= 3, each < n_vertices), with
+ * the normal indices nrm[0..n) at its corners (each < n_normals; nrm NULL:
+ * none), in the group given (UINT32_MAX: none), as faces: a fan from v[0]
+ * where the polygon is convex in the plane that fits it best, else by
+ * cutting ears off it one at a time, so a concave polygon is covered
+ * exactly. */
+rt_status rti_mesh_add_polygon(rt_mesh *m, const uint32_t *v, const uint32_t *nrm, size_t n, uint32_t group);
 
 /* The index of the group called name[0..len), added if new. */
 rt_status rti_mesh_group(rt_mesh *m, const char *name, size_t len, uint32_t *group);

@@ -2,10 +2,11 @@
  * a byte buffer, one statement a line.
  *
  * Read: v (x y z, then up to four more numbers, w or a colour, ignored),
- * vn and vt (counted, so faces may name them; their values are not used),
- * f with v, v/t, v//n or v/t/n corners (indices from 1, negative ones
- * counting back from the last defined; polygons of any size, split into
- * faces by rti_mesh_add_polygon), usemtl NAME (the material group of the
+ * vn (a normal), vt (counted, so faces may name them; not used), f with
+ * v, v/t, v//n or v/t/n corners (indices from 1, negative ones counting
+ * back from the last defined; polygons of any size, split into faces by
+ * rti_mesh_add_polygon; a face takes normals where every corner names
+ * one), usemtl NAME (the material group of the
  * faces that follow). Skipped: o, g, s, l, p, mtllib (noted in
  * ignored_line: materials come from the scene), comments from # to the
  * end of the line. A line ending in a backslash continues on the next; CR
@@ -31,7 +32,7 @@ typedef struct reader {
     int line;
     rt_error *err;
     rt_mesh *m;
-    size_t n_normals, n_texcoords;
+    size_t n_texcoords;
     uint32_t group; /* of the faces that follow; UINT32_MAX: none */
 } reader;
 
@@ -184,12 +185,14 @@ static rt_status corner_index(reader *r, const token *t, const char *s, size_t l
     return RT_OK;
 }
 
-/* A corner v, v/t, v//n or v/t/n: its vertex into *v. */
-static rt_status corner(reader *r, const token *t, uint32_t *v)
+/* A corner v, v/t, v//n or v/t/n: its vertex into *v, its normal into *n
+ * (UINT32_MAX if it names none). */
+static rt_status corner(reader *r, const token *t, uint32_t *v, uint32_t *n)
 {
     const char *s = t->s, *end = t->s + t->len, *slash = memchr(s, '/', t->len);
     uint32_t ignored;
     rt_status st = corner_index(r, t, s, (size_t)((slash ? slash : end) - s), r->m->n_vertices, "vertex", v);
+    *n = UINT32_MAX;
     if (st != RT_OK || !slash)
         return st;
     s = slash + 1;
@@ -203,21 +206,26 @@ static rt_status corner(reader *r, const token *t, uint32_t *v)
         char q[QUOTE_BYTES + 3];
         return fail(r, t, "malformed corner %s: expected v, v/t, v//n or v/t/n%s", quote(t, q), "");
     }
-    return corner_index(r, t, s, (size_t)(end - s), r->n_normals, "normal", &ignored);
+    return corner_index(r, t, s, (size_t)(end - s), r->m->n_normals, "normal", n);
 }
 
+/* The corners are read as pairs (vertex, normal) into the scratch, then
+ * laid out as rti_mesh_add_polygon takes them: the n vertices, then from
+ * 2n the n normals, or none unless every corner names one. */
 static rt_status face(reader *r, const token *kw)
 {
-    size_t n = 0;
+    size_t n = 0, i;
     token t;
     rt_status st;
     uint32_t *corners = NULL;
+    bool normals = true;
     while (next_token(r, &t)) {
-        if ((corners = rti_mesh_corners(r->m, n + 1)) == NULL)
+        if ((corners = rti_mesh_corners(r->m, 3 * (n + 1))) == NULL)
             return rti_out_of_memory(r->err);
-        st = corner(r, &t, &corners[n]);
+        st = corner(r, &t, &corners[2 * n], &corners[2 * n + 1]);
         if (st != RT_OK)
             return st;
+        normals &= corners[2 * n + 1] != UINT32_MAX;
         n++;
     }
     if (n < 3) {
@@ -225,7 +233,11 @@ static rt_status face(reader *r, const token *kw)
         snprintf(n_text, sizeof n_text, "%lu", (unsigned long)n);
         return fail(r, kw, "a face needs at least 3 corners, found %s%s", n_text, "");
     }
-    st = rti_mesh_add_polygon(r->m, corners, n, r->group);
+    for (i = 0; i < n; i++)
+        corners[2 * n + i] = corners[2 * i + 1];
+    for (i = 0; i < n; i++)
+        corners[i] = corners[2 * i];
+    st = rti_mesh_add_polygon(r->m, corners, normals ? corners + 2 * n : NULL, n, r->group);
     if (st == RT_ERR_NO_MEMORY)
         return rti_out_of_memory(r->err);
     if (st != RT_OK)
@@ -253,29 +265,34 @@ static bool is(const token *t, const char *word)
     return t->len == strlen(word) && memcmp(t->s, word, t->len) == 0;
 }
 
+/* v or vn (kw, named name): 3 to most numbers, the first three added by
+ * add to the mesh's `what`. */
+static rt_status point(reader *r, const token *kw, const char *name, int most, rt_status (*add)(rt_mesh *, rt_vec3),
+                       const char *what)
+{
+    rt_vec3 v = rt_vec3_make(0, 0, 0);
+    rt_status st;
+    if ((st = numbers(r, name, 3, most, &v)) != RT_OK)
+        return st;
+    st = add(r->m, v);
+    if (st == RT_ERR_NO_MEMORY)
+        return rti_out_of_memory(r->err);
+    return st == RT_OK ? RT_OK : fail(r, kw, "too many %s (at most 4294967294)%s", what, "");
+}
+
 static rt_status statement(reader *r)
 {
     static const char *const skipped[] = {"o", "g", "s", "l", "p", "mtllib", NULL};
     token kw;
     rt_vec3 v = rt_vec3_make(0, 0, 0);
-    rt_status st;
     size_t i;
     char q[QUOTE_BYTES + 3];
     if (!next_token(r, &kw))
         return RT_OK;
-    if (is(&kw, "v")) {
-        st = numbers(r, "v", 3, 7, &v);
-        if (st != RT_OK)
-            return st;
-        st = rti_mesh_add_vertex(r->m, v);
-        if (st == RT_ERR_NO_MEMORY)
-            return rti_out_of_memory(r->err);
-        return st == RT_OK ? RT_OK : fail(r, &kw, "too many vertices (at most %s)%s", "4294967294", "");
-    }
-    if (is(&kw, "vn")) {
-        r->n_normals++;
-        return numbers(r, "vn", 3, 3, &v);
-    }
+    if (is(&kw, "v"))
+        return point(r, &kw, "v", 7, rti_mesh_add_vertex, "vertices");
+    if (is(&kw, "vn"))
+        return point(r, &kw, "vn", 3, rti_mesh_add_normal, "normals");
     if (is(&kw, "vt")) {
         r->n_texcoords++;
         return numbers(r, "vt", 1, 3, &v);

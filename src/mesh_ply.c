@@ -2,9 +2,10 @@
  * big-endian, whatever the host's byte order.
  *
  * The header names the elements in the order their data follows, each
- * with its properties. Read: vertex (x, y, z; any other property, normals
- * included, skipped) and face (a list called vertex_indices or
- * vertex_index, of any count: polygons, split by rti_mesh_add_polygon);
+ * with its properties. Read: vertex (x, y, z, and nx, ny, nz, its normal,
+ * where all three are given; any other property skipped) and face (a list
+ * called vertex_indices or vertex_index, of any count: polygons, split by
+ * rti_mesh_add_polygon, with the normals of their vertices);
  * every other element and property is read past. The vertex element must
  * come before the face element. Errors name the header's or the ASCII
  * body's line and column, or the byte offset in a binary body. */
@@ -43,7 +44,7 @@ typedef struct element {
     size_t count;
     property p[MAX_PROPERTIES];
     int n;
-    int x, y, z, indices; /* property positions, -1 if absent */
+    int x, y, z, nx, ny, nz, indices; /* property positions, -1 if absent */
 } element;
 
 typedef enum format { ASCII, LITTLE, BIG } format;
@@ -168,6 +169,12 @@ static rt_status header_property(reader *r, const unsigned char *kw)
             el->y = el->n;
         if (strcmp(p->name, "z") == 0)
             el->z = el->n;
+        if (strcmp(p->name, "nx") == 0)
+            el->nx = el->n;
+        if (strcmp(p->name, "ny") == 0)
+            el->ny = el->n;
+        if (strcmp(p->name, "nz") == 0)
+            el->nz = el->n;
     }
     if (p->count_t != T_NONE && (strcmp(p->name, "vertex_indices") == 0 || strcmp(p->name, "vertex_index") == 0))
         el->indices = el->n;
@@ -218,7 +225,7 @@ static rt_status header(reader *r)
                 return fail(r, kw, "more than 16 elements%s", "");
             el = &r->e[r->n_elements++];
             memset(el, 0, sizeof *el);
-            el->x = el->y = el->z = el->indices = -1;
+            el->x = el->y = el->z = el->nx = el->ny = el->nz = el->indices = -1;
             if (!token(r, &s, &len) || len >= sizeof el->name)
                 return fail(r, r->cur, "expected an element name (at most 31 bytes)%s", "");
             memcpy(el->name, s, len);
@@ -243,8 +250,9 @@ static rt_status header(reader *r)
 
 /* ---- values ---- */
 
-/* The next value of type t into *v: a token of an ASCII body, or bytes;
- * *at: where it starts. */
+/* The next value of type t into *v: a token of an ASCII body (a finite
+ * number), or bytes (a binary float may be an infinity or a NaN, which is
+ * an error only where the value is used); *at: where it starts. */
 static rt_status value(reader *r, type t, double *v, const unsigned char **at_out)
 {
     const unsigned char *at = r->cur;
@@ -301,17 +309,16 @@ static rt_status value(reader *r, type t, double *v, const unsigned char **at_ou
             break;
         }
         }
-        if (!isfinite(*v))
-            return fail(r, at, "a value that is not finite%s", "");
-        return RT_OK;
+        return RT_OK; /* perhaps not finite: the values used are checked */
     }
 }
 
 /* ---- the body ---- */
 
-static rt_status item(reader *r, const element *el, bool vertex, bool face)
+/* One item of element el; normals: the vertex element has nx, ny and nz. */
+static rt_status item(reader *r, const element *el, bool vertex, bool face, bool normals)
 {
-    double xyz[3] = {0, 0, 0};
+    double xyz[3] = {0, 0, 0}, n[3] = {0, 0, 0};
     int k;
     rt_status st;
     for (k = 0; k < el->n; k++) {
@@ -325,9 +332,13 @@ static rt_status item(reader *r, const element *el, bool vertex, bool face)
                 return st;
             if (vertex && (k == el->x || k == el->y || k == el->z)) {
                 if (!(fabs(v) <= (double)RT_REAL_MAX))
-                    return fail(r, at, "a coordinate beyond the largest rt_real%s", "");
+                    return fail(r, at, "a coordinate that is not finite or beyond the largest rt_real%s", "");
                 xyz[k == el->x ? 0 : k == el->y ? 1 : 2] = v;
             }
+            /* a normal that is not finite (some scanners write NaN) leaves
+             * the faces at its vertex flat (rt_scene_add_mesh) */
+            if (vertex && (k == el->nx || k == el->ny || k == el->nz))
+                n[k == el->nx ? 0 : k == el->ny ? 1 : 2] = v;
             continue;
         }
         if ((st = value(r, p->count_t, &count, &at)) != RT_OK)
@@ -350,7 +361,7 @@ static rt_status item(reader *r, const element *el, bool vertex, bool face)
             corners[i] = (uint32_t)v;
         }
         if (face && k == el->indices) {
-            st = rti_mesh_add_polygon(r->m, corners, (size_t)count, UINT32_MAX);
+            st = rti_mesh_add_polygon(r->m, corners, normals ? corners : NULL, (size_t)count, UINT32_MAX);
             if (st == RT_ERR_NO_MEMORY)
                 return rti_out_of_memory(r->err);
             if (st != RT_OK)
@@ -359,6 +370,8 @@ static rt_status item(reader *r, const element *el, bool vertex, bool face)
     }
     if (vertex) {
         st = rti_mesh_add_vertex(r->m, rt_vec3_make((rt_real)xyz[0], (rt_real)xyz[1], (rt_real)xyz[2]));
+        if (st == RT_OK && normals)
+            st = rti_mesh_add_normal(r->m, rt_vec3_make((rt_real)n[0], (rt_real)n[1], (rt_real)n[2]));
         if (st == RT_ERR_NO_MEMORY)
             return rti_out_of_memory(r->err);
         if (st != RT_OK)
@@ -370,7 +383,7 @@ static rt_status item(reader *r, const element *el, bool vertex, bool face)
 static rt_status body(reader *r)
 {
     int i;
-    bool seen_vertex = false;
+    bool seen_vertex = false, normals = false;
     if (r->fmt != ASCII)
         r->line = 0; /* binary: byte offsets */
     for (i = 0; i < r->n_elements; i++) {
@@ -386,8 +399,10 @@ static rt_status body(reader *r)
         if (face && !seen_vertex)
             return rti_error_at(r->err, 0, 0, RT_ERR_PARSE, "the face element must come after the vertex element");
         seen_vertex |= vertex;
+        if (vertex)
+            normals = el->nx >= 0 && el->ny >= 0 && el->nz >= 0;
         for (j = 0; j < el->count; j++)
-            if ((st = item(r, el, vertex, face)) != RT_OK)
+            if ((st = item(r, el, vertex, face, normals && (vertex || r->m->n_normals == r->m->n_vertices))) != RT_OK)
                 return st;
     }
     return RT_OK;

@@ -287,7 +287,7 @@ void rti_scene_hits_sorted(const rt_scene *s, const rti_batch *b, uint32_t *scra
                 i = lane[j];
                 r = rt_ray_make(rt_vec3_make(b->ox[i], b->oy[i], b->oz[i]), rt_vec3_make(b->dx[i], b->dy[i], b->dz[i]));
                 hit_finish(s, (rt_shape_kind)k, b->index[i], b->part[i], &r, b->t_max[i], &h);
-                at.point = h.point, at.normal = h.normal, at.error = h.error;
+                at.point = h.point, at.normal = h.normal, at.shading = h.shading, at.error = h.error;
                 rti_surface_put(*out, j, at, r.direction);
             }
         }

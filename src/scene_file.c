@@ -52,7 +52,7 @@
  *       plane      point X Y Z  normal X Y Z  material NAME
  *       cylinder   base X Y Z  axis X Y Z  radius R  height H  material NAME
  *       triangle   a X Y Z  b X Y Z  c X Y Z  material NAME
- *       mesh       file PATH  material NAME  [scale S | scale X Y Z]  [rotate X Y Z DEGREES]  [translate X Y Z]
+ *       mesh       file PATH  material NAME  [smooth | flat]  [scale S | scale X Y Z]  [rotate X Y Z DEGREES]  [translate X Y Z]
  *   - camera is required, and at least one sphere, plane, cylinder, triangle or mesh face. Every
  *     other statement is optional; lights are optional too (the scene is
  *     then lit by the ambient term alone).
@@ -495,6 +495,9 @@ static rt_status value_parse(parser *p, const rti_key *key, rti_value *v)
         return fail(p, t.column, "expected %s for '%s', found %s", list, key->name, quote(&t, q));
     case RTI_VALUE_PATH:
         return path_parse(p, key->name, v);
+    case RTI_VALUE_FLAG:
+        v->tok[0] = v->tok[1] = v->tok[2] = v->key;
+        return RT_OK;
     case RTI_VALUE_ROTATION: {
         rti_value angle = *v;
         rt_status st = numbers_parse(p, key->name, 3, 3, v);
@@ -518,6 +521,8 @@ static rt_status keys_parse(parser *p, const char *label, const rti_token *kw, c
     rti_token t;
     size_t k;
     rt_status st;
+    if (nkeys > RTI_KEYS_MAX) /* a table too long for the arrays here: never the input's fault */
+        return fail(p, kw->column, "%s has more keys than RTI_KEYS_MAX", label);
     for (k = 0; k < nkeys; k++) {
         vals[k].set = false;
         names[k] = keys[k].name;
@@ -952,13 +957,16 @@ static rt_status statement_shape(parser *p, const rti_token *kw, rt_shape_kind k
     return added(p, st, kw, c->name);
 }
 
-enum { MESH_FILE, MESH_MATERIAL, MESH_SCALE, MESH_ROTATE, MESH_TRANSLATE };
+enum { MESH_FILE, MESH_MATERIAL, MESH_SMOOTH, MESH_FLAT, MESH_SCALE, MESH_ROTATE, MESH_TRANSLATE };
 static const rti_key mesh_keys[] = {{"file", RTI_VALUE_PATH, true, NULL},
                                     {"material", RTI_VALUE_NAME, true, NULL},
+                                    {"smooth", RTI_VALUE_FLAG, false, NULL},
+                                    {"flat", RTI_VALUE_FLAG, false, NULL},
                                     {"scale", RTI_VALUE_IOR, false, NULL},
                                     {"rotate", RTI_VALUE_ROTATION, false, NULL},
                                     {"translate", RTI_VALUE_VEC3, false, NULL}};
 #define MESH_KEYS (sizeof mesh_keys / sizeof mesh_keys[0])
+typedef char mesh_keys_fit[MESH_KEYS <= RTI_KEYS_MAX ? 1 : -1];
 
 /* The model file named by tok, found from the scene's directory (the part
  * of its name up to the last '/') unless it starts with '/'. */
@@ -1012,6 +1020,11 @@ static rt_status statement_mesh(parser *p, const rti_token *kw)
     rt_status st;
     if ((st = keys_parse(p, "mesh", kw, mesh_keys, MESH_KEYS, v)) != RT_OK)
         return st;
+    if (v[MESH_SMOOTH].set && v[MESH_FLAT].set) {
+        bool later = v[MESH_FLAT].key.column > v[MESH_SMOOTH].key.column;
+        return fail(p, v[later ? MESH_FLAT : MESH_SMOOTH].key.column, "'%s' after '%s' (at column %d): a mesh is one or the other",
+                    later ? "flat" : "smooth", later ? "smooth" : "flat", v[later ? MESH_SMOOTH : MESH_FLAT].key.column);
+    }
     material_resolve(p, &v[MESH_MATERIAL]);
     if (v[MESH_MATERIAL].id == UINT32_MAX)
         return fail(p, v[MESH_MATERIAL].tok[0].column, "undefined material %s", quote(&v[MESH_MATERIAL].tok[0], q));
@@ -1050,7 +1063,11 @@ static rt_status statement_mesh(parser *p, const rti_token *kw)
     }
     st = group_materials(p, &m, &groups);
     if (st == RT_OK)
-        st = rti_scene_add_mesh(p->scene, &m, &xf, v[MESH_MATERIAL].id, groups, NULL, &face, &why);
+        st = rti_scene_add_mesh(p->scene, &m, &xf, v[MESH_MATERIAL].id, groups,
+                                v[MESH_SMOOTH].set ? RT_MESH_SHADING_SMOOTH
+                                : v[MESH_FLAT].set ? RT_MESH_SHADING_FLAT
+                                                   : RT_MESH_SHADING_FILE,
+                                NULL, &face, &why);
     rti_mem_free(&p->alloc, groups, m.n_groups * sizeof *groups);
     if (st == RT_OK && m.n_faces > 0)
         p->objects++;

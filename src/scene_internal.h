@@ -2,6 +2,7 @@
 #ifndef RTI_SCENE_INTERNAL_H
 #define RTI_SCENE_INTERNAL_H
 
+#include "raytrace/mesh.h"
 #include "raytrace/scene.h"
 #include "raytrace/stats.h"
 #include "accel_internal.h"
@@ -20,6 +21,7 @@ struct rt_scene {
     rt_material *materials;
     size_t n_materials, cap_materials;
     rti_shape_array shapes[RT_SHAPE_KIND_COUNT];
+    size_t dropped_faces; /* by rt_scene_add_mesh, in all */
     rt_light *lights;
     size_t n_lights, cap_lights;
     rt_vec3 ambient, background;
@@ -43,11 +45,9 @@ rt_status rti_scene_set_background(rt_scene *scene, rt_vec3 bg, rti_refusal *why
  * *why (may be NULL) says what, and the scene is unchanged. */
 rt_status rti_scene_add_shape(rt_scene *scene, rt_shape_kind kind, const void *shape, rti_refusal *why);
 
-/* rt_scene_add_mesh (shape.h), saying which face (*face) is refused and why. */
-struct rt_mesh;
-struct rt_transform;
-rt_status rti_scene_add_mesh(rt_scene *scene, const struct rt_mesh *mesh, const struct rt_transform *xf,
-                             uint32_t material, const uint32_t *group_material, size_t *dropped, size_t *face,
+/* rt_scene_add_mesh (mesh.h), saying which face (*face) is refused and why. */
+rt_status rti_scene_add_mesh(rt_scene *scene, const rt_mesh *mesh, const rt_transform *xf, uint32_t material,
+                             const uint32_t *group_material, rt_mesh_shading shading, size_t *dropped, size_t *face,
                              rti_refusal *why);
 
 /* The shapes of one kind, in the order added; *count receives the number. */

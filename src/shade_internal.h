@@ -32,6 +32,39 @@ RTI_INLINE rt_real rti_vec3_max_component(rt_vec3 v)
     return m > v.z ? m : v.z;
 }
 
+/* Without && either. */
+RTI_INLINE bool rti_vec3_same(rt_vec3 a, rt_vec3 b)
+{
+    return (a.x == b.x) & (a.y == b.y) & (a.z == b.z);
+}
+
+/* ---- the normal a hit is shaded with ----
+ *
+ * A smooth surface is shaded with its shading normal s, which leans away
+ * from its geometric normal g; both are unit and turned against the ray's
+ * unit direction d, so g's side is the one the ray came from. Where s
+ * leans so far that the ray's mirror direction about it, r, would leave
+ * below the surface (r.g < RTI_SHADING_LIFT) or graze it, s is bent: r is
+ * lifted to r' = unit(r + (lift - r.g) g), just above the surface, and s
+ * becomes the half-vector unit(r' - d), about which the ray mirrors to r'
+ * exactly (to rounding). Then the viewer sees the front of s (s.d < 0)
+ * wherever it sees the front of the face, so a visible face is never shaded
+ * from behind, black, and its mirror ray leaves on the side it came from.
+ * This is the correction of Keller et al. 2017 ("The Iray light transport
+ * simulation and rendering system", appendix A.3). Where s equals g (every
+ * flat surface) nothing changes, to the bit. */
+#define RTI_SHADING_LIFT ((rt_real)1 / 64)
+
+RTI_INLINE rt_vec3 rti_shading_normal(rt_vec3 d, rt_vec3 g, rt_vec3 s)
+{
+    rt_vec3 r = rt_vec3_reflect(d, s), lifted, h;
+    rt_real rg = rt_vec3_dot(r, g);
+    bool bend = !rti_vec3_same(s, g) & (rg < RTI_SHADING_LIFT);
+    lifted = rt_vec3_normalize(rt_vec3_add_scaled(r, g, RTI_SHADING_LIFT - rg));
+    h = rt_vec3_normalize(rt_vec3_sub(lifted, d));
+    return bend ? h : s;
+}
+
 /* ---- the material kinds ---- */
 
 /* Rough: a light's term. The half-vector's cosine nh for the unit normal n

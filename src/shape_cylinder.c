@@ -177,7 +177,7 @@ static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_h
     e = rt_vec3_add(e, rti_error_sum3(rti_gamma(2), f, rti_gamma(6) * rt_vec3_dot(rt_vec3_abs(f), rt_vec3_abs(a)), a,
                                   0, a));
     at.point = p;
-    at.normal = n;
+    at.normal = at.shading = n;
     at.error = e;
     rti_hit_set(hit, t, &at, c->material, RT_SHAPE_CYLINDER, r->direction);
 }

@@ -88,11 +88,12 @@ RTI_INLINE void rti_lane_hit(bool hit, rt_real t, uint32_t k, uint32_t stop, rt_
 
 /* Where a batch's hits are finished to, in an order of the caller's: at j,
  * the index of the shape within its kind and its material index, then the
- * point, the unit outward normal, the error bound, whether the ray arrived
- * from the outward side (1) and the ray's direction. */
+ * point, the unit outward normal, the unit outward shading normal, the
+ * error bound, whether the ray arrived from the outward side (1) and the
+ * ray's direction. */
 typedef struct rti_surface_lanes {
     uint32_t *shape, *material;
-    rt_real *px, *py, *pz, *nx, *ny, *nz, *ex, *ey, *ez;
+    rt_real *px, *py, *pz, *nx, *ny, *nz, *sx, *sy, *sz, *ex, *ey, *ez;
     uint32_t *outside;
     rt_real *dx, *dy, *dz;
 } rti_surface_lanes;
@@ -278,10 +279,11 @@ static inline rt_vec3 rti_error_sum3(rt_real a, rt_vec3 x, rt_real b, rt_vec3 y,
     return rt_vec3_make(a * x.x + b * y.x + c * z.x, a * x.y + b * y.y + c * z.y, a * x.z + b * y.z + c * z.z);
 }
 
-/* The hit at t on a surface point with its outward unit normal and error
+/* The hit at t on a surface point with its outward unit normal, its unit
+ * shading normal (the normal itself but on a smooth surface) and error
  * bound; the shape's index is left 0 (the scene sets it). */
 typedef struct rti_surface {
-    rt_vec3 point, normal, error;
+    rt_vec3 point, normal, shading, error;
 } rti_surface;
 
 /* True if a ray of direction dir meets a surface of outward normal n from
@@ -298,6 +300,7 @@ static inline void rti_hit_set(rt_hit *hit, rt_real t, const rti_surface *at, ui
     hit->t = t;
     hit->point = at->point;
     hit->normal = at->normal;
+    hit->shading = at->shading;
     hit->error = at->error;
     hit->material = material;
     hit->shape = 0;
@@ -328,6 +331,7 @@ RTI_INLINE void rti_surface_put(rti_surface_lanes out, size_t j, rti_surface at,
 {
     out.px[j] = at.point.x, out.py[j] = at.point.y, out.pz[j] = at.point.z;
     out.nx[j] = at.normal.x, out.ny[j] = at.normal.y, out.nz[j] = at.normal.z;
+    out.sx[j] = at.shading.x, out.sy[j] = at.shading.y, out.sz[j] = at.shading.z;
     out.ex[j] = at.error.x, out.ey[j] = at.error.y, out.ez[j] = at.error.z;
     out.outside[j] = rti_arrives_outside(dir, at.normal);
     out.dx[j] = dir.x, out.dy[j] = dir.y, out.dz[j] = dir.z;

@@ -27,7 +27,7 @@ RTI_INLINE rti_surface surface(rt_vec3 point, rt_vec3 n, rt_vec3 o, rt_vec3 dir,
      * spread: gamma(9) on it in all. */
     spread = rt_vec3_dot(rt_vec3_abs(n), rt_vec3_abs(d));
     at.point = q;
-    at.normal = n;
+    at.normal = at.shading = n;
     at.error = rti_error_sum3(rti_gamma(1), q, rti_gamma(9) * spread + rti_gamma(34) * rt_real_fabs(s), n, 0, n);
     return at;
 }

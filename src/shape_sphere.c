@@ -31,7 +31,7 @@ RTI_INLINE rti_surface surface(rt_vec3 c, rt_real radius, rt_vec3 o, rt_vec3 d, 
      * the centre one on |p|. The query rounds o - centre and |f|^2 - r^2 by
      * gamma(6) r^2, gamma(3) r as a distance: gamma(10) on radius n in all. */
     at.point = p;
-    at.normal = n;
+    at.normal = at.shading = n;
     at.error = rti_error_sum3(rti_gamma(10), rt_vec3_scale(n, radius), rti_gamma(1), p, 0, p);
     return at;
 }

@@ -11,8 +11,14 @@
  * triangles sharing an edge compute exactly opposite values for it (x y' -
  * y x' rounds to minus y x' - x y'; no FMA contraction): a ray is inside
  * one or the other, or on the edge of both, and never passes between them,
- * at any scale. A zero edge function counts as inside. */
+ * at any scale. A zero edge function counts as inside.
+ *
+ * A smooth triangle is shaded with the normal interpolated from its
+ * vertex normals at the hit's barycentric coordinates; its geometric
+ * normal still says which side a ray arrived from and where a spawned ray
+ * starts. */
 #include <stddef.h>
+#include <string.h>
 #include "alloc_internal.h"
 #include "scene_internal.h"
 #include "raytrace/mesh.h"
@@ -66,18 +72,52 @@ RTI_INLINE sheared shear_vertex(rt_vec3 v, rt_vec3 o, shear s)
     return r;
 }
 
-/* The test's result: the edge functions, their sum and t. */
+/* The same for a vertex and an origin held as arrays, indexed by axis
+ * (the ray-by-ray leaf's): each component is the same difference, so the
+ * same bits. */
+RTI_INLINE sheared shear_at(const rt_real *v, const rt_real *o, shear s)
+{
+    sheared r;
+    r.zr = v[s.kz] - o[s.kz];
+    r.x = (v[s.kx] - o[s.kx]) + s.sx * r.zr;
+    r.y = (v[s.ky] - o[s.ky]) + s.sy * r.zr;
+    r.z = s.sz * r.zr;
+    return r;
+}
+
+/* The test's result: the sheared vertices, the edge functions, their sum
+ * and t; inside: the ray meets the triangle's plane within the interval
+ * through its inside or an edge; hit: and |t| is beyond its rounding
+ * bound. */
 typedef struct crossing {
+    sheared p0, p1, p2;
     rt_real e0, e1, e2, det, t;
-    bool hit;
+    bool inside, hit;
 } crossing;
 
-/* The ray o + t d (of shear s) against triangle a, b, c, inside
- * (t_min, t_max); no branch.
- *
- * Near t = 0 the sign of t is not known: a hit with |t| within the bound
- * on the rounding of t is refused, so a ray spawned from the triangle cannot
- * find it again. The bound follows the operations (pbrt-v4's, for this
+/* The edge functions, the inside test and t of the sheared vertices. */
+RTI_INLINE crossing crossing_edges(sheared p0, sheared p1, sheared p2, rt_real t_min, rt_real t_max)
+{
+    crossing r;
+    bool neg, pos;
+    rt_real num;
+    r.p0 = p0, r.p1 = p1, r.p2 = p2;
+    r.e0 = p1.x * p2.y - p1.y * p2.x;
+    r.e1 = p2.x * p0.y - p2.y * p0.x;
+    r.e2 = p0.x * p1.y - p0.y * p1.x;
+    neg = (r.e0 < 0) | (r.e1 < 0) | (r.e2 < 0);
+    pos = (r.e0 > 0) | (r.e1 > 0) | (r.e2 > 0);
+    r.det = r.e0 + r.e1 + r.e2;
+    num = r.e0 * p0.z + r.e1 * p1.z + r.e2 * p2.z;
+    r.t = num / (r.det != 0 ? r.det : 1);
+    r.inside = !(neg & pos) & (r.det != 0) & (r.t > t_min) & (r.t < t_max);
+    r.hit = false;
+    return r;
+}
+
+/* True if |t| is beyond the bound on its rounding. Near t = 0 the sign of
+ * t is not known: a hit with |t| within the bound on the rounding of t is
+ * refused, so a ray spawned from the triangle cannot find it again. The bound follows the operations (pbrt-v4's, for this
  * formula without FMA, with x and y measured against z before its scaling,
  * in their own units: pbrt's form, which takes the scaled z, assumes a
  * direction of about unit length): with X, Y, Z the largest |x|, |y|, |z|
@@ -88,31 +128,28 @@ typedef struct crossing {
  * function x y' - y x' by dE = 2 (gamma(2) X Y + dY X + dX Y); their t
  * numerator, a sum of three e z, by 3 (gamma(3) max|e| Z + dE Z + dZ max|e|),
  * and t by that over |det|. */
-RTI_INLINE crossing crossing_of(rt_vec3 a, rt_vec3 b, rt_vec3 c, rt_vec3 o, shear s, rt_real t_min, rt_real t_max)
+RTI_INLINE bool crossing_beyond_bound(const crossing *r)
 {
-    sheared p0 = shear_vertex(a, o, s), p1 = shear_vertex(b, o, s), p2 = shear_vertex(c, o, s);
-    crossing r;
-    bool neg, pos;
-    rt_real zmax, rmax, xmax, ymax, emax, dz, dx, dy, de, dt, num;
-    r.e0 = p1.x * p2.y - p1.y * p2.x;
-    r.e1 = p2.x * p0.y - p2.y * p0.x;
-    r.e2 = p0.x * p1.y - p0.y * p1.x;
-    neg = (r.e0 < 0) | (r.e1 < 0) | (r.e2 < 0);
-    pos = (r.e0 > 0) | (r.e1 > 0) | (r.e2 > 0);
-    r.det = r.e0 + r.e1 + r.e2;
-    num = r.e0 * p0.z + r.e1 * p1.z + r.e2 * p2.z;
-    r.t = num / (r.det != 0 ? r.det : 1);
-    zmax = rt_vec3_max_abs(rt_vec3_make(p0.z, p1.z, p2.z));
-    rmax = rt_vec3_max_abs(rt_vec3_make(p0.zr, p1.zr, p2.zr));
-    xmax = rt_vec3_max_abs(rt_vec3_make(p0.x, p1.x, p2.x));
-    ymax = rt_vec3_max_abs(rt_vec3_make(p0.y, p1.y, p2.y));
-    emax = rt_vec3_max_abs(rt_vec3_make(r.e0, r.e1, r.e2));
+    rt_real zmax, rmax, xmax, ymax, emax, dz, dx, dy, de, dt;
+    zmax = rt_vec3_max_abs(rt_vec3_make(r->p0.z, r->p1.z, r->p2.z));
+    rmax = rt_vec3_max_abs(rt_vec3_make(r->p0.zr, r->p1.zr, r->p2.zr));
+    xmax = rt_vec3_max_abs(rt_vec3_make(r->p0.x, r->p1.x, r->p2.x));
+    ymax = rt_vec3_max_abs(rt_vec3_make(r->p0.y, r->p1.y, r->p2.y));
+    emax = rt_vec3_max_abs(rt_vec3_make(r->e0, r->e1, r->e2));
     dz = rti_gamma(3) * zmax;
     dx = rti_gamma(5) * (xmax + rmax);
     dy = rti_gamma(5) * (ymax + rmax);
     de = 2 * (rti_gamma(2) * xmax * ymax + dy * xmax + dx * ymax);
-    dt = 3 * (rti_gamma(3) * emax * zmax + de * zmax + dz * emax) / rt_real_fabs(r.det != 0 ? r.det : 1);
-    r.hit = !(neg & pos) & (r.det != 0) & (r.t > t_min) & (r.t < t_max) & (rt_real_fabs(r.t) > dt);
+    dt = 3 * (rti_gamma(3) * emax * zmax + de * zmax + dz * emax) / rt_real_fabs(r->det != 0 ? r->det : 1);
+    return rt_real_fabs(r->t) > dt;
+}
+
+/* The ray o + t d (of shear s) against triangle a, b, c, inside
+ * (t_min, t_max); no branch. */
+RTI_INLINE crossing crossing_of(rt_vec3 a, rt_vec3 b, rt_vec3 c, rt_vec3 o, shear s, rt_real t_min, rt_real t_max)
+{
+    crossing r = crossing_edges(shear_vertex(a, o, s), shear_vertex(b, o, s), shear_vertex(c, o, s), t_min, t_max);
+    r.hit = r.inside & crossing_beyond_bound(&r);
     return r;
 }
 
@@ -122,18 +159,40 @@ RTI_INLINE rt_vec3 normal_of(rt_vec3 a, rt_vec3 b, rt_vec3 c)
     return rti_unit(rt_vec3_cross(rt_vec3_sub(b, a), rt_vec3_sub(c, a)));
 }
 
+/* Vertex normal i of a smooth triangle. */
+static rt_vec3 vertex_normal(const rt_triangle *tr, int i)
+{
+    return rt_vec3_make((rt_real)tr->n[i][0], (rt_real)tr->n[i][1], (rt_real)tr->n[i][2]);
+}
+
+/* The shading normal at barycentric coordinates b: the vertex normals so
+ * weighted, made unit; g, the geometric normal, for a flat triangle or
+ * where they cancel. */
+static rt_vec3 shading_of(const rt_triangle *tr, const rt_real b[3], rt_vec3 g)
+{
+    rt_vec3 n;
+    if (!tr->smooth)
+        return g;
+    n = rt_vec3_add(rt_vec3_add(rt_vec3_scale(vertex_normal(tr, 0), b[0]), rt_vec3_scale(vertex_normal(tr, 1), b[1])),
+                    rt_vec3_scale(vertex_normal(tr, 2), b[2]));
+    return rt_vec3_max_abs(n) > 0 ? rti_unit(n) : g;
+}
+
 /* The surface where the ray o + t d meets the triangle: the point from the
  * barycentric coordinates e_i / det of the ray's own test, so that it lies
  * on the triangle, with pbrt-v4's bound gamma(7) sum |b_i v_i| on its
  * distance from the exact hit (the b_i carry the test's rounding). */
-RTI_INLINE rti_surface surface(rt_vec3 a, rt_vec3 b, rt_vec3 c, rt_vec3 o, rt_vec3 d)
+static rti_surface surface(const rt_triangle *tr, rt_vec3 o, rt_vec3 d)
 {
-    crossing x = crossing_of(a, b, c, o, shear_of(d), -RT_REAL_MAX, RT_REAL_MAX);
-    rt_real inv = 1 / (x.det != 0 ? x.det : 1), b0 = x.e0 * inv, b1 = x.e1 * inv, b2 = x.e2 * inv;
-    rt_vec3 p0 = rt_vec3_scale(a, b0), p1 = rt_vec3_scale(b, b1), p2 = rt_vec3_scale(c, b2);
+    crossing x = crossing_of(tr->a, tr->b, tr->c, o, shear_of(d), -RT_REAL_MAX, RT_REAL_MAX);
+    rt_real inv = 1 / (x.det != 0 ? x.det : 1), b[3];
+    rt_vec3 p0, p1, p2;
     rti_surface at;
+    b[0] = x.e0 * inv, b[1] = x.e1 * inv, b[2] = x.e2 * inv;
+    p0 = rt_vec3_scale(tr->a, b[0]), p1 = rt_vec3_scale(tr->b, b[1]), p2 = rt_vec3_scale(tr->c, b[2]);
     at.point = rt_vec3_add(rt_vec3_add(p0, p1), p2);
-    at.normal = normal_of(a, b, c);
+    at.normal = normal_of(tr->a, tr->b, tr->c);
+    at.shading = shading_of(tr, b, at.normal);
     at.error = rti_error_sum3(rti_gamma(7), p0, rti_gamma(7), p1, rti_gamma(7), p2);
     return at;
 }
@@ -141,7 +200,7 @@ RTI_INLINE rti_surface surface(rt_vec3 a, rt_vec3 b, rt_vec3 c, rt_vec3 o, rt_ve
 static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_hit *hit)
 {
     const rt_triangle *tr = shape;
-    rti_surface at = surface(tr->a, tr->b, tr->c, r->origin, r->direction);
+    rti_surface at = surface(tr, r->origin, r->direction);
     (void)part;
     rti_hit_set(hit, t, &at, tr->material, RT_SHAPE_TRIANGLE, r->direction);
 }
@@ -172,16 +231,21 @@ RTI_INLINE rt_vec3 vertex(const packed *p, size_t i)
     return rt_vec3_make(p->v[3 * i], p->v[3 * i + 1], p->v[3 * i + 2]);
 }
 
+/* Ray by ray: the same test, the bound on t computed only where the ray
+ * meets the triangle inside the interval (few of the triangles a leaf
+ * holds). */
 static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
 {
     const packed *tris = data;
     shear s = shear_of(q->d);
+    rt_real o[3];
     uint32_t i;
     int hits = 0;
+    o[0] = q->o.x, o[1] = q->o.y, o[2] = q->o.z;
     for (i = first; i < first + count; i++) {
-        crossing x = crossing_of(vertex(&tris[i], 0), vertex(&tris[i], 1), vertex(&tris[i], 2), q->o, s, q->t_min,
-                                 q->t_max);
-        if (x.hit) {
+        const rt_real *v = tris[i].v;
+        crossing x = crossing_edges(shear_at(v, o, s), shear_at(v + 3, o, s), shear_at(v + 6, o, s), q->t_min, q->t_max);
+        if (x.inside && crossing_beyond_bound(&x)) {
             q->t_max = x.t;
             q->index = i;
             hits++;
@@ -243,15 +307,37 @@ static bool in_range(const rt_triangle *tr, rti_refusal *why)
            rti_check_each_range(tr->c, -RT_TRIANGLE_MAX, RT_TRIANGLE_MAX, "c", "", why);
 }
 
+/* (b - a) x (c - a): its length is twice the area. */
+static rt_vec3 area_normal(rt_vec3 a, rt_vec3 b, rt_vec3 c)
+{
+    return rt_vec3_cross(rt_vec3_sub(b, a), rt_vec3_sub(c, a));
+}
+
 /* An area (in rt_real): else no normal, and no ray could hit it. */
 static bool has_area(const rt_triangle *tr)
 {
-    return rt_vec3_max_abs(rt_vec3_cross(rt_vec3_sub(tr->b, tr->a), rt_vec3_sub(tr->c, tr->a))) > 0;
+    return rt_vec3_max_abs(area_normal(tr->a, tr->b, tr->c)) > 0;
+}
+
+/* Flat, or smooth with three usable normals. */
+static bool shading_valid(const rt_triangle *tr, rti_refusal *why)
+{
+    static const char *const field[3] = {"na", "nb", "nc"};
+    int i;
+    if (tr->smooth == 0)
+        return true;
+    if (tr->smooth != 1)
+        return rti_refuse(why, "smooth", 0, false, RTI_RULE_INT_RANGE, 0, 1, NULL);
+    for (i = 0; i < 3; i++)
+        if (!rti_check_direction(vertex_normal(tr, i), field[i], why))
+            return false;
+    return true;
 }
 
 static bool valid(const rt_triangle *tr, rti_refusal *why)
 {
-    return in_range(tr, why) && (has_area(tr) || rti_refuse(why, "c", 0, true, RTI_RULE_COLLINEAR, 0, 0, "a and b"));
+    return in_range(tr, why) && (has_area(tr) || rti_refuse(why, "c", 0, true, RTI_RULE_COLLINEAR, 0, 0, "a and b")) &&
+           shading_valid(tr, why);
 }
 
 static bool prepare(void *shape, rti_refusal *why)
@@ -283,33 +369,157 @@ const rti_shape_class rti_shape_triangle = {
 /* rt_scene_add_triangle, rt_scene_triangles */
 RTI_SHAPE_SCENE_CALLS(TRIANGLE, triangle)
 
-/* Face f of mesh m over the placed vertices p, wound back if mirrored. */
-static rt_triangle mesh_face(const rt_mesh *m, const rt_vec3 *p, size_t f, bool mirror, uint32_t material,
+/* ---- making triangles, adding meshes ---- */
+
+static void normal_store(float out[3], rt_vec3 n)
+{
+    out[0] = (float)n.x, out[1] = (float)n.y, out[2] = (float)n.z;
+}
+
+rt_triangle rt_triangle_make(rt_vec3 a, rt_vec3 b, rt_vec3 c, uint32_t material)
+{
+    rt_triangle t;
+    memset(&t, 0, sizeof t);
+    t.a = a;
+    t.b = b;
+    t.c = c;
+    t.material = material;
+    return t;
+}
+
+/* Unit n[0..3) into t, which is then smooth; a normal with no direction is
+ * stored as given, for the check to refuse. */
+static void normals_put(rt_triangle *t, const rt_vec3 n[3])
+{
+    int i;
+    for (i = 0; i < 3; i++)
+        normal_store(t->n[i], rt_vec3_is_finite(n[i]) && rt_vec3_max_abs(n[i]) > 0 ? rti_unit(n[i]) : n[i]);
+    t->smooth = 1;
+}
+
+rt_triangle rt_triangle_make_smooth(rt_vec3 a, rt_vec3 b, rt_vec3 c, rt_vec3 na, rt_vec3 nb, rt_vec3 nc,
+                                    uint32_t material)
+{
+    rt_triangle t = rt_triangle_make(a, b, c, material);
+    rt_vec3 n[3];
+    n[0] = na, n[1] = nb, n[2] = nc;
+    normals_put(&t, n);
+    return t;
+}
+
+/* The weight of face a, b, c in the normal at a (Max 1999): (b - a) x
+ * (c - a) / (|b - a|^2 |c - a|^2), the face's direction times the sine of
+ * its angle at a over the lengths of its edges there; the sum over a
+ * vertex's faces is exact where they lie on a sphere. Zero where it does
+ * not exist. */
+static rt_vec3 corner_weight(rt_vec3 a, rt_vec3 b, rt_vec3 c)
+{
+    rt_vec3 e1 = rt_vec3_sub(b, a), e2 = rt_vec3_sub(c, a);
+    rt_real l1 = rt_vec3_length(e1), l2 = rt_vec3_length(e2);
+    rt_vec3 w;
+    if (!(l1 > 0) || !(l2 > 0))
+        return rt_vec3_splat(0);
+    w = rt_vec3_scale(rt_vec3_cross(rt_vec3_scale(e1, 1 / l1), rt_vec3_scale(e2, 1 / l2)), 1 / (l1 * l2));
+    return rt_vec3_is_finite(w) ? w : rt_vec3_splat(0);
+}
+
+/* Where corner k (0, 1, 2) of face f is in a mesh's index arrays, as the
+ * triangle has its corners: b and c swapped if mirrored. */
+static size_t corner_of(size_t f, int k, bool mirror)
+{
+    return 3 * f + (size_t)(mirror && k ? 3 - k : k);
+}
+
+/* The normal at each vertex from the faces around it, into vn (n_vertices,
+ * zeroed), over the placed vertices p. */
+static void vertex_normals(const rt_mesh *m, const rt_vec3 *p, bool mirror, rt_vec3 *vn)
+{
+    size_t f;
+    int k;
+    for (f = 0; f < m->n_faces; f++)
+        for (k = 0; k < 3; k++) {
+            uint32_t a = m->faces[corner_of(f, k, mirror)], b = m->faces[corner_of(f, (k + 1) % 3, mirror)],
+                     c = m->faces[corner_of(f, (k + 2) % 3, mirror)];
+            vn[a] = rt_vec3_add(vn[a], corner_weight(p[a], p[b], p[c]));
+        }
+}
+
+/* Face f as a triangle over the placed vertices p (wound back if
+ * mirrored), with its material and, unless flat, its normals: the file's,
+ * placed, where it has them, else vn's (NULL: none). A face whose normals
+ * point against its winding's normal is wound the other way; one with a
+ * normal of no direction stays flat. */
+static rt_triangle mesh_face(const rt_mesh *m, const rt_vec3 *p, const rt_vec3 *vn, size_t f, bool mirror,
+                             const rt_transform *xf, rt_mesh_shading shading, uint32_t material,
                              const uint32_t *group_material)
 {
-    const uint32_t *v = m->faces + 3 * f;
-    uint32_t g = m->face_group ? m->face_group[f] : UINT32_MAX, mat = material;
+    uint32_t g = m->face_group ? m->face_group[f] : UINT32_MAX, mat = material, v[3], nv[3];
+    bool file = m->face_normals && m->face_normals[3 * f] != UINT32_MAX;
+    rt_vec3 n[3], t;
+    rt_triangle tr;
+    int k;
     if (group_material && g < m->n_groups && group_material[g] != UINT32_MAX)
         mat = group_material[g];
-    return rt_triangle_make(p[v[0]], p[mirror ? v[2] : v[1]], p[mirror ? v[1] : v[2]], mat);
+    for (k = 0; k < 3; k++) {
+        v[k] = m->faces[corner_of(f, k, mirror)];
+        nv[k] = file ? m->face_normals[corner_of(f, k, mirror)] : UINT32_MAX;
+    }
+    tr = rt_triangle_make(p[v[0]], p[v[1]], p[v[2]], mat);
+    if (shading == RT_MESH_SHADING_FLAT || (!file && !vn))
+        return tr;
+    for (k = 0; k < 3; k++) {
+        n[k] = file ? rt_transform_normal(xf, m->normals[nv[k]]) : vn[v[k]];
+        if (!rt_vec3_is_finite(n[k]) || !(rt_vec3_max_abs(n[k]) > 0))
+            return tr;
+        n[k] = rti_unit(n[k]);
+    }
+    if (rt_vec3_dot(rt_vec3_add(rt_vec3_add(n[0], n[1]), n[2]), area_normal(tr.a, tr.b, tr.c)) < 0) {
+        t = tr.b, tr.b = tr.c, tr.c = t;
+        t = n[1], n[1] = n[2], n[2] = t;
+    }
+    normals_put(&tr, n);
+    return tr;
+}
+
+/* Every index of the mesh in range. */
+static bool mesh_indices_valid(const rt_mesh *m)
+{
+    size_t i;
+    for (i = 0; i < 3 * m->n_faces; i++)
+        if (m->faces[i] >= m->n_vertices ||
+            (m->face_normals && m->face_normals[i] != UINT32_MAX && m->face_normals[i] >= m->n_normals))
+            return false;
+    return true;
+}
+
+/* The faces need vertex normals made from the mesh: asked to be smooth,
+ * and some face has none from the file. */
+static bool needs_vertex_normals(const rt_mesh *m, rt_mesh_shading shading)
+{
+    size_t f;
+    if (shading != RT_MESH_SHADING_SMOOTH)
+        return false;
+    for (f = 0; f < m->n_faces; f++)
+        if (!m->face_normals || m->face_normals[3 * f] == UINT32_MAX)
+            return true;
+    return false;
 }
 
 rt_status rti_scene_add_mesh(rt_scene *s, const rt_mesh *m, const rt_transform *xf, uint32_t material,
-                             const uint32_t *group_material, size_t *dropped, size_t *face, rti_refusal *why)
+                             const uint32_t *group_material, rt_mesh_shading shading, size_t *dropped, size_t *face,
+                             rti_refusal *why)
 {
     rti_shape_array *arr = &s->shapes[RT_SHAPE_TRIANGLE];
-    size_t before = arr->count, i, n_dropped = 0;
+    size_t before = arr->count, i, n_dropped = 0, vn_bytes = 0;
     rt_transform id = rt_transform_identity();
     rt_status st = RT_OK;
-    rt_vec3 *p;
+    rt_vec3 *p, *vn = NULL;
     bool mirror;
     if (!xf)
         xf = &id;
-    if (rt_transform_check(xf) != RT_OK)
+    if (rt_transform_check(xf) != RT_OK || (unsigned)shading > (unsigned)RT_MESH_SHADING_FLAT ||
+        !mesh_indices_valid(m))
         return RT_ERR_INVALID_ARGUMENT;
-    for (i = 0; i < 3 * m->n_faces; i++)
-        if (m->faces[i] >= m->n_vertices)
-            return RT_ERR_INVALID_ARGUMENT;
     if (dropped)
         *dropped = 0;
     if (m->n_faces == 0) /* and with faces, the check above saw vertices */
@@ -320,8 +530,17 @@ rt_status rti_scene_add_mesh(rt_scene *s, const rt_mesh *m, const rt_transform *
         return RT_ERR_NO_MEMORY;
     for (i = 0; i < m->n_vertices; i++)
         p[i] = rt_transform_point(xf, m->vertices[i]);
+    if (needs_vertex_normals(m, shading)) {
+        vn_bytes = m->n_vertices * sizeof *vn;
+        if (!(vn = rti_mem_alloc(&s->alloc, vn_bytes)))
+            st = RT_ERR_NO_MEMORY;
+        for (i = 0; vn && i < m->n_vertices; i++)
+            vn[i] = rt_vec3_splat(0);
+        if (vn)
+            vertex_normals(m, p, mirror, vn);
+    }
     for (i = 0; i < m->n_faces && st == RT_OK; i++) {
-        rt_triangle t = mesh_face(m, p, i, mirror, material, group_material);
+        rt_triangle t = mesh_face(m, p, vn, i, mirror, xf, shading, material, group_material);
         if (face)
             *face = i;
         if (!in_range(&t, why))
@@ -331,6 +550,7 @@ rt_status rti_scene_add_mesh(rt_scene *s, const rt_mesh *m, const rt_transform *
         else
             st = rti_scene_add_shape(s, RT_SHAPE_TRIANGLE, &t, why);
     }
+    rti_mem_free(&s->alloc, vn, vn_bytes);
     rti_mem_free(&s->alloc, p, m->n_vertices * sizeof *p);
     if (st != RT_OK) {
         arr->count = before;
@@ -338,11 +558,17 @@ rt_status rti_scene_add_mesh(rt_scene *s, const rt_mesh *m, const rt_transform *
     }
     if (dropped)
         *dropped = n_dropped;
+    s->dropped_faces += n_dropped;
     return RT_OK;
 }
 
-rt_status rt_scene_add_mesh(rt_scene *s, const rt_mesh *m, const rt_transform *xf, uint32_t material,
-                            const uint32_t *group_material, size_t *dropped)
+size_t rt_scene_dropped_faces(const rt_scene *s)
 {
-    return rti_scene_add_mesh(s, m, xf, material, group_material, dropped, NULL, NULL);
+    return s ? s->dropped_faces : 0;
+}
+
+rt_status rt_scene_add_mesh(rt_scene *s, const rt_mesh *m, const rt_transform *xf, uint32_t material,
+                            const uint32_t *group_material, rt_mesh_shading shading, size_t *dropped)
+{
+    return rti_scene_add_mesh(s, m, xf, material, group_material, shading, dropped, NULL, NULL);
 }

@@ -23,7 +23,8 @@ typedef enum rti_value_kind {
     RTI_VALUE_NAME, /* a material name */
     RTI_VALUE_WORD, /* one of key->words */
     RTI_VALUE_PATH, /* a file name: one token, or "..." with spaces (no quote inside) */
-    RTI_VALUE_ROTATION /* an axis (three numbers) and an angle in degrees */
+    RTI_VALUE_ROTATION, /* an axis (three numbers) and an angle in degrees */
+    RTI_VALUE_FLAG      /* the key alone */
 } rti_value_kind;
 
 typedef struct rti_key {
@@ -43,7 +44,8 @@ typedef struct rti_value {
     bool set;
 } rti_value;
 
-/* The most keys a statement has. */
-#define RTI_KEYS_MAX 5
+/* The most keys a statement has (each table is checked against it where
+ * it is defined). */
+#define RTI_KEYS_MAX 8
 
 #endif

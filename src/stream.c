@@ -221,16 +221,18 @@ static void level_hits(rti_stream *st, const rti_tracer *tr, int l)
     out.shape = t->shape, out.material = t->mat;
     out.px = t->px, out.py = t->py, out.pz = t->pz;
     out.nx = t->gx, out.ny = t->gy, out.nz = t->gz;
+    out.sx = t->nx, out.sy = t->ny, out.sz = t->nz;
     out.ex = t->ex, out.ey = t->ey, out.ez = t->ez;
     out.outside = t->outside;
     out.dx = t->ux, out.dy = t->uy, out.dz = t->uz;
     rti_scene_hits_sorted(tr->scene, &st->rays[l % 2], t->scratch, st->level[l].lane, &out, st->seg[l]);
 }
 
-/* What every hit starts from: its ray's weight, the normal turned against
- * the ray, nothing asked for (a branch of direction 0 and weight 0), La for
- * every branch. */
-RTI_LANES static void level_begin(rti_stream *st, const rti_tracer *tr, int l, size_t from, size_t to)
+/* What every hit starts from: its ray's weight, the shading normal turned
+ * against the ray, nothing asked for (a branch of direction 0 and weight
+ * 0), La for every branch. True if a lane's shading normal is not its
+ * geometric one. */
+RTI_LANES static bool level_begin(rti_stream *st, const rti_tracer *tr, int l, size_t from, size_t to)
 {
     const rti_stream_lanes *t = &st->lanes;
     const rti_stream_level *v = &st->level[l];
@@ -247,19 +249,41 @@ RTI_LANES static void level_begin(rti_stream *st, const rti_tracer *tr, int l, s
     const uint32_t *restrict lane = v->lane;
     rt_real *restrict ws = t->ws;
     rt_vec3 la = tr->scene->ambient;
+    uint32_t smooth = 0;
     size_t i;
     RTI_SIMD
     for (i = from; i < to; i++) {
-        rt_vec3 g = rt_vec3_make(gx[i], gy[i], gz[i]);
+        rt_vec3 g = rt_vec3_make(gx[i], gy[i], gz[i]), s = rt_vec3_make(nx[i], ny[i], nz[i]);
+        smooth |= !rti_vec3_same(g, s);
         ws[i] = weight[lane[i]];
         put3(d0x, d0y, d0z, i, rt_vec3_splat(0));
         put3(d1x, d1y, d1z, i, rt_vec3_splat(0));
         w0[i] = w1[i] = 0;
-        put3(nx, ny, nz, i, outside[i] ? g : rt_vec3_neg(g));
+        put3(nx, ny, nz, i, outside[i] ? s : rt_vec3_neg(s));
         fx[i] = fy[i] = fz[i] = 0;
         refracts[i] = want0[i] = want1[i] = 0;
         put3(b0x, b0y, b0z, i, la);
         put3(b1x, b1y, b1z, i, la);
+    }
+    return smooth != 0;
+}
+
+/* The shading normals of lanes from .. to - 1 corrected where they lean too
+ * far from the geometric ones (rti_shading_normal). */
+RTI_LANES static void level_bend(rti_stream *st, size_t from, size_t to)
+{
+    const rti_stream_lanes *t = &st->lanes;
+    const rt_real *restrict gx = t->gx, *restrict gy = t->gy, *restrict gz = t->gz;
+    const rt_real *restrict ux = t->ux, *restrict uy = t->uy, *restrict uz = t->uz;
+    const uint32_t *restrict outside = t->outside;
+    rt_real *restrict nx = t->nx, *restrict ny = t->ny, *restrict nz = t->nz;
+    size_t i;
+    RTI_SIMD
+    for (i = from; i < to; i++) {
+        rt_vec3 g = rt_vec3_make(gx[i], gy[i], gz[i]);
+        put3(nx, ny, nz, i,
+             rti_shading_normal(rt_vec3_make(ux[i], uy[i], uz[i]), outside[i] ? g : rt_vec3_neg(g),
+                                rt_vec3_make(nx[i], ny[i], nz[i])));
     }
 }
 
@@ -552,7 +576,8 @@ static bool level_trace(rti_stream *st, const rti_tracer *tr, int l)
     b->coherent = l == 0;
     rti_accel_query_batch(&s->accel, b, tr->stats);
     level_hits(st, tr, l);
-    level_begin(st, tr, l, 0, seg[MISS]);
+    if (level_begin(st, tr, l, 0, seg[MISS]))
+        level_bend(st, 0, seg[MISS]);
     if (seg[RT_MATERIAL_ROUGH] < seg[RT_MATERIAL_ROUGH + 1]) {
         size_t from = seg[RT_MATERIAL_ROUGH], to = seg[RT_MATERIAL_ROUGH + 1];
         rough_begin(st, tr, l, from, to);

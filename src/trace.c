@@ -99,6 +99,8 @@ void rti_shade_begin(const rti_tracer *tr, const rt_hit *hit, rt_vec3 d, int dep
     s->m = &tr->scene->materials[hit->material];
     s->d = d;
     s->n = hit->outside ? hit->normal : rt_vec3_neg(hit->normal);
+    if (!rti_vec3_same(hit->shading, hit->normal))
+        s->n = rti_shading_normal(d, s->n, hit->outside ? hit->shading : rt_vec3_neg(hit->shading));
     s->outside = hit->outside;
     s->lights = false;
     s->n_branches = 0;

@@ -319,6 +319,15 @@ else
     skip "output to /dev/full" "no /dev/full here"
 fi
 
+# --- meshes: faces with no area are dropped, and said so ------------------------
+run -W 8 -H 6 -o "$T/dropped.ppm" tests/scenes/mesh_dropped.scene
+if [ $rc -eq 0 ] && grep -qx "raytrace-cli: tests/scenes/mesh_dropped.scene: 1 mesh face with no area dropped" "$T/err"; then
+    pass "a mesh face with no area is dropped and counted on stderr"
+else fail "a mesh face with no area is dropped and counted on stderr" "rc $rc: $(cat "$T/err")"; fi
+run -q -W 8 -H 6 -o "$T/dropped.ppm" tests/scenes/mesh_dropped.scene
+if [ $rc -eq 0 ] && [ ! -s "$T/err" ]; then pass "-q keeps the dropped-face count quiet"
+else fail "-q keeps the dropped-face count quiet" "rc $rc: $(cat "$T/err")"; fi
+
 # --- broken scenes --------------------------------------------------------------
 
 nbad=0

@@ -378,13 +378,13 @@ static void test_scene_add_mesh_drops_faces_with_no_area_and_keeps_outward_sides
         return;
     }
     CHECK_STATUS(rt_scene_add_material(s, &mat, NULL), RT_OK);
-    CHECK_STATUS(rt_scene_add_mesh(s, &m, NULL, 0, NULL, &dropped), RT_OK);
+    CHECK_STATUS(rt_scene_add_mesh(s, &m, NULL, 0, NULL, RT_MESH_SHADING_FILE, &dropped), RT_OK);
     CHECK(dropped == 1);
     CHECK(rt_scene_triangles(s, &n) != NULL && n == 2);
     /* mirrored in x: the square lies at x in [-1, 0] and still faces +z */
     mirror.scale = v3(-1, 1, 1);
     mirror.translate = v3(0, 0, -1);
-    CHECK_STATUS(rt_scene_add_mesh(s, &m, &mirror, 0, NULL, &dropped), RT_OK);
+    CHECK_STATUS(rt_scene_add_mesh(s, &m, &mirror, 0, NULL, RT_MESH_SHADING_FILE, &dropped), RT_OK);
     CHECK_STATUS(rt_scene_commit(s), RT_OK);
     CHECK(rt_scene_intersect(s, rt_ray_make(v3(-0.3, 0.4, 5), v3(0, 0, -1)), 0, RT_INFINITY, &h));
     CHECK_NEAR(h.t, 6, 8 * RT_REAL_EPSILON);
@@ -394,10 +394,12 @@ static void test_scene_add_mesh_drops_faces_with_no_area_and_keeps_outward_sides
     CHECK(h.outside && h.normal.z == 1);
     /* an undefined material, or a corner placed beyond RT_TRIANGLE_MAX: the
      * scene keeps its four faces */
-    CHECK_STATUS(rt_scene_add_mesh(s, &m, NULL, 7, NULL, NULL), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_mesh(s, &m, NULL, 7, NULL, RT_MESH_SHADING_FILE, NULL), RT_ERR_INVALID_ARGUMENT);
     mirror.scale = v3(RT_TRIANGLE_MAX, 1, 1);
-    CHECK_STATUS(rt_scene_add_mesh(s, &m, &mirror, 0, NULL, NULL), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_scene_add_mesh(s, &m, &mirror, 0, NULL, RT_MESH_SHADING_FILE, NULL), RT_ERR_INVALID_ARGUMENT);
     CHECK(rt_scene_triangles(s, &n) != NULL && n == 4);
+    /* the scene counts the drops of the two meshes added, not the refused */
+    CHECK(rt_scene_dropped_faces(s) == 2);
     rt_scene_destroy(s);
     rt_mesh_free(&m);
 }

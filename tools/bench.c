@@ -50,6 +50,7 @@
 #include <string.h>
 #include <time.h>
 #include "raytrace.h"
+#include "mesh_view.h"
 
 #define REF_SPP 256
 #define MEDIUM_S 0.3
@@ -244,7 +245,8 @@ enum {
     SEC_GROWTH = 8,
     SEC_BREAKEVEN = 16,
     SEC_CLOUD = 32,
-    SEC_ALL = 63
+    SEC_TRIANGLES = 64,
+    SEC_ALL = 127
 };
 
 typedef struct bench {
@@ -252,6 +254,7 @@ typedef struct bench {
     bool quick;
     unsigned sections;
     size_t cloud_max;
+    const char *model; /* the real model of the triangle section */
     FILE *csv, *md, *kv;
 } bench;
 
@@ -398,6 +401,7 @@ static rt_scene *scene_clone(const rt_scene *src, const rt_allocator *alloc)
     const rt_sphere *sp;
     const rt_plane *pl;
     const rt_cylinder *cy;
+    const rt_triangle *tr;
     const rt_light *li;
     bool ok = true;
     if (rt_scene_create(&s, alloc) != RT_OK)
@@ -414,6 +418,9 @@ static rt_scene *scene_clone(const rt_scene *src, const rt_allocator *alloc)
     cy = rt_scene_cylinders(src, &n);
     for (i = 0; i < n && ok; i++)
         ok = rt_scene_add_cylinder(s, cy[i]) == RT_OK;
+    tr = rt_scene_triangles(src, &n);
+    for (i = 0; i < n && ok; i++)
+        ok = rt_scene_add_triangle(s, tr[i]) == RT_OK;
     li = rt_scene_lights(src, &n);
     for (i = 0; i < n && ok; i++)
         ok = rt_scene_add_light(s, li[i]) == RT_OK;
@@ -1038,9 +1045,11 @@ static void section_spheres(const bench *b, const scene_def *defs, int n_defs)
 typedef struct kernel_view {
     int width, height;
     const rt_camera *cam; /* NULL: the sphere cloud's camera (scene_common.h) */
+    const mesh_view *mesh; /* if set (cam NULL), the mesh's (mesh_view.h) */
     rt_vec3 light;        /* unit, towards the light */
     bool shadows;
-    bool embree_offset;   /* shadow origin hit + 1e-4 normal, as embree_spheres */
+    bool embree_offset;   /* shadow origin hit + offset normal (turned to the ray's side), as Embree's programs */
+    rt_real offset;
 } kernel_view;
 
 typedef struct kernel_result {
@@ -1062,6 +1071,14 @@ static rt_ray cloud_camera_ray(int px, int py, int w, int h)
     return rt_ray_make(rt_vec3_splat(0), rt_vec3_make(u * inv, v * inv, -inv));
 }
 
+static rt_ray mesh_ray(const mesh_view *m, int x, int y)
+{
+    double d[3];
+    mesh_view_ray(m, x, y, d);
+    return rt_ray_make(rt_vec3_make((rt_real)m->eye[0], (rt_real)m->eye[1], (rt_real)m->eye[2]),
+                       rt_vec3_make((rt_real)d[0], (rt_real)d[1], (rt_real)d[2]));
+}
+
 static long kernel_primary(const rt_scene *s, const kernel_view *v, rt_hit *hits)
 {
     long nh = 0;
@@ -1070,7 +1087,8 @@ static long kernel_primary(const rt_scene *s, const kernel_view *v, rt_hit *hits
         for (x = 0; x < v->width; x++) {
             rt_ray r = v->cam ? rt_camera_ray(v->cam, (rt_real)x + (rt_real)0.5, (rt_real)y + (rt_real)0.5,
                                               v->width, v->height)
-                              : cloud_camera_ray(x, y, v->width, v->height);
+                       : v->mesh ? mesh_ray(v->mesh, x, y)
+                                 : cloud_camera_ray(x, y, v->width, v->height);
             if (rt_scene_intersect(s, r, 0, RT_INFINITY, &hits[nh]))
                 nh++;
         }
@@ -1087,9 +1105,11 @@ static long kernel_shadow(const rt_scene *s, const kernel_view *v, const rt_hit 
     long i, occ = 0;
     if (v->embree_offset)
         for (i = 0; i < nh; i++)
-            occ += rt_scene_occluded(
-                s, rt_ray_make(rt_vec3_add_scaled(hits[i].point, hits[i].normal, (rt_real)1e-4), v->light), 0,
-                RT_INFINITY);
+            occ += rt_scene_occluded(s,
+                                     rt_ray_make(rt_vec3_add_scaled(hits[i].point, hits[i].normal,
+                                                                    hits[i].outside ? v->offset : -v->offset),
+                                                 v->light),
+                                     0, RT_INFINITY);
     else
         for (i = 0; i < nh; i++)
             occ += rt_scene_occluded(s, rt_ray_spawn(&hits[i], v->light), 0, RT_INFINITY);
@@ -1150,6 +1170,27 @@ static bool kernel_run(const rt_scene *s, const kernel_view *v, int samples, boo
         res->facing_away += !(rt_vec3_dot(hits[k].normal, v->light) > 0);
     free(hits);
     return true;
+}
+
+/* kv's key PREFIX_what. */
+static void kv_under(const bench *b, const char *prefix, const char *what, double v)
+{
+    char key[128];
+    snprintf(key, sizeof key, "%s_%s", prefix, what);
+    kv(b, key, v);
+}
+
+/* A kernel run's throughput (both clocks), work and build time as kv keys
+ * under prefix, for tools/bench.sh to set beside Embree's. */
+static void kernel_kv(const bench *b, const char *prefix, const kernel_result *k, double build)
+{
+    kv_under(b, prefix, "prim_mrays", k->rays / k->prim_wall * 1e-6);
+    kv_under(b, prefix, "shadow_mrays", k->hits / k->shadow_wall * 1e-6);
+    kv_under(b, prefix, "prim_mrays_cpu", k->rays / k->prim_cpu * 1e-6);
+    kv_under(b, prefix, "shadow_mrays_cpu", k->hits / k->shadow_cpu * 1e-6);
+    kv_under(b, prefix, "hits", (double)k->hits);
+    kv_under(b, prefix, "occluded", (double)k->occluded);
+    kv_under(b, prefix, "build_ms", build * 1e3);
 }
 
 /* ns per ray over primary and shadow rays together. */
@@ -1508,7 +1549,7 @@ static void section_cloud(const bench *b)
         kernel_result k;
         size_t before;
         double build, w0;
-        char key[64], name[32];
+        char name[32];
         if (ns[i] > b->cloud_max || (b->quick && ns[i] > 10000))
             continue;
         w0 = wall_s();
@@ -1529,6 +1570,7 @@ static void section_cloud(const bench *b)
         v.light = cloud_light();
         v.shadows = true;
         v.embree_offset = true;
+        v.offset = (rt_real)1e-4;
         if (!kernel_run(s, &v, b->quick ? 3 : 5, true, &k)) {
             rt_scene_destroy(s);
             continue;
@@ -1542,19 +1584,8 @@ static void section_cloud(const bench *b)
         snprintf(name, sizeof name, "cloud_%lu", (unsigned long)ns[i]);
         csv_kernel(b, name, "auto-primary", v.width, v.height, k.prim_wall, k.rays, k.passes, k.prim_cpu);
         csv_kernel(b, name, "auto-shadow", v.width, v.height, k.shadow_wall, k.hits, k.passes, k.shadow_cpu);
-#define CLOUD_KV(what, value)                                                    \
-    do {                                                                         \
-        snprintf(key, sizeof key, "cloud_%lu_%s", (unsigned long)ns[i], what);   \
-        kv(b, key, value);                                                       \
-    } while (0)
-        CLOUD_KV("prim_mrays", k.rays / k.prim_wall * 1e-6);
-        CLOUD_KV("shadow_mrays", k.hits / k.shadow_wall * 1e-6);
-        CLOUD_KV("prim_mrays_cpu", k.rays / k.prim_cpu * 1e-6);
-        CLOUD_KV("shadow_mrays_cpu", k.hits / k.shadow_cpu * 1e-6);
-        CLOUD_KV("hits", (double)k.hits);
-        CLOUD_KV("occluded", (double)k.occluded);
-        CLOUD_KV("build_ms", build * 1e3);
-#undef CLOUD_KV
+        snprintf(name, sizeof name, "cloud_%lu", (unsigned long)ns[i]);
+        kernel_kv(b, name, &k, build);
         rt_scene_destroy(s);
     }
     table_emit(b, t);
@@ -1564,6 +1595,163 @@ static void section_cloud(const bench *b)
            "from the light (n.l <= 0 column) is occluded by its own sphere: about 5%% more occluded rays. accel: what "
            "RT_ACCEL_AUTO chose (RT_ACCEL_BVH_MIN = %d).\n\n",
         RT_ACCEL_BVH_MIN);
+}
+
+/* ---- triangles: our kernel on the meshes Embree's triangle program traces ---- */
+
+/* Writes a torus of rings x segments quads (2 rings segments faces; major
+ * radius 1, minor 0.35, its surface rippled by 5% so no two faces are
+ * alike) as a binary little-endian PLY file, its bytes put one by one. */
+static bool torus_write(const char *path, int rings, int segments)
+{
+    FILE *f = fopen(path, "wb");
+    int i, j, k;
+    bool ok;
+    if (!f)
+        return false;
+    fprintf(f, "ply\nformat binary_little_endian 1.0\ncomment torus %d x %d (tools/bench.c)\nelement vertex %d\n"
+               "property float x\nproperty float y\nproperty float z\nelement face %d\n"
+               "property list uchar int vertex_indices\nend_header\n",
+            rings, segments, rings * segments, 2 * rings * segments);
+    for (i = 0; i < rings; i++)
+        for (j = 0; j < segments; j++) {
+            double u = 2 * 3.14159265358979323846 * i / rings, w = 2 * 3.14159265358979323846 * j / segments;
+            double r = 0.35 * (1 + 0.05 * sin(7 * u) * sin(5 * w));
+            float p[3];
+            p[0] = (float)((1 + r * cos(w)) * cos(u));
+            p[1] = (float)(r * sin(w));
+            p[2] = (float)((1 + r * cos(w)) * sin(u));
+            for (k = 0; k < 3; k++) {
+                uint32_t bits;
+                int byte;
+                memcpy(&bits, &p[k], 4);
+                for (byte = 0; byte < 4; byte++)
+                    fputc((int)(bits >> (8 * byte) & 0xff), f);
+            }
+        }
+    for (i = 0; i < rings; i++)
+        for (j = 0; j < segments; j++) {
+            uint32_t a = (uint32_t)(i * segments + j), b = (uint32_t)(((i + 1) % rings) * segments + j),
+                     c = (uint32_t)(((i + 1) % rings) * segments + (j + 1) % segments),
+                     d = (uint32_t)(i * segments + (j + 1) % segments), face[2][3];
+            int q, byte;
+            face[0][0] = a, face[0][1] = d, face[0][2] = c;
+            face[1][0] = a, face[1][1] = c, face[1][2] = b;
+            for (q = 0; q < 2; q++) {
+                fputc(3, f);
+                for (k = 0; k < 3; k++)
+                    for (byte = 0; byte < 4; byte++)
+                        fputc((int)(face[q][k] >> (8 * byte) & 0xff), f);
+            }
+        }
+    ok = !ferror(f);
+    return fclose(f) == 0 && ok;
+}
+
+/* The meshes: two generated tori, 10^4 and 10^6 faces (the second not in
+ * quick mode), written into the output directory, and a real model when
+ * one is there (b->model: assimp-testmodels' WusonOBJ.obj by default).
+ * Each is traced through mesh_view.h's view; tools/bench.sh runs
+ * embree_triangles on the files listed in triangle_meshes.txt and sets
+ * the two side by side. */
+static void section_triangles(const bench *b)
+{
+    static const struct {
+        const char *name;
+        int rings, segments;
+    } tori[] = {{"torus_1e4", 50, 100}, {"torus_1e6", 500, 1000}};
+    table *t = table_new("mesh|>faces|>build ms|>scene bytes/face|>commit bytes/face|>primary Mrays/s|"
+                         ">shadow Mrays/s|>primary Mrays/s cpu|>shadow Mrays/s cpu|>hits|>occluded|>passes");
+    char list_path[600];
+    FILE *list;
+    int i;
+    snprintf(list_path, sizeof list_path, "%s/triangle_meshes.txt", b->out_dir);
+    list = strcmp(RT_REAL_NAME, "double") == 0 ? fopen(list_path, "w") : NULL;
+    say(b, "### Triangle meshes, ray by ray (%s, 640x480, the view of tools/mesh_view.h; Mrays/s from the median "
+           "wall time of the passes, 'cpu' from process CPU time)\n\n",
+        RT_REAL_NAME);
+    for (i = 0; i < 3; i++) {
+        char path[600], key[96];
+        const char *name = i < 2 ? tori[i].name : "model";
+        rt_material mat = rt_material_rough(rt_vec3_splat((rt_real)0.5), rt_vec3_splat(0), 1);
+        rt_load_options lo;
+        rt_mesh m;
+        rt_error e;
+        rt_scene *s = NULL;
+        kernel_view v;
+        kernel_result k;
+        mesh_view mv;
+        size_t before = 0, after = 0, peak = 0, faces = 0;
+        unsigned long mismatches = 0;
+        double build;
+        if (i < 2) {
+            if (b->quick && i == 1)
+                continue;
+            snprintf(path, sizeof path, "%s/%s.ply", b->out_dir, name);
+            if (!file_exists(path) && !torus_write(path, tori[i].rings, tori[i].segments)) {
+                say(b, "(%s: cannot write %s)\n", name, path);
+                continue;
+            }
+        } else {
+            if (!b->model || !file_exists(b->model)) {
+                say(b, "(no model file %s: the real model's row is skipped; apt-get install assimp-testmodels)\n\n",
+                    b->model ? b->model : "given");
+                continue;
+            }
+            snprintf(path, sizeof path, "%s", b->model);
+        }
+        memset(&lo, 0, sizeof lo);
+        lo.max_bytes = (size_t)1 << 30;
+        if (rt_mesh_load(path, &lo, &m, &e) != RT_OK) {
+            say(b, "(%s: %s:%d:%d: %s)\n", name, e.file, e.line, e.column, e.message);
+            continue;
+        }
+        mesh_view_of(&mv, &m, 640, 480);
+        if (rt_scene_create(&s, NULL) != RT_OK || rt_scene_add_material(s, &mat, NULL) != RT_OK ||
+            rt_scene_add_mesh(s, &m, NULL, 0, NULL, RT_MESH_SHADING_FLAT, NULL) != RT_OK ||
+            rt_scene_commit(s) != RT_OK) {
+            say(b, "(%s: the scene could not be made)\n", name);
+            rt_mesh_free(&m);
+            rt_scene_destroy(s);
+            continue;
+        }
+        rt_mesh_free(&m);
+        rt_scene_triangles(s, &faces);
+        build = commit_time(s, faces >= 1000000 ? 1 : 5);
+        commit_bytes(s, RT_ACCEL_AUTO, &before, &after, &peak, &mismatches);
+        memset(&v, 0, sizeof v);
+        v.width = 640, v.height = 480;
+        v.mesh = &mv;
+        v.light = rt_vec3_make((rt_real)mv.light[0], (rt_real)mv.light[1], (rt_real)mv.light[2]);
+        v.shadows = true;
+        v.embree_offset = true;
+        v.offset = (rt_real)mv.offset;
+        if (!kernel_run(s, &v, b->quick ? 3 : 5, true, &k)) {
+            rt_scene_destroy(s);
+            continue;
+        }
+        table_add(t, "%s|%lu|%.3f|%.1f|%.1f|%.3f|%.3f|%.3f|%.3f|%ld|%ld|%d", name, (unsigned long)faces, build * 1e3,
+                  (double)before / (double)faces, (double)(after - before) / (double)faces, k.rays / k.prim_wall * 1e-6,
+                  k.hits / k.shadow_wall * 1e-6, k.rays / k.prim_cpu * 1e-6, k.hits / k.shadow_cpu * 1e-6, k.hits,
+                  k.occluded, k.passes);
+        progress("  %-10s %lu faces: primary %.3f Mrays/s, shadow %.3f Mrays/s\n", name, (unsigned long)faces,
+                 k.rays / k.prim_wall * 1e-6, k.hits / k.shadow_wall * 1e-6);
+        csv_kernel(b, name, "auto-primary", v.width, v.height, k.prim_wall, k.rays, k.passes, k.prim_cpu);
+        csv_kernel(b, name, "auto-shadow", v.width, v.height, k.shadow_wall, k.hits, k.passes, k.shadow_cpu);
+        snprintf(key, sizeof key, "tri_%s", name);
+        kernel_kv(b, key, &k, build);
+        kv_under(b, key, "faces", (double)faces);
+        kv_under(b, key, "scene_bytes", (double)before);
+        kv_under(b, key, "commit_bytes", (double)(after - before));
+        if (list)
+            fprintf(list, "%s %s\n", name, path);
+        rt_scene_destroy(s);
+    }
+    if (list)
+        fclose(list);
+    table_emit(b, t);
+    say(b, "Flat faces, one rough material. Scene bytes: the triangles as the scene keeps them (rt_triangle); "
+           "commit bytes: what rt_scene_commit adds (the hierarchy and its packed copy of the vertices).\n\n");
 }
 
 /* ---- CSV reading, the chart and the report ---- */
@@ -1931,19 +2119,20 @@ static int report_write(const char *csv_path)
 
 static unsigned sections_parse(const char *list)
 {
-    static const char *names[] = {"seed", "glass", "spheres", "growth", "breakeven", "cloud"};
+    static const char *names[] = {"seed", "glass", "spheres", "growth", "breakeven", "cloud", "triangles"};
     unsigned m = 0;
     char buf[256], *p;
     int i;
     snprintf(buf, sizeof buf, "%s", list);
     for (p = strtok(buf, ","); p; p = strtok(NULL, ",")) {
-        for (i = 0; i < 6 && strcmp(p, names[i]) != 0; i++)
+        for (i = 0; i < 7 && strcmp(p, names[i]) != 0; i++)
             ;
-        if (i == 6 && strcmp(p, "all") != 0) {
-            fprintf(stderr, "bench: unknown section '%s' (seed, glass, spheres, growth, breakeven, cloud, all)\n", p);
+        if (i == 7 && strcmp(p, "all") != 0) {
+            fprintf(stderr, "bench: unknown section '%s' (seed, glass, spheres, growth, breakeven, cloud, triangles, "
+                            "all)\n", p);
             exit(2);
         }
-        m |= i == 6 ? SEC_ALL : 1u << i;
+        m |= i == 7 ? SEC_ALL : 1u << i;
     }
     return m;
 }
@@ -2017,6 +2206,7 @@ int main(int argc, char **argv)
     b.shared_dir = "../shared/bench";
     b.sections = SEC_ALL;
     b.cloud_max = 1000000;
+    b.model = "/usr/share/assimp/models/OBJ/WusonOBJ.obj";
     if (argc >= 4 && strcmp(argv[1], "--chart") == 0)
         return chart_write(argv[2], argv[3], argc > 4 ? argv[4] : "seed");
     if (argc >= 3 && strcmp(argv[1], "--report") == 0)
@@ -2032,6 +2222,8 @@ int main(int argc, char **argv)
             b.sections = sections_parse(argv[++i]);
         else if (!strcmp(argv[i], "--clock") && i + 1 < argc && (!strcmp(argv[i + 1], "cpu") || !strcmp(argv[i + 1], "wall")))
             clock_is_cpu = !strcmp(argv[++i], "cpu");
+        else if (!strcmp(argv[i], "--model") && i + 1 < argc)
+            b.model = argv[++i];
         else if (!strcmp(argv[i], "--cloud-max") && i + 1 < argc)
             b.cloud_max = (size_t)atof(argv[++i]);
         else if (!strcmp(argv[i], "--refs-only") && i + 1 < argc && sscanf(argv[i + 1], "%d/%d", &refs_k, &refs_m) == 2 &&
@@ -2039,7 +2231,7 @@ int main(int argc, char **argv)
             i++;
         else {
             fprintf(stderr, "usage: bench [--quick] [--out DIR] [--shared DIR] [--sections LIST] [--cloud-max N]\n"
-                            "             [--clock cpu|wall]\n"
+                            "             [--clock cpu|wall] [--model FILE]\n"
                             "       bench --refs-only K/M [--quick] [--out DIR] [--shared DIR]\n"
                             "       bench --chart CSV SVG [SCENE]\n"
                             "       bench --report CSV\n");
@@ -2081,6 +2273,9 @@ int main(int argc, char **argv)
     if (b.sections & SEC_CLOUD)
         section_cloud(&b);
     section_end(&b, lap, "cloud");
+    if (b.sections & SEC_TRIANGLES)
+        section_triangles(&b);
+    section_end(&b, lap, "triangles");
     kv(&b, "bench_seconds", wall_s() - t0);
     printf("(%s bench: %.1f s)\n", RT_REAL_NAME, wall_s() - t0);
     if (b.csv && fclose(b.csv) != 0)

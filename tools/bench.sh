@@ -14,7 +14,9 @@
 # Environment: BUILD, BENCH_QUICK, BENCH_SHARED (default ../shared/bench),
 # BENCH_INSTALL, BENCH_POV_RUNS (seed, default 5), BENCH_POV_RUNS_SPHERES (default 3),
 # BENCH_CLOCK (cpu, the default, or wall), BENCH_FLOAT_SECTIONS (what the float
-# binary runs; default seed,glass,spheres,growth,cloud with clouds up to 10 000).
+# binary runs; default seed,glass,spheres,growth,cloud,triangles with clouds up
+# to 10 000), BENCH_MODEL (the real model of the triangle rows; default
+# assimp-testmodels' WusonOBJ.obj, installed as root unless BENCH_INSTALL=0).
 set -u
 BUILD=${BUILD:-build}
 SHARED=${BENCH_SHARED:-../shared/bench}
@@ -74,11 +76,23 @@ p1=$!
 wait $p0
 wait $p1
 
+# --- a real model for the triangle rows: assimp's test models (as root,
+# unless BENCH_INSTALL=0) ---
+MODEL=${BENCH_MODEL:-/usr/share/assimp/models/OBJ/WusonOBJ.obj}
+if [ "$QUICK" != 1 ] && [ ! -f "$MODEL" ] && [ "$(id -u)" = 0 ] && [ "$INSTALL" != 0 ] &&
+    command -v apt-get >/dev/null 2>&1; then
+    echo "bench.sh: trying apt-get install -y assimp-testmodels ..."
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq assimp-testmodels >/dev/null 2>&1 ||
+        { DEBIAN_FRONTEND=noninteractive apt-get update -qq >/dev/null 2>&1 &&
+          DEBIAN_FRONTEND=noninteractive apt-get install -y -qq assimp-testmodels >/dev/null 2>&1; }
+fi
+[ -f "$MODEL" ] || note "no model file $MODEL (assimp-testmodels): the real model's triangle row is skipped"
+
 # --- our library, both precisions, one after the other ---
-"$DBL" $MODE --clock "$CLOCK" --out "$OUT" --shared "$SHARED" || exit 1
+"$DBL" $MODE --clock "$CLOCK" --out "$OUT" --shared "$SHARED" --model "$MODEL" || exit 1
 echo
-"$FLT" $MODE --clock "$CLOCK" --out "$OUT" --shared "$SHARED" \
-    --sections "${BENCH_FLOAT_SECTIONS:-seed,glass,spheres,growth,cloud}" --cloud-max 10000 || exit 1
+"$FLT" $MODE --clock "$CLOCK" --out "$OUT" --shared "$SHARED" --model "$MODEL" \
+    --sections "${BENCH_FLOAT_SECTIONS:-seed,glass,spheres,growth,cloud,triangles}" --cloud-max 10000 || exit 1
 echo
 
 # --- merged CSV, chart and report ---
@@ -105,6 +119,24 @@ try_install() {
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$1" >/dev/null 2>&1 ||
         { DEBIAN_FRONTEND=noninteractive apt-get update -qq >/dev/null 2>&1 &&
           DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$1" >/dev/null 2>&1; }
+}
+
+# ekey KEY: the value of KEY in $line, an Embree program's key=value line
+ekey() {
+    echo "$line" | tr ' ' '\n' | sed -n "s/^$1=//p"
+}
+
+# rates PREFIX CLOCK: primary and shadow Mrays/s by that clock (cpu or wall)
+# of Embree ($line) into ep and es, and of our double and float kernels
+# (their kv keys PREFIX_prim_mrays...) into dp, ds, fp and fs
+rates() {
+    if [ "$2" = cpu ]; then sfx=_cpu; else sfx=; fi
+    ep=$(ekey "prim_Mrays$sfx")
+    es=$(ekey "shadow_Mrays$sfx")
+    dp=$(val "$OUT/bench_double.kv" "$1_prim_mrays$sfx")
+    ds=$(val "$OUT/bench_double.kv" "$1_shadow_mrays$sfx")
+    fp=$(val "$OUT/bench_float.kv" "$1_prim_mrays$sfx")
+    fs=$(val "$OUT/bench_float.kv" "$1_shadow_mrays$sfx")
 }
 
 EMB_MD=$OUT/embree.md
@@ -156,17 +188,8 @@ else
                 continue
             fi
             echo "$line" > "$OUT/embree_$n.txt"
-            ekey() {
-                echo "$line" | tr ' ' '\n' | sed -n "s/^$1=//p"
-            }
             for clk in cpu wall; do
-                if [ $clk = cpu ]; then sfx=_cpu; else sfx=; fi
-                ep=$(ekey "prim_Mrays$sfx")
-                es=$(ekey "shadow_Mrays$sfx")
-                dp=$(val "$OUT/bench_double.kv" "cloud_${n}_prim_mrays$sfx")
-                ds=$(val "$OUT/bench_double.kv" "cloud_${n}_shadow_mrays$sfx")
-                fp=$(val "$OUT/bench_float.kv" "cloud_${n}_prim_mrays$sfx")
-                fs=$(val "$OUT/bench_float.kv" "cloud_${n}_shadow_mrays$sfx")
+                rates "cloud_$n" $clk
                 awk -v n="$n" -v clk="$clk" -v ep="$ep" -v es="$es" -v dp="$dp" -v ds="$ds" -v fp="${fp:-0}" \
                     -v fs="${fs:-0}" 'BEGIN {
                     printf "| %d | %s | %.3f | %.3f | %.3f | %.3f | %s | %s | %.2fx | %.2fx | %s | %s |\n",
@@ -194,6 +217,77 @@ else
         echo >> "$EMB_MD"
         cat "$EMB_MD"
     fi
+fi
+
+# --- Embree 3 on triangle meshes: tools/embree_triangles.c on the files
+# the triangle section traced (triangle_meshes.txt) ---
+TRI_MD=$OUT/embree_triangles.md
+: > "$TRI_MD"
+rm -f "$OUT/embree_tri_ratios.txt"
+if [ "$QUICK" = 1 ]; then
+    :
+elif ! embree_ok; then
+    note "Embree 3 (libembree-dev) is not installed: the triangle comparison is skipped"
+elif [ ! -s "$OUT/triangle_meshes.txt" ]; then
+    note "no triangle meshes were traced: the triangle comparison is skipped"
+elif ! ${CC:-cc} -std=c99 -O2 -Wall -Wextra -Iinclude -Itools -o "$OUT/embree_triangles" tools/embree_triangles.c \
+        "$BUILD/libraytrace.a" -lembree3 -lm 2> "$OUT/embree_triangles_build.log"; then
+    note "building embree_triangles failed (see $OUT/embree_triangles_build.log): the triangle comparison is skipped"
+else
+    {
+        echo "### Embree 3 single-ray path against our kernel on triangle meshes (640x480, one thread)"
+        echo
+        echo "Embree: \`tools/embree_triangles MESH -r 5 -b B\` (rtcIntersect1 / rtcOccluded1 on RTC_GEOMETRY_TYPE_TRIANGLE,"
+        echo "the vertices rounded to float; median of 5 passes). Ours: the triangle section of tools/bench.c (rt_scene_intersect /"
+        echo "rt_scene_occluded, flat faces), both precisions, same run, same file read by rt_mesh_load, same view and"
+        echo "shadow-ray origins (tools/mesh_view.h). torus_1e4 and torus_1e6 are generated (tools/bench.c); model is"
+        echo "$MODEL. Mrays/s; ratio = ours / Embree (above 1: we are faster). Shadow rays: one per primary hit."
+        echo
+        echo "| mesh | faces | clock | Embree primary | Embree shadow | double primary | double shadow | float primary | float shadow | ratio primary (double) | ratio shadow (double) | ratio primary (float) | ratio shadow (float) |"
+        echo "|---|--:|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|"
+    } > "$TRI_MD"
+    : > "$OUT/embree_tri_counts.md"
+    while read -r name path; do
+        faces=$(val "$OUT/bench_double.kv" "tri_${name}_faces")
+        [ -n "$faces" ] || continue
+        b=5
+        [ "${faces%.*}" -ge 1000000 ] && b=1
+        line=$("$OUT/embree_triangles" "$path" -r 5 -b "$b" 2>&1 | grep '^embree_triangles ')
+        if [ -z "$line" ]; then
+            note "embree_triangles $path failed"
+            continue
+        fi
+        for clk in cpu wall; do
+            rates "tri_$name" $clk
+            awk -v name="$name" -v faces="$faces" -v clk="$clk" -v ep="$ep" -v es="$es" -v dp="$dp" -v ds="$ds" \
+                -v fp="${fp:-0}" -v fs="${fs:-0}" 'BEGIN {
+                printf "| %s | %d | %s | %.3f | %.3f | %.3f | %.3f | %s | %s | %.2fx | %.2fx | %s | %s |\n",
+                    name, faces, clk, ep, es, dp, ds, (fp > 0 ? sprintf("%.3f", fp) : "-"), (fs > 0 ? sprintf("%.3f", fs) : "-"),
+                    dp / ep, ds / es, (fp > 0 ? sprintf("%.2fx", fp / ep) : "-"), (fs > 0 ? sprintf("%.2fx", fs / es) : "-") }' >> "$TRI_MD"
+            [ $clk = cpu ] && awk -v name="$name" -v ep="$ep" -v es="$es" -v dp="$dp" -v ds="$ds" 'BEGIN {
+                printf "%s %.2f/%.2f; ", name, dp / ep, ds / es }' >> "$OUT/embree_tri_ratios.txt"
+        done
+        awk -v name="$name" -v faces="$faces" -v eh="$(ekey hits)" -v eo="$(ekey occluded)" -v eb="$(ekey build_ms)" -v ebytes="$(ekey bytes)" \
+            -v oh="$(val "$OUT/bench_double.kv" "tri_${name}_hits")" -v oo="$(val "$OUT/bench_double.kv" "tri_${name}_occluded")" \
+            -v ob="$(val "$OUT/bench_double.kv" "tri_${name}_build_ms")" -v os="$(val "$OUT/bench_double.kv" "tri_${name}_scene_bytes")" \
+            -v oc="$(val "$OUT/bench_double.kv" "tri_${name}_commit_bytes")" -v fsb="$(val "$OUT/bench_float.kv" "tri_${name}_scene_bytes")" \
+            -v fcb="$(val "$OUT/bench_float.kv" "tri_${name}_commit_bytes")" 'BEGIN {
+            printf "| %s | %d / %d | %d / %d | %.3f | %.3f | %.2fx | %.1f | %.1f + %.1f | %s |\n", name, eh, eo, oh, oo, eb, ob,
+                (eb > 0 ? ob / eb : 0), ebytes / faces, os / faces, oc / faces,
+                (fsb > 0 ? sprintf("%.1f + %.1f", fsb / faces, fcb / faces) : "-") }' >> "$OUT/embree_tri_counts.md"
+    done < "$OUT/triangle_meshes.txt"
+    {
+        echo
+        echo "Work done (double build), build time (median commit over 5 builds, 1 at 10^6 faces) and memory per face"
+        echo "(Embree: what its memory monitor saw the scene allocate, vertex and index buffers included; ours: the scene's"
+        echo "triangles, then what the commit adds, the hierarchy and its packed copy of the vertices):"
+        echo
+        echo "| mesh | Embree hits / occluded | our hits / occluded | Embree build ms | our build ms | ours / Embree | Embree bytes/face | our bytes/face (double) | our bytes/face (float) |"
+        echo "|---|--:|--:|--:|--:|--:|--:|--:|--:|"
+        cat "$OUT/embree_tri_counts.md"
+        echo
+    } >> "$TRI_MD"
+    cat "$TRI_MD"
 fi
 
 # --- POV-Ray 3.7: its own reported trace time against our 1 spp render ---
@@ -338,13 +432,8 @@ headline() {
             if (s > 0)
                 printf "| seed: sRGB output within 2%% of linear (instructions) | +%.1f%% | %s |\n", 100 * (s / l - 1), (s <= 1.02 * l ? "yes" : "no") }'
     fi
-    if [ -s "$OUT/embree_ratios.txt" ]; then
-        r=$(cat "$OUT/embree_ratios.txt")
-        m=$(echo "$r" | tr ';' '\n' | awk 'NF { split($2, a, "/"); if (a[1] < 1 || a[2] < 1) bad = 1 } END { print bad ? "no" : "yes" }')
-        echo "| sphere cloud: throughput >= Embree 3 single-ray (ours/Embree, primary/shadow, CPU time, double) | $r | $m |"
-    else
-        echo "| sphere cloud: throughput >= Embree 3 single-ray | not measured (no Embree or quick mode) | - |"
-    fi
+    embree_target "$OUT/embree_ratios.txt" "sphere cloud"
+    embree_target "$OUT/embree_tri_ratios.txt" "triangle meshes"
     a=$(grep '^Adaptive target (double)' "$OUT/report.md" | head -n 1)
     if [ -n "$a" ]; then
         m=$(echo "$a" | grep -q ': met)' && echo yes || echo no)
@@ -357,6 +446,18 @@ headline() {
     [ -n "$b" ] && awk -v b="$b" -v b5="$(val "$D" breakeven_5pct_n)" -v cur="$(val "$D" accel_bvh_min)" 'BEGIN {
         printf "| flat/BVH break-even, measured (sets RT_ACCEL_BVH_MIN, now %s) | N = %.0f; BVH >= 5%% faster from N = %s | - |\n", cur, b, b5 }'
     echo
+}
+
+# embree_target FILE LABEL: the targets row of the ratios in FILE ("WHAT
+# p/s; " each), met if every one is at least 1
+embree_target() {
+    if [ -s "$1" ]; then
+        r=$(cat "$1")
+        m=$(echo "$r" | tr ';' '\n' | awk 'NF { split($2, a, "/"); if (a[1] < 1 || a[2] < 1) bad = 1 } END { print bad ? "no" : "yes" }')
+        echo "| $2: throughput >= Embree 3 single-ray (ours/Embree, primary/shadow, CPU time, double) | $r | $m |"
+    else
+        echo "| $2: throughput >= Embree 3 single-ray | not measured (no Embree or quick mode) | - |"
+    fi
 }
 
 # --- summary.md ---
@@ -389,6 +490,7 @@ SUM=$OUT/summary.md
     [ -s "$POV_MD" ] && cat "$POV_MD"
     [ -s "$CG_MD" ] && cat "$CG_MD"
     [ -s "$EMB_MD" ] && cat "$EMB_MD"
+    [ -s "$TRI_MD" ] && cat "$TRI_MD"
     echo "## Details: double build"
     echo
     cat "$OUT/bench_double.md"

@@ -2014,7 +2014,7 @@ static void mesh_run(const config *cfg, uint64_t seed, bool ld_ok)
                 xf.translate = rt_vec3_scale(rt_vec3_make((rt_real)0.8, (rt_real)0.5, (rt_real)0.33),
                                              (rt_real)(offsets[oi] * scales[si]));
                 if (rt_scene_create(&s, NULL) != RT_OK || rt_scene_add_material(s, &mat, NULL) != RT_OK ||
-                    rt_scene_add_mesh(s, &m, &xf, 0, NULL, &dropped) != RT_OK || rt_scene_commit(s) != RT_OK) {
+                    rt_scene_add_mesh(s, &m, &xf, 0, NULL, RT_MESH_SHADING_FILE, &dropped) != RT_OK || rt_scene_commit(s) != RT_OK) {
                     row("closed mesh scene built", cm->name, 1, 1, 0, ROW_BOUND);
                     rt_scene_destroy(s);
                     continue;
@@ -2118,7 +2118,7 @@ int main(int argc, char **argv)
         cfg.radiance = 1000000;
         cfg.scenes = 500;
         cfg.scene_rays = 2000;
-        cfg.mesh_rays = 200000;
+        cfg.mesh_rays = 250000;
         cfg.width = 320;
         cfg.height = 240;
     } else {

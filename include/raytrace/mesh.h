@@ -1,9 +1,10 @@
-/* Meshes: flat faces over shared vertices, as model files hold them.
+/* Meshes: faces over shared vertices, and the normals given at their
+ * corners, as model files hold them.
  *
  * The library reads Wavefront OBJ and PLY files (rt_mesh_parse_obj,
  * rt_mesh_parse_ply, rt_mesh_load;
  * see README, "Meshes") into an rt_mesh, splitting every polygon into
- * faces of three vertices; rt_scene_add_mesh (shape.h) then adds a mesh to
+ * faces of three vertices; rt_scene_add_mesh then adds a mesh to
  * a scene, placed by an rt_transform. A mesh owns its arrays, allocated
  * through the allocator it was read with: free it with rt_mesh_free. */
 #ifndef RAYTRACE_MESH_H
@@ -23,6 +24,14 @@ typedef struct rt_mesh {
      * side (the order the file gives them in) */
     uint32_t *faces;
     size_t n_faces;
+    /* normals as the file gives them (OBJ vn, PLY nx ny nz), of any
+     * non-zero length; n_normals 0 if it gives none */
+    rt_vec3 *normals;
+    size_t n_normals;
+    /* three normal indices a face, for its corners in the order of faces
+     * (UINT32_MAX, all three, where the file gives the face no normals), or
+     * NULL if no face has any */
+    uint32_t *face_normals;
     /* the material group of each face (an index into the groups' names), or
      * NULL if the file names no material (OBJ usemtl) */
     uint32_t *face_group;
@@ -33,7 +42,7 @@ typedef struct rt_mesh {
      * (OBJ mtllib: materials come from the scene, by usemtl name), 0 if none */
     int ignored_line;
     /* private: sizes of the allocations, and the readers' scratch */
-    size_t cap_vertices, cap_faces, cap_face_group, size_names, cap_names;
+    size_t cap_vertices, cap_normals, cap_faces, cap_face_normals, cap_face_group, size_names, cap_names;
     uint32_t *scratch;
     size_t cap_scratch;
     rt_allocator alloc;
@@ -48,8 +57,8 @@ rt_status rt_mesh_parse_obj(const char *data, size_t size, const char *name, con
                             rt_mesh *out, rt_error *err);
 
 /* The same for PLY (ASCII, binary little- or big-endian): the vertex
- * element's x, y, z and the face element's vertex_indices (or
- * vertex_index) list; every other element and property is read past.
+ * element's x, y, z (and nx, ny, nz, as its normals) and the face
+ * element's vertex_indices (or vertex_index) list; every other element and property is read past.
  * Errors in a binary body name the byte offset. */
 rt_status rt_mesh_parse_ply(const char *data, size_t size, const char *name, const rt_allocator *alloc,
                             rt_mesh *out, rt_error *err);
@@ -86,5 +95,49 @@ rt_status rt_transform_check(const rt_transform *t);
 
 /* The transformed point. */
 rt_vec3 rt_transform_point(const rt_transform *t, rt_vec3 p);
+
+/* The transformed normal direction: R (n / scale), the inverse transpose,
+ * so that it stays perpendicular to the transformed surface; not unit
+ * length. */
+rt_vec3 rt_transform_normal(const rt_transform *t, rt_vec3 n);
+
+/* How rt_scene_add_mesh shades a mesh's faces. */
+typedef enum rt_mesh_shading {
+    /* smooth where the file gives a face normals at its corners, flat where
+     * it does not */
+    RT_MESH_SHADING_FILE,
+    /* smooth everywhere: where the file gives none, the normal at a vertex
+     * is the mean of its faces' normals weighted by their angles there */
+    RT_MESH_SHADING_SMOOTH,
+    /* flat everywhere: the file's normals unused */
+    RT_MESH_SHADING_FLAT
+} rt_mesh_shading;
+
+struct rt_scene;
+
+/* Adds every face of the mesh as a triangle (shape.h), in the mesh's order,
+ * each vertex placed by xf (NULL: as it is; a transform that mirrors, with
+ * an odd number of negative scales, reverses each face's winding, so the
+ * outward side stays outward) and shaded as `shading` says; normals are
+ * placed by rt_transform_normal. A face whose file normals point, summed,
+ * against its winding's normal is wound the other way: the file's normals
+ * say which side is outward. A face with a zero-length normal at a corner
+ * is flat. A face's material is group_material[g] for a face of group g
+ * when group_material (n_groups entries) is not NULL and that entry is not
+ * UINT32_MAX, else material. Faces with no area once placed
+ * (rt_triangle_check) are dropped and counted in *dropped (may be NULL).
+ * The scene keeps copies: the mesh may be freed after. RT_ERR_INVALID_ARGUMENT
+ * for a transform rt_transform_check refuses, a vertex or normal index out
+ * of range, a coordinate beyond RT_TRIANGLE_MAX once placed, an undefined
+ * material or an unknown shading; RT_ERR_NO_MEMORY; on error the scene is
+ * unchanged. */
+rt_status rt_scene_add_mesh(struct rt_scene *scene, const rt_mesh *mesh, const rt_transform *xf,
+                            uint32_t material, const uint32_t *group_material, rt_mesh_shading shading,
+                            size_t *dropped);
+
+/* The faces rt_scene_add_mesh has dropped from the scene (no area once
+ * placed), over every mesh added: for a scene file, what its mesh
+ * statements dropped. */
+size_t rt_scene_dropped_faces(const struct rt_scene *scene);
 
 #endif

@@ -21,6 +21,9 @@ typedef struct rt_hit {
     rt_real t;          /* ray parameter of the hit */
     rt_vec3 point;      /* the hit point, moved onto the surface */
     rt_vec3 normal;     /* unit outward geometric normal */
+    rt_vec3 shading;    /* unit outward shading normal: on a smooth
+                           triangle, the one interpolated from its vertex
+                           normals; else the same as normal */
     rt_vec3 error;      /* per coordinate, a bound on the distance of point
                            from a point of the exact surface: the rounding
                            that computed it (see rt_ray_spawn) */

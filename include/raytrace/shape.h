@@ -138,7 +138,8 @@ const rt_cylinder *rt_scene_cylinders(const struct rt_scene *scene, size_t *coun
 
 /* ---- triangle: flat, one-sided in its normal only: its outward side is
  * the one from which a, b, c run counter-clockwise, normal (b - a) x (c - a)
- * (src/shape_triangle.c) ---- */
+ * (src/shape_triangle.c); shaded flat, or smooth with normals given at its
+ * vertices ---- */
 
 /* The largest coordinate of a triangle's vertex, so that the products of
  * three coordinates the intersection takes stay finite (with room for ray
@@ -152,17 +153,20 @@ const rt_cylinder *rt_scene_cylinders(const struct rt_scene *scene, size_t *coun
 typedef struct rt_triangle {
     rt_vec3 a, b, c;
     uint32_t material;
+    /* 1: shaded smooth, with the normal interpolated across the triangle
+     * from n[0], n[1], n[2], unit normals at a, b and c on the outward side
+     * (kept in float, in either build: they only shade); 0: flat, n unused */
+    uint32_t smooth;
+    float n[3][3];
 } rt_triangle;
 
-static inline rt_triangle rt_triangle_make(rt_vec3 a, rt_vec3 b, rt_vec3 c, uint32_t material)
-{
-    rt_triangle t;
-    t.a = a;
-    t.b = b;
-    t.c = c;
-    t.material = material;
-    return t;
-}
+/* A flat triangle. */
+rt_triangle rt_triangle_make(rt_vec3 a, rt_vec3 b, rt_vec3 c, uint32_t material);
+
+/* A smooth one, of normals na, nb, nc at a, b, c (any non-zero length: made
+ * unit here). */
+rt_triangle rt_triangle_make_smooth(rt_vec3 a, rt_vec3 b, rt_vec3 c, rt_vec3 na, rt_vec3 nb, rt_vec3 nc,
+                                    uint32_t material);
 
 /* Nearest hit with t_min < t < t_max, by the watertight test (Woop, Benthin
  * and Wald 2013): a ray through an edge or a vertex shared by two triangles
@@ -177,27 +181,11 @@ bool rt_triangle_barycentrics(const rt_triangle *tri, rt_ray r, rt_real *t, rt_r
 
 /* RT_OK if every coordinate is in [-RT_TRIANGLE_MAX, RT_TRIANGLE_MAX] and
  * the triangle has an area: (b - a) x (c - a) is not zero in rt_real
- * (three vertices on one line, or two equal, are refused). */
+ * (three vertices on one line, or two equal, are refused); if smooth is
+ * set, it is 1 and each normal is finite and not zero-length. */
 rt_status rt_triangle_check(const rt_triangle *tri);
 
 rt_status rt_scene_add_triangle(struct rt_scene *scene, rt_triangle triangle);
 const rt_triangle *rt_scene_triangles(const struct rt_scene *scene, size_t *count);
-
-struct rt_mesh;
-struct rt_transform;
-
-/* Adds every face of the mesh (mesh.h) as a triangle, in the mesh's order,
- * each vertex placed by xf (NULL: as it is; a transform that mirrors, with
- * an odd number of negative scales, reverses each face's winding, so the
- * outward side stays outward). A face's material is group_material[g] for
- * a face of group g when group_material (n_groups entries) is not NULL and
- * that entry is not UINT32_MAX, else material. Faces with no area once
- * placed (rt_triangle_check) are dropped and counted in *dropped (may be
- * NULL). RT_ERR_INVALID_ARGUMENT for a transform rt_transform_check
- * refuses, a vertex index out of range, a coordinate beyond
- * RT_TRIANGLE_MAX once placed, or an undefined material; RT_ERR_NO_MEMORY;
- * on error the scene is unchanged. */
-rt_status rt_scene_add_mesh(struct rt_scene *scene, const struct rt_mesh *mesh, const struct rt_transform *xf,
-                            uint32_t material, const uint32_t *group_material, size_t *dropped);
 
 #endif

@@ -22,7 +22,7 @@ static int fuzz_mesh(mesh_parse_fn parse, const uint8_t *data, size_t size)
     xf.angle_deg = 30;
     if (parse((const char *)data, size, "fuzz", NULL, &m, NULL) == RT_OK) {
         if (rt_scene_create(&s, NULL) == RT_OK && rt_scene_add_material(s, &mat, NULL) == RT_OK &&
-            rt_scene_add_mesh(s, &m, &xf, 0, NULL, &dropped) == RT_OK)
+            rt_scene_add_mesh(s, &m, &xf, 0, NULL, RT_MESH_SHADING_SMOOTH, &dropped) == RT_OK)
             (void)rt_scene_commit(s);
         rt_scene_destroy(s);
     }
