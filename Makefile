@@ -259,7 +259,7 @@ $(BUILD)/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_mesh.h $(LIB) $(HDRS)
 coverage:
 	@mkdir -p $(BUILD)/coverage/obj
 	@find $(BUILD)/coverage -name '*.gcda' -exec rm -f {} +
-	+@$(MAKE) --no-print-directory CC=gcc OPT=-O0 SAN=0 BUILD=$(BUILD)/coverage \
+	+@$(MAKE) --no-print-directory CC=gcc OPT=-O0 SAN=0 ISA=portable BUILD=$(BUILD)/coverage \
 	    CFLAGS="--coverage $(CFLAGS)" LDFLAGS="--coverage $(LDFLAGS)" test; st=$$?; \
 	sh tests/coverage.sh $(BUILD)/coverage/obj $(SRCS) && exit $$st
 

@@ -446,15 +446,16 @@ static void vertex_normals(const rt_mesh *m, const rt_vec3 *p, bool mirror, rt_v
 
 /* Face f as a triangle over the placed vertices p (wound back if
  * mirrored), with its material and, unless flat, its normals: the file's,
- * placed, where it has them, else vn's (NULL: none). A face whose normals
- * point against its winding's normal is wound the other way; one with a
- * normal of no direction stays flat. */
+ * placed, where it has them, else vn's (NULL: none). A face whose file
+ * normals point against its winding's normal is wound the other way; one
+ * with a normal of no direction stays flat. */
 static rt_triangle mesh_face(const rt_mesh *m, const rt_vec3 *p, const rt_vec3 *vn, size_t f, bool mirror,
                              const rt_transform *xf, rt_mesh_shading shading, uint32_t material,
                              const uint32_t *group_material)
 {
+    const uint32_t *fn = m->face_normals ? m->face_normals + 3 * f : NULL;
     uint32_t g = m->face_group ? m->face_group[f] : UINT32_MAX, mat = material, v[3], nv[3];
-    bool file = m->face_normals && m->face_normals[3 * f] != UINT32_MAX;
+    bool file = fn && fn[0] != UINT32_MAX && fn[1] != UINT32_MAX && fn[2] != UINT32_MAX;
     rt_vec3 n[3], t;
     rt_triangle tr;
     int k;
@@ -473,7 +474,7 @@ static rt_triangle mesh_face(const rt_mesh *m, const rt_vec3 *p, const rt_vec3 *
             return tr;
         n[k] = rti_unit(n[k]);
     }
-    if (rt_vec3_dot(rt_vec3_add(rt_vec3_add(n[0], n[1]), n[2]), area_normal(tr.a, tr.b, tr.c)) < 0) {
+    if (file && rt_vec3_dot(rt_vec3_add(rt_vec3_add(n[0], n[1]), n[2]), area_normal(tr.a, tr.b, tr.c)) < 0) {
         t = tr.b, tr.b = tr.c, tr.c = t;
         t = n[1], n[1] = n[2], n[2] = t;
     }
@@ -499,9 +500,11 @@ static bool needs_vertex_normals(const rt_mesh *m, rt_mesh_shading shading)
     size_t f;
     if (shading != RT_MESH_SHADING_SMOOTH)
         return false;
-    for (f = 0; f < m->n_faces; f++)
-        if (!m->face_normals || m->face_normals[3 * f] == UINT32_MAX)
+    for (f = 0; f < m->n_faces; f++) {
+        const uint32_t *fn = m->face_normals ? m->face_normals + 3 * f : NULL;
+        if (!fn || fn[0] == UINT32_MAX || fn[1] == UINT32_MAX || fn[2] == UINT32_MAX)
             return true;
+    }
     return false;
 }
 

@@ -12,6 +12,7 @@
 #include <string.h>
 #include "raytrace.h"
 #include "check.h"
+#include "counting.h"
 #include "shorthand.h"
 
 static rt_status parse(const char *text, rt_mesh *m, rt_error *e)
@@ -99,6 +100,132 @@ static void test_obj_concave_polygon_wound_the_other_way(void)
     }
     CHECK(sum == 8);
     rt_mesh_free(&m);
+}
+
+/* OBJ text of a 100-corner polygon: the corners at radius 1, or every
+ * other one at 0.5 (a star, 50 of its corners reflex), into buf. */
+static void polygon_text(char *buf, size_t size, bool star)
+{
+    size_t n = 0;
+    int i;
+    for (i = 0; i < 100; i++) {
+        double a = 2 * 3.14159265358979323846 * i / 100, r = star && i % 2 ? 0.5 : 1;
+        n += (size_t)snprintf(buf + n, size - n, "v %.17g %.17g 0\n", r * cos(a), r * sin(a));
+    }
+    n += (size_t)snprintf(buf + n, size - n, "f");
+    for (i = 1; i <= 100; i++)
+        n += (size_t)snprintf(buf + n, size - n, " %d", i);
+    snprintf(buf + n, size - n, "\n");
+}
+
+/* Polygons of more corners than the splitter keeps on its stack (64): a
+ * convex one is a fan of 98 faces, a star is cut into 98 ears that turn
+ * its way; both cover the shoelace area. A bow tie, which has no ear, is
+ * finished as a fan: 2 faces. */
+static void test_obj_polygons_of_100_corners_and_one_with_no_ear(void)
+{
+    static char text[8192];
+    int star;
+    for (star = 0; star < 2; star++) {
+        rt_mesh m;
+        rt_error e;
+        double sum = 0, shoelace = 0;
+        size_t f, i;
+        polygon_text(text, sizeof text, star != 0);
+        CHECK_STATUS(parse(text, &m, &e), RT_OK);
+        CHECK(m.n_faces == 98);
+        for (i = 0; i < m.n_vertices; i++) {
+            rt_vec3 p = m.vertices[i], q = m.vertices[(i + 1) % m.n_vertices];
+            shoelace += ((double)p.x * q.y - (double)q.x * p.y) / 2;
+        }
+        for (f = 0; f < m.n_faces; f++) {
+            CHECK(face_turn(&m, f) > 0);
+            sum += face_turn(&m, f) / 2;
+        }
+        CHECK_REL(sum, shoelace, 1e-12);
+        rt_mesh_free(&m);
+    }
+    {
+        rt_mesh m;
+        rt_error e;
+        CHECK_STATUS(parse("v 0 0 0\nv 1 1 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 4\n", &m, &e), RT_OK);
+        CHECK(m.n_faces == 2);
+        rt_mesh_free(&m);
+    }
+}
+
+/* Reading an OBJ with normals, groups and a 100-corner polygon, and a
+ * binary PLY, and adding each smooth to a scene, with every allocation
+ * failed in turn: each failure is RT_ERR_NO_MEMORY with "out of memory",
+ * the mesh is left empty, the scene unchanged, and nothing leaks. */
+static void test_every_allocation_failure_reading_and_adding_a_mesh_is_clean(void)
+{
+    static char text[8192];
+    const char *path[2] = {NULL, "examples/models/icosphere.ply"};
+    int which;
+    polygon_text(text, sizeof text, true);
+    strcat(text, "vn 0 0 1\nusemtl a\nf 1//1 2//1 3//1\nusemtl b\nf 1//1 3//1 4//1\n");
+    for (which = 0; which < 2; which++) {
+        long k;
+        bool all = true, done = false;
+        for (k = 1; k < 100000 && !done; k++) {
+            counting c;
+            rt_allocator a = counting_allocator(&c);
+            rt_material mat = rt_material_rough(v3(0.5, 0.5, 0.5), v3(0, 0, 0), 1);
+            rt_load_options lo;
+            rt_scene *s = NULL;
+            rt_mesh m;
+            rt_error e;
+            rt_status st;
+            size_t n = 0;
+            c.fail_at = k;
+            memset(&lo, 0, sizeof lo);
+            lo.alloc = &a;
+            st = which == 0 ? rt_mesh_parse_obj(text, strlen(text), "big.obj", &a, &m, &e)
+                            : rt_mesh_load(path[which], &lo, &m, &e);
+            if (st != RT_OK) { /* the read failed: an empty mesh, and why */
+                if (st != RT_ERR_NO_MEMORY || m.n_faces != 0 || m.vertices != NULL ||
+                    strcmp(e.message, "out of memory") != 0) {
+                    printf("  failing allocation %ld: %s (%s)\n", k, rt_status_string(st), e.message);
+                    all = false;
+                }
+            } else if ((st = rt_scene_create(&s, &a)) == RT_OK && (st = rt_scene_add_material(s, &mat, NULL)) == RT_OK) {
+                st = rt_scene_add_mesh(s, &m, NULL, 0, NULL, RT_MESH_SHADING_SMOOTH, NULL);
+                rt_scene_triangles(s, &n);
+                if (st == RT_OK)
+                    done = n > 0;
+                else if (n != 0) /* a refused mesh leaves the scene as it was */
+                    all = false;
+            }
+            if (st != RT_OK && st != RT_ERR_NO_MEMORY)
+                all = false;
+            rt_scene_destroy(s);
+            rt_mesh_free(&m);
+            if (c.bytes != 0 || c.blocks != 0) {
+                printf("  failing allocation %ld: %lld bytes in %ld blocks left\n", k, c.bytes, c.blocks);
+                all = false;
+            }
+        }
+        CHECK(done && k > 5);
+        CHECK(all);
+    }
+}
+
+/* The calls refuse what is not there. */
+static void test_mesh_calls_refuse_missing_arguments(void)
+{
+    rt_mesh m;
+    rt_error e;
+    CHECK_STATUS(rt_mesh_parse_obj("v 0 0 0\n", 8, "a.obj", NULL, NULL, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_mesh_parse_obj(NULL, 8, "a.obj", NULL, &m, NULL), RT_ERR_INVALID_ARGUMENT);
+    CHECK(m.n_vertices == 0 && m.vertices == NULL);
+    rt_mesh_free(&m);
+    CHECK_STATUS(rt_mesh_parse_ply(NULL, 0, "a.ply", NULL, &m, NULL), RT_ERR_PARSE); /* empty: not a PLY file */
+    rt_mesh_free(&m);
+    CHECK_STATUS(rt_mesh_load(NULL, NULL, &m, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_mesh_load("examples/models/torus.obj", NULL, NULL, NULL), RT_ERR_INVALID_ARGUMENT);
+    rt_mesh_free(&m);
+    rt_mesh_free(NULL);
 }
 
 static void test_obj_usemtl_groups_the_faces_that_follow(void)
@@ -295,6 +422,41 @@ static void test_ply_errors_name_the_line_column_or_byte(void)
         {"ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
          "property float z\nend_header\n\1\2\3\4\5", 0, 0, "at byte 119: the data ends early"},
         {"ply\nformat ascii 1.0\nelement vertex 1\n", 4, 1, "no end_header"},
+        /* the header, line by line */
+        {"ply\nformat ascii 1.0\nproperty float x\n", 3, 1, "a property before any element"},
+        {"ply\nformat ascii 1.0\nelement vertex 1\nproperty\n", 4, 9, "expected a property type"},
+        {"ply\nformat ascii 1.0\nelement face 1\nproperty list float int vertex_indices\n", 4, 15,
+         "expected an integer type for a list's count"},
+        {"ply\nformat ascii 1.0\nelement face 1\nproperty list uchar\n", 4, 20, "expected the list's value type"},
+        {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float\n", 4, 15, "expected a property name"},
+        {"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x y\n", 4, 18,
+         "unexpected text after the property name"},
+        {"ply\nformat\n", 2, 7, "expected ascii, binary_little_endian or binary_big_endian"},
+        {"ply\nformat text 1.0\n", 2, 8, "expected ascii, binary_little_endian or binary_big_endian"},
+        {"ply\nformat ascii 1.0\nelement\n", 3, 8, "expected an element name"},
+        {"ply\nformat ascii 1.0\nelement vertex x\n", 3, 16, "expected the element's count"},
+        {"ply\nformat ascii 1.0\nvertex 3\n", 3, 1, "unknown header line"},
+        {"ply\nformat ascii 1.0 more\n", 2, 18, "unexpected text at the end of the header line"},
+        {"ply\nelement vertex 1\nend_header\n", 3, 1, "end_header before any format line"},
+        /* the body */
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3.5 0 1 2\n",
+         13, 1, "expected an integer"},
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list int int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n",
+         13, 1, "a negative list count"},
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n",
+         13, 1, "a face needs at least 3 corners"},
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar float vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+         13, 3, "vertex indices must be integers"},
+        /* a binary float NaN as a coordinate: x of the first vertex, right
+         * after the 112 bytes of the header (no zero byte: the text is
+         * measured by strlen) */
+        {"ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+         "property float z\nend_header\n\177\300\1\1\77\200\1\1\77\200\1\1", 0, 0,
+         "at byte 112: a coordinate that is not finite"},
     };
     size_t i;
     for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
@@ -455,6 +617,9 @@ int main(void)
     RUN(test_obj_reads_vertices_faces_and_every_corner_form);
     RUN(test_obj_polygons_become_faces_that_cover_them);
     RUN(test_obj_concave_polygon_wound_the_other_way);
+    RUN(test_obj_polygons_of_100_corners_and_one_with_no_ear);
+    RUN(test_every_allocation_failure_reading_and_adding_a_mesh_is_clean);
+    RUN(test_mesh_calls_refuse_missing_arguments);
     RUN(test_obj_usemtl_groups_the_faces_that_follow);
     RUN(test_each_broken_model_gives_its_error);
     RUN(test_mesh_load_refuses_unknown_formats_and_missing_files);

@@ -10,6 +10,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include "check.h"
+#include "counting.h"
 #include "raytrace.h"
 
 /* Relative tolerance for values the parser derives (normalised vectors,
@@ -146,47 +147,6 @@ static bool parse_fails_at(const char *text, size_t size, int line, int column, 
     "camera eye 0 1 4 lookat 0 0 0 up 0 1 0 fov 45\n"                                \
     "material m rough kd 0.5 0.5 0.5 ks 0 0 0 shininess 1\n"                         \
     "sphere center 0 0 0 radius 1 material m\n"
-
-/* ---- counting and failing allocator ---- */
-
-typedef struct counting {
-    long allocations; /* calls that asked for memory */
-    long fail_at;     /* fail the fail_at-th such call (0: never) */
-    long blocks;      /* live blocks */
-    long long bytes;  /* live bytes, by the sizes the library states */
-} counting;
-
-static void *counting_alloc(void *ud, void *ptr, size_t old_size, size_t new_size)
-{
-    counting *c = ud;
-    void *p;
-    if (new_size == 0) {
-        if (ptr) {
-            c->blocks--;
-            c->bytes -= (long long)old_size;
-            free(ptr);
-        }
-        return NULL;
-    }
-    if (++c->allocations == c->fail_at)
-        return NULL;
-    p = realloc(ptr, new_size);
-    if (!p)
-        return NULL;
-    if (!ptr)
-        c->blocks++;
-    c->bytes += (long long)new_size - (long long)(ptr ? old_size : 0);
-    return p;
-}
-
-static rt_allocator counting_allocator(counting *c)
-{
-    rt_allocator a;
-    memset(c, 0, sizeof *c);
-    a.fn = counting_alloc;
-    a.ud = c;
-    return a;
-}
 
 /* ---- the shipped scenes ---- */
 

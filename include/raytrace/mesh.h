@@ -29,8 +29,9 @@ typedef struct rt_mesh {
     rt_vec3 *normals;
     size_t n_normals;
     /* three normal indices a face, for its corners in the order of faces
-     * (UINT32_MAX, all three, where the file gives the face no normals), or
-     * NULL if no face has any */
+     * (UINT32_MAX where the file gives a corner none: the readers give a
+     * face all three or none; a face with any UINT32_MAX has no file
+     * normals), or NULL if no face has any */
     uint32_t *face_normals;
     /* the material group of each face (an index into the groups' names), or
      * NULL if the file names no material (OBJ usemtl) */
@@ -121,8 +122,8 @@ struct rt_scene;
  * outward side stays outward) and shaded as `shading` says; normals are
  * placed by rt_transform_normal. A face whose file normals point, summed,
  * against its winding's normal is wound the other way: the file's normals
- * say which side is outward. A face with a zero-length normal at a corner
- * is flat. A face's material is group_material[g] for a face of group g
+ * say which side is outward. A face with a normal
+ * of no direction (zero-length, not finite) at a corner is flat. A face's material is group_material[g] for a face of group g
  * when group_material (n_groups entries) is not NULL and that entry is not
  * UINT32_MAX, else material. Faces with no area once placed
  * (rt_triangle_check) are dropped and counted in *dropped (may be NULL).
