@@ -1021,9 +1021,10 @@ static rt_status statement_mesh(parser *p, const rti_token *kw)
     if ((st = keys_parse(p, "mesh", kw, mesh_keys, MESH_KEYS, v)) != RT_OK)
         return st;
     if (v[MESH_SMOOTH].set && v[MESH_FLAT].set) {
-        bool later = v[MESH_FLAT].key.column > v[MESH_SMOOTH].key.column;
-        return fail(p, v[later ? MESH_FLAT : MESH_SMOOTH].key.column, "'%s' after '%s' (at column %d): a mesh is one or the other",
-                    later ? "flat" : "smooth", later ? "smooth" : "flat", v[later ? MESH_SMOOTH : MESH_FLAT].key.column);
+        int second = v[MESH_FLAT].key.column > v[MESH_SMOOTH].key.column ? MESH_FLAT : MESH_SMOOTH;
+        int first = second == MESH_FLAT ? MESH_SMOOTH : MESH_FLAT;
+        return fail(p, v[second].key.column, "'%s' after '%s' (at column %d): a mesh is one or the other",
+                    mesh_keys[second].name, mesh_keys[first].name, v[first].key.column);
     }
     material_resolve(p, &v[MESH_MATERIAL]);
     if (v[MESH_MATERIAL].id == UINT32_MAX)

@@ -1026,7 +1026,7 @@ static const char *const bad_scenes[] = {
     "redefined_material.scene", "render_depth_too_large.scene", "render_empty.scene",
     "render_spp_zero.scene", "tab_columns.scene", "too_few_numbers.scene", "too_many_numbers.scene",
     "triangle_collinear.scene", "triangle_equal_vertices.scene", "triangle_missing_key.scene",
-    "triangle_too_large.scene",
+    "triangle_too_large.scene", "mesh_smooth_and_flat.scene", "mesh_missing_file.scene",
     "undefined_material.scene", "unknown_key.scene", "unknown_keyword.scene",
     "unknown_light_type.scene", "unknown_material_kind.scene", "up_parallel.scene", "up_zero.scene",
     "zero_axis.scene", "zero_direction.scene", "zero_normal.scene",
