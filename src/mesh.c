@@ -104,9 +104,11 @@ static rt_status face_add(rt_mesh *m, const uint32_t *v, const uint32_t *nrm, si
                           uint32_t group)
 {
     rt_status st = face_reserve(m);
-    uint32_t *f = m->faces + 3 * m->n_faces, *fn = m->face_normals + 3 * m->n_faces;
+    uint32_t *f, *fn;
     if (st != RT_OK)
         return st;
+    f = m->faces + 3 * m->n_faces;
+    fn = m->face_normals + 3 * m->n_faces;
     f[0] = v[i], f[1] = v[j], f[2] = v[k];
     fn[0] = nrm ? nrm[i] : UINT32_MAX;
     fn[1] = nrm ? nrm[j] : UINT32_MAX;

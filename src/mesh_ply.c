@@ -250,6 +250,26 @@ static rt_status header(reader *r)
 
 /* ---- values ---- */
 
+/* An ASCII body's integer of type t, s[0..len): a sign and decimal digits
+ * (read exactly, not through rt_real, which may be float), within the
+ * type's range. */
+static rt_status ascii_integer(reader *r, const unsigned char *s, size_t len, type t, double *v)
+{
+    static const double lo[] = {0, -128, 0, -32768, 0, -2147483648.0, 0};
+    static const double hi[] = {0, 127, 255, 32767, 65535, 2147483647.0, 4294967295.0};
+    size_t i = s[0] == '-' || s[0] == '+' ? 1 : 0;
+    double x = 0;
+    if (i == len || rti_skip_digits((const char *)s, i, len, false) != len)
+        return fail(r, s, "expected an integer%s", "");
+    for (; i < len; i++)
+        x = x > hi[T_U32] ? x : x * 10 + (s[i] - '0'); /* exact below 2^53; past 2^32 only "too large" matters */
+    x = s[0] == '-' ? -x : x;
+    if (x < lo[t] || x > hi[t])
+        return fail(r, s, "an integer beyond the range of its type%s", "");
+    *v = x;
+    return RT_OK;
+}
+
 /* The next value of type t into *v: a token of an ASCII body (a finite
  * number), or bytes (a binary float may be an infinity or a NaN, which is
  * an error only where the value is used); *at: where it starts. */
@@ -272,10 +292,10 @@ static rt_status value(reader *r, type t, double *v, const unsigned char **at_ou
         if (!token(r, &s, &len))
             return fail(r, r->cur, "the data ends early: expected a number%s", "");
         *at_out = s;
+        if (t != T_F32 && t != T_F64)
+            return ascii_integer(r, s, len, t, v);
         if (rti_number_scan((const char *)s, len, &x) != RTI_NUMBER_OK)
             return fail(r, s, "expected a finite number%s", "");
-        if (t != T_F32 && t != T_F64 && x != floor(x))
-            return fail(r, s, "expected an integer%s", "");
         *v = (double)x;
         return RT_OK;
     } else {

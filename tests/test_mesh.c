@@ -451,6 +451,18 @@ static void test_ply_errors_name_the_line_column_or_byte(void)
         {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
          "element face 1\nproperty list uchar float vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
          13, 3, "vertex indices must be integers"},
+        /* integers are read exactly, within their type */
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+         "40000000000000000000000000000000 0 1 2\n",
+         13, 1, "an integer beyond the range of its type"},
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+         "3 0 1 2147483648\n",
+         13, 7, "an integer beyond the range of its type"},
+        {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2e0\n",
+         13, 7, "expected an integer"},
         /* a binary float NaN as a coordinate: x of the first vertex, right
          * after the 112 bytes of the header (no zero byte: the text is
          * measured by strlen) */
