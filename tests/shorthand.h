@@ -2,7 +2,15 @@
 #ifndef RT_TEST_SHORTHAND_H
 #define RT_TEST_SHORTHAND_H
 
+#include <math.h>
 #include "raytrace.h"
+
+/* The next rt_real after x towards y. */
+#ifdef RT_REAL_FLOAT
+#define NEXTAFTER(x, y) nextafterf(x, y)
+#else
+#define NEXTAFTER(x, y) nextafter(x, y)
+#endif
 
 static inline rt_vec3 v3(rt_real x, rt_real y, rt_real z)
 {

@@ -28,6 +28,20 @@ static double face_turn(const rt_mesh *m, size_t f)
     return ((double)b.x - a.x) * ((double)c.y - a.y) - ((double)b.y - a.y) * ((double)c.x - a.x);
 }
 
+/* The area the faces of m cover, seen from +z; -1 if one of them does not
+ * turn counter-clockwise (the polygon's way). */
+static double covered_area(const rt_mesh *m)
+{
+    double sum = 0;
+    size_t f;
+    for (f = 0; f < m->n_faces; f++) {
+        if (!(face_turn(m, f) > 0))
+            return -1;
+        sum += face_turn(m, f) / 2;
+    }
+    return sum;
+}
+
 static void test_obj_reads_vertices_faces_and_every_corner_form(void)
 {
     const char *text = "# a comment\r\n"
@@ -65,7 +79,6 @@ static void test_obj_polygons_become_faces_that_cover_them(void)
     rt_mesh m;
     rt_error e;
     size_t f;
-    double sum = 0;
     CHECK_STATUS(parse(hex, &m, &e), RT_OK);
     CHECK(m.n_faces == 4);
     for (f = 0; f < m.n_faces; f++)
@@ -73,11 +86,7 @@ static void test_obj_polygons_become_faces_that_cover_them(void)
     rt_mesh_free(&m);
     CHECK_STATUS(parse(ell, &m, &e), RT_OK);
     CHECK(m.n_faces == 4);
-    for (f = 0; f < m.n_faces; f++) {
-        CHECK(face_turn(&m, f) > 0);
-        sum += face_turn(&m, f) / 2;
-    }
-    CHECK(sum == 3);
+    CHECK(covered_area(&m) == 3);
     rt_mesh_free(&m);
 }
 
@@ -90,15 +99,9 @@ static void test_obj_concave_polygon_wound_the_other_way(void)
                         "f 1 8 7 6 5 4 3 2\n";
     rt_mesh m;
     rt_error e;
-    size_t f;
-    double sum = 0;
     CHECK_STATUS(parse(arrow, &m, &e), RT_OK);
     CHECK(m.n_faces == 6);
-    for (f = 0; f < m.n_faces; f++) {
-        CHECK(face_turn(&m, f) > 0);
-        sum += face_turn(&m, f) / 2;
-    }
-    CHECK(sum == 8);
+    CHECK(covered_area(&m) == 8);
     rt_mesh_free(&m);
 }
 
@@ -129,8 +132,8 @@ static void test_obj_polygons_of_100_corners_and_one_with_no_ear(void)
     for (star = 0; star < 2; star++) {
         rt_mesh m;
         rt_error e;
-        double sum = 0, shoelace = 0;
-        size_t f, i;
+        double shoelace = 0;
+        size_t i;
         polygon_text(text, sizeof text, star != 0);
         CHECK_STATUS(parse(text, &m, &e), RT_OK);
         CHECK(m.n_faces == 98);
@@ -138,11 +141,7 @@ static void test_obj_polygons_of_100_corners_and_one_with_no_ear(void)
             rt_vec3 p = m.vertices[i], q = m.vertices[(i + 1) % m.n_vertices];
             shoelace += ((double)p.x * q.y - (double)q.x * p.y) / 2;
         }
-        for (f = 0; f < m.n_faces; f++) {
-            CHECK(face_turn(&m, f) > 0);
-            sum += face_turn(&m, f) / 2;
-        }
-        CHECK_REL(sum, shoelace, 1e-12);
+        CHECK_REL(covered_area(&m), shoelace, 1e-12);
         rt_mesh_free(&m);
     }
     {

@@ -12,12 +12,6 @@
 
 #define EPS RT_REAL_EPSILON
 
-#ifdef RT_REAL_FLOAT
-#define NEXTAFTER(x, y) nextafterf(x, y)
-#else
-#define NEXTAFTER(x, y) nextafter(x, y)
-#endif
-
 static rt_ray ray(rt_vec3 o, rt_vec3 d)
 {
     return rt_ray_make(o, d);

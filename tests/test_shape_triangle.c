@@ -14,12 +14,6 @@
 
 #define EPS RT_REAL_EPSILON
 
-#ifdef RT_REAL_FLOAT
-#define NEXTAFTER(x, y) nextafterf(x, y)
-#else
-#define NEXTAFTER(x, y) nextafter(x, y)
-#endif
-
 typedef long double ld;
 
 static rt_triangle tri(rt_vec3 a, rt_vec3 b, rt_vec3 c)
