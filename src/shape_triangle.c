@@ -13,6 +13,10 @@
  * one or the other, or on the edge of both, and never passes between them,
  * at any scale. A zero edge function counts as inside.
  *
+ * A hit near an edge or a vertex is moved into the triangle, so that rays
+ * spawned there meet the faces across the edge as the solid says (see
+ * surface and surely_ahead).
+ *
  * A smooth triangle is shaded with the normal interpolated from its
  * vertex normals at the hit's barycentric coordinates; its geometric
  * normal still says which side a ray arrived from and where a spawned ray
@@ -117,7 +121,8 @@ RTI_INLINE crossing crossing_edges(sheared p0, sheared p1, sheared p2, rt_real t
 
 /* True if |t| is beyond the bound on its rounding. Near t = 0 the sign of
  * t is not known: a hit with |t| within the bound on the rounding of t is
- * refused, so a ray spawned from the triangle cannot find it again. The bound follows the operations (pbrt-v4's, for this
+ * refused unless surely_ahead (below) finds it ahead, so a ray spawned
+ * from the triangle cannot find it again. The bound follows the operations (pbrt-v4's, for this
  * formula without FMA, with x and y measured against z before its scaling,
  * in their own units: pbrt's form, which takes the scaled z, assumes a
  * direction of about unit length): with X, Y, Z the largest |x|, |y|, |z|
@@ -153,6 +158,41 @@ RTI_INLINE crossing crossing_of(rt_vec3 a, rt_vec3 b, rt_vec3 c, rt_vec3 o, shea
     return r;
 }
 
+/* Where the test finds the ray inside but cannot tell the sign of t (the
+ * origin within rounding of the plane): true if the ray still surely runs
+ * towards the plane, told by the plane's own equation, t = n.(v - o) / n.d,
+ * with n = (u - v) x (w - v) at the vertex v opposite the longest edge
+ * (its angle the widest, so n loses the fewest digits). With A = |u - v| x
+ * |w - v| (the cross product's products taken in magnitude), n is off by
+ * gamma(5) A at most, n.(v - o) by gamma(10) A.|v - o| and n.d by gamma(8)
+ * A.|d| (two differences, the products, the sums); when both are beyond
+ * their bounds, t's sign is theirs. A ray spawned from a face is moved off
+ * its plane, away from the direction it leaves in, by the hit's bound, so
+ * this finds that face behind; it finds ahead the neighbour a ray spawned
+ * into the corner of an edge meets a few bounds on. */
+static bool surely_ahead(rt_vec3 a, rt_vec3 b, rt_vec3 c, rt_vec3 o, rt_vec3 d)
+{
+    rt_real ab = rt_vec3_length2(rt_vec3_sub(b, a)), bc = rt_vec3_length2(rt_vec3_sub(c, b)),
+            ca = rt_vec3_length2(rt_vec3_sub(a, c));
+    rt_vec3 v = bc >= ab && bc >= ca ? a : ca >= ab ? b : c;
+    rt_vec3 u = bc >= ab && bc >= ca ? b : ca >= ab ? c : a;
+    rt_vec3 w = bc >= ab && bc >= ca ? c : ca >= ab ? a : b;
+    rt_vec3 e1 = rt_vec3_sub(u, v), e2 = rt_vec3_sub(w, v), m1 = rt_vec3_abs(e1), m2 = rt_vec3_abs(e2);
+    rt_vec3 n = rt_vec3_cross(e1, e2), to = rt_vec3_sub(v, o);
+    rt_vec3 mag = rt_vec3_make(m1.y * m2.z + m1.z * m2.y, m1.z * m2.x + m1.x * m2.z, m1.x * m2.y + m1.y * m2.x);
+    rt_real num = rt_vec3_dot(n, to), den = rt_vec3_dot(n, d);
+    rt_real num_bound = rti_gamma(10) * rt_vec3_dot(mag, rt_vec3_abs(to));
+    rt_real den_bound = rti_gamma(8) * rt_vec3_dot(mag, rt_vec3_abs(d));
+    return rt_real_fabs(num) > num_bound && rt_real_fabs(den) > den_bound && (num > 0) == (den > 0);
+}
+
+/* The test's verdict: a hit if t is surely beyond its bound, or, within
+ * it, surely ahead by the plane. */
+RTI_INLINE bool crossing_accepts(const crossing *x, rt_vec3 a, rt_vec3 b, rt_vec3 c, rt_vec3 o, rt_vec3 d)
+{
+    return x->hit || (x->inside && surely_ahead(a, b, c, o, d));
+}
+
 /* The unit outward normal. */
 RTI_INLINE rt_vec3 normal_of(rt_vec3 a, rt_vec3 b, rt_vec3 c)
 {
@@ -178,22 +218,98 @@ static rt_vec3 shading_of(const rt_triangle *tr, const rt_real b[3], rt_vec3 g)
     return rt_vec3_max_abs(n) > 0 ? rti_unit(n) : g;
 }
 
+/* (b - a) x (c - a): its length is twice the area. */
+static rt_vec3 area_normal(rt_vec3 a, rt_vec3 b, rt_vec3 c)
+{
+    return rt_vec3_cross(rt_vec3_sub(b, a), rt_vec3_sub(c, a));
+}
+
+/* How many error bounds a hit point is kept from each edge (see surface). */
+#define EDGE_CLEARANCE 8
+
+/* The sum of the magnitudes of v's components (at least its length). */
+RTI_INLINE rt_real sum_abs(rt_vec3 v)
+{
+    v = rt_vec3_abs(v);
+    return v.x + v.y + v.z;
+}
+
+/* Barycentric coordinates b, each raised to at least the share m_i that
+ * puts the point a clearance c from the edge opposite vertex i, c being
+ * EDGE_CLEARANCE times err (a bound on the point's distance from the
+ * exact hit) plus 4 rounding steps of the longest edge; what a coordinate
+ * gains the largest gives. m_i is at most 1/4, so on a triangle too small
+ * for the clearance the point goes no further than towards its middle.
+ * False if no coordinate moved. */
+static bool clear_of_edges(const rt_triangle *tr, rt_real err, rt_real b[3])
+{
+    rt_vec3 n = area_normal(tr->a, tr->b, tr->c), e[3];
+    rt_real l1[3], longest, c, twice_area;
+    bool moved = false;
+    int i;
+    e[0] = rt_vec3_sub(tr->c, tr->b), e[1] = rt_vec3_sub(tr->a, tr->c), e[2] = rt_vec3_sub(tr->b, tr->a);
+    l1[0] = sum_abs(e[0]), l1[1] = sum_abs(e[1]), l1[2] = sum_abs(e[2]);
+    longest = l1[0] > l1[1] ? (l1[0] > l1[2] ? l1[0] : l1[2]) : (l1[1] > l1[2] ? l1[1] : l1[2]);
+    c = EDGE_CLEARANCE * (err + 4 * RT_REAL_EPSILON * longest);
+    /* the distance from edge i is b_i times the height, twice_area / |e_i|;
+     * with |n| >= its largest component and |e_i| <= l1_i, most points are
+     * seen to be clear without a square root */
+    if (b[0] * rt_vec3_max_abs(n) >= c * l1[0] && b[1] * rt_vec3_max_abs(n) >= c * l1[1] &&
+        b[2] * rt_vec3_max_abs(n) >= c * l1[2])
+        return false;
+    twice_area = rt_vec3_length(n);
+    for (i = 0; i < 3; i++) {
+        rt_real m = c * rt_vec3_length(e[i]) / twice_area;
+        m = m < (rt_real)0.25 ? m : (rt_real)0.25;
+        if (b[i] < m) {
+            int big = b[0] >= b[1] ? (b[0] >= b[2] ? 0 : 2) : (b[1] >= b[2] ? 1 : 2);
+            b[big] -= m - b[i];
+            b[i] = m;
+            moved = true;
+        }
+    }
+    return moved;
+}
+
+/* The point of barycentric coordinates b, with pbrt-v4's bound gamma(n)
+ * sum |b_i v_i| on its distance from the exact surface. */
+static void surface_point(const rt_triangle *tr, const rt_real b[3], int n, rti_surface *at)
+{
+    rt_vec3 p0 = rt_vec3_scale(tr->a, b[0]), p1 = rt_vec3_scale(tr->b, b[1]), p2 = rt_vec3_scale(tr->c, b[2]);
+    at->point = rt_vec3_add(rt_vec3_add(p0, p1), p2);
+    at->error = rti_error_sum3(rti_gamma(n), p0, rti_gamma(n), p1, rti_gamma(n), p2);
+}
+
 /* The surface where the ray o + t d meets the triangle: the point from the
  * barycentric coordinates e_i / det of the ray's own test, so that it lies
- * on the triangle, with pbrt-v4's bound gamma(7) sum |b_i v_i| on its
- * distance from the exact hit (the b_i carry the test's rounding). */
+ * on the triangle, within gamma(7) sum |b_i v_i| of the exact hit (the b_i
+ * carry the test's rounding).
+ *
+ * A hit that close to an edge or a vertex is moved, in the plane, to
+ * EDGE_CLEARANCE times that bound from each edge (two more roundings, of
+ * the coordinates moved, in its bound). Left within its bound of an edge,
+ * the point may lie outside the plane of the face across it; a ray spawned
+ * from there into the solid, where the two meet at an angle of 90 degrees
+ * or less, then meets that face at once, and one spawned into the corner
+ * of a concave edge may miss it. Kept clear, the spawned origin is inside
+ * the plane of every neighbour meeting the face at an angle a of 15
+ * degrees or more (the distance in the plane, 8 bounds, times sin a, beats
+ * the offset along the normal, one bound, times cos a, plus the point's own
+ * bound: 8 sin a > cos a + 1), and in front of one meeting it concave. The
+ * clearance's floor, 4 rounding steps of the longest edge, keeps a point
+ * computed exactly (a bound of 0, at a vertex at the origin) clear too, by
+ * more than the plane test of surely_ahead resolves. */
 static rti_surface surface(const rt_triangle *tr, rt_vec3 o, rt_vec3 d)
 {
     crossing x = crossing_of(tr->a, tr->b, tr->c, o, shear_of(d), -RT_REAL_MAX, RT_REAL_MAX);
     rt_real inv = 1 / (x.det != 0 ? x.det : 1), b[3];
-    rt_vec3 p0, p1, p2;
     rti_surface at;
     b[0] = x.e0 * inv, b[1] = x.e1 * inv, b[2] = x.e2 * inv;
-    p0 = rt_vec3_scale(tr->a, b[0]), p1 = rt_vec3_scale(tr->b, b[1]), p2 = rt_vec3_scale(tr->c, b[2]);
-    at.point = rt_vec3_add(rt_vec3_add(p0, p1), p2);
+    surface_point(tr, b, 7, &at);
+    if (clear_of_edges(tr, at.error.x + at.error.y + at.error.z, b))
+        surface_point(tr, b, 9, &at);
     at.normal = normal_of(tr->a, tr->b, tr->c);
     at.shading = shading_of(tr, b, at.normal);
-    at.error = rti_error_sum3(rti_gamma(7), p0, rti_gamma(7), p1, rti_gamma(7), p2);
     return at;
 }
 
@@ -208,7 +324,7 @@ static void finish(const void *shape, const rt_ray *r, rt_real t, int part, rt_h
 bool rt_triangle_intersect(const rt_triangle *tr, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit)
 {
     crossing x = crossing_of(tr->a, tr->b, tr->c, r.origin, shear_of(r.direction), t_min, t_max);
-    if (!x.hit)
+    if (!crossing_accepts(&x, tr->a, tr->b, tr->c, r.origin, r.direction))
         return false;
     finish(tr, &r, x.t, 0, hit);
     return true;
@@ -217,7 +333,7 @@ bool rt_triangle_intersect(const rt_triangle *tr, rt_ray r, rt_real t_min, rt_re
 bool rt_triangle_barycentrics(const rt_triangle *tr, rt_ray r, rt_real *t, rt_real b[3])
 {
     crossing x = crossing_of(tr->a, tr->b, tr->c, r.origin, shear_of(r.direction), 0, RT_REAL_MAX);
-    if (!x.hit)
+    if (!crossing_accepts(&x, tr->a, tr->b, tr->c, r.origin, r.direction))
         return false;
     *t = x.t;
     b[0] = x.e0 / x.det;
@@ -245,7 +361,8 @@ static int leaf(const void *data, rti_query *q, uint32_t first, uint32_t count)
     for (i = first; i < first + count; i++) {
         const rt_real *v = tris[i].v;
         crossing x = crossing_edges(shear_at(v, o, s), shear_at(v + 3, o, s), shear_at(v + 6, o, s), q->t_min, q->t_max);
-        if (x.inside && crossing_beyond_bound(&x)) {
+        if (x.inside && (crossing_beyond_bound(&x) ||
+                         surely_ahead(vertex(&tris[i], 0), vertex(&tris[i], 1), vertex(&tris[i], 2), q->o, q->d))) {
             q->t_max = x.t;
             q->index = i;
             hits++;
@@ -267,12 +384,24 @@ RTI_LANES static void triangle_lanes(const packed *p, uint32_t k, size_t lanes, 
                                      uint32_t *restrict index, uint32_t *restrict hits, uint32_t *restrict active)
 {
     rt_vec3 a = vertex(p, 0), b = vertex(p, 1), c = vertex(p, 2);
+    uint32_t m = 0;
     size_t i;
-    RTI_SIMD
+    RTI_SIMD_OR_M
     for (i = 0; i < lanes; i++) {
         crossing x = crossing_of(a, b, c, rt_vec3_make(ox[i], oy[i], oz[i]),
                                  shear_of(rt_vec3_make(dx[i], dy[i], dz[i])), t_min[i], t_max[i]);
+        m |= (uint32_t)(x.inside & !x.hit);
         rti_lane_hit(x.hit, x.t, k, stop, &t_max[i], &index[i], &hits[i], &active[i]);
+    }
+    if (!m)
+        return;
+    /* lanes where t was within its bound (rays spawned near the triangle):
+     * the plane decides, lane by lane */
+    for (i = 0; i < lanes; i++) {
+        rt_vec3 o = rt_vec3_make(ox[i], oy[i], oz[i]), d = rt_vec3_make(dx[i], dy[i], dz[i]);
+        crossing x = crossing_of(a, b, c, o, shear_of(d), t_min[i], t_max[i]);
+        if (x.inside && !x.hit)
+            rti_lane_hit(surely_ahead(a, b, c, o, d), x.t, k, stop, &t_max[i], &index[i], &hits[i], &active[i]);
     }
 }
 
@@ -305,12 +434,6 @@ static bool in_range(const rt_triangle *tr, rti_refusal *why)
     return rti_check_each_range(tr->a, -RT_TRIANGLE_MAX, RT_TRIANGLE_MAX, "a", "", why) &&
            rti_check_each_range(tr->b, -RT_TRIANGLE_MAX, RT_TRIANGLE_MAX, "b", "", why) &&
            rti_check_each_range(tr->c, -RT_TRIANGLE_MAX, RT_TRIANGLE_MAX, "c", "", why);
-}
-
-/* (b - a) x (c - a): its length is twice the area. */
-static rt_vec3 area_normal(rt_vec3 a, rt_vec3 b, rt_vec3 c)
-{
-    return rt_vec3_cross(rt_vec3_sub(b, a), rt_vec3_sub(c, a));
 }
 
 /* An area (in rt_real): else no normal, and no ray could hit it. */

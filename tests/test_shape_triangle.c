@@ -375,6 +375,90 @@ static void test_spawned_ray_does_not_hit_its_own_triangle(void)
         printf("  %d of %d spawned rays hit the triangle they left\n", again, n);
 }
 
+/* A hit on an edge or at a vertex is moved into the triangle by the
+ * clearance, 8 (error bound + 4 EPS x the longest edge's |x|+|y|+|z|): at
+ * vertex a = (0, 0, 0) of the unit triangle the bound is 0 (every product
+ * is 0), so the clearance is 8 x 4 EPS x 2 and the point lands at
+ * (64 EPS, 64 EPS, 0), exactly (powers of two). On edge a-b at x = 0.5
+ * only y moves, by at most the clearance. */
+static void test_triangle_hit_on_an_edge_or_vertex_is_moved_inside_by_its_clearance(void)
+{
+    rt_triangle t = unit_triangle();
+    rt_hit h;
+    rt_real c;
+    CHECK(rt_triangle_intersect(&t, rt_ray_make(v3(0, 0, 1), v3(0, 0, -1)), 0, RT_INFINITY, &h));
+    CHECK(h.point.x == 64 * EPS && h.point.y == 64 * EPS && h.point.z == 0);
+    CHECK(h.t == 1);
+    CHECK(rt_triangle_intersect(&t, rt_ray_make(v3(0.5, 0, 1), v3(0, 0, -1)), 0, RT_INFINITY, &h));
+    c = 8 * (h.error.x + h.error.y + h.error.z + 8 * EPS);
+    CHECK(h.point.y > 0 && h.point.y <= c);
+    CHECK(rt_real_fabs(h.point.x - (rt_real)0.5) <= c && h.point.z == 0);
+    /* well inside, nothing moves: the weights of the ray's own test */
+    CHECK(rt_triangle_intersect(&t, rt_ray_make(v3(0.5, 0.25, 1), v3(0, 0, -1)), 0, RT_INFINITY, &h));
+    CHECK(h.point.x == (rt_real)0.5 && h.point.y == (rt_real)0.25);
+}
+
+/* Two faces meeting along the x axis (through at) at an angle (20, 45, 90
+ * degrees), 64 sc in size (a ray spawned at the edge and moved off it by
+ * the clearance, up to half of sc in float at offset 1e5, stays on them): F in
+ * z = 0, G at the angle above it, the solid between them, both wound
+ * outward. */
+static void wedge(rt_real angle_deg, rt_real sc, rt_vec3 at, rt_triangle *f, rt_triangle *g)
+{
+    rt_real a = angle_deg * (rt_real)(3.14159265358979323846 / 180), s = 64 * sc;
+    rt_vec3 p = rt_vec3_add(at, v3(-s, 0, 0)), q = rt_vec3_add(at, v3(s, 0, 0));
+    rt_vec3 rf = rt_vec3_add(at, v3(0, s, 0)), rg = rt_vec3_add(at, v3(0, s * rt_real_cos(a), s * rt_real_sin(a)));
+    *f = tri(p, rf, q); /* normal -z */
+    *g = tri(p, q, rg); /* normal (0, -sin, cos) */
+}
+
+/* Rays from inside a wedge aimed at points of its edge (d rounded: just
+ * to one side of it or the other) hit F or G, watertight; one spawned
+ * back the way it came must meet neither (its origin, were it left within
+ * its error bound of the edge, could lie outside the other face's plane),
+ * and one spawned in the mirror direction, into the corner, must meet the
+ * other face (not pass out through it), at scales 1e-4 to 1e6 and offsets
+ * to 1e5 sizes. */
+static void test_rays_spawned_at_a_wedge_edge_miss_or_meet_the_neighbour_as_they_should(void)
+{
+    static const rt_real angles[] = {20, 45, 90};
+    uint64_t rng = 0x7765646765u;
+    int k, j, i, n = 0, lost = 0, back = 0, missed = 0;
+    for (j = 0; j < 3; j++)
+        for (k = 0; k < 6; k++)
+            for (i = 0; i < 300; i++) {
+                rt_real sc = scales[k], a = angles[j] * (rt_real)(3.14159265358979323846 / 180);
+                rt_vec3 at = rt_vec3_scale(v3(0.8, 0.5, 0.33), sc * (rt_real)(i % 3 == 0 ? 0 : i % 3 == 1 ? 1e2 : 1e5));
+                rt_triangle face[2];
+                rt_real x = sc * rng_range(&rng, -0.5, 0.5), r = sc * rng_range(&rng, 0.1, 0.6);
+                rt_real w = a * rng_range(&rng, 0.2, 0.8);
+                rt_vec3 target = rt_vec3_add(at, v3(x, 0, 0));
+                rt_vec3 o = rt_vec3_add(at, v3(x + sc * rng_range(&rng, -0.3, 0.3), r * rt_real_cos(w), r * rt_real_sin(w)));
+                rt_vec3 d = rt_vec3_sub(target, o);
+                rt_hit h, h2;
+                int m;
+                wedge(angles[j], sc, at, &face[0], &face[1]);
+                m = rt_triangle_intersect(&face[0], rt_ray_make(o, d), 0, RT_INFINITY, &h) ? 0
+                    : rt_triangle_intersect(&face[1], rt_ray_make(o, d), 0, RT_INFINITY, &h) ? 1 : -1;
+                if (m < 0) {
+                    lost++;
+                    continue;
+                }
+                n++;
+                back += rt_triangle_intersect(&face[0], rt_ray_spawn(&h, rt_vec3_neg(d)), 0, RT_INFINITY, &h2) ||
+                        rt_triangle_intersect(&face[1], rt_ray_spawn(&h, rt_vec3_neg(d)), 0, RT_INFINITY, &h2);
+                missed += !rt_triangle_intersect(&face[1 - m], rt_ray_spawn(&h, rt_vec3_reflect(d, h.normal)), 0,
+                                                 RT_INFINITY, &h2);
+            }
+    CHECK(lost == 0);
+    CHECK(n == 5400);
+    CHECK(back == 0);
+    CHECK(missed == 0);
+    if (lost || back || missed)
+        printf("  %d rays passed the edge; of %d, %d spawned back met a face, %d mirrored missed the other\n", lost,
+               n, back, missed);
+}
+
 /* ---- checks and the scene ---- */
 
 static void test_triangle_checks_refuse_no_area_huge_and_nan(void)
@@ -452,6 +536,8 @@ int main(void)
     RUN(test_triangle_t_matches_long_double_and_the_point_is_within_its_bound);
     RUN(test_triangle_rays_through_shared_edges_and_vertices_never_pass_between);
     RUN(test_spawned_ray_does_not_hit_its_own_triangle);
+    RUN(test_triangle_hit_on_an_edge_or_vertex_is_moved_inside_by_its_clearance);
+    RUN(test_rays_spawned_at_a_wedge_edge_miss_or_meet_the_neighbour_as_they_should);
     RUN(test_triangle_checks_refuse_no_area_huge_and_nan);
     RUN(test_scene_file_triangle_is_the_api_triangle);
     return check_summary("test_shape_triangle");

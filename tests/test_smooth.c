@@ -69,9 +69,16 @@ static void test_smooth_triangle_blends_its_vertex_normals_by_the_weights(void)
     CHECK(rt_triangle_intersect(&t, rt_ray_make(v3((rt_real)0.25, (rt_real)0.25, 2), v3(0, 0, -1)), 0, 10, &h));
     CHECK(h.t == 2 && h.normal.x == 0 && h.normal.y == 0 && h.normal.z == 1);
     CHECK_VEC_NEAR(h.shading, want, NORMAL_TOL);
-    /* at a vertex, that vertex's normal */
+    /* at a vertex, that vertex's normal, blended at the point's own weights:
+     * the clearance moves a hit there a few hundred EPS into the triangle */
     CHECK(rt_triangle_intersect(&t, rt_ray_make(v3(1, 0, 2), v3(0, 0, -1)), 0, 10, &h));
-    CHECK_VEC_NEAR(h.shading, unit(nb), NORMAL_TOL);
+    CHECK(h.point.x < 1 && h.point.x > 1 - 256 * RT_REAL_EPSILON && h.point.y > 0 &&
+          h.point.y < 256 * RT_REAL_EPSILON);
+    want = unit(rt_vec3_add(rt_vec3_add(rt_vec3_scale(unit(na), 1 - h.point.x - h.point.y),
+                                        rt_vec3_scale(unit(nb), h.point.x)),
+                            rt_vec3_scale(unit(nc), h.point.y)));
+    CHECK_VEC_NEAR(h.shading, want, NORMAL_TOL);
+    CHECK_VEC_NEAR(h.shading, unit(nb), NORMAL_TOL + 256 * RT_REAL_EPSILON);
 }
 
 static void test_smooth_triangle_checks_refuse_unusable_normals(void)

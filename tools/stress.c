@@ -1920,21 +1920,20 @@ static void mesh_cube(closed_mesh *m)
                 }
 }
 
-/* A prism 2 long and 2e-3 across, its triangular section's sides cut 8
- * times along its length: slivers of aspect 1000, closed by two caps. */
-static void mesh_sliver(closed_mesh *m)
+/* A prism 2 long along x whose section is the triangle (0, 0), (y1, 0),
+ * (y2, z2), its sides cut 8 times along its length, closed by two caps. */
+static void mesh_prism(closed_mesh *m, const char *name, rt_real y1, rt_real y2, rt_real z2)
 {
-    const rt_real h = (rt_real)2e-3;
-    rt_vec3 c0 = rt_vec3_make(0, h / 3, h / 3);
+    rt_vec3 c0 = rt_vec3_make(0, (y1 + y2) / 3, z2 / 3);
     uint32_t ring[9][3];
     int i, k;
     memset(m, 0, sizeof *m);
-    m->name = "sliver";
+    m->name = name;
     for (i = 0; i <= 8; i++) {
         rt_real x = (rt_real)(i / 4.0 - 1);
         ring[i][0] = mesh_vertex(m, rt_vec3_make(x, 0, 0));
-        ring[i][1] = mesh_vertex(m, rt_vec3_make(x, h, 0));
-        ring[i][2] = mesh_vertex(m, rt_vec3_make(x, 0, h));
+        ring[i][1] = mesh_vertex(m, rt_vec3_make(x, y1, 0));
+        ring[i][2] = mesh_vertex(m, rt_vec3_make(x, y2, z2));
     }
     for (i = 0; i < 8; i++)
         for (k = 0; k < 3; k++) {
@@ -1945,17 +1944,36 @@ static void mesh_sliver(closed_mesh *m)
     mesh_face(m, ring[8][0], ring[8][1], ring[8][2], c0);
 }
 
+/* A prism 2e-3 across, its section's sides meeting at 90 and 45 degrees:
+ * slivers of aspect 1000. */
+static void mesh_sliver(closed_mesh *m)
+{
+    const rt_real h = (rt_real)2e-3;
+    mesh_prism(m, "sliver", h, 0, h);
+}
+
+/* A prism 0.1 across whose two long sides meet at 20 degrees (its other
+ * edges at 80 and 90). */
+static void mesh_wedge(closed_mesh *m)
+{
+    const double h = 0.1, a = 20 * 3.14159265358979323846 / 180;
+    mesh_prism(m, "wedge", (rt_real)h, (rt_real)(h * cos(a)), (rt_real)(h * sin(a)));
+}
+
 /* True if, in long double, the placed mesh (rounded to rt_real) is still a
- * solid around centre: centre at least 1e-5 size inside every face's
- * plane, and no vertex more than 1e-6 size outside one (size: the mesh's
- * extent; rounding at large offsets can flatten or dent it). */
+ * solid around centre: centre inside every face's plane by at least 1e-5
+ * size and 64 rounding steps of the coordinates (the rays start at 0.3 of
+ * its depth or deeper, and must still be inside once rounded), and no
+ * vertex more than 1e-6 size outside one (size: the mesh's extent;
+ * rounding at large offsets can flatten or dent it). */
 static bool placed_convex(const rt_triangle *tri, size_t nt, rt_vec3 centre, ld size)
 {
+    ld depth = fmaxl(1e-5L * size, 64 * EPS * (lv_max_abs(lv_of(centre)) + size));
     size_t i, j;
     for (i = 0; i < nt; i++) {
         lv a = lv_of(tri[i].a), n = lv_cross(lv_sub(lv_of(tri[i].b), a), lv_sub(lv_of(tri[i].c), a));
         ld len = lv_len(n);
-        if (!(lv_dot(n, lv_sub(lv_of(centre), a)) < -1e-5L * size * len))
+        if (!(lv_dot(n, lv_sub(lv_of(centre), a)) < -depth * len))
             return false;
         for (j = 0; j < nt; j++)
             if (lv_dot(n, lv_sub(lv_of(tri[j].a), a)) > 1e-6L * size * len)
@@ -1977,22 +1995,28 @@ static ld ld_triangle_t(const rt_triangle *tr, rt_vec3 o, rt_vec3 d, ld *cosine)
  * offsets up to 1e5 sizes, through the scene's hierarchy) aimed at points
  * of random faces' edges and at their vertices: none may miss (pass
  * between two faces); each leaves from the inner side; a ray spawned
- * onwards from the exit finds nothing, one spawned back finds the far
- * side, not the surface it left; t agrees with long double. */
+ * onwards from the exit finds nothing; one spawned back finds the far
+ * side, neither the face it left nor a neighbour across the edge (which
+ * meets it at 20 to 90 degrees on the wedge, sliver and cube); one
+ * spawned in the mirror direction, into the corner the edge makes inside,
+ * finds the mesh again; t agrees with long double. */
+enum { MESHES = 4 };
 static void mesh_run(const config *cfg, uint64_t seed, bool ld_ok)
 {
-    static closed_mesh meshes[3];
+    static closed_mesh meshes[MESHES];
     static const double scales[] = {1e-4, 1e-2, 1, 1e2, 1e4, 1e6}, offsets[] = {0, 1e2, 1e5};
     rng g;
-    long rays = 0, through = 0, outside = 0, self_out = 0, self_same = 0, back_miss = 0, wc[3] = {0, 0, 0}, skipped = 0;
-    long neighbour[3] = {0, 0, 0};
-    double worst[3] = {0, 0, 0};
+    long rays = 0, through = 0, outside = 0, self_out = 0, back_miss = 0, skipped = 0;
+    long back_self[MESHES] = {0, 0, 0, 0}, mirror_out[MESHES] = {0, 0, 0, 0}, wc[MESHES] = {0, 0, 0, 0}, mesh_rays[MESHES] = {0, 0, 0, 0};
+    double worst[MESHES] = {0, 0, 0, 0};
+    char what[96];
     int k, si, oi;
     g.s = seed;
     mesh_icosphere(&meshes[0]);
     mesh_cube(&meshes[1]);
     mesh_sliver(&meshes[2]);
-    for (k = 0; k < 3; k++)
+    mesh_wedge(&meshes[3]);
+    for (k = 0; k < MESHES; k++)
         for (si = 0; si < 6; si++)
             for (oi = 0; oi < 3; oi++) {
                 closed_mesh *cm = &meshes[k];
@@ -2040,6 +2064,7 @@ static void mesh_run(const config *cfg, uint64_t seed, bool ld_ok)
                     rt_vec3 d = rt_vec3_sub(target, o);
                     rt_hit h, h2;
                     rays++;
+                    mesh_rays[k]++;
                     if (!rt_scene_intersect(s, rt_ray_make(o, d), 0, RT_INFINITY, &h)) {
                         through++;
                         continue;
@@ -2056,35 +2081,34 @@ static void mesh_run(const config *cfg, uint64_t seed, bool ld_ok)
                     self_out += rt_scene_intersect(s, rt_ray_spawn(&h, d), 0, RT_INFINITY, &h2);
                     if (!rt_scene_intersect(s, rt_ray_spawn(&h, rt_vec3_neg(d)), 0, RT_INFINITY, &h2))
                         back_miss++;
-                    else if (h2.t < (rt_real)0.999) { /* back the way it came: it should pass the origin */
-                        self_same += h2.shape == h.shape;
-                        neighbour[k] += h2.shape != h.shape;
-                    }
+                    else /* back the way it came: it should pass the origin */
+                        back_self[k] += h2.t < (rt_real)0.999;
+                    mirror_out[k] += !rt_scene_intersect(s, rt_ray_spawn(&h, rt_vec3_reflect(d, h.normal)), 0,
+                                                      RT_INFINITY, &h2);
                 }
                 rt_scene_destroy(s);
             }
     row("rays from inside closed meshes passing between faces", "triangle", rays, (double)through, 0, ROW_BOUND);
     row("  of the hits, seen from the outward side", "triangle", rays, (double)outside, 0, ROW_BOUND);
     row("self-hits of spawned rays leaving a convex mesh", "triangle", rays, (double)self_out, 0, ROW_BOUND);
-    row("spawned rays back inside hitting the face they left", "triangle", rays, (double)self_same, 0, ROW_BOUND);
-    /* From an exit at an edge, the origin moved inward along the face's
-     * normal by its error bound (a few ulps of the coordinates) can cross
-     * the plane of the neighbour where the two meet at 90 degrees or less;
-     * a ray nearly along that face then meets it again within that bound
-     * over the sine of the angle. Counted, not bounded: */
-    row("  back rays from an edge meeting its other face: icosphere", "triangle", rays, (double)neighbour[0], 0,
-        ROW_INFO);
-    row("  the same: cube (90-degree edges)", "triangle", rays, (double)neighbour[1], 0, ROW_INFO);
-    row("  the same: sliver (45- and 90-degree edges)", "triangle", rays, (double)neighbour[2], 0, ROW_INFO);
+    for (k = 0; k < MESHES; k++) {
+        snprintf(what, sizeof what, "spawned rays back inside meeting the face left or its neighbour: %s",
+                 meshes[k].name);
+        row(what, "triangle", mesh_rays[k], (double)back_self[k], 0, ROW_BOUND);
+    }
     row("spawned rays back inside missing the far side", "triangle", rays, (double)back_miss, 0, ROW_BOUND);
+    for (k = 0; k < MESHES; k++) {
+        snprintf(what, sizeof what, "rays spawned in the mirror direction inside escaping: %s", meshes[k].name);
+        row(what, "triangle", mesh_rays[k], (double)mirror_out[k], 0, ROW_BOUND);
+    }
     /* t's error grows as the face's size^2 over its area: slivers of
      * aspect 1000 are reported, not bounded */
-    row("t error vs long double, >= 10 deg: max [ulp] icosphere", "triangle", wc[0], worst[0], 64,
-        ld_ok ? ROW_BOUND : ROW_SKIP);
-    row("t error vs long double, >= 10 deg: max [ulp] cube", "triangle", wc[1], worst[1], 64,
-        ld_ok ? ROW_BOUND : ROW_SKIP);
-    row("t error vs long double, >= 10 deg: max [ulp] sliver", "triangle", wc[2], worst[2], 0, ROW_INFO);
-    row("mesh placements skipped: rounding lost faces or convexity", "triangle", 54, (double)skipped, 0, ROW_INFO);
+    for (k = 0; k < MESHES; k++) {
+        snprintf(what, sizeof what, "t error vs long double, >= 10 deg: max [ulp] %s", meshes[k].name);
+        row(what, "triangle", wc[k], worst[k], 64, !ld_ok ? ROW_SKIP : k == 2 ? ROW_INFO : ROW_BOUND);
+    }
+    row("mesh placements skipped: rounding lost faces or convexity", "triangle", 6 * 3 * MESHES, (double)skipped, 0,
+        ROW_INFO);
 }
 
 int main(int argc, char **argv)
