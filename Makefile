@@ -203,7 +203,7 @@ bench: $(BUILD)/tools/bench $(CLI)
 # them up and fails if any program failed or crashed.
 test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress $(BUILD)/raytrace.pc
 	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS) $(BUILD)/tools/stress tests/test_examples.sh \
-	    tests/test_cli.sh tests/test_docs.sh tests/test_structure.sh
+	    tests/test_cli.sh tests/test_split.sh tests/test_docs.sh tests/test_structure.sh
 
 # Every cross target, each in its own build directory; with -j2 two run at
 # once. Each target's output is kept in $(BUILD)/cross/<target>.log and shown

@@ -7,36 +7,7 @@
 #include "raytrace.h"
 #include "compare.h"
 #include "escape.h"
-
-
-/* Reads one image; on failure says why and returns the exit status. */
-static int compare_read(const char *path, size_t max_bytes, rt_image *img)
-{
-    rt_status st = rt_image_read_limited(path, img, NULL, max_bytes);
-    char shown[RT_CLI_PATH_SHOWN];
-    FILE *f;
-    if (st == RT_OK)
-        return 0;
-    rt_cli_escape(path, shown, sizeof shown);
-    if (st == RT_ERR_IO && (f = fopen(path, "rb")) == NULL) {
-        fprintf(stderr, "raytrace-cli: compare: %s: %s\n", shown, strerror(errno));
-        return 2;
-    }
-    if (st == RT_ERR_IO && f)
-        fclose(f);
-    if (st == RT_ERR_INPUT_TOO_LARGE)
-        fprintf(stderr, "raytrace-cli: compare: %s: larger than the input limit of %zu bytes (--max-input)\n",
-                shown, max_bytes);
-    else if (st == RT_ERR_TOO_LARGE)
-        fprintf(stderr, "raytrace-cli: compare: %s: image larger than %d pixels a side or %ld pixels\n",
-                shown, RT_IMAGE_MAX_SIDE, (long)RT_IMAGE_MAX_PIXELS);
-    else
-        fprintf(stderr, "raytrace-cli: compare: %s: %s\n", shown,
-                st == RT_ERR_IO ? "cannot read the file (is it a directory?)"
-                : st == RT_ERR_FORMAT ? "not a PPM (P6/P3) or PFM image, or malformed"
-                                      : rt_status_string(st));
-    return st == RT_ERR_NO_MEMORY ? 1 : 2;
-}
+#include "read_image.h"
 
 /* "name: value", with infinities spelt inf and -inf on every platform. */
 static void print_real(const char *name, double v, int digits)
@@ -67,9 +38,9 @@ int rt_cli_compare(const rt_cli_options *opts)
     int rc;
     memset(&a, 0, sizeof a);
     memset(&b, 0, sizeof b);
-    if ((rc = compare_read(opts->compare[0], max_bytes, &a)) != 0)
+    if ((rc = rt_cli_read_image("compare", opts->compare[0], max_bytes, &a)) != 0)
         return rc;
-    if ((rc = compare_read(opts->compare[1], max_bytes, &b)) != 0) {
+    if ((rc = rt_cli_read_image("compare", opts->compare[1], max_bytes, &b)) != 0) {
         rt_image_free(&a);
         return rc;
     }

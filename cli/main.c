@@ -21,6 +21,7 @@
 #include "options.h"
 #include "output.h"
 #include "progress.h"
+#include "stitch.h"
 
 #define RT_CLI_SEED_NAME "seed.scene (embedded)"
 
@@ -104,10 +105,10 @@ static int check_output(render_run *r, int k)
 }
 
 /* Checks the output paths before anything is rendered: the first and the
- * last frame's (which has the longest name), so a directory or name that
- * cannot be written stops the run at once; every other frame's path is
- * checked just before that frame is rendered (a billion frames are not all
- * looked at first). */
+ * last frame's of the range (the last has the longest name), so a
+ * directory or name that cannot be written stops the run at once; every
+ * other frame's path is checked just before that frame is rendered (a
+ * billion frames are not all looked at first). */
 static int check_outputs(render_run *r)
 {
     int rc;
@@ -120,9 +121,9 @@ static int check_outputs(render_run *r)
         fprintf(stderr, "raytrace-cli: %s\n", rt_status_string(RT_ERR_NO_MEMORY));
         return 1;
     }
-    if ((rc = check_output(r, 0)) != 0)
+    if ((rc = check_output(r, r->o->first_frame)) != 0)
         return rc;
-    return r->o->frames > 1 ? check_output(r, r->o->frames - 1) : 0;
+    return r->o->last_frame > r->o->first_frame ? check_output(r, r->o->last_frame) : 0;
 }
 
 static int load_scene(render_run *r)
@@ -197,6 +198,10 @@ static int render_options(render_run *r)
         ro->aa_threshold = (rt_real)o->aa_threshold;
     if (o->have_cutoff)
         ro->cutoff = (rt_real)o->cutoff;
+    if (o->have_crop) {
+        ro->region.x = o->crop[0], ro->region.y = o->crop[1];
+        ro->region.width = o->crop[2], ro->region.height = o->crop[3];
+    }
     ro->progress = NULL;
     ro->progress_ud = NULL;
     ro->cancel = rt_cli_cancel;
@@ -206,6 +211,10 @@ static int render_options(render_run *r)
         if (st == RT_ERR_TOO_LARGE)
             snprintf(msg, sizeof msg, "a %d x %d image is too large (at most %ld pixels)",
                      ro->width, ro->height, (long)RT_IMAGE_MAX_PIXELS);
+        else if (o->have_crop && (ro->region.x + ro->region.width > ro->width ||
+                                  ro->region.y + ro->region.height > ro->height))
+            snprintf(msg, sizeof msg, "--crop %d,%d,%d,%d: not inside the %d x %d image", o->crop[0], o->crop[1],
+                     o->crop[2], o->crop[3], ro->width, ro->height);
         else
             snprintf(msg, sizeof msg, "invalid render settings: %s", rt_status_string(st));
         return usage_error(msg);
@@ -219,8 +228,9 @@ static int stats_print(const render_run *r, const rt_render_options *ro)
     const rt_render_stats *s = &r->total;
     uint64_t rays = s->primary_rays + s->shadow_rays + s->reflected_rays + s->refracted_rays, tests = 0;
     int i;
-    printf("frames: %d\nwidth: %d\nheight: %d\nspp: %d\nmax_depth: %d\n", r->o->frames, ro->width,
-           ro->height, ro->spp, ro->max_depth);
+    printf("frames: %d\nwidth: %d\nheight: %d\nspp: %d\nmax_depth: %d\n",
+           r->o->last_frame - r->o->first_frame + 1, ro->region.width ? ro->region.width : ro->width,
+           ro->region.height ? ro->region.height : ro->height, ro->spp, ro->max_depth);
     printf("aa: %s\ncutoff: %g\n", ro->aa == RT_AA_ADAPTIVE ? "adaptive" : "stratified",
            (double)ro->cutoff);
     printf("primary_rays: %" PRIu64 "\n", s->primary_rays);
@@ -282,7 +292,8 @@ static int render_frame(render_run *r, rt_real dt, int k)
      * rounding; frame 0 is the scene file's camera exactly */
     if (k > 0)
         rt_camera_animate(&job.camera, (rt_real)k * dt);
-    rt_cli_progress_begin(&prog, shown, k, o->frames, ro->width, ro->spp, &fs);
+    rt_cli_progress_begin(&prog, shown, k, o->frames, ro->region.width ? ro->region.width : ro->width, ro->spp,
+                          &fs);
     ro->progress = rt_cli_progress_update;
     ro->progress_ud = &prog;
     t0 = rt_cli_now();
@@ -326,10 +337,10 @@ static int render_all(const rt_cli_options *o)
         return rc;
     }
     dt = o->have_dt ? (rt_real)o->dt : 2 * RT_PI / (rt_real)o->frames;
-    for (k = 0; k < o->frames; k++) {
+    for (k = o->first_frame; k <= o->last_frame; k++) {
         if (rt_cli_signal_pending())
             return interrupted(&r, k);
-        if (k > 0 && k < o->frames - 1 && (rc = check_output(&r, k)) != 0) {
+        if (k > o->first_frame && k < o->last_frame && (rc = check_output(&r, k)) != 0) {
             run_free(&r);
             return rc;
         }
@@ -362,6 +373,8 @@ int main(int argc, char **argv)
         return stdout_done();
     case RT_CLI_COMPARE:
         return rt_cli_compare(&o);
+    case RT_CLI_STITCH:
+        return rt_cli_stitch(&o);
     case RT_CLI_RENDER:
         break;
     }

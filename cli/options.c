@@ -18,7 +18,7 @@
 enum {
     OPT_OUTPUT, OPT_WIDTH, OPT_HEIGHT, OPT_SPP, OPT_DEPTH, OPT_FRESNEL, OPT_FRAMES, OPT_DT,
     OPT_FORMAT, OPT_LINEAR, OPT_SRGB, OPT_STATS, OPT_QUIET, OPT_HELP, OPT_VERSION, OPT_AA,
-    OPT_AA_THRESHOLD, OPT_AA_DEPTH, OPT_CUTOFF, OPT_MAX_INPUT
+    OPT_AA_THRESHOLD, OPT_AA_DEPTH, OPT_CUTOFF, OPT_MAX_INPUT, OPT_CROP, OPT_FRAME_RANGE
 };
 
 typedef struct option {
@@ -27,29 +27,32 @@ typedef struct option {
     int has_arg;
     int id;
     int in_compare;   /* also accepted after "compare" */
+    int in_stitch;    /* also accepted after "stitch" */
 } option;
 
 static const option table[] = {
-    { "output", 'o', 1, OPT_OUTPUT, 0 },
-    { "width", 'W', 1, OPT_WIDTH, 0 },
-    { "height", 'H', 1, OPT_HEIGHT, 0 },
-    { "spp", 0, 1, OPT_SPP, 0 },
-    { "depth", 0, 1, OPT_DEPTH, 0 },
-    { "fresnel", 0, 1, OPT_FRESNEL, 0 },
-    { "aa", 0, 1, OPT_AA, 0 },
-    { "aa-threshold", 0, 1, OPT_AA_THRESHOLD, 0 },
-    { "aa-depth", 0, 1, OPT_AA_DEPTH, 0 },
-    { "cutoff", 0, 1, OPT_CUTOFF, 0 },
-    { "frames", 0, 1, OPT_FRAMES, 0 },
-    { "dt", 0, 1, OPT_DT, 0 },
-    { "format", 0, 1, OPT_FORMAT, 0 },
-    { "linear", 0, 0, OPT_LINEAR, 1 },
-    { "srgb", 0, 0, OPT_SRGB, 1 },
-    { "stats", 0, 0, OPT_STATS, 0 },
-    { "quiet", 'q', 0, OPT_QUIET, 0 },
-    { "help", 'h', 0, OPT_HELP, 1 },
-    { "version", 0, 0, OPT_VERSION, 1 },
-    { "max-input", 0, 1, OPT_MAX_INPUT, 1 },
+    { "output", 'o', 1, OPT_OUTPUT, 0, 1 },
+    { "width", 'W', 1, OPT_WIDTH, 0, 0 },
+    { "height", 'H', 1, OPT_HEIGHT, 0, 0 },
+    { "spp", 0, 1, OPT_SPP, 0, 0 },
+    { "depth", 0, 1, OPT_DEPTH, 0, 0 },
+    { "fresnel", 0, 1, OPT_FRESNEL, 0, 0 },
+    { "aa", 0, 1, OPT_AA, 0, 0 },
+    { "aa-threshold", 0, 1, OPT_AA_THRESHOLD, 0, 0 },
+    { "aa-depth", 0, 1, OPT_AA_DEPTH, 0, 0 },
+    { "cutoff", 0, 1, OPT_CUTOFF, 0, 0 },
+    { "frames", 0, 1, OPT_FRAMES, 0, 0 },
+    { "frame-range", 0, 1, OPT_FRAME_RANGE, 0, 0 },
+    { "crop", 0, 1, OPT_CROP, 0, 0 },
+    { "dt", 0, 1, OPT_DT, 0, 0 },
+    { "format", 0, 1, OPT_FORMAT, 0, 0 },
+    { "linear", 0, 0, OPT_LINEAR, 1, 0 },
+    { "srgb", 0, 0, OPT_SRGB, 1, 0 },
+    { "stats", 0, 0, OPT_STATS, 0, 0 },
+    { "quiet", 'q', 0, OPT_QUIET, 0, 1 },
+    { "help", 'h', 0, OPT_HELP, 1, 1 },
+    { "version", 0, 0, OPT_VERSION, 1, 1 },
+    { "max-input", 0, 1, OPT_MAX_INPUT, 1, 1 },
 };
 #define RT_CLI_TABLE_SIZE (sizeof table / sizeof table[0])
 
@@ -57,6 +60,7 @@ static const option table[] = {
 static const char help_options[] =
     "Usage: raytrace-cli [options] [SCENE]\n"
     "       raytrace-cli compare [--linear|--srgb] [--max-input BYTES] A B\n"
+    "       raytrace-cli stitch -o OUT [--max-input BYTES] TILE...\n"
     "\n"
     "Renders SCENE (a scene file; without one, the embedded seed scene) to PPM\n"
     "or PFM images. Options override the scene's `image` and `render` lines.\n"
@@ -84,6 +88,11 @@ static const char help_options[] =
     "      --cutoff W       do not trace rays of weight below W, 0..1; 0 traces\n"
     "                       every branch (default 1e-05)\n"
     "      --frames N       frames of the orbiting camera (default 1)\n"
+    "      --frame-range FIRST-LAST\n"
+    "                       render only frames FIRST..LAST of the N, numbered\n"
+    "                       and named as in the whole run\n"
+    "      --crop X,Y,W,H   render the W x H pixels at X,Y of the image: a tile\n"
+    "                       for stitch, its place in a header comment\n"
     "      --dt RADIANS     frame k shows the file's camera orbited by k*dt\n"
     "                       about the up axis through lookat\n"
     "                       (default 2*pi/N: one full turn over the frames)\n"
@@ -107,6 +116,9 @@ static const char help_options[] =
     "Values may also be given as --name=VALUE or -W640; -- ends the options.\n";
 
 static const char help_rules[] =
+    "\n"
+    "stitch -o OUT TILE... joins the --crop tiles of one image, which must\n"
+    "cover it exactly, into OUT: the same bytes as rendering it whole.\n"
     "\n"
     "compare A B reads two PPM or PFM images of the same size and prints rmse,\n"
     "psnr, max_abs, differing, differing_8bit (pixels whose 8-bit codes differ\n"
@@ -176,6 +188,30 @@ static int parse_int(const char *opt, const char *s, int lo, int hi, int *out, c
         return fail(err, n, "%s: expected an integer from %d to %d, found '%s'", opt, lo,
                            hi, shown);
     *out = (int)v;
+    return 0;
+}
+
+/* count integers separated by sep ("X,Y,W,H", "FIRST-LAST"), the i-th,
+ * called names[i], in lo[i] .. hi[i]; form shows them all. */
+static int parse_ints(const char *opt, const char *s, char sep, int count, const int *lo, const int *hi,
+                      const char *const *names, const char *form, int *out, char *err, size_t n)
+{
+    char shown[RT_CLI_VALUE_SHOWN], piece[16];
+    const char *p = s;
+    int i;
+    rt_cli_escape(s, shown, sizeof shown);
+    for (i = 0; i < count; i++) {
+        const char *end = i + 1 < count ? strchr(p, sep) : p + strlen(p);
+        size_t len = end ? (size_t)(end - p) : 0;
+        if (!end || len == 0 || len >= sizeof piece || memchr(p, sep, len))
+            return fail(err, n, "%s: expected %s, found '%s'", opt, form, shown);
+        memcpy(piece, p, len);
+        piece[len] = '\0';
+        if (parse_int(opt, piece, lo[i], hi[i], &out[i], NULL, 0) != 0)
+            return fail(err, n, "%s: %s must be an integer from %d to %d, found '%s'", opt, names[i], lo[i], hi[i],
+                        shown);
+        p = end + (i + 1 < count);
+    }
     return 0;
 }
 
@@ -393,6 +429,25 @@ static int apply(rt_cli_options *o, const option *opt, const char *value, char *
         o->have_dt = 1;
         return parse_double(name, value, &o->dt, err, n);
     case OPT_MAX_INPUT: return parse_size(name, value, &o->max_input, err, n);
+    case OPT_CROP: {
+        static const int lo[4] = {0, 0, 1, 1};
+        static const int hi[4] = {RT_IMAGE_MAX_SIDE - 1, RT_IMAGE_MAX_SIDE - 1, RT_IMAGE_MAX_SIDE, RT_IMAGE_MAX_SIDE};
+        static const char *const names[4] = {"X", "Y", "W", "H"};
+        o->have_crop = 1;
+        return parse_ints(name, value, ',', 4, lo, hi, names, "X,Y,W,H (the corner and size, in pixels)", o->crop,
+                          err, n);
+    }
+    case OPT_FRAME_RANGE: {
+        static const int lo[2] = {0, 0}, hi[2] = {RT_CLI_MAX_FRAMES - 1, RT_CLI_MAX_FRAMES - 1};
+        int r[2] = {0, 0};
+        static const char *const names[2] = {"FIRST", "LAST"};
+        if (parse_ints(name, value, '-', 2, lo, hi, names, "FIRST-LAST (frame numbers from 0)", r, err, n) != 0)
+            return -1;
+        if (r[0] > r[1])
+            return fail(err, n, "%s: the first frame comes after the last, in '%s'", name, shown);
+        o->first_frame = r[0], o->last_frame = r[1];
+        return 0;
+    }
     case OPT_AA_DEPTH: return parse_int(name, value, 0, RT_MAX_AA_DEPTH, &o->aa_depth, err, n);
     case OPT_AA_THRESHOLD:
         o->have_aa_threshold = 1;
@@ -465,6 +520,8 @@ static void options_default(rt_cli_options *o)
     o->width = o->height = o->spp = o->depth = o->fresnel = o->encoding = -1;
     o->aa = o->aa_depth = -1;
     o->frames = 1;
+    o->first_frame = 0;
+    o->last_frame = -1; /* all */
     o->have_dt = 0;
     o->dt = 0;
     o->format = RT_CLI_FORMAT_PPM;
@@ -483,6 +540,13 @@ static int finish(rt_cli_options *o, int format_given, char *err, size_t n)
         return 0;
     if (o->output[0] == '\0')
         return fail(err, n, "--output: empty path");
+    if (o->mode == RT_CLI_STITCH)
+        return 0;
+    if (o->last_frame < 0)
+        o->last_frame = o->frames - 1;
+    else if (o->last_frame >= o->frames)
+        return fail(err, n, "--frame-range %d-%d: the run has %d frame%s (0-%d); give --frames N", o->first_frame,
+                    o->last_frame, o->frames, o->frames == 1 ? "" : "s", o->frames - 1);
     /* one frame's path, and "-", are literal */
     if (!rt_cli_output_is_pattern(o))
         conv = 1;
@@ -500,9 +564,21 @@ static int finish(rt_cli_options *o, int format_given, char *err, size_t n)
     return 0;
 }
 
+/* The mode's name in messages ("compare: "), or "" for a render. */
+static const char *mode_prefix(const rt_cli_options *o)
+{
+    return o->mode == RT_CLI_COMPARE ? "compare: " : o->mode == RT_CLI_STITCH ? "stitch: " : "";
+}
+
+/* Whether opt is accepted in o's mode. */
+static int accepted(const rt_cli_options *o, const option *opt)
+{
+    return opt && (o->mode == RT_CLI_COMPARE ? opt->in_compare : o->mode == RT_CLI_STITCH ? opt->in_stitch : 1);
+}
+
 int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err, size_t n)
 {
-    int i = 1, positional = 0, only_positional = 0, format_given = 0;
+    int i = 1, positional = 0, only_positional = 0, format_given = 0, output_given = 0, last_tile = -1;
     const char *pos[2] = { NULL, NULL };
     options_default(o);
     if (err && n > 0)
@@ -510,11 +586,24 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
     if (argc > 1 && argv[1] && strcmp(argv[1], "compare") == 0) {
         o->mode = RT_CLI_COMPARE;
         i = 2;
+    } else if (argc > 1 && argv[1] && strcmp(argv[1], "stitch") == 0) {
+        o->mode = RT_CLI_STITCH;
+        i = 2;
     }
     for (; i < argc && argv[i]; i++) {
         const char *arg = argv[i];
         char shown[RT_CLI_PATH_SHOWN];
         if (only_positional || arg[0] != '-' || arg[1] == '\0') {
+            if (o->mode == RT_CLI_STITCH) {
+                if (o->n_tiles == 0)
+                    o->tiles = argv + i;
+                else if (last_tile != i - 1)
+                    return fail(err, n, "stitch: give the tiles together, the options before or after them "
+                                        "(found '%s' after an option)", rt_cli_escape(arg, shown, sizeof shown));
+                o->n_tiles++;
+                last_tile = i;
+                continue;
+            }
             if (positional >= (o->mode == RT_CLI_COMPARE ? 2 : 1))
                 return fail(err, n, o->mode == RT_CLI_COMPARE
                                                ? "compare takes two images; extra argument '%s'"
@@ -534,13 +623,12 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
             const option *opt = find_long(name, len);
             const char *value = eq ? eq + 1 : NULL;
             int r;
-            if (!opt || (o->mode == RT_CLI_COMPARE && !opt->in_compare)) {
+            if (!accepted(o, opt)) {
                 char given[61];
                 len = len > 60 ? 60 : len;
                 memcpy(given, name, len);
                 given[len] = '\0';
-                return fail(err, n, "%sunknown option '--%s'",
-                                   o->mode == RT_CLI_COMPARE ? "compare: " : "",
+                return fail(err, n, "%sunknown option '--%s'", mode_prefix(o),
                                    rt_cli_escape(given, shown, sizeof shown));
             }
             if (!opt->has_arg && value)
@@ -553,6 +641,7 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
             if ((r = apply(o, opt, value, err, n)) < 0)
                 return -1;
             format_given |= r;
+            output_given |= opt->id == OPT_OUTPUT;
             if (o->mode == RT_CLI_HELP || o->mode == RT_CLI_VERSION)
                 return 0;
             continue;
@@ -562,12 +651,11 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
             const option *opt = find_short(*arg);
             const char *value = NULL;
             int r;
-            if (!opt || (o->mode == RT_CLI_COMPARE && !opt->in_compare)) {
+            if (!accepted(o, opt)) {
                 char given[2];
                 given[0] = *arg;
                 given[1] = '\0';
-                return fail(err, n, "%sunknown option '-%s'",
-                                   o->mode == RT_CLI_COMPARE ? "compare: " : "",
+                return fail(err, n, "%sunknown option '-%s'", mode_prefix(o),
                                    rt_cli_escape(given, shown, sizeof shown));
             }
             if (opt->has_arg) {
@@ -581,13 +669,19 @@ int rt_cli_parse_args(int argc, char *const argv[], rt_cli_options *o, char *err
             if ((r = apply(o, opt, value, err, n)) < 0)
                 return -1;
             format_given |= r;
+            output_given |= opt->id == OPT_OUTPUT;
             if (o->mode == RT_CLI_HELP || o->mode == RT_CLI_VERSION)
                 return 0;
             if (opt->has_arg)
                 break;
         }
     }
-    if (o->mode == RT_CLI_COMPARE) {
+    if (o->mode == RT_CLI_STITCH) {
+        if (!output_given)
+            return fail(err, n, "stitch needs the output: raytrace-cli stitch -o OUT TILE...");
+        if (o->n_tiles == 0)
+            return fail(err, n, "stitch needs the tiles: raytrace-cli stitch -o OUT TILE...");
+    } else if (o->mode == RT_CLI_COMPARE) {
         if (positional != 2)
             return fail(err, n, "compare needs two images: raytrace-cli compare A B");
         o->compare[0] = pos[0];

@@ -12,6 +12,7 @@
 typedef enum rt_cli_mode {
     RT_CLI_RENDER,  /* raytrace-cli [options] [SCENE] */
     RT_CLI_COMPARE, /* raytrace-cli compare [--linear|--srgb] [--max-input BYTES] A B */
+    RT_CLI_STITCH,  /* raytrace-cli stitch -o OUT [--max-input BYTES] TILE... */
     RT_CLI_HELP,    /* -h, --help */
     RT_CLI_VERSION  /* --version */
 } rt_cli_mode;
@@ -38,6 +39,11 @@ typedef struct rt_cli_options {
     double aa_threshold; /* >= 0, finite */
     double cutoff;      /* 0 .. 1 */
     int frames;         /* >= 1; default 1 */
+    int first_frame, last_frame; /* --frame-range FIRST-LAST: the frames
+                                    rendered, 0 .. frames - 1; default all */
+    int have_crop;      /* --crop X,Y,W,H given */
+    int crop[4];        /* x, y >= 0, width, height >= 1 (checked against
+                           the image size once the scene is loaded) */
     int have_dt;        /* --dt given; otherwise dt = 2 pi / frames */
     double dt;          /* radians, finite */
     rt_cli_format format; /* from --format, else from the output's extension */
@@ -45,6 +51,9 @@ typedef struct rt_cli_options {
     size_t max_input;   /* --max-input: the most bytes read from a scene file or
                            a compared image; 0: not given (each reader's default) */
     const char *compare[2]; /* the two images of the compare mode */
+    char *const *tiles; /* stitch: the tiles, given together on the command
+                           line */
+    int n_tiles;
 } rt_cli_options;
 
 /* Parses argv[1 .. argc-1] into *opts. Returns 0 on success; on a usage

@@ -261,12 +261,26 @@ static rt_status put(FILE *f, const void *data, size_t n)
     return fwrite(data, 1, n, f) == n ? RT_OK : RT_ERR_IO;
 }
 
+/* The header's crop comment ("# raytrace crop X Y of FULLW FULLH"), or
+ * nothing if the image is not a tile. */
+#define PLACE_COMMENT "# raytrace crop"
+
+static rt_status place_put(FILE *f, const rt_image_place *pl)
+{
+    if (pl->full_width <= 0)
+        return RT_OK;
+    return fprintf(f, PLACE_COMMENT " %d %d of %d %d\n", pl->x, pl->y, pl->full_width, pl->full_height) < 0
+               ? RT_ERR_IO
+               : RT_OK;
+}
+
 rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding enc)
 {
     unsigned char row[3 * 1024];
     encoder e;
     int y, x0;
-    if (fprintf(f, "P6\n%d %d\n255\n", img->width, img->height) < 0)
+    if (fputs("P6\n", f) < 0 || place_put(f, &img->place) != RT_OK ||
+        fprintf(f, "%d %d\n255\n", img->width, img->height) < 0)
         return RT_ERR_IO;
     encoder_init(&e, enc);
     for (y = 0; y < img->height; y++)
@@ -295,7 +309,8 @@ rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f)
 {
     unsigned char buf[4 * 3 * 256];
     int y, x0, i;
-    if (fprintf(f, "PF\n%d %d\n-1.0\n", img->width, img->height) < 0)
+    if (fputs("PF\n", f) < 0 || place_put(f, &img->place) != RT_OK ||
+        fprintf(f, "%d %d\n-1.0\n", img->width, img->height) < 0)
         return RT_ERR_IO;
     for (y = img->height - 1; y >= 0; y--) /* PFM stores the bottom row first */
         for (x0 = 0; x0 < img->width; x0 += 256) {
@@ -349,6 +364,7 @@ rt_status rt_image_write_pfm(const rt_image *img, const char *path)
 
 typedef struct reader {
     const unsigned char *p, *end;
+    rt_image_place place; /* from a crop comment, else all zero */
 } reader;
 
 static bool is_pnm_space(int c)
@@ -356,15 +372,46 @@ static bool is_pnm_space(int c)
     return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
 }
 
-/* Skips white space and, for PPM, '#' comments running to the end of a line. */
+/* Digits at *p (at most 9), then the text `then`; false, with *p
+ * anywhere, if not. */
+static bool comment_field(const unsigned char **p, const unsigned char *end, const char *then, long *out)
+{
+    size_t n = strlen(then);
+    int digits = 0;
+    *out = 0;
+    while (*p < end && **p >= '0' && **p <= '9' && digits < 9)
+        *out = *out * 10 + (*(*p)++ - '0'), digits++;
+    if (digits == 0 || (size_t)(end - *p) < n || memcmp(*p, then, n) != 0)
+        return false;
+    *p += n;
+    return true;
+}
+
+/* A comment from its '#' to the end of its line; a crop comment, exactly
+ * as place_put writes it, is kept in r->place. */
+static void skip_comment(reader *r)
+{
+    static const char tag[] = PLACE_COMMENT " ";
+    const unsigned char *p = r->p + sizeof tag - 1;
+    long v[4];
+    if ((size_t)(r->end - r->p) > sizeof tag - 1 && memcmp(r->p, tag, sizeof tag - 1) == 0 &&
+        comment_field(&p, r->end, " ", &v[0]) && comment_field(&p, r->end, " of ", &v[1]) &&
+        comment_field(&p, r->end, " ", &v[2]) && comment_field(&p, r->end, "\n", &v[3])) {
+        r->place.x = (int)v[0], r->place.y = (int)v[1];
+        r->place.full_width = (int)v[2], r->place.full_height = (int)v[3];
+    }
+    while (r->p < r->end && *r->p != '\n' && *r->p != '\r')
+        r->p++;
+}
+
+/* Skips white space and, where comments are allowed, '#' comments. */
 static void skip_space(reader *r, bool comments)
 {
     while (r->p < r->end) {
         if (is_pnm_space(*r->p))
             r->p++;
         else if (comments && *r->p == '#')
-            while (r->p < r->end && *r->p != '\n' && *r->p != '\r')
-                r->p++;
+            skip_comment(r);
         else
             break;
     }
@@ -390,7 +437,7 @@ static bool read_scale(reader *r, int *sign)
 {
     const unsigned char *start;
     bool nonzero = false;
-    skip_space(r, false);
+    skip_space(r, true);
     *sign = 1;
     if (r->p < r->end && (*r->p == '-' || *r->p == '+'))
         *sign = *r->p++ == '-' ? -1 : 1;
@@ -464,7 +511,7 @@ static rt_status decode_pfm(reader *r, int channels, rt_image *out, const rt_all
     long w, h, x, y;
     int sign, c;
     rt_status st;
-    if (!read_uint(r, false, &w) || !read_uint(r, false, &h) || !read_scale(r, &sign) ||
+    if (!read_uint(r, true, &w) || !read_uint(r, true, &h) || !read_scale(r, &sign) ||
         !read_single_space(r))
         return RT_ERR_FORMAT;
     if ((st = image_size_check(w, h)) != RT_OK)
@@ -495,21 +542,46 @@ static bool image_magic(const unsigned char *p)
     return p[0] == 'P' && (p[1] == '6' || p[1] == '3' || p[1] == 'F' || p[1] == 'f');
 }
 
+/* The image decoded by r's header and samples. */
+static rt_status decode(reader *r, rt_image *out, const rt_allocator *alloc)
+{
+    r->p += 2;
+    switch (r->p[-1]) {
+    case '6': return decode_ppm(r, false, out, alloc);
+    case '3': return decode_ppm(r, true, out, alloc);
+    case 'F': return decode_pfm(r, 3, out, alloc);
+    default: return decode_pfm(r, 1, out, alloc);
+    }
+}
+
+/* A crop comment's tile inside its full image, within the limits. */
+static bool place_fits(const rt_image_place *pl, int width, int height)
+{
+    return pl->full_width >= 1 && pl->full_width <= RT_IMAGE_MAX_SIDE && pl->full_height >= 1 &&
+           pl->full_height <= RT_IMAGE_MAX_SIDE && pl->x <= pl->full_width - width &&
+           pl->y <= pl->full_height - height;
+}
+
 rt_status rt_image_decode(const void *data, size_t size, rt_image *out, const rt_allocator *alloc)
 {
     reader r;
+    rt_status st;
     memset(out, 0, sizeof *out);
+    memset(&r, 0, sizeof r);
     r.p = data;
     r.end = r.p + size;
     if (size < 2 || !image_magic(r.p))
         return RT_ERR_FORMAT;
-    r.p += 2;
-    switch (r.p[-1]) {
-    case '6': return decode_ppm(&r, false, out, alloc);
-    case '3': return decode_ppm(&r, true, out, alloc);
-    case 'F': return decode_pfm(&r, 3, out, alloc);
-    default: return decode_pfm(&r, 1, out, alloc);
+    if ((st = decode(&r, out, alloc)) != RT_OK)
+        return st;
+    if (r.place.full_width != 0 || r.place.full_height != 0) {
+        if (!place_fits(&r.place, out->width, out->height)) {
+            rt_image_free(out);
+            return RT_ERR_FORMAT;
+        }
+        out->place = r.place;
     }
+    return RT_OK;
 }
 
 /* Reads the whole of f into *buf (of *cap bytes, *len used), refusing it as

@@ -14,11 +14,14 @@ static float to_float(rt_real v)
     return v < (rt_real)FLT_MAX ? (float)v : FLT_MAX;
 }
 
-/* What one render needs besides the tracer. */
+/* What one render needs besides the tracer: the camera, the full image's
+ * size and the region of it rendered (out's pixel (i, j) is its pixel
+ * (reg.x + i, reg.y + j)). */
 typedef struct renderer {
     rti_tracer tr;
     const rt_camera *cam;
     int width, height;
+    rt_region reg;
 } renderer;
 
 /* True once the cancel callback has asked to stop. */
@@ -83,37 +86,41 @@ static rt_vec3 adaptive_square(const renderer *rr, rt_real x, rt_real y, rt_real
     return rt_vec3_scale(sum, (rt_real)0.25);
 }
 
-/* Samples the corner row at height y (width + 1 corners). */
+/* Samples the region's corner row at height y (width + 1 corners). */
 static void corner_row(const renderer *rr, rt_vec3 *row, int y)
 {
-    int x;
-    for (x = 0; x <= rr->width; x++)
-        row[x] = render_sample(rr, (rt_real)x, (rt_real)y);
+    int i;
+    for (i = 0; i <= rr->reg.width; i++)
+        row[i] = render_sample(rr, (rt_real)(rr->reg.x + i), (rt_real)y);
 }
 
 /* Adaptive sampling keeps two rows of pixel corners, so every corner is
- * traced once and shared by the (up to) four pixels that meet there. */
+ * traced once and shared by the (up to) four pixels that meet there. A
+ * corner is sampled at its own position, whichever region holds it, and a
+ * pixel's subdivision depends on its corners alone: a region's pixels are
+ * those of the whole render. */
 static rt_status render_adaptive(const renderer *rr, const rt_scene *scene, rt_image *out)
 {
     const rt_render_options *o = rr->tr.opts;
-    size_t row_bytes = (size_t)(rr->width + 1) * sizeof(rt_vec3);
+    size_t row_bytes = (size_t)(rr->reg.width + 1) * sizeof(rt_vec3);
     rt_vec3 *rows = rti_mem_alloc(&scene->alloc, 2 * row_bytes), *above, *below, *swap;
-    int x, y;
+    int i, j;
     if (!rows)
         return RT_ERR_NO_MEMORY;
     above = rows;
-    below = rows + rr->width + 1;
-    corner_row(rr, above, 0);
-    for (y = 0; y < rr->height; y++) {
+    below = rows + rr->reg.width + 1;
+    corner_row(rr, above, rr->reg.y);
+    for (j = 0; j < rr->reg.height; j++) {
+        int y = rr->reg.y + j;
         corner_row(rr, below, y + 1);
-        for (x = 0; x < rr->width && !renderer_cancelled(rr); x++) {
+        for (i = 0; i < rr->reg.width && !renderer_cancelled(rr); i++) {
             rt_vec3 c[4];
-            c[0] = above[x], c[1] = above[x + 1], c[2] = below[x], c[3] = below[x + 1];
-            pixel_store(rt_image_at(out, x, y),
-                           adaptive_square(rr, (rt_real)x, (rt_real)y, 1, c, o->aa_depth));
+            c[0] = above[i], c[1] = above[i + 1], c[2] = below[i], c[3] = below[i + 1];
+            pixel_store(rt_image_at(out, i, j),
+                        adaptive_square(rr, (rt_real)(rr->reg.x + i), (rt_real)y, 1, c, o->aa_depth));
         }
         swap = above, above = below, below = swap;
-        if (renderer_cancelled(rr) || (o->progress && o->progress(o->progress_ud, y + 1, rr->height))) {
+        if (renderer_cancelled(rr) || (o->progress && o->progress(o->progress_ud, j + 1, rr->reg.height))) {
             rti_mem_free(&scene->alloc, rows, 2 * row_bytes);
             return RT_ERR_CANCELLED;
         }
@@ -135,27 +142,29 @@ typedef struct stratified {
     rt_vec3 *radiance, *sums;
 } stratified;
 
-/* Traces row y's samples, pixel by pixel and in sample order, a batch at a
- * time; false if cancelled. A row holds up to 2^32 samples (RT_MAX_WIDTH
- * times RT_MAX_SPP), so they are counted in 64 bits. */
-static bool render_row_stream(const renderer *rr, stratified *sf, rt_image *out, int y)
+/* Traces the samples of row j of the region, pixel by pixel and in sample
+ * order, a batch at a time; false if cancelled. Each sample is placed and
+ * jittered by its pixel's index in the full image, so a region's pixels
+ * are those of the whole render. A row holds up to 2^32 samples
+ * (RT_MAX_WIDTH times RT_MAX_SPP), so they are counted in 64 bits. */
+static bool render_row_stream(const renderer *rr, stratified *sf, rt_image *out, int j)
 {
     const rt_render_options *o = rr->tr.opts;
-    uint64_t n = (uint64_t)rr->width * (uint64_t)o->spp, j;
-    int x, k = 0;
+    uint64_t n = (uint64_t)rr->reg.width * (uint64_t)o->spp, s;
+    int x, y = rr->reg.y + j, k = 0;
     size_t i, count;
-    for (x = 0; x < rr->width; x++)
+    for (x = 0; x < rr->reg.width; x++)
         sf->sums[x] = rt_vec3_splat(0);
-    x = 0;
-    for (j = 0; j < n; j += count) {
+    x = rr->reg.x;
+    for (s = 0; s < n; s += count) {
         rti_batch *b = rti_stream_primary(&sf->stream);
-        count = n - j < BATCH ? (size_t)(n - j) : BATCH;
+        count = n - s < BATCH ? (size_t)(n - s) : BATCH;
         for (i = 0; i < count; i++) {
             rt_real ox, oy;
             rt_sample_offset(k, o->spp, (uint32_t)y * (uint32_t)rr->width + (uint32_t)x, o->seed, &ox, &oy);
             sf->px[i] = (rt_real)x + ox;
             sf->py[i] = (rt_real)y + oy;
-            sf->pixel[i] = x;
+            sf->pixel[i] = x - rr->reg.x;
             if (++k == o->spp)
                 k = 0, x++;
         }
@@ -168,8 +177,8 @@ static bool render_row_stream(const renderer *rr, stratified *sf, rt_image *out,
         for (i = 0; i < count; i++)
             sf->sums[sf->pixel[i]] = rt_vec3_add(sf->sums[sf->pixel[i]], sf->radiance[i]);
     }
-    for (x = 0; x < rr->width; x++)
-        pixel_store(rt_image_at(out, x, y), rt_vec3_scale(sf->sums[x], 1 / (rt_real)o->spp));
+    for (x = 0; x < rr->reg.width; x++)
+        pixel_store(rt_image_at(out, x, j), rt_vec3_scale(sf->sums[x], 1 / (rt_real)o->spp));
     return true;
 }
 
@@ -177,7 +186,8 @@ static rt_status render_stratified(const renderer *rr, const rt_scene *scene, rt
 {
     const rt_render_options *o = rr->tr.opts;
     const rt_allocator *a = &scene->alloc;
-    size_t bytes = BATCH * (2 * sizeof(rt_real) + sizeof(int) + sizeof(rt_vec3)) + (size_t)rr->width * sizeof(rt_vec3);
+    size_t bytes =
+        BATCH * (2 * sizeof(rt_real) + sizeof(int) + sizeof(rt_vec3)) + (size_t)rr->reg.width * sizeof(rt_vec3);
     stratified sf;
     char *block;
     rt_status st;
@@ -191,11 +201,12 @@ static rt_status render_stratified(const renderer *rr, const rt_scene *scene, rt
     /* the vectors first, then the reals, then the ints: each aligned */
     sf.radiance = (rt_vec3 *)(void *)block;
     sf.sums = sf.radiance + BATCH;
-    sf.px = (rt_real *)(void *)(sf.sums + rr->width);
+    sf.px = (rt_real *)(void *)(sf.sums + rr->reg.width);
     sf.py = sf.px + BATCH;
     sf.pixel = (int *)(void *)(sf.py + BATCH);
-    for (y = 0; y < rr->height && st == RT_OK; y++)
-        if (!render_row_stream(rr, &sf, out, y) || (o->progress && o->progress(o->progress_ud, y + 1, rr->height)))
+    for (y = 0; y < rr->reg.height && st == RT_OK; y++)
+        if (!render_row_stream(rr, &sf, out, y) ||
+            (o->progress && o->progress(o->progress_ud, y + 1, rr->reg.height)))
             st = RT_ERR_CANCELLED;
     rti_mem_free(a, block, bytes);
     rti_stream_free(&sf.stream);
@@ -228,9 +239,20 @@ rt_status rt_render(const rt_scene *scene, const rt_render_job *job, rt_image *o
         return st;
     if (!scene->committed)
         return RT_ERR_NOT_COMMITTED;
+    rr.width = opts->width;
+    rr.height = opts->height;
+    rr.reg = opts->region;
+    if (rr.reg.width == 0) {
+        rr.reg.width = rr.width;
+        rr.reg.height = rr.height;
+    }
     /* every pixel is written below; on failure the image is freed */
-    if ((st = rti_image_alloc(out, opts->width, opts->height, &scene->alloc)) != RT_OK)
+    if ((st = rti_image_alloc(out, rr.reg.width, rr.reg.height, &scene->alloc)) != RT_OK)
         return st;
+    if (opts->region.width != 0) {
+        out->place.x = rr.reg.x, out->place.y = rr.reg.y;
+        out->place.full_width = rr.width, out->place.full_height = rr.height;
+    }
     rr.tr.scene = scene;
     rr.tr.opts = opts;
     rr.tr.stats = stats;
@@ -240,8 +262,6 @@ rt_status rt_render(const rt_scene *scene, const rt_render_job *job, rt_image *o
         rr.tr.poll = &poll;
     }
     rr.cam = &job->camera;
-    rr.width = opts->width;
-    rr.height = opts->height;
     st = opts->aa == RT_AA_ADAPTIVE ? render_adaptive(&rr, scene, out) : render_stratified(&rr, scene, out);
     if (st != RT_OK)
         rt_image_free(out);

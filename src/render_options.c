@@ -28,6 +28,17 @@ static bool int_in(int x, int lo, int hi, const char *field, rti_refusal *why)
     return (x >= lo && x <= hi) || rti_refuse(why, field, 0, false, RTI_RULE_INT_RANGE, lo, hi, "");
 }
 
+/* All zero, or a rectangle of at least one pixel inside the image. */
+static bool region_valid(const rt_render_options *o, rti_refusal *why)
+{
+    const rt_region *r = &o->region;
+    if (r->x == 0 && r->y == 0 && r->width == 0 && r->height == 0)
+        return true;
+    return int_in(r->x, 0, o->width - 1, "region.x", why) && int_in(r->y, 0, o->height - 1, "region.y", why) &&
+           int_in(r->width, 1, o->width - r->x, "region.width", why) &&
+           int_in(r->height, 1, o->height - r->y, "region.height", why);
+}
+
 /* The size first (the scene file's image statement), then the rest. */
 rt_status rti_render_options_valid(const rt_render_options *o, rti_refusal *why)
 {
@@ -42,7 +53,7 @@ rt_status rti_render_options_valid(const rt_render_options *o, rti_refusal *why)
                    false, RTI_RULE_IMAGE_SIZE, RT_IMAGE_MAX_SIDE, (rt_real)RT_IMAGE_MAX_PIXELS, "");
         return RT_ERR_TOO_LARGE;
     }
-    if (!int_in(o->max_depth, 0, RT_MAX_DEPTH_LIMIT, "depth", why) || !int_in(o->spp, 1, RT_MAX_SPP, "spp", why) ||
+    if (!region_valid(o, why) || !int_in(o->max_depth, 0, RT_MAX_DEPTH_LIMIT, "depth", why) || !int_in(o->spp, 1, RT_MAX_SPP, "spp", why) ||
         !int_in((int)o->fresnel, RT_FRESNEL_SCHLICK, RT_FRESNEL_EXACT, "fresnel", why) ||
         !int_in((int)o->aa, RT_AA_STRATIFIED, RT_AA_ADAPTIVE, "aa", why) ||
         !int_in(o->aa_depth, 0, RT_MAX_AA_DEPTH, "aa_depth", why) ||

@@ -6,20 +6,14 @@
 # "N passed, M failed"; exits non-zero if any check failed.
 
 cd "$(dirname "$0")/.." || exit 1
-# shellcheck source=tools/summary.sh
-. tools/summary.sh
+# shellcheck source=tests/checks.sh
+. tests/checks.sh
 BUILD=${BUILD:-build}
 CLI=$BUILD/raytrace-cli
 T=$BUILD/cli-test
 rm -rf "$T" && mkdir -p "$T" || exit 1
 CLI_ABS=$(cd "$BUILD" && pwd)/raytrace-cli
 umask 022
-
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); echo "ok   $1"; }
-fail() { failed=$((failed + 1)); echo "FAIL $1${2:+: $2}"; }
-skip() { echo "skip $1${2:+: $2}"; }
 
 # run ARGS...: runs the CLI with stdout and stderr in $T/out, $T/err; rc = status
 run() {

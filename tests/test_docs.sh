@@ -12,17 +12,12 @@
 # Prints one line per check and ends with "N passed, M failed".
 
 cd "$(dirname "$0")/.." || exit 1
-# shellcheck source=tools/summary.sh
-. tools/summary.sh
+# shellcheck source=tests/checks.sh
+. tests/checks.sh
 BUILD=${BUILD:-build}
 CLI=$BUILD/raytrace-cli
 T=$BUILD/docs-test
 rm -rf "$T" && mkdir -p "$T" || exit 1
-
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); echo "ok   $1"; }
-fail() { failed=$((failed + 1)); echo "FAIL $1${2:+: $2}"; }
 
 # readme_block HEADING: the first fenced block of README.md after the line
 # HEADING, without its fences

@@ -267,6 +267,72 @@ static void test_pfm_written_and_read_back_is_bit_exact(void)
     rt_image_free(&back);
 }
 
+static rt_status decode_text(const char *text, rt_image *img)
+{
+    return rt_image_decode(text, strlen(text), img, NULL);
+}
+
+/* A tile (a place with a full size) has the crop comment as the header's
+ * second line, in PPM and PFM; read back, the place and the pixels are
+ * the same. */
+static void test_a_tile_records_its_place_in_a_header_comment_and_reads_it_back(void)
+{
+    static const char *const headers[2] = {"P6\n# raytrace crop 7 5 of 10 12\n3 2\n255\n",
+                                           "PF\n# raytrace crop 7 5 of 10 12\n3 2\n-1.0\n"};
+    int k;
+    for (k = 0; k < 2; k++) {
+        const char *path = temp_path(k == 0 ? "tile.ppm" : "tile.pfm");
+        unsigned char buf[256];
+        rt_image img, back;
+        long n;
+        if (!(k == 0 ? make_coded_image(&img) : make_float_image(&img)))
+            return;
+        img.place.x = 7, img.place.y = 5, img.place.full_width = 10, img.place.full_height = 12;
+        CHECK_STATUS(k == 0 ? rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR) : rt_image_write_pfm(&img, path),
+                     RT_OK);
+        n = read_bytes(path, buf, sizeof buf);
+        CHECK(n == (long)strlen(headers[k]) + (k == 0 ? 18 : 72));
+        CHECK(n > 0 && memcmp(buf, headers[k], strlen(headers[k])) == 0);
+        CHECK_STATUS(rt_image_read(path, &back, NULL), RT_OK);
+        CHECK(back.place.x == 7 && back.place.y == 5 && back.place.full_width == 10 && back.place.full_height == 12);
+        if (back.pixels && back.width == 3 && back.height == 2)
+            CHECK_IMAGE_SAME(&back, &img);
+        remove(path);
+        rt_image_free(&img);
+        rt_image_free(&back);
+    }
+}
+
+/* Other comments are skipped in PFM as in PPM and give no place; a crop
+ * comment whose tile does not fit its full image, or beyond the size
+ * limit, is a format error. */
+static void test_crop_comments_that_do_not_fit_are_refused_and_others_are_skipped(void)
+{
+    static const char *const bad[] = {
+        "P6\n# raytrace crop 2 0 of 3 1\n2 1\n255\nabcdef",     /* 2 + 2 > 3 */
+        "P6\n# raytrace crop 0 1 of 2 1\n2 1\n255\nabcdef",     /* 1 + 1 > 1 */
+        "P6\n# raytrace crop 0 0 of 0 1\n2 1\n255\nabcdef",     /* no full width */
+        "P6\n# raytrace crop 0 0 of 70000 1\n2 1\n255\nabcdef", /* beyond the side limit */
+    };
+    unsigned char pfm[64];
+    const char *head = "PF\n# a comment\n1 1\n# another\n-1.0\n";
+    size_t i, h = strlen(head);
+    rt_image img;
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        CHECK_STATUS(decode_text(bad[i], &img), RT_ERR_FORMAT);
+        CHECK(img.pixels == NULL);
+    }
+    CHECK_STATUS(decode_text("P6\n# raytrace crop 1 0 of 3 1 (more)\n2 1\n255\nabcdef", &img), RT_OK);
+    CHECK(img.place.full_width == 0);
+    rt_image_free(&img);
+    memcpy(pfm, head, h);
+    float_bytes(0.5f, true, pfm + h), float_bytes(0.25f, true, pfm + h + 4), float_bytes(2, true, pfm + h + 8);
+    CHECK_STATUS(rt_image_decode(pfm, h + 12, &img, NULL), RT_OK);
+    CHECK(img.pixels && img.pixels[0] == 0.5f && img.pixels[1] == 0.25f && img.pixels[2] == 2);
+    CHECK(img.place.full_width == 0);
+    rt_image_free(&img);
+}
+
 /* A positive scale means big-endian samples. */
 static void test_big_endian_pfm_reads_correctly(void)
 {
@@ -342,11 +408,6 @@ static void test_16_bit_p6_reads_big_endian_samples(void)
 }
 
 /* ---- malformed files ---- */
-
-static rt_status decode_text(const char *text, rt_image *img)
-{
-    return rt_image_decode(text, strlen(text), img, NULL);
-}
 
 static void test_malformed_files_are_rejected_without_pixels(void)
 {
@@ -931,6 +992,8 @@ int main(void)
     RUN(test_ppm_clamps_to_0_1_and_writes_nan_as_0);
     RUN(test_pfm_bytes_are_pf_header_then_little_endian_rows_from_the_bottom);
     RUN(test_pfm_written_and_read_back_is_bit_exact);
+    RUN(test_a_tile_records_its_place_in_a_header_comment_and_reads_it_back);
+    RUN(test_crop_comments_that_do_not_fit_are_refused_and_others_are_skipped);
     RUN(test_big_endian_pfm_reads_correctly);
     RUN(test_greyscale_pfm_fills_all_three_channels);
     RUN(test_ascii_p3_with_comments_reads_code_over_maxval);

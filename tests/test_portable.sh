@@ -22,19 +22,14 @@
 # exits non-zero on a failure.
 
 cd "$(dirname "$0")/.." || exit 1
-# shellcheck source=tools/summary.sh
-. tools/summary.sh
+# shellcheck source=tests/checks.sh
+. tests/checks.sh
 BUILD=${BUILD:-build}
 MAKE=${MAKE:-make}
 PFM_TOLERANCE=${PFM_TOLERANCE:-9.5367431640625e-07}
 base=$BUILD/portable
 REF=gcc-O2
 mkdir -p "$base" || exit 1
-
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); echo "ok   $1"; }
-fail() { failed=$((failed + 1)); echo "FAIL $1${2:+: $2}"; }
 
 # variant NAME: the make arguments that build it
 variant() {

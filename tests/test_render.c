@@ -474,6 +474,92 @@ static void test_the_jobs_encoding_does_not_change_the_pixels(void)
     rt_scene_destroy(s);
 }
 
+/* ---- regions ---- */
+
+/* The region x, y, w, h of job's image, rendered alone, has the same pixels
+ * as that rectangle of the whole render, bit for bit, and says where it
+ * lies. */
+static bool region_matches(const rt_scene *s, rt_render_job job, const rt_image *whole, int x, int y, int w, int h)
+{
+    rt_image tile;
+    bool same = true;
+    int j;
+    job.options.region.x = x, job.options.region.y = y;
+    job.options.region.width = w, job.options.region.height = h;
+    if (rt_render(s, &job, &tile, NULL) != RT_OK)
+        return false;
+    same = tile.width == w && tile.height == h && tile.place.x == x && tile.place.y == y &&
+           tile.place.full_width == whole->width && tile.place.full_height == whole->height;
+    for (j = 0; same && j < h; j++)
+        same = memcmp(rt_image_at(&tile, 0, j), rt_image_at(whole, x, y + j), (size_t)w * 3 * sizeof(float)) == 0;
+    rt_image_free(&tile);
+    return same;
+}
+
+/* Columns at xs[0] = 0 < xs[1] < ... < xs[nx] = width, rows likewise. */
+static int tiling_mismatches(const rt_scene *s, const rt_render_job *job, const rt_image *whole, const int *xs,
+                             int nx, const int *ys, int ny)
+{
+    int i, j, bad = 0;
+    for (j = 0; j < ny; j++)
+        for (i = 0; i < nx; i++)
+            bad += !region_matches(s, *job, whole, xs[i], ys[j], xs[i + 1] - xs[i], ys[j + 1] - ys[j]);
+    return bad;
+}
+
+/* For the seed and a mesh scene (triangles, smooth normals, glass) at spp 1
+ * and 4 and adaptive: 2 x 2, 3 x 1 and ragged tilings of a 37 x 23 image
+ * (sizes that do not divide it) are the whole render's pixels. */
+static void test_regions_of_any_tiling_are_the_whole_renders_pixels(void)
+{
+    static const char *const scenes[] = {"examples/scenes/seed.scene", "examples/scenes/mesh.scene"};
+    static const int half_x[] = {0, 18, 37}, half_y[] = {0, 11, 23}, third_x[] = {0, 12, 25, 37}, all_y[] = {0, 23};
+    static const int ragged_x[] = {0, 1, 20, 31, 37}, ragged_y[] = {0, 7, 8, 23};
+    int k, mode;
+    for (k = 0; k < 2; k++)
+        for (mode = 0; mode < 3; mode++) {
+            rt_scene *s = NULL;
+            rt_render_job job;
+            rt_error err;
+            rt_image whole;
+            if (rt_scene_load(scenes[k], &s, &job, &err) != RT_OK) {
+                CHECK(false);
+                continue;
+            }
+            job.options.width = 37, job.options.height = 23;
+            job.options.spp = mode == 1 ? 4 : 1;
+            job.options.aa = mode == 2 ? RT_AA_ADAPTIVE : RT_AA_STRATIFIED;
+            job.options.aa_threshold = (rt_real)0.02; /* subdivide often */
+            CHECK_STATUS(rt_render(s, &job, &whole, NULL), RT_OK);
+            CHECK(whole.place.full_width == 0 && whole.place.full_height == 0);
+            CHECK(tiling_mismatches(s, &job, &whole, half_x, 2, half_y, 2) == 0);
+            CHECK(tiling_mismatches(s, &job, &whole, third_x, 3, all_y, 1) == 0);
+            CHECK(tiling_mismatches(s, &job, &whole, ragged_x, 4, ragged_y, 3) == 0);
+            /* the whole image as a region is a tile of itself */
+            CHECK(region_matches(s, job, &whole, 0, 0, 37, 23));
+            rt_image_free(&whole);
+            rt_scene_destroy(s);
+        }
+}
+
+/* A region must lie inside the image and hold a pixel; all zero is all. */
+static void test_a_region_outside_the_image_or_empty_is_refused(void)
+{
+    static const int bad[][4] = {{-1, 0, 4, 4}, {0, -1, 4, 4}, {0, 0, 0, 4}, {0, 0, 4, 0}, {21, 0, 4, 4},
+                                 {0, 15, 4, 4}, {24, 0, 1, 1}, {0, 0, 25, 1}, {1, 0, 0, 0}};
+    rt_render_options o;
+    size_t i;
+    rt_render_options_default(&o);
+    o.width = 24, o.height = 18;
+    CHECK_STATUS(rt_render_options_check(&o), RT_OK);
+    o.region.x = 20, o.region.y = 14, o.region.width = 4, o.region.height = 4;
+    CHECK_STATUS(rt_render_options_check(&o), RT_OK);
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        o.region.x = bad[i][0], o.region.y = bad[i][1], o.region.width = bad[i][2], o.region.height = bad[i][3];
+        CHECK_STATUS(rt_render_options_check(&o), RT_ERR_INVALID_ARGUMENT);
+    }
+}
+
 int main(void)
 {
     RUN(test_default_cutoff_keeps_the_seed_render_byte_identical);
@@ -492,5 +578,7 @@ int main(void)
     RUN(test_default_job_looks_from_z_1_at_the_origin_with_the_default_options_in_srgb);
     RUN(test_two_jobs_on_one_scene_give_the_images_each_gives_alone);
     RUN(test_the_jobs_encoding_does_not_change_the_pixels);
+    RUN(test_regions_of_any_tiling_are_the_whole_renders_pixels);
+    RUN(test_a_region_outside_the_image_or_empty_is_refused);
     return check_summary("test_render");
 }

@@ -356,6 +356,66 @@ if [ "$QUICK" != 1 ] && [ -f "$SHARED/seed.pov" ]; then
     fi
 fi
 
+# --- splitting a render over processes: frames and tiles, 1 and 2 at once
+# (wall time, medians of 3; the machine's cores: nproc) ---
+SPLIT_MD=$OUT/split.md
+CLI=$BUILD/raytrace-cli
+if [ "$QUICK" = 1 ]; then SP_W=160 SP_H=120 SP_SPP=1; else SP_W=640 SP_H=480 SP_SPP=4; fi
+now() { date +%s.%N; }
+# median3 CMD...: the median wall time of three runs of CMD, in seconds
+median3() {
+    for _ in 1 2 3; do
+        t0=$(now)
+        "$@" || return 1
+        t1=$(now)
+        echo "$t0 $t1" | awk '{ printf "%.6f\n", $2 - $1 }'
+    done | sort -n | sed -n 2p
+}
+split_frames_1() { "$CLI" -q -W $SP_W -H $SP_H --spp $SP_SPP --frames 8 -o "$OUT/split/one/f%d.ppm"; }
+split_frames_2() {
+    "$CLI" -q -W $SP_W -H $SP_H --spp $SP_SPP --frames 8 --frame-range 0-3 -o "$OUT/split/two/f%d.ppm" &
+    "$CLI" -q -W $SP_W -H $SP_H --spp $SP_SPP --frames 8 --frame-range 4-7 -o "$OUT/split/two/f%d.ppm"
+    rc=$?
+    wait $! && [ $rc -eq 0 ]
+}
+SP_TW=$((2 * SP_W)) SP_TH=$((2 * SP_H)) SP_HALF=$SP_H
+split_tiles_1() { "$CLI" -q -W $SP_TW -H $SP_TH --spp $SP_SPP -o "$OUT/split/whole.ppm"; }
+split_tiles_2() {
+    "$CLI" -q -W $SP_TW -H $SP_TH --spp $SP_SPP --crop 0,0,$SP_TW,$SP_HALF -o "$OUT/split/top.ppm" &
+    "$CLI" -q -W $SP_TW -H $SP_TH --spp $SP_SPP --crop 0,$SP_HALF,$SP_TW,$((SP_TH - SP_HALF)) \
+        -o "$OUT/split/bottom.ppm"
+    rc=$?
+    wait $! && [ $rc -eq 0 ]
+}
+split_stitch() { "$CLI" stitch -o "$OUT/split/stitched.ppm" "$OUT/split/top.ppm" "$OUT/split/bottom.ppm"; }
+rm -rf "$OUT/split" && mkdir -p "$OUT/split/one" "$OUT/split/two"
+if f1=$(median3 split_frames_1) && f2=$(median3 split_frames_2) && t1=$(median3 split_tiles_1) &&
+    t2=$(median3 split_tiles_2) && ts=$(median3 split_stitch); then
+    same=yes
+    for k in 0 1 2 3 4 5 6 7; do cmp -s "$OUT/split/one/f$k.ppm" "$OUT/split/two/f$k.ppm" || same=no; done
+    cmp -s "$OUT/split/whole.ppm" "$OUT/split/stitched.ppm" || same=no
+    {
+        echo "### Splitting a render over processes ($(nproc 2>/dev/null || echo '?') cores)"
+        echo
+        echo "The seed scene at spp $SP_SPP, wall time, medians of 3: 8 frames of ${SP_W}x${SP_H} in one process"
+        echo "and as two frame ranges run at once; one ${SP_TW}x${SP_TH} image whole and as two tiles (halves) run at"
+        echo "once, then stitched. The split files equal the single process's byte for byte: $same."
+        echo
+        echo "| work | 1 process [s] | 2 processes [s] | speed-up | stitch [s] | stitch / 1 process |"
+        echo "|---|--:|--:|--:|--:|--:|"
+        awk -v a="$f1" -v b="$f2" 'BEGIN { printf "| 8 frames | %.3f | %.3f | %.2f | - | - |\n", a, b, a / b }'
+        awk -v a="$t1" -v b="$t2" -v s="$ts" \
+            'BEGIN { printf "| 1 image, 2 tiles | %.3f | %.3f | %.2f | %.3f | %.1f%% |\n", a, b, a / (b + s), s, 100 * s / a }'
+        echo
+        echo "The tiles' speed-up counts the stitch: 1 process / (2 processes + stitch)."
+        echo
+    } > "$SPLIT_MD"
+    cat "$SPLIT_MD"
+else
+    note "the split-render timings failed"
+    : > "$SPLIT_MD"
+fi
+
 # --- instructions per ray (callgrind: exact, and the same on every run) ---
 # The whole CLI process without --stats (so nothing is counted), over the
 # rays a --stats run of the same render reports: parsing and writing the
@@ -489,6 +549,7 @@ SUM=$OUT/summary.md
     cat "$OUT/report.md"
     [ -s "$POV_MD" ] && cat "$POV_MD"
     [ -s "$CG_MD" ] && cat "$CG_MD"
+    [ -s "$SPLIT_MD" ] && cat "$SPLIT_MD"
     [ -s "$EMB_MD" ] && cat "$EMB_MD"
     [ -s "$TRI_MD" ] && cat "$TRI_MD"
     echo "## Details: double build"

@@ -28,10 +28,19 @@ typedef enum rt_encoding {
     RT_ENCODING_LINEAR /* code = round(255 v) */
 } rt_encoding;
 
+/* Where an image lies in a larger one: a tile of a render split by region
+ * (rt_render_options.region), which the writers record in the file's
+ * header and the readers read back (see rt_image_write_ppm). */
+typedef struct rt_image_place {
+    int x, y;                    /* its top-left pixel in the full image */
+    int full_width, full_height; /* the full image's size; 0: not a tile */
+} rt_image_place;
+
 typedef struct rt_image {
     int width, height;
     float *pixels; /* width * height * 3 */
     rt_allocator alloc;
+    rt_image_place place; /* all zero but for a tile */
 } rt_image;
 
 /* Allocates a black width x height image. Returns RT_ERR_INVALID_ARGUMENT for
@@ -57,7 +66,12 @@ float rt_decode_8bit(unsigned char c, rt_encoding enc);
 
 /* Writes img to path (see output.h for the rules); a PPM's bytes are
  * rt_encode_8bit's of each value (for sRGB found through a table of its 255
- * code thresholds, built once per image: no pow per value).
+ * code thresholds, built once per image: no pow per value). A tile (a
+ * place with a full width) has the header comment "# raytrace crop X Y of
+ * FULLW FULLH" as the line after the magic number; PPM readers skip it,
+ * as ImageMagick does in a PFM (netpbm's pfmtopam refuses comments in PFM:
+ * stitch the tiles first, `raytrace-cli stitch`). Other images have no
+ * comment.
  * RT_ERR_INVALID_ARGUMENT for an image without pixels or a NULL or empty
  * path; RT_ERR_IO when the path is refused or a write fails (nothing is left
  * behind, and an existing file is as it was); RT_ERR_TOO_LARGE for a path
@@ -78,7 +92,9 @@ rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f);
 #define RT_IMAGE_READ_MAX_BYTES ((size_t)RT_IMAGE_MAX_PIXELS * 12 + 65536)
 
 /* Reads a PPM (P6/P3) or PFM file into *out (which it creates), taking at
- * most RT_IMAGE_READ_MAX_BYTES from it. Returns RT_ERR_IO if the file cannot
+ * most RT_IMAGE_READ_MAX_BYTES from it; '#' comments in the header are
+ * skipped (in PFM too), and a crop comment as written above fills
+ * out->place (RT_ERR_FORMAT if the tile would not fit in its full image). Returns RT_ERR_IO if the file cannot
  * be read, RT_ERR_FORMAT if it is malformed, RT_ERR_INPUT_TOO_LARGE if it is
  * longer than the limit. */
 rt_status rt_image_read(const char *path, rt_image *out, const rt_allocator *alloc);

@@ -34,6 +34,12 @@ typedef enum rt_aa_mode {
 #define RT_MAX_AA_DEPTH 8
 #define RT_MAX_SPP 65536
 
+/* A rectangle of an image's pixels: columns x .. x + width - 1 and rows
+ * y .. y + height - 1, row 0 at the top. */
+typedef struct rt_region {
+    int x, y, width, height;
+} rt_region;
+
 typedef struct rt_render_options {
     int width, height;       /* 1 .. RT_IMAGE_MAX_SIDE; default 640 x 480 */
     int spp;                 /* samples per pixel, 1 .. RT_MAX_SPP; default 1:
@@ -50,7 +56,13 @@ typedef struct rt_render_options {
                                 linear radiance; default 0.1 */
     int aa_depth;            /* adaptive: at most this many halvings of a
                                 pixel, 0 .. RT_MAX_AA_DEPTH; default 2 */
-    rt_progress_fn progress; /* may be NULL */
+    rt_region region;        /* the pixels to render of the width x height
+                                image, inside it; all zero (the default):
+                                all of them. A region's pixels equal the
+                                same pixels of the whole render, bit for
+                                bit, in either aa mode: each is sampled as
+                                there (see rt_render) */
+    rt_progress_fn progress; /* may be NULL; its rows are the region's */
     void *progress_ud;
     rt_cancel_fn cancel;     /* asked every RT_CANCEL_POLL_RAYS rays traced
                                 (shadow rays included) and so at least every
@@ -67,8 +79,9 @@ typedef struct rt_render_options {
 /* Fills *opts with the defaults above. */
 void rt_render_options_default(rt_render_options *opts);
 
-/* RT_OK if every field is in range; RT_ERR_TOO_LARGE for an image beyond
- * RT_IMAGE_MAX_PIXELS; else RT_ERR_INVALID_ARGUMENT. */
+/* RT_OK if every field is in range (a region: all zero, or at least one
+ * pixel wide and high and inside the image); RT_ERR_TOO_LARGE for an image
+ * beyond RT_IMAGE_MAX_PIXELS; else RT_ERR_INVALID_ARGUMENT. */
 rt_status rt_render_options_check(const rt_render_options *opts);
 
 #endif

@@ -3,8 +3,10 @@
  * every NUL ends an argument (so "\0\0" gives two empty ones) and bytes after
  * the last NUL form one more. What parses is checked against the promises of
  * cli/options.h: the message is always terminated, an accepted output pattern
- * passes rt_cli_pattern_check, and rt_cli_pattern_format writes exactly
- * rt_cli_pattern_length bytes for the first and the last frame. */
+ * passes rt_cli_pattern_check, rt_cli_pattern_format writes exactly
+ * rt_cli_pattern_length bytes for the first and the last frame, a frame
+ * range lies inside the run, a crop holds a pixel, and stitch's tiles lie
+ * inside argv. */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -74,6 +76,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             check_pattern(opts.output, opts.frames - 1);
         }
         if (opts.mode == RT_CLI_HELP && (!rt_cli_help_text(0) || !rt_cli_help_text(1) || rt_cli_help_text(2)))
+            abort();
+        /* a frame range inside the run, a crop of at least a pixel */
+        if (opts.mode == RT_CLI_RENDER &&
+            (opts.first_frame < 0 || opts.first_frame > opts.last_frame || opts.last_frame >= opts.frames))
+            abort();
+        if (opts.mode == RT_CLI_RENDER && opts.have_crop &&
+            (opts.crop[0] < 0 || opts.crop[1] < 0 || opts.crop[2] < 1 || opts.crop[3] < 1))
+            abort();
+        /* stitch: one or more tiles, given together, inside argv */
+        if (opts.mode == RT_CLI_STITCH &&
+            (opts.n_tiles < 1 || opts.tiles < argv + 2 || opts.tiles + opts.n_tiles > argv + argc))
             abort();
     } else if (memchr(err, '\0', sizeof err) == NULL) {
         abort();
