@@ -193,12 +193,6 @@ RTI_INLINE bool crossing_accepts(const crossing *x, rt_vec3 a, rt_vec3 b, rt_vec
     return x->hit || (x->inside && surely_ahead(a, b, c, o, d));
 }
 
-/* The unit outward normal. */
-RTI_INLINE rt_vec3 normal_of(rt_vec3 a, rt_vec3 b, rt_vec3 c)
-{
-    return rti_unit(rt_vec3_cross(rt_vec3_sub(b, a), rt_vec3_sub(c, a)));
-}
-
 /* Vertex normal i of a smooth triangle. */
 static rt_vec3 vertex_normal(const rt_triangle *tr, int i)
 {
@@ -240,10 +234,10 @@ RTI_INLINE rt_real sum_abs(rt_vec3 v)
  * exact hit) plus 4 rounding steps of the longest edge; what a coordinate
  * gains the largest gives. m_i is at most 1/4, so on a triangle too small
  * for the clearance the point goes no further than towards its middle.
- * False if no coordinate moved. */
-static bool clear_of_edges(const rt_triangle *tr, rt_real err, rt_real b[3])
+ * n is the triangle's area_normal. False if no coordinate moved. */
+static bool clear_of_edges(const rt_triangle *tr, rt_vec3 n, rt_real err, rt_real b[3])
 {
-    rt_vec3 n = area_normal(tr->a, tr->b, tr->c), e[3];
+    rt_vec3 e[3];
     rt_real l1[3], longest, c, twice_area;
     bool moved = false;
     int i;
@@ -273,7 +267,7 @@ static bool clear_of_edges(const rt_triangle *tr, rt_real err, rt_real b[3])
 
 /* The point of barycentric coordinates b, with pbrt-v4's bound gamma(n)
  * sum |b_i v_i| on its distance from the exact surface. */
-static void surface_point(const rt_triangle *tr, const rt_real b[3], int n, rti_surface *at)
+RTI_INLINE void surface_point(const rt_triangle *tr, const rt_real b[3], int n, rti_surface *at)
 {
     rt_vec3 p0 = rt_vec3_scale(tr->a, b[0]), p1 = rt_vec3_scale(tr->b, b[1]), p2 = rt_vec3_scale(tr->c, b[2]);
     at->point = rt_vec3_add(rt_vec3_add(p0, p1), p2);
@@ -303,12 +297,13 @@ static rti_surface surface(const rt_triangle *tr, rt_vec3 o, rt_vec3 d)
 {
     crossing x = crossing_of(tr->a, tr->b, tr->c, o, shear_of(d), -RT_REAL_MAX, RT_REAL_MAX);
     rt_real inv = 1 / (x.det != 0 ? x.det : 1), b[3];
+    rt_vec3 n = area_normal(tr->a, tr->b, tr->c);
     rti_surface at;
     b[0] = x.e0 * inv, b[1] = x.e1 * inv, b[2] = x.e2 * inv;
     surface_point(tr, b, 7, &at);
-    if (clear_of_edges(tr, at.error.x + at.error.y + at.error.z, b))
+    if (clear_of_edges(tr, n, at.error.x + at.error.y + at.error.z, b))
         surface_point(tr, b, 9, &at);
-    at.normal = normal_of(tr->a, tr->b, tr->c);
+    at.normal = rti_unit(n); /* the unit outward normal */
     at.shading = shading_of(tr, b, at.normal);
     return at;
 }
