@@ -129,8 +129,8 @@ static int stitch_cover(const rt_cli_options *o, const tile *t, const rt_image *
         for (b = 0; b < a; b++)
             if (overlap(&t[a], &t[b], &x, &y)) {
                 snprintf(where, sizeof where, "(%d, %d)", x, y);
-                return stitch_fail(o->tiles[a], "overlaps %s at pixel %s", rt_cli_escape(o->tiles[b], other, sizeof other),
-                                   where);
+                return stitch_fail(o->tiles[a], "overlaps %s at pixel %s",
+                                   rt_cli_escape(o->tiles[b], other, sizeof other), where);
             }
     }
     if (area == (uint64_t)full->width * (uint64_t)full->height)

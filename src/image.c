@@ -261,13 +261,35 @@ static rt_status put(FILE *f, const void *data, size_t n)
     return fwrite(data, 1, n, f) == n ? RT_OK : RT_ERR_IO;
 }
 
+/* A place's tile, width x height, inside its full image, within the
+ * limits. */
+static bool place_fits(const rt_image_place *pl, int width, int height)
+{
+    return pl->x >= 0 && pl->y >= 0 && pl->full_width >= 1 && pl->full_width <= RT_IMAGE_MAX_SIDE &&
+           pl->full_height >= 1 && pl->full_height <= RT_IMAGE_MAX_SIDE && pl->x <= pl->full_width - width &&
+           pl->y <= pl->full_height - height;
+}
+
+/* Not a tile: the place all zero. */
+static bool place_none(const rt_image_place *pl)
+{
+    return pl->x == 0 && pl->y == 0 && pl->full_width == 0 && pl->full_height == 0;
+}
+
+/* A place that can be written: none, or one the image fits. */
+static bool place_valid(const rt_image *img)
+{
+    return place_none(&img->place) || place_fits(&img->place, img->width, img->height);
+}
+
 /* The header's crop comment ("# raytrace crop X Y of FULLW FULLH"), or
  * nothing if the image is not a tile. */
 #define PLACE_COMMENT "# raytrace crop"
 
-static rt_status place_put(FILE *f, const rt_image_place *pl)
+static rt_status place_put(FILE *f, const rt_image *img)
 {
-    if (pl->full_width <= 0)
+    const rt_image_place *pl = &img->place;
+    if (place_none(pl))
         return RT_OK;
     return fprintf(f, PLACE_COMMENT " %d %d of %d %d\n", pl->x, pl->y, pl->full_width, pl->full_height) < 0
                ? RT_ERR_IO
@@ -279,7 +301,9 @@ rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding en
     unsigned char row[3 * 1024];
     encoder e;
     int y, x0;
-    if (fputs("P6\n", f) < 0 || place_put(f, &img->place) != RT_OK ||
+    if (!place_valid(img))
+        return RT_ERR_INVALID_ARGUMENT;
+    if (fputs("P6\n", f) < 0 || place_put(f, img) != RT_OK ||
         fprintf(f, "%d %d\n255\n", img->width, img->height) < 0)
         return RT_ERR_IO;
     encoder_init(&e, enc);
@@ -309,8 +333,9 @@ rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f)
 {
     unsigned char buf[4 * 3 * 256];
     int y, x0, i;
-    if (fputs("PF\n", f) < 0 || place_put(f, &img->place) != RT_OK ||
-        fprintf(f, "%d %d\n-1.0\n", img->width, img->height) < 0)
+    if (!place_valid(img))
+        return RT_ERR_INVALID_ARGUMENT;
+    if (fputs("PF\n", f) < 0 || place_put(f, img) != RT_OK || fprintf(f, "%d %d\n-1.0\n", img->width, img->height) < 0)
         return RT_ERR_IO;
     for (y = img->height - 1; y >= 0; y--) /* PFM stores the bottom row first */
         for (x0 = 0; x0 < img->width; x0 += 256) {
@@ -554,14 +579,6 @@ static rt_status decode(reader *r, rt_image *out, const rt_allocator *alloc)
     }
 }
 
-/* A crop comment's tile inside its full image, within the limits. */
-static bool place_fits(const rt_image_place *pl, int width, int height)
-{
-    return pl->full_width >= 1 && pl->full_width <= RT_IMAGE_MAX_SIDE && pl->full_height >= 1 &&
-           pl->full_height <= RT_IMAGE_MAX_SIDE && pl->x <= pl->full_width - width &&
-           pl->y <= pl->full_height - height;
-}
-
 rt_status rt_image_decode(const void *data, size_t size, rt_image *out, const rt_allocator *alloc)
 {
     reader r;
@@ -574,7 +591,7 @@ rt_status rt_image_decode(const void *data, size_t size, rt_image *out, const rt
         return RT_ERR_FORMAT;
     if ((st = decode(&r, out, alloc)) != RT_OK)
         return st;
-    if (r.place.full_width != 0 || r.place.full_height != 0) {
+    if (!place_none(&r.place)) {
         if (!place_fits(&r.place, out->width, out->height)) {
             rt_image_free(out);
             return RT_ERR_FORMAT;

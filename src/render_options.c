@@ -53,7 +53,8 @@ rt_status rti_render_options_valid(const rt_render_options *o, rti_refusal *why)
                    false, RTI_RULE_IMAGE_SIZE, RT_IMAGE_MAX_SIDE, (rt_real)RT_IMAGE_MAX_PIXELS, "");
         return RT_ERR_TOO_LARGE;
     }
-    if (!region_valid(o, why) || !int_in(o->max_depth, 0, RT_MAX_DEPTH_LIMIT, "depth", why) || !int_in(o->spp, 1, RT_MAX_SPP, "spp", why) ||
+    if (!region_valid(o, why) || !int_in(o->max_depth, 0, RT_MAX_DEPTH_LIMIT, "depth", why) ||
+        !int_in(o->spp, 1, RT_MAX_SPP, "spp", why) ||
         !int_in((int)o->fresnel, RT_FRESNEL_SCHLICK, RT_FRESNEL_EXACT, "fresnel", why) ||
         !int_in((int)o->aa, RT_AA_STRATIFIED, RT_AA_ADAPTIVE, "aa", why) ||
         !int_in(o->aa_depth, 0, RT_MAX_AA_DEPTH, "aa_depth", why) ||

@@ -303,6 +303,29 @@ static void test_a_tile_records_its_place_in_a_header_comment_and_reads_it_back(
     }
 }
 
+/* A place the image does not fit is refused by the writers, nothing
+ * written. */
+static void test_a_place_the_tile_does_not_fit_is_not_written(void)
+{
+    static const int bad[][4] = {{-1, 0, 10, 12}, {0, -1, 10, 12}, {8, 0, 10, 12}, {0, 11, 10, 12},
+                                 {0, 0, 0, 12}, {0, 0, 70000, 12}};
+    const char *path = temp_path("badplace.ppm");
+    unsigned char buf[8];
+    rt_image img;
+    size_t i;
+    if (!make_coded_image(&img))
+        return;
+    remove(path);
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        img.place.x = bad[i][0], img.place.y = bad[i][1];
+        img.place.full_width = bad[i][2], img.place.full_height = bad[i][3];
+        CHECK_STATUS(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR), RT_ERR_INVALID_ARGUMENT);
+        CHECK_STATUS(rt_image_write_pfm(&img, path), RT_ERR_INVALID_ARGUMENT);
+        CHECK(read_bytes(path, buf, sizeof buf) < 0);
+    }
+    rt_image_free(&img);
+}
+
 /* Other comments are skipped in PFM as in PPM and give no place; a crop
  * comment whose tile does not fit its full image, or beyond the size
  * limit, is a format error. */
@@ -994,6 +1017,7 @@ int main(void)
     RUN(test_pfm_written_and_read_back_is_bit_exact);
     RUN(test_a_tile_records_its_place_in_a_header_comment_and_reads_it_back);
     RUN(test_crop_comments_that_do_not_fit_are_refused_and_others_are_skipped);
+    RUN(test_a_place_the_tile_does_not_fit_is_not_written);
     RUN(test_big_endian_pfm_reads_correctly);
     RUN(test_greyscale_pfm_fills_all_three_channels);
     RUN(test_ascii_p3_with_comments_reads_code_over_maxval);

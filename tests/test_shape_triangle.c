@@ -433,7 +433,8 @@ static void test_rays_spawned_at_a_wedge_edge_miss_or_meet_the_neighbour_as_they
                 rt_real x = sc * rng_range(&rng, -0.5, 0.5), r = sc * rng_range(&rng, 0.1, 0.6);
                 rt_real w = a * rng_range(&rng, 0.2, 0.8);
                 rt_vec3 target = rt_vec3_add(at, v3(x, 0, 0));
-                rt_vec3 o = rt_vec3_add(at, v3(x + sc * rng_range(&rng, -0.3, 0.3), r * rt_real_cos(w), r * rt_real_sin(w)));
+                rt_vec3 o = rt_vec3_add(at, v3(x + sc * rng_range(&rng, -0.3, 0.3), r * rt_real_cos(w),
+                                               r * rt_real_sin(w)));
                 rt_vec3 d = rt_vec3_sub(target, o);
                 rt_hit h, h2;
                 int m;

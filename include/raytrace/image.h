@@ -71,7 +71,8 @@ float rt_decode_8bit(unsigned char c, rt_encoding enc);
  * FULLW FULLH" as the line after the magic number; PPM readers skip it,
  * as ImageMagick does in a PFM (netpbm's pfmtopam refuses comments in PFM:
  * stitch the tiles first, `raytrace-cli stitch`). Other images have no
- * comment.
+ * comment. A place the image does not fit (negative, or beyond its full
+ * size or the side limit) is RT_ERR_INVALID_ARGUMENT, nothing written.
  * RT_ERR_INVALID_ARGUMENT for an image without pixels or a NULL or empty
  * path; RT_ERR_IO when the path is refused or a write fails (nothing is left
  * behind, and an existing file is as it was); RT_ERR_TOO_LARGE for a path
@@ -94,9 +95,10 @@ rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f);
 /* Reads a PPM (P6/P3) or PFM file into *out (which it creates), taking at
  * most RT_IMAGE_READ_MAX_BYTES from it; '#' comments in the header are
  * skipped (in PFM too), and a crop comment as written above fills
- * out->place (RT_ERR_FORMAT if the tile would not fit in its full image). Returns RT_ERR_IO if the file cannot
- * be read, RT_ERR_FORMAT if it is malformed, RT_ERR_INPUT_TOO_LARGE if it is
- * longer than the limit. */
+ * out->place. Returns RT_ERR_IO if the file cannot be read, RT_ERR_FORMAT
+ * if it is malformed (a crop comment whose tile does not fit its full
+ * image included), RT_ERR_INPUT_TOO_LARGE if it is longer than the
+ * limit. */
 rt_status rt_image_read(const char *path, rt_image *out, const rt_allocator *alloc);
 
 /* rt_image_read with a caller's limit: reading stops, with
