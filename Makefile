@@ -144,7 +144,7 @@ EXAMPLE_SRCS = $(wildcard examples/*.c)
 EXAMPLES = $(EXAMPLE_SRCS:examples/%.c=$(BUILD)/examples/%)
 CLI_SRCS = $(wildcard cli/*.c)
 
-.PHONY: all lib cli test examples install clean bench stress tools cross portable fuzz fuzz-build \
+.PHONY: all lib cli test examples install clean bench stress tools cross portable fuzz fuzz-build check-headers \
         coverage check-structure $(CROSS_RUNS)
 all: $(LIB) $(CLI)
 lib: $(LIB)
@@ -263,9 +263,6 @@ coverage:
 	    CFLAGS="--coverage $(CFLAGS)" LDFLAGS="--coverage $(LDFLAGS)" test; st=$$?; \
 	sh tests/coverage.sh $(BUILD)/coverage/obj $(SRCS) && exit $$st
 
-# raytrace.pc, for PREFIX: make install writes it (write_pc FILE), and
-# $(BUILD)/raytrace.pc is the same for the PREFIX of the build, which
-# tests/test_docs.sh checks against raytrace-cli --version.
 # The structure of the library: no include cycle between modules (a module
 # is src/foo.c, src/foo_internal.h and include/raytrace/foo.h) or files, and
 # no global symbol in $(LIB) that include/ does not declare. Not yet part of
@@ -275,6 +272,14 @@ check-structure: $(LIB)
 	NM="$(NM)" sh tools/check_exports.sh $(LIB) include || status=1; \
 	sh tools/check_kinds.sh . || status=1; exit $$status
 
+# Every public header alone as C99 and as C++11, and examples/minimal.cpp
+# built as C++ and run (needs a C++ compiler, $(CXX); CI runs it).
+check-headers: $(LIB) $(BUILD)/examples/minimal
+	@sh tools/check_headers.sh "$(CC)" "$(CXX)" "$(BUILD)"
+
+# raytrace.pc, for PREFIX: make install writes it (write_pc FILE), and
+# $(BUILD)/raytrace.pc is the same for the PREFIX of the build, which
+# tests/test_docs.sh checks against raytrace-cli --version.
 REAL_PC_CFLAGS = $(REAL_CFLAGS)
 write_pc = test -n "$(VERSION)" || { echo "include/raytrace.h: no RT_VERSION" >&2; exit 1; }; \
 	printf '%s\n' 'prefix=$(PREFIX)' 'includedir=$${prefix}/include' 'libdir=$${prefix}/lib' '' \

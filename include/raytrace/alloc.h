@@ -14,6 +14,10 @@
 
 #include <stddef.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef void *(*rt_alloc_fn)(void *ud, void *ptr, size_t old_size, size_t new_size);
 
 typedef struct rt_allocator {
@@ -23,5 +27,9 @@ typedef struct rt_allocator {
 
 /* The default allocator (realloc/free). */
 rt_allocator rt_allocator_default(void);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -10,6 +10,10 @@
 #include "ray.h"
 #include "status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct rt_camera {
     rt_vec3 eye, lookat, up; /* as given (up need not be unit or orthogonal) */
     rt_real fov_deg;
@@ -37,5 +41,9 @@ rt_ray rt_camera_ray(const rt_camera *cam, rt_real px, rt_real py, int width, in
  * eye' = lookat + (d.x cos dt + d.z sin dt, d.y, -d.x sin dt + d.z cos dt),
  * d = eye - lookat. */
 void rt_camera_animate(rt_camera *cam, rt_real dt);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

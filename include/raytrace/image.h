@@ -18,6 +18,10 @@
 #include "alloc.h"
 #include "status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Limits: each side at most RT_IMAGE_MAX_SIDE, the area at most
  * RT_IMAGE_MAX_PIXELS (about 1.5 GiB of floats). */
 #define RT_IMAGE_MAX_SIDE 65536
@@ -128,5 +132,9 @@ typedef struct rt_image_diff {
 
 /* RT_ERR_INVALID_ARGUMENT if the sizes differ. */
 rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc, rt_image_diff *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -10,6 +10,10 @@
 #include "status.h"
 #include "vec3.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum rt_light_kind {
     RT_LIGHT_DIRECTIONAL,
     RT_LIGHT_POINT
@@ -39,5 +43,9 @@ bool rt_light_sample(const rt_light *light, rt_vec3 p, rt_vec3 *to_light, rt_rea
 /* RT_OK if finite, radiance >= 0 and a directional light's direction is unit
  * length; else RT_ERR_INVALID_ARGUMENT. */
 rt_status rt_light_check(const rt_light *light);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

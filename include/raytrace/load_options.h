@@ -7,6 +7,10 @@
 #include "alloc.h"
 #include "status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* The largest scene file read by default: 1 GiB, some 15 million spheres of
  * the bench scenes' 70-byte lines, far beyond any hand-made or generated
  * scene this format serves; raise it with rt_load_options.max_bytes. */
@@ -24,5 +28,9 @@ typedef struct rt_load_options {
                                   NULL */
     void *cancel_ud;
 } rt_load_options;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

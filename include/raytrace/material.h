@@ -13,6 +13,10 @@
 #include "status.h"
 #include "vec3.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* The material kinds, one list: X(KIND, name) gives RT_MATERIAL_<KIND>, the
  * member `name` of rt_material's union and the scene-file word. */
 #define RT_MATERIAL_KINDS(X) X(ROUGH, rough) X(REFLECTIVE, reflective) X(REFRACTIVE, refractive)
@@ -105,5 +109,9 @@ rt_vec3 rt_fresnel_conductor_rgb(rt_real cos_i, rt_vec3 n, rt_vec3 kappa);
  * else RT_ERR_INVALID_ARGUMENT. rt_material_rough's ka = pi kd must be finite
  * too, so there kd <= RT_REAL_MAX / pi. */
 rt_status rt_material_check(const rt_material *m);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

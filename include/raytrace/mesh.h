@@ -17,6 +17,10 @@
 #include "status.h"
 #include "vec3.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct rt_mesh {
     rt_vec3 *vertices;
     size_t n_vertices;
@@ -140,5 +144,9 @@ rt_status rt_scene_add_mesh(struct rt_scene *scene, const rt_mesh *mesh, const r
  * placed), over every mesh added: for a scene file, what its mesh
  * statements dropped. */
 size_t rt_scene_dropped_faces(const struct rt_scene *scene);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

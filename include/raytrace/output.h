@@ -35,6 +35,10 @@
 #include <stdio.h>
 #include "status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* The longest path (target or temporary, NUL excluded) handled. */
 #define RT_OUTPUT_PATH_MAX 4095
 
@@ -79,5 +83,9 @@ rt_status rt_output_commit(rt_output *out);
 /* Closes out->file and removes the temporary; the target is untouched.
  * Safe on an output that is not open. */
 void rt_output_discard(rt_output *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

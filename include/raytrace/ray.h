@@ -12,6 +12,10 @@
 #include "shape_kinds.h"
 #include "vec3.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct rt_ray {
     rt_vec3 origin;
     rt_vec3 direction;
@@ -53,5 +57,9 @@ static inline rt_vec3 rt_ray_at(rt_ray r, rt_real t)
  * away from the surface, so a query with t_min = 0 cannot find the surface
  * it left. */
 rt_ray rt_ray_spawn(const rt_hit *hit, rt_vec3 dir);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -11,6 +11,10 @@
 #include <float.h>
 #include <math.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #ifdef RT_REAL_FLOAT
 typedef float rt_real;
 #define RT_REAL_EPSILON FLT_EPSILON
@@ -50,5 +54,9 @@ static inline int rt_real_is_finite(rt_real x)
 {
     return x == x && x - x == 0;
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -14,6 +14,10 @@
 #include "scene.h"
 #include "stats.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct rt_render_job {
     rt_camera camera;
     rt_render_options options;
@@ -51,5 +55,9 @@ void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_real *ox
  * though rt_render traces many rays at once: a batch of samples, depth
  * level by depth level. */
 rt_status rt_render(const rt_scene *scene, const rt_render_job *job, rt_image *out, rt_render_stats *stats);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

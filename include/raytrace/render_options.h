@@ -8,6 +8,10 @@
 #include "status.h"
 #include "vec3.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum rt_fresnel_mode {
     RT_FRESNEL_SCHLICK, /* F0 + (1 - F0)(1 - cos)^5: the seed's model */
     RT_FRESNEL_EXACT    /* rt_fresnel_conductor / rt_fresnel_dielectric */
@@ -83,5 +87,9 @@ void rt_render_options_default(rt_render_options *opts);
  * pixel wide and high and inside the image); RT_ERR_TOO_LARGE for an image
  * beyond RT_IMAGE_MAX_PIXELS; else RT_ERR_INVALID_ARGUMENT. */
 rt_status rt_render_options_check(const rt_render_options *opts);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -17,6 +17,10 @@
 #include "material.h"
 #include "shape.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct rt_scene rt_scene;
 
 /* How rt_scene_commit organises the shapes of each bounded kind (spheres,
@@ -87,5 +91,9 @@ bool rt_scene_intersect(const rt_scene *scene, rt_ray r, rt_real t_min, rt_real 
 /* True if any shape lies on the ray with t_min < t < t_max (shadow rays);
  * stops at the first one found. */
 bool rt_scene_occluded(const rt_scene *scene, rt_ray r, rt_real t_min, rt_real t_max);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

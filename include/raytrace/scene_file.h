@@ -17,6 +17,10 @@
 #include "render.h"
 #include "scene.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Parses NUL-terminated text; name is used in error messages. */
 rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_render_job *job, rt_error *err);
 
@@ -46,5 +50,9 @@ void rt_error_format(const rt_error *err, char *buf, size_t n);
  * does not fit is cut at a character or escape and ends with "...".
  * Returns buf. */
 const char *rt_text_escape(const char *s, size_t n, char *buf, size_t size);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

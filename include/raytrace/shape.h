@@ -26,6 +26,10 @@
 #include "ray.h"
 #include "status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 struct rt_scene;
 
 /* The radius range of spheres and cylinders: round limits inside those
@@ -187,5 +191,9 @@ rt_status rt_triangle_check(const rt_triangle *tri);
 
 rt_status rt_scene_add_triangle(struct rt_scene *scene, rt_triangle triangle);
 const rt_triangle *rt_scene_triangles(const struct rt_scene *scene, size_t *count);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

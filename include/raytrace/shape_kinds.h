@@ -10,6 +10,10 @@
 #ifndef RAYTRACE_SHAPE_KINDS_H
 #define RAYTRACE_SHAPE_KINDS_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define RT_SHAPE_KINDS(X) X(SPHERE, sphere) X(PLANE, plane) X(CYLINDER, cylinder) X(TRIANGLE, triangle)
 
 typedef enum rt_shape_kind {
@@ -21,5 +25,9 @@ typedef enum rt_shape_kind {
 
 /* The kind's name ("sphere"), or "unknown" for a value outside the list. */
 const char *rt_shape_kind_name(rt_shape_kind kind);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -8,6 +8,10 @@
 #include <stdint.h>
 #include "shape_kinds.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* What a render did; every field counts for one rt_render call. */
 typedef struct rt_render_stats {
     uint64_t primary_rays, shadow_rays, reflected_rays, refracted_rays;
@@ -23,5 +27,9 @@ typedef struct rt_render_stats {
 
 /* Adds the counts of *add to *sum (deepest: the larger). */
 void rt_render_stats_add(rt_render_stats *sum, const rt_render_stats *add);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

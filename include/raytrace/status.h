@@ -6,6 +6,10 @@
 #ifndef RAYTRACE_STATUS_H
 #define RAYTRACE_STATUS_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum rt_status {
     RT_OK = 0,
     RT_ERR_NO_MEMORY,        /* an allocation failed; nothing was changed */
@@ -37,5 +41,9 @@ typedef struct rt_error {
     int column;
     char message[256];
 } rt_error;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -22,6 +22,10 @@
 #include "scene.h"
 #include "stats.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Radiance along r at recursion depth `depth` (0 for a primary ray) into
  * *out, with the options' max_depth, fresnel, cutoff and cancel (the image
  * fields are not used). The direction need not be unit (it is normalised
@@ -38,5 +42,9 @@
  * bounded. */
 rt_status rt_trace(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,
                    rt_render_stats *stats, rt_vec3 *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

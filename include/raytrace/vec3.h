@@ -9,6 +9,10 @@
 #include <stdbool.h>
 #include "real.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct rt_vec3 {
     rt_real x, y, z;
 } rt_vec3;
@@ -133,5 +137,9 @@ static inline bool rt_vec3_refract(rt_vec3 d, rt_vec3 n, rt_real eta, rt_vec3 *o
     *out = rt_vec3_add(rt_vec3_scale(d, eta), rt_vec3_scale(n, eta * cos_i - rt_real_sqrt(k)));
     return true;
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
