@@ -64,9 +64,9 @@ ifeq ($(origin CC),default)
 CC = cc
 endif
 
-# The version is kept in one place, RT_VERSION in include/raytrace.h; the CLI
-# prints it and raytrace.pc (below) carries it.
-VERSION := $(shell sed -n 's/^.define RT_VERSION "\([^"]*\)".*/\1/p' include/raytrace.h)
+# The version is kept in one place, the numbers of include/raytrace/version.h;
+# the CLI prints it and raytrace.pc (below) carries it.
+VERSION := $(shell sh tools/version.sh)
 
 REAL_CFLAGS_double =
 REAL_CFLAGS_float = -DRT_REAL_FLOAT
@@ -281,7 +281,7 @@ check-headers: $(LIB) $(BUILD)/examples/minimal
 # $(BUILD)/raytrace.pc is the same for the PREFIX of the build, which
 # tests/test_docs.sh checks against raytrace-cli --version.
 REAL_PC_CFLAGS = $(REAL_CFLAGS)
-write_pc = test -n "$(VERSION)" || { echo "include/raytrace.h: no RT_VERSION" >&2; exit 1; }; \
+write_pc = test -n "$(VERSION)" || { echo "include/raytrace/version.h: no RT_VERSION_MAJOR/MINOR/PATCH" >&2; exit 1; }; \
 	printf '%s\n' 'prefix=$(PREFIX)' 'includedir=$${prefix}/include' 'libdir=$${prefix}/lib' '' \
 	  'Name: raytrace' 'Description: portable single-threaded Whitted-style ray tracer' \
 	  'Version: $(VERSION)' 'Cflags: -I$${includedir} $(REAL_PC_CFLAGS)' 'Libs: -L$${libdir} -lraytrace -lm' \

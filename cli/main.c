@@ -184,6 +184,8 @@ static int render_options(render_run *r)
         ro->height = o->height;
     if (o->spp > 0)
         ro->spp = o->spp;
+    if (o->have_seed)
+        ro->seed = (uint32_t)o->seed;
     if (o->depth >= 0)
         ro->max_depth = o->depth;
     if (o->fresnel >= 0)
@@ -369,7 +371,7 @@ int main(int argc, char **argv)
         fputs(rt_cli_help_text(1), stdout);
         return stdout_done();
     case RT_CLI_VERSION:
-        printf("raytrace-cli %s (rt_real = %s)\n", RT_VERSION, RT_REAL_NAME);
+        printf("raytrace-cli %s (library %s, rt_real = %s)\n", RT_VERSION_STRING, rt_version(), RT_REAL_NAME);
         return stdout_done();
     case RT_CLI_COMPARE:
         return rt_cli_compare(&o);

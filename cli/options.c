@@ -18,7 +18,7 @@
 enum {
     OPT_OUTPUT, OPT_WIDTH, OPT_HEIGHT, OPT_SPP, OPT_DEPTH, OPT_FRESNEL, OPT_FRAMES, OPT_DT,
     OPT_FORMAT, OPT_LINEAR, OPT_SRGB, OPT_STATS, OPT_QUIET, OPT_HELP, OPT_VERSION, OPT_AA,
-    OPT_AA_THRESHOLD, OPT_AA_DEPTH, OPT_CUTOFF, OPT_MAX_INPUT, OPT_CROP, OPT_FRAME_RANGE
+    OPT_AA_THRESHOLD, OPT_AA_DEPTH, OPT_CUTOFF, OPT_MAX_INPUT, OPT_CROP, OPT_FRAME_RANGE, OPT_SEED
 };
 
 typedef struct option {
@@ -35,6 +35,7 @@ static const option table[] = {
     { "width", 'W', 1, OPT_WIDTH, 0, 0 },
     { "height", 'H', 1, OPT_HEIGHT, 0, 0 },
     { "spp", 0, 1, OPT_SPP, 0, 0 },
+    { "seed", 0, 1, OPT_SEED, 0, 0 },
     { "depth", 0, 1, OPT_DEPTH, 0, 0 },
     { "fresnel", 0, 1, OPT_FRESNEL, 0, 0 },
     { "aa", 0, 1, OPT_AA, 0, 0 },
@@ -76,6 +77,8 @@ static const char help_options[] =
     "                       (default: the scene's, else 480)\n"
     "      --spp N          samples per pixel, 1..65536: 1 is the pixel centre,\n"
     "                       more are stratified (default: the scene's, else 1)\n"
+    "      --seed N         the sample sequence, 0..4294967295: another N\n"
+    "                       jitters the samples otherwise (default 0)\n"
     "      --depth N        maximum recursion depth, 0..64\n"
     "                       (default: the scene's, else 5)\n"
     "      --fresnel MODEL  schlick or exact (default: the scene's, else schlick)\n"
@@ -97,7 +100,9 @@ static const char help_options[] =
     "                       about the up axis through lookat\n"
     "                       (default 2*pi/N: one full turn over the frames)\n"
     "      --format FORMAT  ppm (8-bit binary P6) or pfm (linear floats)\n"
-    "                       (default: pfm if PATH ends in .pfm, else ppm)\n"
+    "                       (default: pfm if PATH ends in .pfm, else ppm; a\n"
+    "                       PATH ending in another image format's extension,\n"
+    "                       such as .png or .jpg, is refused without it)\n"
     "      --linear         8-bit PPM codes are round(255 v)\n"
     "      --srgb           8-bit PPM codes use the sRGB curve\n"
     "                       (default: the scene's encoding, else srgb;\n"
@@ -212,6 +217,28 @@ static int parse_ints(const char *opt, const char *s, char sep, int count, const
                         shown);
         p = end + (i + 1 < count);
     }
+    return 0;
+}
+
+/* A decimal integer from 0 to 4294967295, digits only. */
+static int parse_u32(const char *opt, const char *s, unsigned long *out, char *err, size_t n)
+{
+    char shown[RT_CLI_VALUE_SHOWN];
+    unsigned long v = 0;
+    const char *p = s;
+    int big = 0;
+    rt_cli_escape(s, shown, sizeof shown);
+    if (*p < '0' || *p > '9')
+        return fail(err, n, "%s: expected an integer from 0 to 4294967295, found '%s'", opt, shown);
+    for (; *p >= '0' && *p <= '9'; p++) {
+        v = v * 10 + (unsigned long)(*p - '0');
+        big |= v > 4294967295UL;
+        if (big)
+            v = 4294967295UL;
+    }
+    if (*p != '\0' || big)
+        return fail(err, n, "%s: expected an integer from 0 to 4294967295, found '%s'", opt, shown);
+    *out = v;
     return 0;
 }
 
@@ -386,6 +413,30 @@ void rt_cli_pattern_format(const char *pattern, int frame, char *buf, size_t n)
     pattern_expand(pattern, frame, &s);
 }
 
+/* The extension of the path's last name (after its last '.', which is not
+ * the name's first byte), or NULL. */
+static const char *extension_of(const char *path)
+{
+    const char *slash = strrchr(path, '/'), *name = slash ? slash + 1 : path, *dot = strrchr(name, '.');
+    return dot && dot != name ? dot + 1 : NULL;
+}
+
+/* True if ext names an image format other than PPM and PFM (which the CLI
+ * cannot write), compared without case. */
+static int foreign_image_extension(const char *ext)
+{
+    static const char *const names[] = {"png", "jpg", "jpeg", "exr", "tif", "tiff", "bmp", "gif", "webp",
+                                        "hdr", "tga", "avif", "heic", "jxl", "pgm", "pbm", "pam"};
+    size_t i, k;
+    for (i = 0; ext && i < sizeof names / sizeof names[0]; i++) {
+        for (k = 0; names[i][k] && (ext[k] | 0x20) == names[i][k]; k++)
+            ;
+        if (names[i][k] == '\0' && ext[k] == '\0')
+            return 1;
+    }
+    return 0;
+}
+
 static int ends_with_pfm(const char *s)
 {
     size_t len = strlen(s);
@@ -423,6 +474,9 @@ static int apply(rt_cli_options *o, const option *opt, const char *value, char *
     case OPT_WIDTH: return parse_int(name, value, 1, RT_IMAGE_MAX_SIDE, &o->width, err, n);
     case OPT_HEIGHT: return parse_int(name, value, 1, RT_IMAGE_MAX_SIDE, &o->height, err, n);
     case OPT_SPP: return parse_int(name, value, 1, RT_MAX_SPP, &o->spp, err, n);
+    case OPT_SEED:
+        o->have_seed = 1;
+        return parse_u32(name, value, &o->seed, err, n);
     case OPT_DEPTH: return parse_int(name, value, 0, RT_MAX_DEPTH_LIMIT, &o->depth, err, n);
     case OPT_FRAMES: return parse_int(name, value, 1, RT_CLI_MAX_FRAMES, &o->frames, err, n);
     case OPT_DT:
@@ -558,6 +612,13 @@ static int finish(rt_cli_options *o, int format_given, char *err, size_t n)
                            "--frames %d needs a frame number in the output path, such as "
                            "frame%%04d.ppm (found '%s')", o->frames,
                            rt_cli_escape(o->output, shown, sizeof shown));
+    }
+    if (!format_given && foreign_image_extension(extension_of(o->output))) {
+        char shown[RT_CLI_PATH_SHOWN];
+        return fail(err, n,
+                    "--output '%s': raytrace-cli writes PPM (.ppm) and PFM (.pfm) images, not .%s; give another "
+                    "name, or --format ppm or pfm to write one under this name",
+                    rt_cli_escape(o->output, shown, sizeof shown), extension_of(o->output));
     }
     if (!format_given)
         o->format = ends_with_pfm(o->output) ? RT_CLI_FORMAT_PFM : RT_CLI_FORMAT_PPM;

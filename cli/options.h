@@ -30,6 +30,8 @@ typedef struct rt_cli_options {
                            default "out.ppm" */
     int width, height;  /* 1 .. 65536, or -1 */
     int spp;            /* 1 .. 65536, or -1 */
+    int have_seed;      /* --seed given */
+    unsigned long seed; /* 0 .. 4294967295: the sample sequence */
     int depth;          /* 0 .. 64, or -1 */
     int fresnel;        /* rt_fresnel_mode, or -1 */
     int encoding;       /* rt_encoding, or -1 (compare: -1 means linear) */

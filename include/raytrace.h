@@ -5,8 +5,7 @@
 #ifndef RAYTRACE_H
 #define RAYTRACE_H
 
-#define RT_VERSION "0.1.0"
-
+#include "raytrace/version.h"
 #include "raytrace/real.h"
 #include "raytrace/vec3.h"
 #include "raytrace/status.h"

@@ -161,7 +161,20 @@ run -W 64 -H 48 --aa adaptive --aa-depth 3 --aa-threshold 0.05 -o "$d/a.ppm"
 if [ $rc -eq 0 ] && is_p6 "$d/a.ppm" 64 48 && differ "$d/a.ppm" "$d/x.ppm"; then
     pass "--aa adaptive renders a different picture"
 else fail "--aa adaptive renders a different picture"; fi
-if only_files "$d" x.pfm x.ppm y.pfm z.img w.pfm s.ppm n.ppm o.ppm c.ppm a.ppm; then pass "no temporary files are left"
+# an image extension it cannot write is a usage error (above); with --format
+# the file is written as asked under any name
+run -W 64 -H 48 --format ppm -o "$d/f.png"
+if [ $rc -eq 0 ] && cmp -s "$d/f.png" "$d/x.ppm"; then pass "--format ppm writes a PPM under a .png name when asked to"
+else fail "--format ppm writes a PPM under a .png name when asked to" "status $rc, $(cat "$T/err")"; fi
+# --seed: 0 is the default; another seed jitters 4 samples a pixel elsewhere,
+# and leaves 1 (the pixel's centre) alone
+run -W 64 -H 48 --spp 4 -o "$d/j.ppm" && run -W 64 -H 48 --spp 4 --seed 0 -o "$d/j0.ppm" &&
+    run -W 64 -H 48 --spp 4 --seed 4294967295 -o "$d/j7.ppm" && run -W 64 -H 48 --seed 7 -o "$d/j1.ppm"
+if [ $rc -eq 0 ] && cmp -s "$d/j.ppm" "$d/j0.ppm" && differ "$d/j7.ppm" "$d/j.ppm" && cmp -s "$d/j1.ppm" "$d/x.ppm"; then
+    pass "--seed 0 is the default, another seed jitters spp 4 differently, and spp 1 (the centre) not at all"
+else fail "--seed 0 is the default, another seed jitters spp 4 differently, and spp 1 (the centre) not at all"; fi
+if only_files "$d" x.pfm x.ppm y.pfm z.img w.pfm s.ppm n.ppm o.ppm c.ppm a.ppm f.png j.ppm j0.ppm j7.ppm j1.ppm; then
+    pass "no temporary files are left"
 else fail "no temporary files are left" "$(ls -A "$d" | tr '\n' ' ')"; fi
 
 # --- stats --------------------------------------------------------------------
@@ -372,6 +385,12 @@ usage -W -5
 usage --height 0
 usage -H -1
 usage --spp 0
+usage -o "$T/args/out.png"
+usage -o "$T/args/OUT.Jpg"
+usage --frames 2 -o "$T/args/f%d.exr"
+usage --seed -1
+usage --seed 4294967296
+usage --seed 12x
 usage --depth -1
 usage --depth 65
 usage --frames 0
@@ -449,10 +468,11 @@ else fail "--help exits 0 and lists the options" "status $rc"; fi
 run -h
 if [ $rc -eq 0 ] && grep -q -- '--output' "$T/out"; then pass "-h prints the help"
 else fail "-h prints the help" "status $rc"; fi
-version=$(sed -n 's/^#define RT_VERSION "\(.*\)"/\1/p' include/raytrace.h)
+version=$(sh tools/version.sh)
 run --version
-if [ $rc -eq 0 ] && grep -q "^raytrace-cli $version" "$T/out"; then pass "--version exits 0 and prints $version"
-else fail "--version exits 0 and prints $version" "status $rc, $(cat "$T/out")"; fi
+if [ $rc -eq 0 ] && grep -q "^raytrace-cli $version (library $version, rt_real = \(double\|float\))$" "$T/out"; then
+    pass "--version exits 0 and prints $version, the library's version and the precision"
+else fail "--version exits 0 and prints $version, the library's version and the precision" "status $rc, $(cat "$T/out")"; fi
 
 # --- the output path: nothing of the user's is lost ---------------------------
 

@@ -6,7 +6,7 @@
 #   - the block under "## Scene files" is the statement list of the comment
 #     that opens src/scene_file.c, exactly (without the comment's " * " and
 #     the list's own indentation);
-#   - RT_VERSION in include/raytrace.h, `raytrace-cli --version`, the Version
+#   - the version of include/raytrace/version.h, `raytrace-cli --version`, the Version
 #     of $BUILD/raytrace.pc (what make install writes) and every version
 #     number the README gives are one and the same.
 # Prints one line per check and ends with "N passed, M failed".
@@ -75,25 +75,25 @@ same "the README's scene-file statements are those of src/scene_file.c's comment
 
 # --- the version --------------------------------------------------------------------
 
-version=$(sed -n 's/^#define RT_VERSION "\([^"]*\)".*/\1/p' include/raytrace.h)
+version=$(sh tools/version.sh)
 if [ -n "$version" ]; then
-    pass "include/raytrace.h defines RT_VERSION ($version)"
+    pass "include/raytrace/version.h gives the version ($version)"
 else
-    fail "include/raytrace.h defines RT_VERSION" "no #define RT_VERSION \"...\""
+    fail "include/raytrace/version.h gives the version" "no #define RT_VERSION_MAJOR, _MINOR, _PATCH N"
 fi
 
 cli_version=$($RUN "$CLI" --version 2>&1 | sed -n 's/^raytrace-cli \([^ ]*\).*/\1/p')
 if [ -n "$version" ] && [ "$cli_version" = "$version" ]; then
     pass "raytrace-cli --version prints $version"
 else
-    fail "raytrace-cli --version prints RT_VERSION ($version)" "it prints '$cli_version'"
+    fail "raytrace-cli --version prints the version ($version)" "it prints '$cli_version'"
 fi
 
 pc_version=$(sed -n 's/^Version: *//p' "$BUILD/raytrace.pc" 2>/dev/null)
 if [ -n "$version" ] && [ "$pc_version" = "$version" ]; then
     pass "raytrace.pc gives Version: $version"
 else
-    fail "raytrace.pc gives RT_VERSION ($version)" "$BUILD/raytrace.pc has '$pc_version'"
+    fail "raytrace.pc gives the version ($version)" "$BUILD/raytrace.pc has '$pc_version'"
 fi
 
 # every N.N.N on a README line that speaks of the version
