@@ -287,7 +287,7 @@ write_pc = test -n "$(VERSION)" || { echo "include/raytrace/version.h: no RT_VER
 	  'Version: $(VERSION)' 'Cflags: -I$${includedir} $(REAL_PC_CFLAGS)' 'Libs: -L$${libdir} -lraytrace -lm' \
 	  > $(1)
 
-$(BUILD)/raytrace.pc: include/raytrace.h Makefile
+$(BUILD)/raytrace.pc: include/raytrace/version.h tools/version.sh Makefile
 	@mkdir -p $(dir $@)
 	@$(call write_pc,$@.tmp) && mv $@.tmp $@
 
