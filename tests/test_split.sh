@@ -9,8 +9,10 @@
 # the 37 x 23 image) stitch into a file cmp-identical to the whole render.
 # Every frame range a-b of a 10-frame orbit (all 55) renders exactly frames
 # a..b, each cmp-identical to the whole run's, so every partition of the
-# run into ranges gives the whole run's files. Under an emulator ($RUN set)
-# the scenes are the seed alone.
+# run into ranges gives the whole run's files. Under an emulator ($RUN set,
+# the cross builds, where every run is slow) a subset: the seed alone, spp
+# 4 and adaptive, the 2 x 2 and the ragged tilings, and the ranges 0-9,
+# 0-4, 5-9 and 3-3.
 
 cd "$(dirname "$0")/.." || exit 1
 # shellcheck source=tests/checks.sh
@@ -29,9 +31,16 @@ RAGGED="0,0,1,7 1,0,30,7 31,0,6,7 0,7,37,1 0,8,5,15 5,8,32,15"
 
 if [ -n "$RUN" ]; then
     scenes=examples/scenes/seed.scene
+    modes="4 adaptive"
+    tilings="2x2 ragged"
+    ranges="0-9 0-4 5-9 3-3"
 else
     scenes=$(ls examples/scenes/*.scene)
+    modes="1 4 adaptive"
+    tilings="2x2 3x1 ragged"
+    ranges=$(a=0; while [ $a -le 9 ]; do b=$a; while [ $b -le 9 ]; do echo "$a-$b"; b=$((b + 1)); done; a=$((a + 1)); done)
 fi
+nranges=$(echo $ranges | wc -w | tr -d ' ')
 
 # tiling_ok SCENE EXT SETTINGS TILING: renders each tile and stitches them;
 # true if the result is the whole render's bytes
@@ -52,7 +61,11 @@ tiling_ok() {
 
 for scene in $scenes; do
     name=$(basename "$scene" .scene)
-    for settings in "--spp 1" "--spp 4" "--aa adaptive --aa-threshold 0.02"; do
+    for mode in $modes; do
+        case $mode in
+        adaptive) settings="--aa adaptive --aa-threshold 0.02" ;;
+        *) settings="--spp $mode" ;;
+        esac
         for ext in ppm pfm; do
             what="$name, $settings, $ext"
             # shellcheck disable=SC2086
@@ -60,7 +73,7 @@ for scene in $scenes; do
                 fail "$what: whole render" "$(cat "$T/err")"
                 continue
             fi
-            for tiling in 2x2 3x1 ragged; do
+            for tiling in $tilings; do
                 case $tiling in
                 2x2) cells=$TWO_BY_TWO ;;
                 3x1) cells=$THREE_BY_ONE ;;
@@ -82,28 +95,23 @@ if ! $RUN "$CLI" -q -W 16 -H 12 --frames 10 -o "$T/all/f%02d.ppm" 2>"$T/err"; th
     fail "the whole 10-frame run" "$(cat "$T/err")"
 fi
 bad=""
-a=0
-while [ $a -le 9 ]; do
-    b=$a
-    while [ $b -le 9 ]; do
-        rm -rf "$T/range" && mkdir -p "$T/range"
-        if ! $RUN "$CLI" -q -W 16 -H 12 --frames 10 --frame-range "$a-$b" -o "$T/range/f%02d.ppm" 2>"$T/err"; then
-            bad="$bad $a-$b(failed)"
-        else
-            want=$(i=$a; while [ $i -le $b ]; do printf 'f%02d.ppm ' $i; i=$((i + 1)); done)
-            [ "$(ls "$T/range" | LC_ALL=C sort | tr '\n' ' ')" = "$want" ] || bad="$bad $a-$b(files)"
-            for f in $want; do
-                cmp -s "$T/range/$f" "$T/all/$f" || bad="$bad $a-$b($f)"
-            done
-        fi
-        b=$((b + 1))
-    done
-    a=$((a + 1))
+for r in $ranges; do
+    a=${r%-*} b=${r#*-}
+    rm -rf "$T/range" && mkdir -p "$T/range"
+    if ! $RUN "$CLI" -q -W 16 -H 12 --frames 10 --frame-range "$a-$b" -o "$T/range/f%02d.ppm" 2>"$T/err"; then
+        bad="$bad $a-$b(failed)"
+    else
+        want=$(i=$a; while [ $i -le $b ]; do printf 'f%02d.ppm ' $i; i=$((i + 1)); done)
+        [ "$(ls "$T/range" | LC_ALL=C sort | tr '\n' ' ')" = "$want" ] || bad="$bad $a-$b(files)"
+        for f in $want; do
+            cmp -s "$T/range/$f" "$T/all/$f" || bad="$bad $a-$b($f)"
+        done
+    fi
 done
 if [ -z "$bad" ]; then
-    pass "each of the 55 frame ranges of a 10-frame orbit renders just its frames, the whole run's bytes"
+    pass "each of $nranges frame ranges of a 10-frame orbit renders just its frames, the whole run's bytes"
 else
-    fail "each of the 55 frame ranges of a 10-frame orbit renders just its frames, the whole run's bytes" "$bad"
+    fail "each of $nranges frame ranges of a 10-frame orbit renders just its frames, the whole run's bytes" "$bad"
 fi
 
 # refusals: each leaves no output and says why, exit 2
