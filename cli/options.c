@@ -231,10 +231,9 @@ static int parse_u32(const char *opt, const char *s, unsigned long *out, char *e
     if (*p < '0' || *p > '9')
         return fail(err, n, "%s: expected an integer from 0 to 4294967295, found '%s'", opt, shown);
     for (; *p >= '0' && *p <= '9'; p++) {
-        v = v * 10 + (unsigned long)(*p - '0');
-        big |= v > 4294967295UL;
-        if (big)
-            v = 4294967295UL;
+        /* checked before it is computed: unsigned long may be 32 bits */
+        big |= v > (4294967295UL - (unsigned long)(*p - '0')) / 10;
+        v = big ? 4294967295UL : v * 10 + (unsigned long)(*p - '0');
     }
     if (*p != '\0' || big)
         return fail(err, n, "%s: expected an integer from 0 to 4294967295, found '%s'", opt, shown);
