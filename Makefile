@@ -31,6 +31,10 @@ CROSS_QEMU_s390x = qemu-s390x
 CROSS_QEMU_aarch64 = qemu-aarch64
 CROSS_QEMU_i686 = qemu-i386
 CROSS_CFLAGS_i686 = -msse2 -mfpmath=sse
+# (what to install for each, on Debian and Ubuntu)
+CROSS_PACKAGES_s390x = gcc-s390x-linux-gnu qemu-user
+CROSS_PACKAGES_aarch64 = gcc-aarch64-linux-gnu qemu-user
+CROSS_PACKAGES_i686 = gcc-i686-linux-gnu qemu-user
 
 TARGET ?=
 ifneq ($(TARGET),)
@@ -62,6 +66,20 @@ RUN ?=
 
 ifeq ($(origin CC),default)
 CC = cc
+endif
+
+# A compiler (or, for a cross target, its emulator) that is not installed
+# stops the build at once, naming it, rather than failing in the first
+# recipe (make clean needs neither).
+ifneq ($(filter-out clean,$(or $(MAKECMDGOALS),all)),)
+ifeq ($(shell command -v $(firstword $(CC)) 2>/dev/null),)
+$(error CC=$(CC): no such compiler is installed$(if $(TARGET), (TARGET=$(TARGET): apt-get install $(CROSS_PACKAGES_$(TARGET)))))
+endif
+ifneq ($(TARGET),)
+ifeq ($(shell command -v $(firstword $(RUN)) 2>/dev/null),)
+$(error TARGET=$(TARGET) runs its programs under $(firstword $(RUN)), which is not installed (apt-get install $(CROSS_PACKAGES_$(TARGET))))
+endif
+endif
 endif
 
 # The version is kept in one place, the numbers of include/raytrace/version.h;
@@ -133,6 +151,34 @@ TEST_CFLAGS_ALL = $(CFLAGS_COMMON) $(TEST_FLAGS_FAMILY)
 LDFLAGS_ALL = $(SAN_FLAGS) $(LDFLAGS)
 LDLIBS_ALL = -lm $(LDLIBS)
 
+# The library's objects are position-independent, so that the static library
+# too can go into a shared object (a plugin, a Python extension), and with
+# gcc and clang only the functions the public headers mark RT_API
+# (include/raytrace/api.h) have default visibility.
+cc_is_gnu = $(if $(filter 0,$(shell $(1) -v 2>&1 | grep -c -E '^gcc version|clang version')),,yes)
+LIB_CFLAGS = -fPIC $(if $(call cc_is_gnu,$(CC)),-fvisibility=hidden)
+
+# SHARED=1 (the default where the target is ELF: Linux and the BSDs) also
+# builds libraytrace.so.$(VERSION), whose soname is libraytrace.so.MAJOR, and
+# its two links; SHARED=0 builds the static library alone.
+VERSION_MAJOR = $(firstword $(subst ., ,$(VERSION)))
+CC_MACHINE := $(shell $(CC) -dumpmachine 2>/dev/null)
+SHARED ?= $(if $(findstring mingw,$(CC_MACHINE))$(findstring cygwin,$(CC_MACHINE))$(findstring darwin,$(CC_MACHINE)),0,1)
+SONAME = libraytrace.so.$(VERSION_MAJOR)
+SO = $(BUILD)/libraytrace.so.$(VERSION)
+SO_LINKS = $(BUILD)/$(SONAME) $(BUILD)/libraytrace.so
+SHARED_TARGETS_1 = $(SO) $(SO_LINKS)
+SHARED_TARGETS = $(SHARED_TARGETS_$(SHARED))
+
+# The configuration of the build, recorded in $(BUILD)/config: everything
+# compiled depends on it, and it is rewritten only when its text changes, so
+# `make REAL=float` after `make` (or another CC, OPT, SAN, ISA, TARGET,
+# CFLAGS, ...) rebuilds what the change affects, and nothing else is redone.
+CONFIG = $(BUILD)/config
+CONFIG_TEXT = CC=$(CC) TEST_CC=$(TEST_CC) AR=$(AR) TARGET=$(TARGET) REAL=$(REAL) ISA=$(ISA) \
+              OPT=$(OPT) SAN=$(SAN) SHARED=$(SHARED) CFLAGS=$(CFLAGS) LDFLAGS=$(LDFLAGS) LDLIBS=$(LDLIBS)
+shell_quote = '$(subst ','\'',$(1))'
+
 LIB = $(BUILD)/libraytrace.a
 CLI = $(BUILD)/raytrace-cli
 SRCS = $(wildcard src/*.c)
@@ -144,36 +190,48 @@ EXAMPLE_SRCS = $(wildcard examples/*.c)
 EXAMPLES = $(EXAMPLE_SRCS:examples/%.c=$(BUILD)/examples/%)
 CLI_SRCS = $(wildcard cli/*.c)
 
-.PHONY: all lib cli test examples install clean bench stress tools cross portable fuzz fuzz-build check-headers \
-        coverage check-structure $(CROSS_RUNS)
-all: $(LIB) $(CLI)
-lib: $(LIB)
+.PHONY: all lib cli test examples install uninstall clean bench stress tools cross portable fuzz fuzz-build \
+        check-headers check-package package coverage check-structure run FORCE $(CROSS_RUNS)
+all: $(LIB) $(SHARED_TARGETS) $(CLI)
+lib: $(LIB) $(SHARED_TARGETS)
 cli: $(CLI)
 
-$(BUILD)/obj/%.o: src/%.c $(HDRS)
+$(CONFIG): FORCE
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) -c -o $@ $<
+	@printf '%s\n' $(call shell_quote,$(CONFIG_TEXT)) > $@.tmp; \
+	if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv $@.tmp $@; fi
+FORCE:
+
+$(BUILD)/obj/%.o: src/%.c $(HDRS) $(CONFIG)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) $(LIB_CFLAGS) -c -o $@ $<
 
 $(LIB): $(OBJS)
 	@mkdir -p $(dir $@)
 	rm -f $@
 	$(AR) rcs $@ $(OBJS)
 
+$(SO): $(OBJS)
+	$(CC) -shared -Wl,-soname,$(SONAME) -o $@ $(OBJS) $(LDFLAGS_ALL) $(LDLIBS_ALL)
+
+$(SO_LINKS): $(SO)
+	ln -sf $(notdir $(SO)) $@
+
 # The CLI embeds examples/scenes/seed.scene, byte for byte, as a C string.
 $(BUILD)/gen/seed_scene.h: examples/scenes/seed.scene tools/embed.sh
 	@mkdir -p $(dir $@)
 	sh tools/embed.sh rt_cli_seed_scene < examples/scenes/seed.scene > $@.tmp && mv $@.tmp $@
 
-$(CLI): $(CLI_SRCS) $(wildcard cli/*.h) $(BUILD)/gen/seed_scene.h $(LIB) $(HDRS)
+$(CLI): $(CLI_SRCS) $(wildcard cli/*.h) $(BUILD)/gen/seed_scene.h $(LIB) $(HDRS) $(CONFIG)
 	$(CC) $(CFLAGS_ALL) -I$(BUILD)/gen -o $@ $(CLI_SRCS) $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
 
 # Test programs are compiled with TEST_CC and linked by CC (see tcc above).
-$(BUILD)/tests/%: tests/%.c tests/check.h tests/shorthand.h $(LIB) $(HDRS)
+$(BUILD)/tests/%: tests/%.c $(wildcard tests/*.h) $(LIB) $(HDRS) $(CONFIG)
 	@mkdir -p $(dir $@)
 	$(TEST_CC) $(TEST_CFLAGS_ALL) -c -o $@.o $<
 	$(CC) $(CFLAGS_ALL) -o $@ $@.o $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
 
-$(BUILD)/examples/%: examples/%.c $(LIB) $(HDRS)
+$(BUILD)/examples/%: examples/%.c $(LIB) $(HDRS) $(CONFIG)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -o $@ $< $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
 
@@ -181,7 +239,7 @@ examples: $(EXAMPLES)
 
 # Programs that are not unit tests: the benchmark and the stress test (which
 # reports through tests/check.h).
-$(BUILD)/tools/%: tools/%.c tests/check.h $(LIB) $(HDRS)
+$(BUILD)/tools/%: tools/%.c tests/check.h $(LIB) $(HDRS) $(CONFIG)
 	@mkdir -p $(dir $@)
 	$(TEST_CC) $(TEST_CFLAGS_ALL) -Itests -c -o $@.o $<
 	$(CC) $(CFLAGS_ALL) -o $@ $@.o $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
@@ -201,9 +259,10 @@ bench: $(BUILD)/tools/bench $(CLI)
 # Each test program (and the end-to-end script tests/test_cli.sh) prints
 # "N passed, M failed" (tests/check.h, tools/summary.sh); tests/run.sh adds
 # them up and fails if any program failed or crashed.
-test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress $(BUILD)/raytrace.pc
-	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS) $(BUILD)/tools/stress tests/test_examples.sh \
-	    tests/test_cli.sh tests/test_split.sh tests/test_docs.sh tests/test_structure.sh
+test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress $(BUILD)/raytrace.pc $(SHARED_TARGETS)
+	@BUILD="$(BUILD)" RUN="$(RUN)" CC="$(CC)" NM="$(NM)" CFLAGS_ALL="$(CFLAGS_ALL)" LDFLAGS_ALL="$(LDFLAGS_ALL)" \
+	    sh tests/run.sh tests/test_shared.sh $(TESTS) $(BUILD)/tools/stress tests/test_examples.sh \
+	    tests/test_cli.sh tests/test_split.sh tests/test_png.sh tests/test_docs.sh tests/test_structure.sh
 
 # Every cross target, each in its own build directory; with -j2 two run at
 # once. Each target's output is kept in $(BUILD)/cross/<target>.log and shown
@@ -277,27 +336,89 @@ check-structure: $(LIB)
 check-headers: $(LIB) $(BUILD)/examples/minimal
 	@sh tools/check_headers.sh "$(CC)" "$(CXX)" "$(BUILD)"
 
-# raytrace.pc, for PREFIX: make install writes it (write_pc FILE), and
+# What make install writes: raytrace.pc (tools/package.sh pc) and the CMake
+# package (tools/package.sh cmake) for PREFIX, and the man pages, made from
+# raytrace-cli --help and from the headers' own comments (tools/man.sh).
 # $(BUILD)/raytrace.pc is the same for the PREFIX of the build, which
-# tests/test_docs.sh checks against raytrace-cli --version.
-REAL_PC_CFLAGS = $(REAL_CFLAGS)
-write_pc = test -n "$(VERSION)" || { echo "include/raytrace/version.h: no RT_VERSION_MAJOR/MINOR/PATCH" >&2; exit 1; }; \
-	printf '%s\n' 'prefix=$(PREFIX)' 'includedir=$${prefix}/include' 'libdir=$${prefix}/lib' '' \
-	  'Name: raytrace' 'Description: portable single-threaded Whitted-style ray tracer' \
-	  'Version: $(VERSION)' 'Cflags: -I$${includedir} $(REAL_PC_CFLAGS)' 'Libs: -L$${libdir} -lraytrace -lm' \
-	  > $(1)
+# tests/test_docs.sh checks against raytrace-cli --version; each is rewritten
+# only when its text changes.
+PACKAGE_VARS = VERSION="$(VERSION)" PREFIX="$(PREFIX)" REAL_CFLAGS="$(REAL_CFLAGS)" SHARED="$(SHARED)" \
+               SONAME="$(SONAME)"
+update = if cmp -s $(1).tmp $(1); then rm -f $(1).tmp; else mv $(1).tmp $(1); fi
 
-$(BUILD)/raytrace.pc: include/raytrace/version.h tools/version.sh Makefile
+$(BUILD)/raytrace.pc: FORCE $(CONFIG)
+	@$(PACKAGE_VARS) sh tools/package.sh pc > $@.tmp && $(call update,$@)
+
+$(BUILD)/cmake/raytraceConfig.cmake: FORCE $(CONFIG)
 	@mkdir -p $(dir $@)
-	@$(call write_pc,$@.tmp) && mv $@.tmp $@
+	@$(PACKAGE_VARS) sh tools/package.sh cmake > $@.tmp && $(call update,$@)
 
-install: all
-	mkdir -p $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/include/raytrace $(DESTDIR)$(PREFIX)/bin
-	cp $(LIB) $(DESTDIR)$(PREFIX)/lib/
-	cp include/raytrace.h $(DESTDIR)$(PREFIX)/include/
-	cp include/raytrace/*.h $(DESTDIR)$(PREFIX)/include/raytrace/
-	if [ -f $(CLI) ]; then cp $(CLI) $(DESTDIR)$(PREFIX)/bin/; fi
-	$(call write_pc,$(DESTDIR)$(PREFIX)/lib/pkgconfig/raytrace.pc)
+$(BUILD)/cmake/raytraceConfigVersion.cmake: FORCE $(CONFIG)
+	@mkdir -p $(dir $@)
+	@$(PACKAGE_VARS) sh tools/package.sh cmake-version > $@.tmp && $(call update,$@)
+
+# (the date of a page is that of the last commit, where the sources are a
+# git clone)
+MAN_DATE := $(shell git log -1 --format=%cs 2>/dev/null)
+$(BUILD)/man/raytrace-cli.1: $(CLI) tools/man.sh
+	@mkdir -p $(dir $@)
+	$(RUN) $(CLI) --help > $@.help && VERSION="$(VERSION)" DATE="$(MAN_DATE)" sh tools/man.sh cli $@.help > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/man/raytrace.3: include/raytrace.h $(HDRS) tools/man.sh
+	@mkdir -p $(dir $@)
+	VERSION="$(VERSION)" DATE="$(MAN_DATE)" sh tools/man.sh api include > $@.tmp && mv $@.tmp $@
+
+PACKAGE_FILES = $(BUILD)/raytrace.pc $(BUILD)/cmake/raytraceConfig.cmake \
+                $(BUILD)/cmake/raytraceConfigVersion.cmake $(BUILD)/man/raytrace-cli.1 $(BUILD)/man/raytrace.3
+package: all $(PACKAGE_FILES)
+
+# Installed: lib/libraytrace.a, lib/libraytrace.so.VERSION with its links
+# .so.MAJOR and .so (SHARED=1), include/raytrace.h and include/raytrace/,
+# bin/raytrace-cli, lib/pkgconfig/raytrace.pc, lib/cmake/raytrace/ and
+# share/man/man1/raytrace-cli.1, man3/raytrace.3. make uninstall removes
+# exactly these (the headers of this version) and the two directories of
+# our own, include/raytrace and lib/cmake/raytrace, when it leaves them
+# empty (never lib/, bin/ or another shared one). With DESTDIR empty,
+# ldconfig refreshes the loader's cache where it can.
+DEST = $(DESTDIR)$(PREFIX)
+install: package
+	mkdir -p $(DEST)/lib/pkgconfig $(DEST)/lib/cmake/raytrace $(DEST)/include/raytrace $(DEST)/bin \
+	    $(DEST)/share/man/man1 $(DEST)/share/man/man3
+	cp $(LIB) $(DEST)/lib/
+	if [ "$(SHARED)" = 1 ]; then cp $(SO) $(DEST)/lib/ && \
+	    ln -sf $(notdir $(SO)) $(DEST)/lib/$(SONAME) && ln -sf $(SONAME) $(DEST)/lib/libraytrace.so; fi
+	cp include/raytrace.h $(DEST)/include/
+	cp include/raytrace/*.h $(DEST)/include/raytrace/
+	cp $(CLI) $(DEST)/bin/
+	cp $(BUILD)/raytrace.pc $(DEST)/lib/pkgconfig/
+	cp $(BUILD)/cmake/raytraceConfig.cmake $(BUILD)/cmake/raytraceConfigVersion.cmake $(DEST)/lib/cmake/raytrace/
+	cp $(BUILD)/man/raytrace-cli.1 $(DEST)/share/man/man1/
+	cp $(BUILD)/man/raytrace.3 $(DEST)/share/man/man3/
+	@if [ -z "$(DESTDIR)" ] && [ "$(SHARED)" = 1 ] && command -v ldconfig >/dev/null 2>&1 && \
+	    [ -w /etc/ld.so.cache ]; then ldconfig; fi
+
+uninstall:
+	rm -f $(DEST)/lib/libraytrace.a $(DEST)/lib/libraytrace.so $(DEST)/lib/libraytrace.so.$(VERSION_MAJOR) \
+	    $(DEST)/lib/libraytrace.so.$(VERSION) $(DEST)/include/raytrace.h \
+	    $(patsubst include/%,$(DEST)/include/%,$(wildcard include/raytrace/*.h)) $(DEST)/bin/raytrace-cli \
+	    $(DEST)/lib/pkgconfig/raytrace.pc $(DEST)/lib/cmake/raytrace/raytraceConfig.cmake \
+	    $(DEST)/lib/cmake/raytrace/raytraceConfigVersion.cmake $(DEST)/share/man/man1/raytrace-cli.1 \
+	    $(DEST)/share/man/man3/raytrace.3
+	-@rmdir $(DEST)/include/raytrace $(DEST)/lib/cmake/raytrace 2>/dev/null; true
+
+# The package as a user meets it (tests/test_package.sh): make install into
+# a fresh prefix, a program built against it with pkg-config (shared and
+# --static) and with CMake, man pages linted, make uninstall leaving nothing,
+# REAL=float installing a float library, .pc and CLI, and the build stamp
+# rebuilding on a change of configuration. CI runs it.
+check-package: all
+	@BUILD="$(BUILD)" MAKE="$(MAKE)" CC="$(CC)" sh tests/test_package.sh
+
+# Builds the CLI and renders the embedded seed scene (make run OUT=file).
+OUT ?= seed.png
+run: $(CLI)
+	$(RUN) $(CLI) -o $(OUT)
+	@echo "make run: the seed scene is rendered in $(abspath $(OUT))"
 
 clean:
 	rm -rf $(BUILD)

@@ -24,6 +24,8 @@
 #include "stitch.h"
 
 #define RT_CLI_SEED_NAME "seed.scene (embedded)"
+/* The scene "-" is read from standard input, and called this in messages. */
+#define RT_CLI_STDIN_NAME "<stdin>"
 
 static int usage_error(const char *msg)
 {
@@ -59,13 +61,26 @@ static void run_free(render_run *r)
     free(r->path);
 }
 
-/* The scene must be a readable file that is not a directory. */
+static bool scene_is_stdin(const render_run *r)
+{
+    return r->o->scene && strcmp(r->o->scene, "-") == 0;
+}
+
+/* The name of the scene in messages. */
+static const char *scene_name(const render_run *r)
+{
+    if (!r->o->scene)
+        return RT_CLI_SEED_NAME;
+    return scene_is_stdin(r) ? RT_CLI_STDIN_NAME : r->o->scene;
+}
+
+/* The scene must be a readable file that is not a directory (or "-"). */
 static int check_scene(render_run *r)
 {
     const char *path = r->o->scene;
     char shown[RT_CLI_PATH_MAX + 64];
     FILE *f;
-    if (!path)
+    if (!path || scene_is_stdin(r))
         return 0;
     rt_cli_escape(path, shown, sizeof shown);
     if (stat(path, &r->scene_st) != 0) {
@@ -136,14 +151,16 @@ static int load_scene(render_run *r)
     memset(&lo, 0, sizeof lo);
     lo.cancel = rt_cli_cancel;
     lo.max_bytes = r->o->max_input; /* 0: the library's default */
-    if (r->o->scene)
+    if (scene_is_stdin(r))
+        st = rt_scene_load_stream(stdin, RT_CLI_STDIN_NAME, &lo, &r->scene, &r->job, &e);
+    else if (r->o->scene)
         st = rt_scene_load_with(r->o->scene, &lo, &r->scene, &r->job, &e);
     else
         st = rt_scene_parse(rt_cli_seed_scene, RT_CLI_SEED_NAME, &r->scene, &r->job, &e);
     if (st == RT_OK) {
         size_t dropped = rt_scene_dropped_faces(r->scene);
         if (dropped && !r->o->quiet) {
-            rt_cli_escape(r->o->scene ? r->o->scene : RT_CLI_SEED_NAME, shown, sizeof shown);
+            rt_cli_escape(scene_name(r), shown, sizeof shown);
             fprintf(stderr, "raytrace-cli: %s: %lu mesh face%s with no area dropped\n", shown, (unsigned long)dropped,
                     dropped == 1 ? "" : "s");
         }
@@ -152,7 +169,7 @@ static int load_scene(render_run *r)
     r->scene = NULL;
     if (st == RT_ERR_CANCELLED)
         return 1; /* the caller sees the signal */
-    rt_cli_escape(r->o->scene ? r->o->scene : RT_CLI_SEED_NAME, shown, sizeof shown);
+    rt_cli_escape(scene_name(r), shown, sizeof shown);
     if (st == RT_ERR_NO_MEMORY) {
         fprintf(stderr, "raytrace-cli: %s: %s\n", shown, rt_status_string(st));
         return 1;

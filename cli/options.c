@@ -18,7 +18,8 @@
 enum {
     OPT_OUTPUT, OPT_WIDTH, OPT_HEIGHT, OPT_SPP, OPT_DEPTH, OPT_FRESNEL, OPT_FRAMES, OPT_DT,
     OPT_FORMAT, OPT_LINEAR, OPT_SRGB, OPT_STATS, OPT_QUIET, OPT_HELP, OPT_VERSION, OPT_AA,
-    OPT_AA_THRESHOLD, OPT_AA_DEPTH, OPT_CUTOFF, OPT_MAX_INPUT, OPT_CROP, OPT_FRAME_RANGE, OPT_SEED
+    OPT_AA_THRESHOLD, OPT_AA_DEPTH, OPT_CUTOFF, OPT_MAX_INPUT, OPT_CROP, OPT_FRAME_RANGE, OPT_SEED,
+    OPT_BIT_DEPTH
 };
 
 typedef struct option {
@@ -47,6 +48,7 @@ static const option table[] = {
     { "crop", 0, 1, OPT_CROP, 0, 0 },
     { "dt", 0, 1, OPT_DT, 0, 0 },
     { "format", 0, 1, OPT_FORMAT, 0, 0 },
+    { "bit-depth", 0, 1, OPT_BIT_DEPTH, 0, 0 },
     { "linear", 0, 0, OPT_LINEAR, 1, 0 },
     { "srgb", 0, 0, OPT_SRGB, 1, 0 },
     { "stats", 0, 0, OPT_STATS, 0, 0 },
@@ -63,8 +65,9 @@ static const char help_options[] =
     "       raytrace-cli compare [--linear|--srgb] [--max-input BYTES] A B\n"
     "       raytrace-cli stitch -o OUT [--max-input BYTES] TILE...\n"
     "\n"
-    "Renders SCENE (a scene file; without one, the embedded seed scene) to PPM\n"
-    "or PFM images. Options override the scene's `image` and `render` lines.\n"
+    "Renders SCENE (a scene file, - for standard input; without one, the\n"
+    "embedded seed scene) to PPM, PNG or PFM images. Options override the\n"
+    "scene's `image` and `render` lines.\n"
     "\n"
     "  -o, --output PATH    output file (default out.ppm), - for standard\n"
     "                       output; taken literally for one frame; with\n"
@@ -99,12 +102,16 @@ static const char help_options[] =
     "      --dt RADIANS     frame k shows the file's camera orbited by k*dt\n"
     "                       about the up axis through lookat\n"
     "                       (default 2*pi/N: one full turn over the frames)\n"
-    "      --format FORMAT  ppm (8-bit binary P6) or pfm (linear floats)\n"
-    "                       (default: pfm if PATH ends in .pfm, else ppm; a\n"
-    "                       PATH ending in another image format's extension,\n"
-    "                       such as .png or .jpg, is refused without it)\n"
-    "      --linear         8-bit PPM codes are round(255 v)\n"
-    "      --srgb           8-bit PPM codes use the sRGB curve\n"
+    "      --format FORMAT  ppm (8-bit binary P6), png (8-bit, or 16-bit with\n"
+    "                       --bit-depth 16) or pfm (linear floats) (default:\n"
+    "                       from PATH's extension, .ppm, .png or .pfm in any\n"
+    "                       case, else ppm; a PATH ending in another image\n"
+    "                       format's extension, such as .jpg, is refused\n"
+    "                       without it)\n"
+    "      --bit-depth N    PNG only: 8 (default) or 16 bits a channel; 16 is\n"
+    "                       linear, round(65535 v), so not with --srgb\n"
+    "      --linear         8-bit PPM and PNG codes are round(255 v)\n"
+    "      --srgb           8-bit PPM and PNG codes use the sRGB curve\n"
     "                       (default: the scene's encoding, else srgb;\n"
     "                       the seed scene asks for linear)\n"
     "      --stats          print render statistics to stdout when done,\n"
@@ -123,7 +130,8 @@ static const char help_options[] =
 static const char help_rules[] =
     "\n"
     "stitch -o OUT TILE... joins the --crop tiles of one image, which must\n"
-    "cover it exactly, into OUT: the same bytes as rendering it whole.\n"
+    "cover it exactly, into OUT (PPM or PFM, as the tiles): the same bytes as\n"
+    "rendering it whole.\n"
     "\n"
     "compare A B reads two PPM or PFM images of the same size and prints rmse,\n"
     "psnr, max_abs, differing, differing_8bit (pixels whose 8-bit codes differ\n"
@@ -420,31 +428,26 @@ static const char *extension_of(const char *path)
     return dot && dot != name ? dot + 1 : NULL;
 }
 
-/* True if ext names an image format other than PPM and PFM (which the CLI
- * cannot write), compared without case. */
-static int foreign_image_extension(const char *ext)
+/* True if ext is name (lower case), compared without case. */
+static int extension_is(const char *ext, const char *name)
 {
-    static const char *const names[] = {"png", "jpg", "jpeg", "exr", "tif", "tiff", "bmp", "gif", "webp",
-                                        "hdr", "tga", "avif", "heic", "jxl", "pgm", "pbm", "pam"};
-    size_t i, k;
-    for (i = 0; ext && i < sizeof names / sizeof names[0]; i++) {
-        for (k = 0; names[i][k] && (ext[k] | 0x20) == names[i][k]; k++)
-            ;
-        if (names[i][k] == '\0' && ext[k] == '\0')
-            return 1;
-    }
-    return 0;
+    size_t k;
+    for (k = 0; ext && name[k] && (ext[k] | 0x20) == name[k]; k++)
+        ;
+    return ext && name[k] == '\0' && ext[k] == '\0';
 }
 
-static int ends_with_pfm(const char *s)
+/* True if ext names an image format other than PPM, PNG and PFM (which the
+ * CLI cannot write), compared without case. */
+static int foreign_image_extension(const char *ext)
 {
-    size_t len = strlen(s);
-    const char *e;
-    if (len < 4)
-        return 0;
-    e = s + len - 4;
-    return e[0] == '.' && (e[1] == 'p' || e[1] == 'P') && (e[2] == 'f' || e[2] == 'F') &&
-           (e[3] == 'm' || e[3] == 'M');
+    static const char *const names[] = {"jpg", "jpeg", "exr", "tif", "tiff", "bmp", "gif", "webp",
+                                        "hdr", "tga", "avif", "heic", "jxl", "pgm", "pbm", "pam"};
+    size_t i;
+    for (i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (extension_is(ext, names[i]))
+            return 1;
+    return 0;
 }
 
 /* Applies one option; value is NULL for those without an argument. */
@@ -534,13 +537,23 @@ static int apply(rt_cli_options *o, const option *opt, const char *value, char *
         else
             return fail(err, n, "--fresnel: expected schlick or exact, found '%s'", shown);
         return 0;
+    case OPT_BIT_DEPTH:
+        if (strcmp(value, "8") == 0)
+            o->bit_depth = 8;
+        else if (strcmp(value, "16") == 0)
+            o->bit_depth = 16;
+        else
+            return fail(err, n, "--bit-depth: expected 8 or 16, found '%s'", shown);
+        return 0;
     case OPT_FORMAT:
         if (strcmp(value, "ppm") == 0)
             o->format = RT_CLI_FORMAT_PPM;
+        else if (strcmp(value, "png") == 0)
+            o->format = RT_CLI_FORMAT_PNG;
         else if (strcmp(value, "pfm") == 0)
             o->format = RT_CLI_FORMAT_PFM;
         else
-            return fail(err, n, "--format: expected ppm or pfm, found '%s'", shown);
+            return fail(err, n, "--format: expected ppm, png or pfm, found '%s'", shown);
         return 1; /* tells the caller the format was given */
     }
     return fail(err, n, "internal error: unhandled option");
@@ -585,6 +598,21 @@ int rt_cli_output_is_pattern(const rt_cli_options *o)
     return o->frames > 1 && strcmp(o->output, "-") != 0;
 }
 
+/* --bit-depth, once the format is known: PNG only; 16 bits are linear. */
+static int bit_depth_finish(rt_cli_options *o, char *err, size_t n)
+{
+    if (o->bit_depth == 0)
+        return 0;
+    if (o->format != RT_CLI_FORMAT_PNG)
+        return fail(err, n, "--bit-depth %d: only PNG output has a choice of bit depth (give --format png or a .png "
+                            "output)", o->bit_depth);
+    if (o->bit_depth == 16 && o->encoding == RT_ENCODING_SRGB)
+        return fail(err, n, "--bit-depth 16 writes linear codes, round(65535 v); --srgb is for 8-bit output");
+    if (o->bit_depth == 16)
+        o->format = RT_CLI_FORMAT_PNG16;
+    return 0;
+}
+
 /* Checks what only makes sense once every option is known. */
 static int finish(rt_cli_options *o, int format_given, char *err, size_t n)
 {
@@ -593,8 +621,18 @@ static int finish(rt_cli_options *o, int format_given, char *err, size_t n)
         return 0;
     if (o->output[0] == '\0')
         return fail(err, n, "--output: empty path");
-    if (o->mode == RT_CLI_STITCH)
+    if (o->mode == RT_CLI_STITCH) {
+        /* a tile's codes do not say which curve made them (PNG records it) */
+        const char *ext = extension_of(o->output);
+        if (extension_is(ext, "png") || foreign_image_extension(ext)) {
+            char shown[RT_CLI_PATH_SHOWN];
+            return fail(err, n,
+                        "--output '%s': stitch writes the tiles' own format, PPM or PFM, not .%s; name the "
+                        "output .ppm or .pfm, or render the whole image to PNG",
+                        rt_cli_escape(o->output, shown, sizeof shown), ext);
+        }
         return 0;
+    }
     if (o->last_frame < 0)
         o->last_frame = o->frames - 1;
     else if (o->last_frame >= o->frames)
@@ -615,13 +653,15 @@ static int finish(rt_cli_options *o, int format_given, char *err, size_t n)
     if (!format_given && foreign_image_extension(extension_of(o->output))) {
         char shown[RT_CLI_PATH_SHOWN];
         return fail(err, n,
-                    "--output '%s': raytrace-cli writes PPM (.ppm) and PFM (.pfm) images, not .%s; give another "
-                    "name, or --format ppm or pfm to write one under this name",
+                    "--output '%s': raytrace-cli writes PPM (.ppm), PNG (.png) and PFM (.pfm) images, not .%s; "
+                    "give another name, or --format ppm, png or pfm to write one under this name",
                     rt_cli_escape(o->output, shown, sizeof shown), extension_of(o->output));
     }
     if (!format_given)
-        o->format = ends_with_pfm(o->output) ? RT_CLI_FORMAT_PFM : RT_CLI_FORMAT_PPM;
-    return 0;
+        o->format = extension_is(extension_of(o->output), "pfm")   ? RT_CLI_FORMAT_PFM
+                    : extension_is(extension_of(o->output), "png") ? RT_CLI_FORMAT_PNG
+                                                                   : RT_CLI_FORMAT_PPM;
+    return bit_depth_finish(o, err, n);
 }
 
 /* The mode's name in messages ("compare: "), or "" for a render. */

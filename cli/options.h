@@ -19,7 +19,9 @@ typedef enum rt_cli_mode {
 
 typedef enum rt_cli_format {
     RT_CLI_FORMAT_PPM,
-    RT_CLI_FORMAT_PFM
+    RT_CLI_FORMAT_PFM,
+    RT_CLI_FORMAT_PNG,  /* 8 bits a channel, the encoding's codes */
+    RT_CLI_FORMAT_PNG16 /* 16 bits a channel, linear (--bit-depth 16) */
 } rt_cli_format;
 
 /* A setting the user did not give is -1 (the scene's value applies). */
@@ -48,7 +50,9 @@ typedef struct rt_cli_options {
                            the image size once the scene is loaded) */
     int have_dt;        /* --dt given; otherwise dt = 2 pi / frames */
     double dt;          /* radians, finite */
-    rt_cli_format format; /* from --format, else from the output's extension */
+    rt_cli_format format; /* from --format, else from the output's extension,
+                             and --bit-depth */
+    int bit_depth;      /* --bit-depth: 8 or 16, or 0 if not given */
     int stats, quiet;
     size_t max_input;   /* --max-input: the most bytes read from a scene file or
                            a compared image; 0: not given (each reader's default) */

@@ -124,7 +124,12 @@ int rt_cli_output_check(const char *path, const struct stat *scene, char *err, s
 
 static rt_status write_image(const rt_image *img, FILE *f, rt_cli_format fmt, rt_encoding enc)
 {
-    return fmt == RT_CLI_FORMAT_PFM ? rt_image_write_pfm_stream(img, f) : rt_image_write_ppm_stream(img, f, enc);
+    switch (fmt) {
+    case RT_CLI_FORMAT_PFM: return rt_image_write_pfm_stream(img, f);
+    case RT_CLI_FORMAT_PNG: return rt_image_write_png_stream(img, f, enc, RT_PNG_8BIT);
+    case RT_CLI_FORMAT_PNG16: return rt_image_write_png_stream(img, f, RT_ENCODING_LINEAR, RT_PNG_16BIT);
+    default: return rt_image_write_ppm_stream(img, f, enc);
+    }
 }
 
 /* "-": the image goes to standard output, after any frames before it. */

@@ -18,6 +18,7 @@
 #include "raytrace/camera.h"
 #include "raytrace/scene.h"
 #include "raytrace/image.h"
+#include "raytrace/png.h"
 #include "raytrace/output.h"
 #include "raytrace/stats.h"
 #include "raytrace/render_options.h"

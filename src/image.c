@@ -276,8 +276,7 @@ static bool place_none(const rt_image_place *pl)
     return pl->x == 0 && pl->y == 0 && pl->full_width == 0 && pl->full_height == 0;
 }
 
-/* A place that can be written: none, or one the image fits. */
-static bool place_valid(const rt_image *img)
+bool rti_image_place_valid(const rt_image *img)
 {
     return place_none(&img->place) || place_fits(&img->place, img->width, img->height);
 }
@@ -296,26 +295,37 @@ static rt_status place_put(FILE *f, const rt_image *img)
                : RT_OK;
 }
 
-rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding enc)
+rt_status rti_image_codes(const rt_image *img, rt_encoding enc, rti_image_codes_fn fn, void *ud)
 {
     unsigned char row[3 * 1024];
     encoder e;
     int y, x0;
-    if (!place_valid(img))
-        return RT_ERR_INVALID_ARGUMENT;
-    if (fputs("P6\n", f) < 0 || place_put(f, img) != RT_OK ||
-        fprintf(f, "%d %d\n255\n", img->width, img->height) < 0)
-        return RT_ERR_IO;
+    rt_status st;
     encoder_init(&e, enc);
     for (y = 0; y < img->height; y++)
         for (x0 = 0; x0 < img->width; x0 += 1024) {
             int n = img->width - x0 < 1024 ? img->width - x0 : 1024;
             const float *p = rt_image_at(img, x0, y);
             encode_row(&e, p, 3 * (size_t)n, row);
-            if (put(f, row, (size_t)n * 3) != RT_OK)
-                return RT_ERR_IO;
+            if ((st = fn(ud, row, (size_t)n * 3)) != RT_OK)
+                return st;
         }
     return RT_OK;
+}
+
+static rt_status codes_put(void *f, const unsigned char *codes, size_t n)
+{
+    return put(f, codes, n);
+}
+
+rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding enc)
+{
+    if (!rti_image_place_valid(img))
+        return RT_ERR_INVALID_ARGUMENT;
+    if (fputs("P6\n", f) < 0 || place_put(f, img) != RT_OK ||
+        fprintf(f, "%d %d\n255\n", img->width, img->height) < 0)
+        return RT_ERR_IO;
+    return rti_image_codes(img, enc, codes_put, f);
 }
 
 /* IEEE single floats as little-endian bytes, whatever the host's order. */
@@ -333,7 +343,7 @@ rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f)
 {
     unsigned char buf[4 * 3 * 256];
     int y, x0, i;
-    if (!place_valid(img))
+    if (!rti_image_place_valid(img))
         return RT_ERR_INVALID_ARGUMENT;
     if (fputs("PF\n", f) < 0 || place_put(f, img) != RT_OK || fprintf(f, "%d %d\n-1.0\n", img->width, img->height) < 0)
         return RT_ERR_IO;
@@ -349,40 +359,40 @@ rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f)
     return RT_OK;
 }
 
-typedef rt_status (*stream_writer)(const rt_image *img, FILE *f, rt_encoding enc);
-
-/* Writes through rt_output: a temporary beside the target, renamed into place
- * (or a FIFO or device written directly). */
-static rt_status write_file(const rt_image *img, const char *path, rt_encoding enc,
-                               stream_writer write)
+rt_status rti_image_write_file(const rt_image *img, const char *path, rti_image_writer write, const void *how)
 {
     rt_output o;
     rt_status st;
-    if (!img->pixels || !path)
+    if (!img || !img->pixels || !path)
         return RT_ERR_INVALID_ARGUMENT;
     if ((st = rt_output_open(&o, path)) != RT_OK)
         return st;
-    if ((st = write(img, o.file, enc)) != RT_OK) {
+    if ((st = write(img, o.file, how)) != RT_OK) {
         rt_output_discard(&o);
         return st;
     }
     return rt_output_commit(&o);
 }
 
-static rt_status pfm_writer(const rt_image *img, FILE *f, rt_encoding enc)
+static rt_status ppm_writer(const rt_image *img, FILE *f, const void *how)
 {
-    (void)enc;
+    return rt_image_write_ppm_stream(img, f, *(const rt_encoding *)how);
+}
+
+static rt_status pfm_writer(const rt_image *img, FILE *f, const void *how)
+{
+    (void)how;
     return rt_image_write_pfm_stream(img, f);
 }
 
 rt_status rt_image_write_ppm(const rt_image *img, const char *path, rt_encoding enc)
 {
-    return write_file(img, path, enc, rt_image_write_ppm_stream);
+    return rti_image_write_file(img, path, ppm_writer, &enc);
 }
 
 rt_status rt_image_write_pfm(const rt_image *img, const char *path)
 {
-    return write_file(img, path, RT_ENCODING_LINEAR, pfm_writer);
+    return rti_image_write_file(img, path, pfm_writer, NULL);
 }
 
 /* ---- reading ---- */

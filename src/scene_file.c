@@ -1258,11 +1258,10 @@ rt_status rt_scene_parse(const char *text, const char *name, rt_scene **out, rt_
     return rt_scene_parse_buffer(text, strlen(text), name, NULL, out, job, err);
 }
 
-/* Reads the whole stream into a buffer from the allocator, doubling it as
- * needed up to max + 1 bytes; *cap receives its size (for freeing), *len
- * the bytes read. Past max bytes it stops: RT_ERR_INPUT_TOO_LARGE. */
-rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_scene **out, rt_render_job *job,
-                             rt_error *err)
+/* Reads a scene from the stream f, or from the file at path when f is NULL,
+ * and parses it under name (rt_scene_load_with, rt_scene_load_stream). */
+static rt_status scene_read(FILE *f, const char *path, const char *name, const rt_load_options *opts,
+                            rt_scene **out, rt_render_job *job, rt_error *err)
 {
     rt_load_options defaults;
     rti_file_limits lim;
@@ -1278,23 +1277,45 @@ rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_s
     a = rti_allocator_resolve(opts->alloc);
     if (!err)
         err = &scratch;
-    rti_error_init(err, path);
+    rti_error_init(err, name);
     if (!out)
         return RT_ERR_INVALID_ARGUMENT;
     *out = NULL;
-    if (!path)
+    if (!name || (!f && !path))
         return RT_ERR_INVALID_ARGUMENT;
     lim.max = opts->max_bytes ? opts->max_bytes : RT_SCENE_MAX_BYTES;
     lim.cancel = opts->cancel;
     lim.cancel_ud = opts->cancel_ud;
-    st = rti_file_read(path, &lim, &a, "a scene file", &data, &len, &cap, err);
+    if (f)
+        st = rti_stream_read(f, &lim, &a, "a scene file", &data, &len, &cap, err);
+    else
+        st = rti_file_read(path, &lim, &a, "a scene file", &data, &len, &cap, err);
     if (st == RT_OK) {
         rt_load_options with_alloc = *opts;
         with_alloc.alloc = &a;
-        st = buffer_parse(data, len, path, &with_alloc, out, job, err);
+        st = buffer_parse(data, len, name, &with_alloc, out, job, err);
     }
     rti_mem_free(&a, data, cap);
     return st;
+}
+
+rt_status rt_scene_load_with(const char *path, const rt_load_options *opts, rt_scene **out, rt_render_job *job,
+                             rt_error *err)
+{
+    return scene_read(NULL, path, path, opts, out, job, err);
+}
+
+rt_status rt_scene_load_stream(FILE *f, const char *name, const rt_load_options *opts, rt_scene **out,
+                               rt_render_job *job, rt_error *err)
+{
+    if (!f) {
+        if (err)
+            rti_error_init(err, name);
+        if (out)
+            *out = NULL;
+        return RT_ERR_INVALID_ARGUMENT;
+    }
+    return scene_read(f, NULL, name, opts, out, job, err);
 }
 
 rt_status rt_scene_load(const char *path, rt_scene **out, rt_render_job *job, rt_error *err)

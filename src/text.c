@@ -155,7 +155,7 @@ rt_status rti_cancelled(rt_error *err)
 
 /* ---- files ---- */
 
-static rt_status read_all(FILE *f, const rti_file_limits *lim, const rt_allocator *a, const char *what,
+rt_status rti_stream_read(FILE *f, const rti_file_limits *lim, const rt_allocator *a, const char *what,
                           char **data, size_t *len, size_t *cap, rt_error *err)
 {
     size_t max = lim->max;
@@ -174,11 +174,20 @@ static rt_status read_all(FILE *f, const rti_file_limits *lim, const rt_allocato
         errno = 0;
         n = fread(*data + *len, 1, *cap - *len, f);
         *len += n;
-        if (ferror(f))
-            return rti_error_at(err, 0, 0, RT_ERR_IO, "cannot read: %s", errno ? strerror(errno) : "read error");
         if (*len > max)
             return rti_error_at(err, 0, 0, RT_ERR_INPUT_TOO_LARGE, "larger than the limit of %lu bytes for %s",
                                 (unsigned long)max, what);
+        if (ferror(f)) {
+#ifdef EINTR
+            /* a signal interrupted a read that waited (a pipe, a terminal):
+             * the loop asks cancel, then reads on */
+            if (errno == EINTR) {
+                clearerr(f);
+                continue;
+            }
+#endif
+            return rti_error_at(err, 0, 0, RT_ERR_IO, "cannot read: %s", errno ? strerror(errno) : "read error");
+        }
         if (feof(f))
             return RT_OK;
     }
@@ -195,7 +204,7 @@ rt_status rti_file_read(const char *path, const rti_file_limits *lim, const rt_a
     f = fopen(path, "rb");
     if (!f)
         return rti_error_at(err, 0, 0, RT_ERR_IO, "cannot open: %s", errno ? strerror(errno) : "unknown error");
-    st = read_all(f, lim, a, what, data, len, cap, err);
+    st = rti_stream_read(f, lim, a, what, data, len, cap, err);
     fclose(f); /* read-only: nothing to lose if closing fails */
     return st;
 }

@@ -8,6 +8,7 @@
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 #include "raytrace/alloc.h"
 #include "raytrace/real.h"
 #include "raytrace/status.h"
@@ -88,6 +89,11 @@ typedef struct rti_file_limits {
  * RT_ERR_NO_MEMORY; err's name is left as the caller set it. */
 rt_status rti_file_read(const char *path, const rti_file_limits *lim, const rt_allocator *a, const char *what,
                         char **data, size_t *len, size_t *cap, rt_error *err);
+
+/* The same from an open stream, read to its end (RT_ERR_IO if reading
+ * fails); the stream is left open. */
+rt_status rti_stream_read(FILE *f, const rti_file_limits *lim, const rt_allocator *a, const char *what,
+                          char **data, size_t *len, size_t *cap, rt_error *err);
 
 RTI_HIDDEN_END
 

@@ -13,6 +13,7 @@ typedef struct counting {
     long fail_at;     /* fail the fail_at-th such call (0: never) */
     long blocks;      /* live blocks */
     long long bytes;  /* live bytes, by the sizes the library states */
+    long long most;   /* the most bytes live at once */
 } counting;
 
 static void *counting_alloc(void *ud, void *ptr, size_t old_size, size_t new_size)
@@ -35,6 +36,7 @@ static void *counting_alloc(void *ud, void *ptr, size_t old_size, size_t new_siz
     if (!ptr)
         c->blocks++;
     c->bytes += (long long)new_size - (long long)(ptr ? old_size : 0);
+    c->most = c->bytes > c->most ? c->bytes : c->most;
     return p;
 }
 

@@ -7,6 +7,8 @@
 #include "check.h"
 #include "raytrace.h"
 #include "shorthand.h"
+#define TEMP_FILE_PREFIX "test_cancel"
+#include "temp_files.h"
 
 /* A cancel callback that counts its calls and asks to stop at call
  * `stop_at` (0: never). */
@@ -237,14 +239,6 @@ static void test_commit_with_cancel_stops_and_leaves_the_scene_intact(void)
     rt_image_free(&a);
     rt_image_free(&b);
     rt_scene_destroy(s);
-}
-
-static const char *temp_path(const char *name)
-{
-    static char buf[512];
-    const char *dir = getenv("BUILD");
-    sprintf(buf, "%.400s/test_cancel_%.64s", dir && *dir ? dir : ".", name);
-    return buf;
 }
 
 static void test_a_scene_file_beyond_the_size_limit_is_refused_as_soon_as_it_is_passed(void)

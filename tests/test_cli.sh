@@ -177,6 +177,48 @@ if only_files "$d" x.pfm x.ppm y.pfm z.img w.pfm s.ppm n.ppm o.ppm c.ppm a.ppm f
     pass "no temporary files are left"
 else fail "no temporary files are left" "$(ls -A "$d" | tr '\n' ' ')"; fi
 
+# --- PNG ----------------------------------------------------------------------
+
+# is_png FILE W H DEPTH: the PNG signature, then an IHDR of W x H, RGB, DEPTH bits
+is_png() {
+    [ "$(header "$1" 26 | od -An -v -t u1 | tr -s ' \n' ' ')" = \
+      " 137 80 78 71 13 10 26 10 0 0 0 13 73 72 68 82 $(($2 >> 24 & 255)) $(($2 >> 16 & 255)) $(($2 >> 8 & 255)) $(($2 & 255)) $(($3 >> 24 & 255)) $(($3 >> 16 & 255)) $(($3 >> 8 & 255)) $(($3 & 255)) $4 2 " ]
+}
+fresh png
+run -W 64 -H 48 -o "$d/x.png"
+if [ $rc -eq 0 ] && is_png "$d/x.png" 64 48 8; then pass "-o x.png writes an 8-bit RGB PNG (from the extension)"
+else fail "-o x.png writes an 8-bit RGB PNG (from the extension)" "status $rc, $(head -n 1 "$T/err")"; fi
+run -W 64 -H 48 -o "$d/X.PnG" && run -W 64 -H 48 --format png -o "$d/y.img" && run -W 64 -H 48 --format png -o - &&
+    cp "$T/out" "$d/o.png"
+if [ $rc -eq 0 ] && cmp -s "$d/x.png" "$d/X.PnG" && cmp -s "$d/x.png" "$d/y.img" && cmp -s "$d/x.png" "$d/o.png"; then
+    pass ".PnG (any case), --format png and --format png -o - write the same PNG"
+else fail ".PnG (any case), --format png and --format png -o - write the same PNG" "status $rc"; fi
+# the seed scene is linear: --linear changes nothing, --srgb the codes
+run -W 64 -H 48 --linear -o "$d/l.png" && run -W 64 -H 48 --srgb -o "$d/s.png"
+if [ $rc -eq 0 ] && cmp -s "$d/x.png" "$d/l.png" && differ "$d/x.png" "$d/s.png" && is_png "$d/s.png" 64 48 8; then
+    pass "PNG codes follow the encoding: the scene's (linear for the seed), --linear, --srgb"
+else fail "PNG codes follow the encoding: the scene's (linear for the seed), --linear, --srgb"; fi
+run -W 64 -H 48 --bit-depth 16 -o "$d/d.png" && run -W 64 -H 48 --bit-depth 8 -o "$d/e.png"
+if [ $rc -eq 0 ] && is_png "$d/d.png" 64 48 16 && cmp -s "$d/e.png" "$d/x.png"; then
+    pass "--bit-depth 16 writes a 16-bit PNG, --bit-depth 8 the default 8-bit one"
+else fail "--bit-depth 16 writes a 16-bit PNG, --bit-depth 8 the default 8-bit one" "status $rc, $(head -n 1 "$T/err")"; fi
+run -W 64 -H 48 --bit-depth 16 --linear -o "$d/dl.png" && run -W 64 -H 48 --bit-depth 16 -o "$d/ds.png" examples/scenes/tir.scene
+if [ $rc -eq 0 ] && cmp -s "$d/d.png" "$d/dl.png" && is_png "$d/ds.png" 64 48 16; then
+    pass "--bit-depth 16 is linear: with --linear the same file, and an sRGB scene is written linear"
+else fail "--bit-depth 16 is linear: with --linear the same file, and an sRGB scene is written linear" "status $rc"; fi
+run -W 32 -H 24 --frames 3 -o "$d/f%03d.png" && run -W 32 -H 24 --frames 3 -o "$d/f%03d.ppm"
+if [ $rc -eq 0 ] && is_png "$d/f000.png" 32 24 8 && is_png "$d/f002.png" 32 24 8 && differ "$d/f000.png" "$d/f001.png"; then
+    pass "--frames 3 -o f%03d.png writes f000.png f001.png f002.png as PNG, each its frame"
+else fail "--frames 3 -o f%03d.png writes f000.png f001.png f002.png as PNG, each its frame" "status $rc"; fi
+run -W 20 -H 10 --crop 3,2,5,4 -o "$d/t.png"
+if [ $rc -eq 0 ] && is_png "$d/t.png" 5 4 8 && tr '\000' = <"$d/t.png" | grep -q 'tEXtraytrace=crop 3 2 of 20 10'; then
+    pass "a --crop tile's PNG records its place: tEXt raytrace, crop 3 2 of 20 10"
+else fail "a --crop tile's PNG records its place: tEXt raytrace, crop 3 2 of 20 10" "status $rc"; fi
+if only_files "$d" x.png X.PnG y.img o.png l.png s.png d.png e.png dl.png ds.png f000.png f001.png f002.png \
+    f000.ppm f001.ppm f002.ppm t.png; then
+    pass "no temporary files are left by the PNG writes"
+else fail "no temporary files are left by the PNG writes" "$(ls -A "$d" | tr '\n' ' ')"; fi
+
 # --- stats --------------------------------------------------------------------
 
 fresh stats
@@ -385,7 +427,7 @@ usage -W -5
 usage --height 0
 usage -H -1
 usage --spp 0
-usage -o "$T/args/out.png"
+usage -o "$T/args/out.gif"
 usage -o "$T/args/OUT.Jpg"
 usage --frames 2 -o "$T/args/f%d.exr"
 usage --seed -1
@@ -409,7 +451,12 @@ usage --aa-depth 9
 usage --aa-threshold -1
 usage --cutoff 2
 usage --cutoff -0.1
-usage --format png
+usage --format gif
+usage --bit-depth 16
+usage --bit-depth 8 -o "$T/args/out.pfm"
+usage --bit-depth 12 -o "$T/args/out.png"
+usage --bit-depth 16 --srgb -o "$T/args/out.png"
+usage --bit-depth 16 --format ppm -o "$T/args/out.png"
 usage --max-input 0
 usage --max-input 12X
 usage --max-input 1.5M
@@ -662,6 +709,25 @@ awk 'BEGIN { print "camera eye 0 0 -5 lookat 0 0 0 up 0 1 0 fov 60";
              print "material m rough kd 0.5 0.5 0.5 ks 0 0 0 shininess 1";
              for (i = 0; i < 600000; i++) printf "sphere center %d %d %d radius 0.4 material m\n", i % 100, int(i / 100) % 100, int(i / 10000) }' >"$big"
 stops TERM 143 1000 "reading and committing 600000 spheres" "$big" -W 8 -H 6 -o "$d/big.ppm"
+
+# a scene read from a pipe that stays open and silent: the read is
+# interrupted, not restarted
+rm -rf "$d" && mkdir -p "$d" && mkfifo "$d/scene.fifo"
+(sleep 20 >"$d/scene.fifo") &
+holder=$!
+$RUN "$CLI" -q -o "$d/x.ppm" - <"$d/scene.fifo" >/dev/null 2>"$T/stop.err" &
+pid=$!
+sleep 0.5
+t0=$(now_ms)
+kill -INT $pid
+{ wait $pid; } 2>/dev/null
+rc=$?
+ms=$(($(now_ms) - t0))
+kill $holder 2>/dev/null
+wait $holder 2>/dev/null
+if [ $rc -eq 130 ] && [ $ms -le 1000 ] && [ ! -e "$d/x.ppm" ]; then
+    pass "SIGINT stops a run reading its scene from a silent pipe within 1000 ms (status $rc after $ms ms)"
+else fail "SIGINT stops a run reading its scene from a silent pipe within 1000 ms" "status $rc after $ms ms, $(cat "$T/stop.err")"; fi
 rm -f "$big"
 
 # nohup: an ignored SIGHUP stays ignored and the run completes. The output is
@@ -689,6 +755,32 @@ for f in examples/scenes/*.scene; do
     if [ $rc -eq 0 ] && is_p6 "$d/$name.ppm" 80 60; then pass "example $name renders at 80x60"
     else fail "example $name renders at 80x60" "status $rc, $(head -n 1 "$T/err")"; fi
 done
+
+# --- the scene "-": standard input --------------------------------------------
+
+fresh stdin
+scene=examples/scenes/point_lights.scene
+$RUN "$CLI" -q -W 40 -H 30 -o "$d/file.ppm" "$scene" 2>"$T/err" &&
+    $RUN "$CLI" -q -W 40 -H 30 -o "$d/stdin.ppm" - <"$scene" 2>>"$T/err"
+if [ $? -eq 0 ] && cmp -s "$d/file.ppm" "$d/stdin.ppm"; then pass "the scene - is read from standard input: the file's bytes"
+else fail "the scene - is read from standard input" "$(head -n 2 "$T/err")"; fi
+# model files named by a scene on standard input are found from the current
+# directory
+d_abs=$(cd "$d" && pwd)
+(cd examples/scenes && $RUN "$CLI_ABS" -q -W 40 -H 30 -o "$d_abs/mesh_file.ppm" mesh.scene &&
+    $RUN "$CLI_ABS" -q -W 40 -H 30 -o "$d_abs/mesh_stdin.ppm" - <mesh.scene) 2>"$T/err"
+if [ $? -eq 0 ] && cmp -s "$d/mesh_file.ppm" "$d/mesh_stdin.ppm"; then
+    pass "a scene on standard input finds its model files from the current directory"
+else fail "a scene on standard input finds its model files from the current directory" "$(head -n 2 "$T/err")"; fi
+printf 'material m rough kd 1 1 1 ks 0 0 0 shininess 1\nsphere center 0 0 0 radius -1 material m\n' | $RUN "$CLI" -q -o "$d/bad.ppm" - >"$T/out" 2>"$T/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q '^<stdin>:2:' "$T/err" && [ ! -e "$d/bad.ppm" ]; then
+    pass "an error in a scene on standard input is <stdin>:LINE:COLUMN, exit 2, no image"
+else fail "an error in a scene on standard input is <stdin>:LINE:COLUMN" "status $rc, $(head -n 1 "$T/err")"; fi
+head -c 100000 /dev/zero | $RUN "$CLI" -q --max-input 1K -o "$d/big.ppm" - >"$T/out" 2>"$T/err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q 'input limit' "$T/err"; then pass "--max-input bounds a scene on standard input"
+else fail "--max-input bounds a scene on standard input" "status $rc, $(head -n 1 "$T/err")"; fi
 
 summary_print "$passed" "$failed"
 [ $failed -eq 0 ]

@@ -10,28 +10,11 @@
 #include <string.h>
 #include "raytrace.h"
 #include "check.h"
+#define TEMP_FILE_PREFIX "test_image"
+#include "temp_files.h"
+#include "coded_image.h"
 
 /* ---- helpers ---- */
-
-static char path_buf[4][512];
-
-/* "<dir>/test_image_<name>", in one of four rotating buffers. */
-static const char *temp_path(const char *name)
-{
-    static int next;
-    const char *dir = getenv("BUILD");
-    char *p = path_buf[next++ % 4];
-    sprintf(p, "%.400s/test_image_%.64s", dir && *dir ? dir : ".", name);
-    return p;
-}
-
-static bool file_exists(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (f)
-        fclose(f);
-    return f != NULL;
-}
 
 /* Reads up to cap bytes of a file; returns the count, or -1. */
 static long read_bytes(const char *path, unsigned char *buf, long cap)
@@ -53,27 +36,6 @@ static bool write_bytes(const char *path, const void *data, size_t n)
         return false;
     ok = fwrite(data, 1, n, f) == n;
     return fclose(f) == 0 && ok;
-}
-
-/* The 8-bit code of channel c of pixel (x, y) of the 3 x 2 test picture:
- * all 18 distinct. */
-static int code_at(int x, int y, int c)
-{
-    return 10 + 40 * (3 * y + x) + 13 * c;
-}
-
-/* The 3 x 2 picture with values code / 255. */
-static bool make_coded_image(rt_image *img)
-{
-    int x, y, c;
-    CHECK_STATUS(rt_image_create(img, 3, 2, NULL), RT_OK);
-    if (!img->pixels)
-        return false;
-    for (y = 0; y < 2; y++)
-        for (x = 0; x < 3; x++)
-            for (c = 0; c < 3; c++)
-                rt_image_at(img, x, y)[c] = (float)(code_at(x, y, c) / 255.0);
-    return true;
 }
 
 /* A float of the 3 x 2 PFM test picture: distinct, some beyond [0, 1]. */
@@ -213,15 +175,7 @@ static void test_ppm_clamps_to_0_1_and_writes_nan_as_0(void)
 
 static bool make_float_image(rt_image *img)
 {
-    int x, y, c;
-    CHECK_STATUS(rt_image_create(img, 3, 2, NULL), RT_OK);
-    if (!img->pixels)
-        return false;
-    for (y = 0; y < 2; y++)
-        for (x = 0; x < 3; x++)
-            for (c = 0; c < 3; c++)
-                rt_image_at(img, x, y)[c] = float_at(x, y, c);
-    return true;
+    return make_test_image(img, float_at);
 }
 
 static void test_pfm_bytes_are_pf_header_then_little_endian_rows_from_the_bottom(void)

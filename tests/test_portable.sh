@@ -69,7 +69,7 @@ for v in $VARIANTS; do
         pass "$v builds and renders $(echo $SCENES | wc -w | tr -d ' ') scenes"
         built="$built $v"
     else
-        fail "$v builds and renders the scenes" "$(tail -n 5 "$base/$v.log" | tr '\n' ' ')"
+        fail "$v builds and renders the scenes" "$(grep -F '***' "$base/$v.log" || tail -n 5 "$base/$v.log" | tr '\n' ' ')"
     fi
 done
 

@@ -1004,6 +1004,66 @@ static void test_a_failed_parse_or_load_leaves_the_job_untouched(void)
     CHECK(s == NULL && job_is_poison(&job));
 }
 
+/* Renders scene and job at 16 x 12 into img (zeroed on failure). */
+static void render_small(const rt_scene *scene, rt_render_job job, rt_image *img)
+{
+    job.options.width = 16;
+    job.options.height = 12;
+    img->pixels = NULL;
+    CHECK_STATUS(rt_render(scene, &job, img, NULL), RT_OK);
+}
+
+static void test_a_scene_is_read_from_a_stream(void)
+{
+    rt_scene *a = NULL, *b = NULL;
+    rt_render_job ja, jb;
+    rt_image ia, ib;
+    rt_error e;
+    rt_load_options lo;
+    FILE *f;
+    /* the file's scene, read from an open stream, renders the same pixels */
+    CHECK_STATUS(rt_scene_load("examples/scenes/mesh.scene", &a, &ja, &e), RT_OK);
+    f = fopen("examples/scenes/mesh.scene", "rb");
+    CHECK(f != NULL);
+    if (!f || !a) {
+        rt_scene_destroy(a);
+        return;
+    }
+    /* model files are found from the name's directory, as from a path's */
+    CHECK_STATUS(rt_scene_load_stream(f, "examples/scenes/piped", NULL, &b, &jb, &e), RT_OK);
+    CHECK(feof(f)); /* read to its end, and left open */
+    fclose(f);
+    if (b) {
+        render_small(a, ja, &ia);
+        render_small(b, jb, &ib);
+        CHECK(ia.pixels && ib.pixels && memcmp(ia.pixels, ib.pixels, 16 * 12 * 3 * sizeof(float)) == 0);
+        rt_image_free(&ia);
+        rt_image_free(&ib);
+    }
+    rt_scene_destroy(a);
+    rt_scene_destroy(b);
+    /* errors name the stream as the caller called it */
+    f = tmpfile();
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fputs("material m rough kd 1 1 1 ks 0 0 0 shininess 1\nsphere center 0 0 0 radius -1 material m\n", f);
+    rewind(f);
+    CHECK_STATUS(rt_scene_load_stream(f, "<stdin>", NULL, &b, &jb, &e), RT_ERR_PARSE);
+    CHECK(b == NULL && strcmp(e.file, "<stdin>") == 0 && e.line == 2);
+    /* the size limit holds for a stream too */
+    rewind(f);
+    memset(&lo, 0, sizeof lo);
+    lo.max_bytes = 16;
+    CHECK_STATUS(rt_scene_load_stream(f, "<stdin>", &lo, &b, &jb, &e), RT_ERR_INPUT_TOO_LARGE);
+    CHECK(b == NULL);
+    CHECK_STATUS(rt_scene_load_stream(f, NULL, NULL, &b, &jb, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK(b == NULL);
+    fclose(f);
+    CHECK_STATUS(rt_scene_load_stream(NULL, "x", NULL, &b, &jb, &e), RT_ERR_INVALID_ARGUMENT);
+    CHECK(b == NULL);
+}
+
 /* ---- the broken-scene corpus ---- */
 
 static const char *const bad_scenes[] = {
@@ -1524,6 +1584,7 @@ int main(void)
     RUN(test_a_failed_parse_or_load_leaves_the_job_untouched);
     RUN(test_each_broken_scene_gives_its_error);
     RUN(test_a_missing_file_is_an_io_error);
+    RUN(test_a_scene_is_read_from_a_stream);
     RUN(test_error_format_puts_file_line_and_column_first);
     RUN(test_long_names_are_truncated_in_the_error);
     RUN(test_null_arguments_are_invalid);

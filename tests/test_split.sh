@@ -147,6 +147,11 @@ refused "an image that is not a tile" "whole8.ppm: not a tile" "$T/whole8.ppm"
 refused "a file that is not an image" "test_split.sh: not a PPM" tests/test_split.sh
 refused "a truncated tile" "short.ppm: not a PPM" "$T/short.ppm"
 refused "a tile that does not exist" "nothere.ppm: No such file" "$T/nothere.ppm"
+rm -f "$T/out.png"
+$RUN "$CLI" stitch -o "$T/out.png" "$T/left.ppm" "$T/right.ppm" >/dev/null 2>"$T/err"
+[ $? -eq 2 ] && grep -q "stitch writes the tiles' own format, PPM or PFM, not .png" "$T/err" && [ ! -e "$T/out.png" ] &&
+    pass "stitch refuses a PNG output (the tiles' codes do not say their curve): exit 2, no file" ||
+    fail "stitch refuses a PNG output" "$(cat "$T/err")"
 $RUN "$CLI" stitch "$T/left.ppm" >/dev/null 2>"$T/err"
 [ $? -eq 2 ] && grep -q "stitch needs the output" "$T/err" && pass "stitch without -o is a usage error" ||
     fail "stitch without -o is a usage error" "$(cat "$T/err")"

@@ -20,6 +20,8 @@
  *                 BVH build time and memory per object
  *   breakeven     flat loop against BVH on small sphere clouds
  *   cloud         Embree's kernel on Embree's sphere cloud
+ *   png           writing the seed render as PPM, PNG (8-bit sRGB and linear,
+ *                 16-bit) and PFM: bytes and median write time
  *
  * Timing: wall time from CLOCK_MONOTONIC and process CPU time from
  * CLOCK_PROCESS_CPUTIME_ID around each rt_render (scene parsing and commit
@@ -246,7 +248,8 @@ enum {
     SEC_BREAKEVEN = 16,
     SEC_CLOUD = 32,
     SEC_TRIANGLES = 64,
-    SEC_ALL = 127
+    SEC_PNG = 128,
+    SEC_ALL = 255
 };
 
 typedef struct bench {
@@ -2119,22 +2122,111 @@ static int report_write(const char *csv_path)
 
 static unsigned sections_parse(const char *list)
 {
-    static const char *names[] = {"seed", "glass", "spheres", "growth", "breakeven", "cloud", "triangles"};
+    static const char *names[] = {"seed", "glass", "spheres", "growth", "breakeven", "cloud", "triangles", "png"};
     unsigned m = 0;
     char buf[256], *p;
     int i;
     snprintf(buf, sizeof buf, "%s", list);
     for (p = strtok(buf, ","); p; p = strtok(NULL, ",")) {
-        for (i = 0; i < 7 && strcmp(p, names[i]) != 0; i++)
+        for (i = 0; i < 8 && strcmp(p, names[i]) != 0; i++)
             ;
-        if (i == 7 && strcmp(p, "all") != 0) {
+        if (i == 8 && strcmp(p, "all") != 0) {
             fprintf(stderr, "bench: unknown section '%s' (seed, glass, spheres, growth, breakeven, cloud, triangles, "
-                            "all)\n", p);
+                            "png, all)\n", p);
             exit(2);
         }
-        m |= i == 7 ? SEC_ALL : 1u << i;
+        m |= i == 8 ? SEC_ALL : 1u << i;
     }
     return m;
+}
+
+/* ---- image files ---- */
+
+/* One way of writing an image to a stream. */
+typedef struct file_format {
+    const char *name, *key;
+    int kind; /* 0 PPM, 1 PNG, 2 PFM */
+    rt_encoding enc;
+    rt_png_depth depth;
+} file_format;
+
+static rt_status format_write(const file_format *ff, const rt_image *img, FILE *f)
+{
+    switch (ff->kind) {
+    case 1: return rt_image_write_png_stream(img, f, ff->enc, ff->depth);
+    case 2: return rt_image_write_pfm_stream(img, f);
+    default: return rt_image_write_ppm_stream(img, f, ff->enc);
+    }
+}
+
+/* The seed render at 640 x 480 (160 x 120 quick) written to PPM, PNG
+ * (8-bit sRGB and linear, 16-bit) and PFM, each into a temporary file,
+ * median of 7 writes (3 quick) by the bench's clock; the 8-bit sRGB PPM is
+ * kept as BENCH_DIR/png_seed.ppm for bench.sh's pnmtopng comparison. */
+static void section_png(const bench *b)
+{
+    static const file_format formats[] = {
+        {"PPM 8-bit sRGB", "ppm", 0, RT_ENCODING_SRGB, RT_PNG_8BIT},
+        {"PNG 8-bit sRGB", "png8", 1, RT_ENCODING_SRGB, RT_PNG_8BIT},
+        {"PNG 8-bit linear", "png8_linear", 1, RT_ENCODING_LINEAR, RT_PNG_8BIT},
+        {"PNG 16-bit linear", "png16", 1, RT_ENCODING_LINEAR, RT_PNG_16BIT},
+        {"PFM", "pfm", 2, RT_ENCODING_LINEAR, RT_PNG_8BIT},
+    };
+    int w = b->quick ? 160 : 640, h = w * 3 / 4, runs = b->quick ? 3 : 7, i, k;
+    rt_render_job job;
+    rt_scene *s = scene_load("examples/scenes/seed.scene", NULL, NULL, &job);
+    rt_image img;
+    table *t;
+    char path[600];
+    FILE *keep;
+    if (!s)
+        return;
+    job.options.width = w, job.options.height = h;
+    if (rt_render(s, &job, &img, NULL) != RT_OK) {
+        rt_scene_destroy(s);
+        return;
+    }
+    t = table_new("format|>bytes|>of the PPM|>write ms|>MB/s of pixels|>write ms cpu");
+    say(b, "### Image files (%s, the seed at %dx%d, median of %d writes to a temporary file, %s clock)\n\n",
+        RT_REAL_NAME, w, h, runs, clock_name());
+    for (k = 0; k < (int)(sizeof formats / sizeof formats[0]); k++) {
+        double wall[7], cpu[7], ms;
+        long bytes = 0, ppm_bytes = 3L * w * h + 15;
+        char key[64];
+        for (i = 0; i < runs; i++) {
+            FILE *f = tmpfile();
+            double w0 = wall_s(), c0 = cpu_s();
+            rt_status st = f ? format_write(&formats[k], &img, f) : RT_ERR_IO;
+            if (st == RT_OK && fflush(f) != 0)
+                st = RT_ERR_IO;
+            wall[i] = wall_s() - w0, cpu[i] = cpu_s() - c0;
+            bytes = f ? ftell(f) : 0;
+            if (f)
+                fclose(f);
+            if (st != RT_OK) {
+                fprintf(stderr, "bench: writing %s: %s\n", formats[k].name, rt_status_string(st));
+                break;
+            }
+        }
+        if (i < runs)
+            continue;
+        ms = 1000 * clock_pick(median(wall, runs), median(cpu, runs));
+        table_add(t, "%s|%ld|%.3f|%.2f|%.0f|%.2f", formats[k].name, bytes, (double)bytes / (double)ppm_bytes, ms,
+                  3.0 * w * h / 1e6 / (ms / 1000), 1000 * median(cpu, runs));
+        snprintf(key, sizeof key, "file_%s_bytes", formats[k].key);
+        kv(b, key, (double)bytes);
+        snprintf(key, sizeof key, "file_%s_ms", formats[k].key);
+        kv(b, key, ms);
+    }
+    table_emit(b, t);
+    snprintf(path, sizeof path, "%s/png_seed.ppm", b->out_dir);
+    if ((keep = fopen(path, "wb")) != NULL) {
+        if (rt_image_write_ppm_stream(&img, keep, RT_ENCODING_SRGB) != RT_OK)
+            fprintf(stderr, "bench: %s: write failed\n", path);
+        fclose(keep);
+    }
+    rt_image_free(&img);
+    rt_scene_destroy(s);
 }
 
 static void section_begin(double lap[2])
@@ -2276,6 +2368,9 @@ int main(int argc, char **argv)
     if (b.sections & SEC_TRIANGLES)
         section_triangles(&b);
     section_end(&b, lap, "triangles");
+    if (b.sections & SEC_PNG)
+        section_png(&b);
+    section_end(&b, lap, "png");
     kv(&b, "bench_seconds", wall_s() - t0);
     printf("(%s bench: %.1f s)\n", RT_REAL_NAME, wall_s() - t0);
     if (b.csv && fclose(b.csv) != 0)

@@ -356,6 +356,45 @@ if [ "$QUICK" != 1 ] && [ -f "$SHARED/seed.pov" ]; then
     fi
 fi
 
+# --- PNG files: ours (the png section of the double binary) beside netpbm's
+# pnmtopng on the same 8-bit sRGB PPM (its file's size, and the median wall
+# time of 5 runs of the whole process, reading the PPM included) ---
+PNG_MD=$OUT/png.md
+: > "$PNG_MD"
+if [ ! -s "$OUT/png_seed.ppm" ]; then
+    note "no $OUT/png_seed.ppm (the png section did not run): the pnmtopng comparison is skipped"
+elif ! command -v pnmtopng >/dev/null 2>&1; then
+    note "pnmtopng (netpbm) is not installed: the PNG comparison with it is skipped"
+else
+    ref_ms=$(for _ in 1 2 3 4 5; do
+        t0=$(date +%s.%N)
+        pnmtopng "$OUT/png_seed.ppm" > "$OUT/png_seed_pnmtopng.png" 2>/dev/null
+        t1=$(date +%s.%N)
+        echo "$t0 $t1" | awk '{ printf "%.3f\n", 1000 * ($2 - $1) }'
+    done | sort -n | sed -n 3p)
+    ref_bytes=$(wc -c < "$OUT/png_seed_pnmtopng.png" | tr -d ' ')
+    D=$OUT/bench_double.kv
+    {
+        echo "### PNG against pnmtopng (the seed, 8-bit sRGB, the png section's size)"
+        echo
+        echo "Ours: rt_image_write_png_stream in the bench process (median of the png section's writes, $CLOCK clock);"
+        echo "pnmtopng: \`pnmtopng seed.ppm\` of the same PPM, the whole process (reading the PPM included), median"
+        echo "wall time of 5 runs."
+        echo
+        echo "| writer | bytes | ours / pnmtopng | ms |"
+        echo "|---|--:|--:|--:|"
+        awk -v b="$(val "$D" file_png8_bytes)" -v ms="$(val "$D" file_png8_ms)" -v rb="$ref_bytes" 'BEGIN {
+            printf "| ours, 8-bit sRGB | %d | %.3f | %.1f |\n", b, b / rb, ms }'
+        awk -v b="$(val "$D" file_png16_bytes)" -v ms="$(val "$D" file_png16_ms)" 'BEGIN {
+            printf "| ours, 16-bit linear | %d | - | %.1f |\n", b, ms }'
+        awk -v b="$(val "$D" file_ppm_bytes)" -v ms="$(val "$D" file_ppm_ms)" 'BEGIN {
+            printf "| ours, PPM (for scale) | %d | - | %.1f |\n", b, ms }'
+        echo "| pnmtopng, 8-bit sRGB | $ref_bytes | 1.000 | $ref_ms |"
+        echo
+    } > "$PNG_MD"
+    cat "$PNG_MD"
+fi
+
 # --- splitting a render over processes: frames and tiles, 1 and 2 at once
 # (wall time, medians of 3; the machine's cores: nproc) ---
 SPLIT_MD=$OUT/split.md
@@ -550,6 +589,7 @@ SUM=$OUT/summary.md
     [ -s "$POV_MD" ] && cat "$POV_MD"
     [ -s "$CG_MD" ] && cat "$CG_MD"
     [ -s "$SPLIT_MD" ] && cat "$SPLIT_MD"
+    [ -s "$PNG_MD" ] && cat "$PNG_MD"
     [ -s "$EMB_MD" ] && cat "$EMB_MD"
     [ -s "$TRI_MD" ] && cat "$TRI_MD"
     echo "## Details: double build"

@@ -12,16 +12,19 @@ CC=${1:-cc} CXX=${2:-c++} BUILD=${3:-build}
 T=$BUILD/headers-test
 rm -rf "$T" && mkdir -p "$T" || exit 1
 WARN="-Wall -Wextra -Wpedantic -Werror"
+# after the header, a declaration of its own: a header of macros alone
+# (api.h) is then no empty translation unit, which -Wpedantic refuses
+tail='typedef int rt_header_check_;'
 for h in include/raytrace.h include/raytrace/*.h; do
     n=${h#include/}
     # shellcheck disable=SC2086
-    if echo "#include \"$n\"" | $CC -std=c99 $WARN -Iinclude -x c -fsyntax-only - 2>"$T/err"; then
+    if printf '#include "%s"\n%s\n' "$n" "$tail" | $CC -std=c99 $WARN -Iinclude -x c -fsyntax-only - 2>"$T/err"; then
         pass "$n compiles alone as C99 ($CC)"
     else
         fail "$n compiles alone as C99 ($CC)" "$(cat "$T/err")"
     fi
     # shellcheck disable=SC2086
-    if echo "#include \"$n\"" | $CXX -std=c++11 $WARN -Iinclude -x c++ -fsyntax-only - 2>"$T/err"; then
+    if printf '#include "%s"\n%s\n' "$n" "$tail" | $CXX -std=c++11 $WARN -Iinclude -x c++ -fsyntax-only - 2>"$T/err"; then
         pass "$n compiles alone as C++11 ($CXX)"
     else
         fail "$n compiles alone as C++11 ($CXX)" "$(cat "$T/err")"

@@ -13,6 +13,7 @@
 #define RAYTRACE_ALLOC_H
 
 #include <stddef.h>
+#include "api.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -26,7 +27,7 @@ typedef struct rt_allocator {
 } rt_allocator;
 
 /* The default allocator (realloc/free). */
-rt_allocator rt_allocator_default(void);
+RT_API rt_allocator rt_allocator_default(void);
 
 #ifdef __cplusplus
 }

@@ -7,6 +7,7 @@
 #ifndef RAYTRACE_CAMERA_H
 #define RAYTRACE_CAMERA_H
 
+#include "api.h"
 #include "ray.h"
 #include "status.h"
 
@@ -28,11 +29,11 @@ typedef struct rt_camera {
  * |eye - lookat| outside [RT_RADIUS_MIN, RT_RADIUS_MAX] (shape.h), or up
  * parallel to the view direction. Only up's direction counts: it may have
  * any non-zero finite length. */
-rt_status rt_camera_set(rt_camera *cam, rt_vec3 eye, rt_vec3 lookat, rt_vec3 up, rt_real fov_deg);
+RT_API rt_status rt_camera_set(rt_camera *cam, rt_vec3 eye, rt_vec3 lookat, rt_vec3 up, rt_real fov_deg);
 
 /* The primary ray through image position (px, py) of a width x height image:
  * origin at the eye, unit direction. */
-rt_ray rt_camera_ray(const rt_camera *cam, rt_real px, rt_real py, int width, int height);
+RT_API rt_ray rt_camera_ray(const rt_camera *cam, rt_real px, rt_real py, int width, int height);
 
 /* Orbits the eye about the axis through lookat parallel to up by dt radians
  * (counter-clockwise seen from the up side) and re-derives the basis. The
@@ -40,7 +41,7 @@ rt_ray rt_camera_ray(const rt_camera *cam, rt_real px, rt_real py, int width, in
  * any number of small steps does not drift. For up = (0,1,0) this is
  * eye' = lookat + (d.x cos dt + d.z sin dt, d.y, -d.x sin dt + d.z cos dt),
  * d = eye - lookat. */
-void rt_camera_animate(rt_camera *cam, rt_real dt);
+RT_API void rt_camera_animate(rt_camera *cam, rt_real dt);
 
 #ifdef __cplusplus
 }

@@ -1,4 +1,4 @@
-/* rt_image: a linear-RGB float picture, and PPM/PFM files.
+/* rt_image: a linear-RGB float picture, and PPM/PFM files (PNG: png.h).
  *
  * Pixels are stored row-major from the top row, three floats (R, G, B) each.
  * PPM output is binary P6, 8 bits per channel, clamped to [0, 1] and encoded
@@ -16,6 +16,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include "alloc.h"
+#include "api.h"
 #include "status.h"
 
 #ifdef __cplusplus
@@ -50,10 +51,10 @@ typedef struct rt_image {
 /* Allocates a black width x height image. Returns RT_ERR_INVALID_ARGUMENT for
  * a size below 1, RT_ERR_TOO_LARGE beyond the limits, RT_ERR_NO_MEMORY; on
  * failure img->pixels is NULL. alloc may be NULL (the default). */
-rt_status rt_image_create(rt_image *img, int width, int height, const rt_allocator *alloc);
+RT_API rt_status rt_image_create(rt_image *img, int width, int height, const rt_allocator *alloc);
 
 /* Frees the pixels (safe on a zeroed or already freed image). */
-void rt_image_free(rt_image *img);
+RT_API void rt_image_free(rt_image *img);
 
 /* Pointer to the RGB triple of pixel (x, y), row 0 at the top. */
 static inline float *rt_image_at(const rt_image *img, int x, int y)
@@ -63,10 +64,10 @@ static inline float *rt_image_at(const rt_image *img, int x, int y)
 
 /* The 8-bit code of linear value v: clamped to [0, 1], encoded, rounded to
  * nearest. NaN maps to 0. */
-unsigned char rt_encode_8bit(float v, rt_encoding enc);
+RT_API unsigned char rt_encode_8bit(float v, rt_encoding enc);
 
 /* The linear value of 8-bit code c (the inverse of rt_encode_8bit at codes). */
-float rt_decode_8bit(unsigned char c, rt_encoding enc);
+RT_API float rt_decode_8bit(unsigned char c, rt_encoding enc);
 
 /* Writes img to path (see output.h for the rules); a PPM's bytes are
  * rt_encode_8bit's of each value (for sRGB found through a table of its 255
@@ -81,12 +82,12 @@ float rt_decode_8bit(unsigned char c, rt_encoding enc);
  * path; RT_ERR_IO when the path is refused or a write fails (nothing is left
  * behind, and an existing file is as it was); RT_ERR_TOO_LARGE for a path
  * beyond RT_OUTPUT_PATH_MAX. */
-rt_status rt_image_write_ppm(const rt_image *img, const char *path, rt_encoding enc);
-rt_status rt_image_write_pfm(const rt_image *img, const char *path);
+RT_API rt_status rt_image_write_ppm(const rt_image *img, const char *path, rt_encoding enc);
+RT_API rt_status rt_image_write_pfm(const rt_image *img, const char *path);
 
 /* The same to an open binary stream; RT_ERR_IO if a write fails. */
-rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding enc);
-rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f);
+RT_API rt_status rt_image_write_ppm_stream(const rt_image *img, FILE *f, rt_encoding enc);
+RT_API rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f);
 
 /* The most bytes rt_image_read takes from one file: the largest binary file
  * of the largest image the readers accept, a PFM of RT_IMAGE_MAX_PIXELS with
@@ -103,18 +104,18 @@ rt_status rt_image_write_pfm_stream(const rt_image *img, FILE *f);
  * if it is malformed (a crop comment whose tile does not fit its full
  * image included), RT_ERR_INPUT_TOO_LARGE if it is longer than the
  * limit. */
-rt_status rt_image_read(const char *path, rt_image *out, const rt_allocator *alloc);
+RT_API rt_status rt_image_read(const char *path, rt_image *out, const rt_allocator *alloc);
 
 /* rt_image_read with a caller's limit: reading stops, with
  * RT_ERR_INPUT_TOO_LARGE, as soon as byte max_bytes + 1 arrives, so an
  * endless file costs at most max_bytes + 1 bytes of memory; and a file that
  * does not start like a PPM or PFM ("P6", "P3", "PF", "Pf") is refused with
  * RT_ERR_FORMAT after its first bytes, whatever follows. */
-rt_status rt_image_read_limited(const char *path, rt_image *out, const rt_allocator *alloc,
+RT_API rt_status rt_image_read_limited(const char *path, rt_image *out, const rt_allocator *alloc,
                                 size_t max_bytes);
 
 /* Decodes a PPM or PFM file held in memory. Never reads outside data[0..size). */
-rt_status rt_image_decode(const void *data, size_t size, rt_image *out, const rt_allocator *alloc);
+RT_API rt_status rt_image_decode(const void *data, size_t size, rt_image *out, const rt_allocator *alloc);
 
 /* How far two images of the same size are apart, over all channels.
  * A NaN or infinite sample is infinitely far from every value, itself
@@ -131,7 +132,7 @@ typedef struct rt_image_diff {
 } rt_image_diff;
 
 /* RT_ERR_INVALID_ARGUMENT if the sizes differ. */
-rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc, rt_image_diff *out);
+RT_API rt_status rt_image_compare(const rt_image *a, const rt_image *b, rt_encoding enc, rt_image_diff *out);
 
 #ifdef __cplusplus
 }

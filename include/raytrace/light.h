@@ -7,6 +7,7 @@
 #ifndef RAYTRACE_LIGHT_H
 #define RAYTRACE_LIGHT_H
 
+#include "api.h"
 #include "status.h"
 #include "vec3.h"
 
@@ -27,9 +28,9 @@ typedef struct rt_light {
 } rt_light;
 
 /* direction is normalised; it must be finite and non-zero (rt_light_check). */
-rt_light rt_light_directional(rt_vec3 direction, rt_vec3 radiance);
+RT_API rt_light rt_light_directional(rt_vec3 direction, rt_vec3 radiance);
 
-rt_light rt_light_point(rt_vec3 position, rt_vec3 intensity);
+RT_API rt_light rt_light_point(rt_vec3 position, rt_vec3 intensity);
 
 /* What the light delivers at p: the unit direction towards it, its distance
  * (RT_INFINITY for a directional light) and the radiance arriving. For a
@@ -37,12 +38,12 @@ rt_light rt_light_point(rt_vec3 position, rt_vec3 intensity);
  * I / d^2 saturates at RT_REAL_MAX where it would overflow, so a brighter or
  * nearer light never delivers less. Returns false when p is at a point
  * light's position. */
-bool rt_light_sample(const rt_light *light, rt_vec3 p, rt_vec3 *to_light, rt_real *distance,
+RT_API bool rt_light_sample(const rt_light *light, rt_vec3 p, rt_vec3 *to_light, rt_real *distance,
                      rt_vec3 *radiance);
 
 /* RT_OK if finite, radiance >= 0 and a directional light's direction is unit
  * length; else RT_ERR_INVALID_ARGUMENT. */
-rt_status rt_light_check(const rt_light *light);
+RT_API rt_status rt_light_check(const rt_light *light);
 
 #ifdef __cplusplus
 }

@@ -10,6 +10,7 @@
 #ifndef RAYTRACE_MATERIAL_H
 #define RAYTRACE_MATERIAL_H
 
+#include "api.h"
 #include "status.h"
 #include "vec3.h"
 
@@ -58,7 +59,7 @@ typedef struct rt_material {
 } rt_material;
 
 /* The kind's name ("rough"), or "unknown" for a value outside the list. */
-const char *rt_material_kind_name(rt_material_kind kind);
+RT_API const char *rt_material_kind_name(rt_material_kind kind);
 
 /* The range of a metal's n and kappa and of a glass's index n, the same in
  * float and double. Within it every Fresnel formula stays finite: the exact
@@ -71,44 +72,44 @@ const char *rt_material_kind_name(rt_material_kind kind);
 #define RT_KAPPA_MAX ((rt_real)1e6)
 
 /* A rough material with ka = pi * kd (the seed's convention). */
-rt_material rt_material_rough(rt_vec3 kd, rt_vec3 ks, rt_real shininess);
+RT_API rt_material rt_material_rough(rt_vec3 kd, rt_vec3 ks, rt_real shininess);
 
 /* A rough material with an explicit ambient reflectance. */
-rt_material rt_material_rough_ka(rt_vec3 ka, rt_vec3 kd, rt_vec3 ks, rt_real shininess);
+RT_API rt_material rt_material_rough_ka(rt_vec3 ka, rt_vec3 kd, rt_vec3 ks, rt_real shininess);
 
 /* A metal; f0 = ((n-1)^2 + kappa^2) / ((n+1)^2 + kappa^2) per channel. */
-rt_material rt_material_reflective(rt_vec3 n, rt_vec3 kappa);
+RT_API rt_material rt_material_reflective(rt_vec3 n, rt_vec3 kappa);
 
 /* Glass of index n > 0; f0 = ((n-1)/(n+1))^2 in every channel. */
-rt_material rt_material_refractive(rt_real n);
+RT_API rt_material rt_material_refractive(rt_real n);
 
 /* Schlick's approximation F0 + (1 - F0)(1 - cos_theta)^5, cos_theta in [0, 1]. */
-rt_real rt_fresnel_schlick(rt_real f0, rt_real cos_theta);
+RT_API rt_real rt_fresnel_schlick(rt_real f0, rt_real cos_theta);
 
 /* Schlick per channel. */
-rt_vec3 rt_fresnel_schlick_rgb(rt_vec3 f0, rt_real cos_theta);
+RT_API rt_vec3 rt_fresnel_schlick_rgb(rt_vec3 f0, rt_real cos_theta);
 
 /* Exact reflectances of a dielectric interface for s- and p-polarised light.
  * cos_i in [0, 1] is the cosine of the angle of incidence and
  * eta = n_incident / n_transmitted. Both are 1 under total internal reflection. */
-void rt_fresnel_dielectric_sp(rt_real cos_i, rt_real eta, rt_real *rs, rt_real *rp);
+RT_API void rt_fresnel_dielectric_sp(rt_real cos_i, rt_real eta, rt_real *rs, rt_real *rp);
 
 /* Exact unpolarised reflectance (rs + rp) / 2 of a dielectric interface;
  * 1 under total internal reflection. */
-rt_real rt_fresnel_dielectric(rt_real cos_i, rt_real eta);
+RT_API rt_real rt_fresnel_dielectric(rt_real cos_i, rt_real eta);
 
 /* Exact unpolarised reflectance of a conductor of complex index n + i kappa
  * seen from a medium of index 1, at incidence cosine cos_i in [0, 1]. */
-rt_real rt_fresnel_conductor(rt_real cos_i, rt_real n, rt_real kappa);
+RT_API rt_real rt_fresnel_conductor(rt_real cos_i, rt_real n, rt_real kappa);
 
 /* The conductor formula per channel. */
-rt_vec3 rt_fresnel_conductor_rgb(rt_real cos_i, rt_vec3 n, rt_vec3 kappa);
+RT_API rt_vec3 rt_fresnel_conductor_rgb(rt_real cos_i, rt_vec3 n, rt_vec3 kappa);
 
 /* RT_OK if every parameter is finite and in range (kd, ks, ka >= 0,
  * shininess >= 0; n in [RT_IOR_MIN, RT_IOR_MAX], kappa in [0, RT_KAPPA_MAX]),
  * else RT_ERR_INVALID_ARGUMENT. rt_material_rough's ka = pi kd must be finite
  * too, so there kd <= RT_REAL_MAX / pi. */
-rt_status rt_material_check(const rt_material *m);
+RT_API rt_status rt_material_check(const rt_material *m);
 
 #ifdef __cplusplus
 }

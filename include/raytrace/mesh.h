@@ -13,6 +13,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include "alloc.h"
+#include "api.h"
 #include "load_options.h"
 #include "status.h"
 #include "vec3.h"
@@ -58,27 +59,27 @@ typedef struct rt_mesh {
  * (safe to free) and *err (may be NULL) says FILE:LINE:COLUMN and what.
  * RT_ERR_PARSE: the text is wrong; RT_ERR_NO_MEMORY; RT_ERR_TOO_LARGE: more
  * than 2^32 - 2 vertices or faces. */
-rt_status rt_mesh_parse_obj(const char *data, size_t size, const char *name, const rt_allocator *alloc,
+RT_API rt_status rt_mesh_parse_obj(const char *data, size_t size, const char *name, const rt_allocator *alloc,
                             rt_mesh *out, rt_error *err);
 
 /* The same for PLY (ASCII, binary little- or big-endian): the vertex
  * element's x, y, z (and nx, ny, nz, as its normals) and the face
  * element's vertex_indices (or vertex_index) list; every other element and property is read past.
  * Errors in a binary body name the byte offset. */
-rt_status rt_mesh_parse_ply(const char *data, size_t size, const char *name, const rt_allocator *alloc,
+RT_API rt_status rt_mesh_parse_ply(const char *data, size_t size, const char *name, const rt_allocator *alloc,
                             rt_mesh *out, rt_error *err);
 
 /* Reads the model file at path by its extension (.obj or .ply, any case), with
  * opts' allocator, size limit and cancel callback (opts may be NULL):
  * RT_ERR_IO if it cannot be read or its format is not known, as
  * rt_scene_load_with otherwise. */
-rt_status rt_mesh_load(const char *path, const rt_load_options *opts, rt_mesh *out, rt_error *err);
+RT_API rt_status rt_mesh_load(const char *path, const rt_load_options *opts, rt_mesh *out, rt_error *err);
 
 /* Frees the mesh's arrays and empties it; an empty (zeroed) mesh is fine. */
-void rt_mesh_free(rt_mesh *mesh);
+RT_API void rt_mesh_free(rt_mesh *mesh);
 
 /* The name of group g (g < n_groups). */
-const char *rt_mesh_group_name(const rt_mesh *mesh, size_t g);
+RT_API const char *rt_mesh_group_name(const rt_mesh *mesh, size_t g);
 
 /* Where a mesh goes: each vertex p becomes R (scale * p) + translate, the
  * product per coordinate first, then the rotation R by angle_deg about axis
@@ -92,19 +93,19 @@ typedef struct rt_transform {
 } rt_transform;
 
 /* Scale 1, no rotation (axis +z, angle 0), no translation. */
-rt_transform rt_transform_identity(void);
+RT_API rt_transform rt_transform_identity(void);
 
 /* RT_OK if every value is finite, no scale is zero and the axis is not
  * zero-length; else RT_ERR_INVALID_ARGUMENT. */
-rt_status rt_transform_check(const rt_transform *t);
+RT_API rt_status rt_transform_check(const rt_transform *t);
 
 /* The transformed point. */
-rt_vec3 rt_transform_point(const rt_transform *t, rt_vec3 p);
+RT_API rt_vec3 rt_transform_point(const rt_transform *t, rt_vec3 p);
 
 /* The transformed normal direction: R (n / scale), the inverse transpose,
  * so that it stays perpendicular to the transformed surface; not unit
  * length. */
-rt_vec3 rt_transform_normal(const rt_transform *t, rt_vec3 n);
+RT_API rt_vec3 rt_transform_normal(const rt_transform *t, rt_vec3 n);
 
 /* How rt_scene_add_mesh shades a mesh's faces. */
 typedef enum rt_mesh_shading {
@@ -136,14 +137,14 @@ struct rt_scene;
  * of range, a coordinate beyond RT_TRIANGLE_MAX once placed, an undefined
  * material or an unknown shading; RT_ERR_NO_MEMORY; on error the scene is
  * unchanged. */
-rt_status rt_scene_add_mesh(struct rt_scene *scene, const rt_mesh *mesh, const rt_transform *xf,
+RT_API rt_status rt_scene_add_mesh(struct rt_scene *scene, const rt_mesh *mesh, const rt_transform *xf,
                             uint32_t material, const uint32_t *group_material, rt_mesh_shading shading,
                             size_t *dropped);
 
 /* The faces rt_scene_add_mesh has dropped from the scene (no area once
  * placed), over every mesh added: for a scene file, what its mesh
  * statements dropped. */
-size_t rt_scene_dropped_faces(const struct rt_scene *scene);
+RT_API size_t rt_scene_dropped_faces(const struct rt_scene *scene);
 
 #ifdef __cplusplus
 }

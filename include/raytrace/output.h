@@ -33,6 +33,7 @@
 
 #include <stdbool.h>
 #include <stdio.h>
+#include "api.h"
 #include "status.h"
 
 #ifdef __cplusplus
@@ -68,21 +69,21 @@ typedef struct rt_output {
  * as described above, and fills *out (kind, exists, target). RT_ERR_IO with
  * out->why and out->sys_errno if not; RT_ERR_TOO_LARGE for a path longer
  * than RT_OUTPUT_PATH_MAX; RT_ERR_INVALID_ARGUMENT for an empty path. */
-rt_status rt_output_check(const char *path, rt_output *out);
+RT_API rt_status rt_output_check(const char *path, rt_output *out);
 
 /* Checks path as rt_output_check does and opens it for writing: out->file
  * receives the data (binary). Finish with rt_output_commit or
  * rt_output_discard. */
-rt_status rt_output_open(rt_output *out, const char *path);
+RT_API rt_status rt_output_open(rt_output *out, const char *path);
 
 /* Flushes, syncs and closes out->file and renames the temporary over the
  * target. On failure the temporary is removed and the target is as it was.
  * Either way the output is closed. */
-rt_status rt_output_commit(rt_output *out);
+RT_API rt_status rt_output_commit(rt_output *out);
 
 /* Closes out->file and removes the temporary; the target is untouched.
  * Safe on an output that is not open. */
-void rt_output_discard(rt_output *out);
+RT_API void rt_output_discard(rt_output *out);
 
 #ifdef __cplusplus
 }

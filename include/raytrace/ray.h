@@ -9,6 +9,7 @@
 #define RAYTRACE_RAY_H
 
 #include <stdint.h>
+#include "api.h"
 #include "shape_kinds.h"
 #include "vec3.h"
 
@@ -56,7 +57,7 @@ static inline rt_vec3 rt_ray_at(rt_ray r, rt_real t)
  * sum |n_i| error_i, and each moved coordinate is then rounded one more ulp
  * away from the surface, so a query with t_min = 0 cannot find the surface
  * it left. */
-rt_ray rt_ray_spawn(const rt_hit *hit, rt_vec3 dir);
+RT_API rt_ray rt_ray_spawn(const rt_hit *hit, rt_vec3 dir);
 
 #ifdef __cplusplus
 }

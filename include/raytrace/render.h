@@ -8,6 +8,7 @@
 #define RAYTRACE_RENDER_H
 
 #include <stdint.h>
+#include "api.h"
 #include "camera.h"
 #include "image.h"
 #include "render_options.h"
@@ -29,7 +30,7 @@ typedef struct rt_render_job {
 /* The defaults: a camera at (0, 0, 1) looking at the origin with up
  * (0, 1, 0) and a 45 degree field of view, rt_render_options_default, and
  * sRGB. */
-void rt_render_job_default(rt_render_job *job);
+RT_API void rt_render_job_default(rt_render_job *job);
 
 /* The offset of sample k (0 .. spp - 1) of a pixel in stratified sampling,
  * in pixel units from its top-left corner, each coordinate in [0, 1) (float
@@ -39,7 +40,7 @@ void rt_render_job_default(rt_render_job *job);
  * its share of the samples), jittered uniformly inside it by a hash of pixel,
  * k and seed. rt_render samples pixel (x, y) of a width-wide image at
  * (x + ox, y + oy) with pixel = y width + x. spp in 1 .. RT_MAX_SPP. */
-void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_real *ox, rt_real *oy);
+RT_API void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_real *ox, rt_real *oy);
 
 /* Renders a committed scene as the job says into *out, which it creates
  * (width x height of job->options, through the scene's allocator; free it
@@ -54,7 +55,7 @@ void rt_sample_offset(int k, int spp, uint32_t pixel, uint32_t seed, rt_real *ox
  * scaled by 1/spp, stored as float, saturating at FLT_MAX), bit for bit,
  * though rt_render traces many rays at once: a batch of samples, depth
  * level by depth level. */
-rt_status rt_render(const rt_scene *scene, const rt_render_job *job, rt_image *out, rt_render_stats *stats);
+RT_API rt_status rt_render(const rt_scene *scene, const rt_render_job *job, rt_image *out, rt_render_stats *stats);
 
 #ifdef __cplusplus
 }

@@ -5,6 +5,7 @@
 #define RAYTRACE_RENDER_OPTIONS_H
 
 #include <stdint.h>
+#include "api.h"
 #include "status.h"
 #include "vec3.h"
 
@@ -81,12 +82,12 @@ typedef struct rt_render_options {
 #define RT_CANCEL_POLL_RAYS 256
 
 /* Fills *opts with the defaults above. */
-void rt_render_options_default(rt_render_options *opts);
+RT_API void rt_render_options_default(rt_render_options *opts);
 
 /* RT_OK if every field is in range (a region: all zero, or at least one
  * pixel wide and high and inside the image); RT_ERR_TOO_LARGE for an image
  * beyond RT_IMAGE_MAX_PIXELS; else RT_ERR_INVALID_ARGUMENT. */
-rt_status rt_render_options_check(const rt_render_options *opts);
+RT_API rt_status rt_render_options_check(const rt_render_options *opts);
 
 #ifdef __cplusplus
 }

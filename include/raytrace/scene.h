@@ -13,6 +13,7 @@
 
 #include <stddef.h>
 #include "alloc.h"
+#include "api.h"
 #include "light.h"
 #include "material.h"
 #include "shape.h"
@@ -39,58 +40,58 @@ typedef enum rt_accel {
 
 /* Creates an empty scene, ambient and background black. alloc may be NULL
  * (realloc/free); the scene keeps a copy and uses it for all its memory. */
-rt_status rt_scene_create(rt_scene **out, const rt_allocator *alloc);
+RT_API rt_status rt_scene_create(rt_scene **out, const rt_allocator *alloc);
 
 /* Frees the scene and everything it owns; NULL is allowed. */
-void rt_scene_destroy(rt_scene *scene);
+RT_API void rt_scene_destroy(rt_scene *scene);
 
 /* Copies the material in; its index (0, 1, 2, ... in order) goes to *id if id
  * is not NULL. RT_ERR_INVALID_ARGUMENT if rt_material_check fails,
  * RT_ERR_TOO_LARGE beyond 2^32 - 2 materials. */
-rt_status rt_scene_add_material(rt_scene *scene, const rt_material *m, uint32_t *id);
+RT_API rt_status rt_scene_add_material(rt_scene *scene, const rt_material *m, uint32_t *id);
 
 /* Shapes are added, and read back, by the calls of their kinds in shape.h
  * (rt_scene_add_<kind>, rt_scene_<kind>s). */
 
 /* Copies the light in (a directional light's direction is normalised). */
-rt_status rt_scene_add_light(rt_scene *scene, rt_light light);
+RT_API rt_status rt_scene_add_light(rt_scene *scene, rt_light light);
 
 /* Ambient radiance La (>= 0, finite). */
-rt_status rt_scene_set_ambient(rt_scene *scene, rt_vec3 la);
+RT_API rt_status rt_scene_set_ambient(rt_scene *scene, rt_vec3 la);
 
 /* Radiance of rays that hit nothing (>= 0, finite). Until set, it follows
  * the ambient radiance, as in the seed program. */
-rt_status rt_scene_set_background(rt_scene *scene, rt_vec3 bg);
+RT_API rt_status rt_scene_set_background(rt_scene *scene, rt_vec3 bg);
 
-rt_vec3 rt_scene_ambient(const rt_scene *scene);
-rt_vec3 rt_scene_background(const rt_scene *scene);
+RT_API rt_vec3 rt_scene_ambient(const rt_scene *scene);
+RT_API rt_vec3 rt_scene_background(const rt_scene *scene);
 
 /* Read access to what the scene holds; *count receives the number. */
-const rt_material *rt_scene_materials(const rt_scene *scene, size_t *count);
-const rt_light *rt_scene_lights(const rt_scene *scene, size_t *count);
+RT_API const rt_material *rt_scene_materials(const rt_scene *scene, size_t *count);
+RT_API const rt_light *rt_scene_lights(const rt_scene *scene, size_t *count);
 
 /* Chooses the organisation the next commit builds (default RT_ACCEL_AUTO). */
-void rt_scene_set_accel(rt_scene *scene, rt_accel accel);
+RT_API void rt_scene_set_accel(rt_scene *scene, rt_accel accel);
 
 /* Prepares the scene for tracing: builds the per-kind structures. RT_ERR_NO_MEMORY leaves it uncommitted
  * and otherwise intact. */
-rt_status rt_scene_commit(rt_scene *scene);
+RT_API rt_status rt_scene_commit(rt_scene *scene);
 
 /* The same, asking cancel(ud) (may be NULL) at every node of the hierarchies
  * it builds, so a commit of 10^6 shapes stops within milliseconds:
  * RT_ERR_CANCELLED, and the scene is left uncommitted and otherwise intact. */
-rt_status rt_scene_commit_with(rt_scene *scene, rt_cancel_fn cancel, void *ud);
+RT_API rt_status rt_scene_commit_with(rt_scene *scene, rt_cancel_fn cancel, void *ud);
 
 /* True if the scene is committed and unchanged since. */
-bool rt_scene_is_committed(const rt_scene *scene);
+RT_API bool rt_scene_is_committed(const rt_scene *scene);
 
 /* Nearest hit with t_min < t < t_max over every shape of a committed scene;
  * fills *hit (with the shape's kind and index) and returns true. */
-bool rt_scene_intersect(const rt_scene *scene, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
+RT_API bool rt_scene_intersect(const rt_scene *scene, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
 
 /* True if any shape lies on the ray with t_min < t < t_max (shadow rays);
  * stops at the first one found. */
-bool rt_scene_occluded(const rt_scene *scene, rt_ray r, rt_real t_min, rt_real t_max);
+RT_API bool rt_scene_occluded(const rt_scene *scene, rt_ray r, rt_real t_min, rt_real t_max);
 
 #ifdef __cplusplus
 }

@@ -23,6 +23,7 @@
 #define RAYTRACE_SHAPE_H
 
 #include <stddef.h>
+#include "api.h"
 #include "ray.h"
 #include "status.h"
 
@@ -65,16 +66,16 @@ static inline rt_sphere rt_sphere_make(rt_vec3 center, rt_real radius, uint32_t 
  * a zero direction, or one whose squared length is not a normal number
  * (|dir| outside about 1e-154 .. 1e154 in double, 1e-19 .. 1e19 in float;
  * rt_trace normalises its rays, so renders never meet this). */
-int rt_sphere_roots(const rt_sphere *s, rt_ray r, rt_real t[2]);
+RT_API int rt_sphere_roots(const rt_sphere *s, rt_ray r, rt_real t[2]);
 
 /* Nearest hit with t_min < t < t_max: returns true and fills *hit. */
-bool rt_sphere_intersect(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
+RT_API bool rt_sphere_intersect(const rt_sphere *s, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
 
 /* RT_OK if the centre is finite and the radius in range. */
-rt_status rt_sphere_check(const rt_sphere *s);
+RT_API rt_status rt_sphere_check(const rt_sphere *s);
 
-rt_status rt_scene_add_sphere(struct rt_scene *scene, rt_sphere sphere);
-const rt_sphere *rt_scene_spheres(const struct rt_scene *scene, size_t *count);
+RT_API rt_status rt_scene_add_sphere(struct rt_scene *scene, rt_sphere sphere);
+RT_API const rt_sphere *rt_scene_spheres(const struct rt_scene *scene, size_t *count);
 
 /* ---- plane: normal . (p - point) = 0, unbounded (src/shape_plane.c) ---- */
 
@@ -95,13 +96,13 @@ static inline rt_plane rt_plane_make(rt_vec3 point, rt_vec3 normal, uint32_t mat
 
 /* t = (N.P0 - N.o) / (N.d); returns false if the ray is parallel to the plane
  * or t is outside (t_min, t_max). */
-bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
+RT_API bool rt_plane_intersect(const rt_plane *p, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
 
 /* RT_OK if the point is finite and the normal unit length to within rounding. */
-rt_status rt_plane_check(const rt_plane *p);
+RT_API rt_status rt_plane_check(const rt_plane *p);
 
-rt_status rt_scene_add_plane(struct rt_scene *scene, rt_plane plane);
-const rt_plane *rt_scene_planes(const struct rt_scene *scene, size_t *count);
+RT_API rt_status rt_scene_add_plane(struct rt_scene *scene, rt_plane plane);
+RT_API const rt_plane *rt_scene_planes(const struct rt_scene *scene, size_t *count);
 
 /* ---- cylinder: solid, from base to base + axis height, closed by two flat
  * caps (src/shape_cylinder.c) ---- */
@@ -128,17 +129,17 @@ static inline rt_cylinder rt_cylinder_make(rt_vec3 base, rt_vec3 axis, rt_real r
 
 /* Roots of the infinite cylinder's side (distance to the axis = radius),
  * ascending; 2 or 0 as for the sphere. A ray parallel to the axis has none. */
-int rt_cylinder_roots(const rt_cylinder *c, rt_ray r, rt_real t[2]);
+RT_API int rt_cylinder_roots(const rt_cylinder *c, rt_ray r, rt_real t[2]);
 
 /* Nearest hit on the side (between the caps) or on either cap. */
-bool rt_cylinder_intersect(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
+RT_API bool rt_cylinder_intersect(const rt_cylinder *c, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
 
 /* RT_OK if the base is finite, the axis unit length to within rounding, the
  * radius in range and the height finite and > 0. */
-rt_status rt_cylinder_check(const rt_cylinder *c);
+RT_API rt_status rt_cylinder_check(const rt_cylinder *c);
 
-rt_status rt_scene_add_cylinder(struct rt_scene *scene, rt_cylinder cylinder);
-const rt_cylinder *rt_scene_cylinders(const struct rt_scene *scene, size_t *count);
+RT_API rt_status rt_scene_add_cylinder(struct rt_scene *scene, rt_cylinder cylinder);
+RT_API const rt_cylinder *rt_scene_cylinders(const struct rt_scene *scene, size_t *count);
 
 /* ---- triangle: flat, one-sided in its normal only: its outward side is
  * the one from which a, b, c run counter-clockwise, normal (b - a) x (c - a)
@@ -165,32 +166,32 @@ typedef struct rt_triangle {
 } rt_triangle;
 
 /* A flat triangle. */
-rt_triangle rt_triangle_make(rt_vec3 a, rt_vec3 b, rt_vec3 c, uint32_t material);
+RT_API rt_triangle rt_triangle_make(rt_vec3 a, rt_vec3 b, rt_vec3 c, uint32_t material);
 
 /* A smooth one, of normals na, nb, nc at a, b, c (any non-zero length: made
  * unit here). */
-rt_triangle rt_triangle_make_smooth(rt_vec3 a, rt_vec3 b, rt_vec3 c, rt_vec3 na, rt_vec3 nb, rt_vec3 nc,
+RT_API rt_triangle rt_triangle_make_smooth(rt_vec3 a, rt_vec3 b, rt_vec3 c, rt_vec3 na, rt_vec3 nb, rt_vec3 nc,
                                     uint32_t material);
 
 /* Nearest hit with t_min < t < t_max, by the watertight test (Woop, Benthin
  * and Wald 2013): a ray through an edge or a vertex shared by two triangles
  * hits at least one of them, at any scale. A hit whose |t| is within the
  * test's own rounding bound (a ray starting on the triangle) is refused. */
-bool rt_triangle_intersect(const rt_triangle *tri, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
+RT_API bool rt_triangle_intersect(const rt_triangle *tri, rt_ray r, rt_real t_min, rt_real t_max, rt_hit *hit);
 
 /* The same test for 0 < t: true on a hit, with its t and the barycentric
  * coordinates of the hit point (the weights of a, b, c, each in [0, 1],
  * summing to 1 within rounding). */
-bool rt_triangle_barycentrics(const rt_triangle *tri, rt_ray r, rt_real *t, rt_real b[3]);
+RT_API bool rt_triangle_barycentrics(const rt_triangle *tri, rt_ray r, rt_real *t, rt_real b[3]);
 
 /* RT_OK if every coordinate is in [-RT_TRIANGLE_MAX, RT_TRIANGLE_MAX] and
  * the triangle has an area: (b - a) x (c - a) is not zero in rt_real
  * (three vertices on one line, or two equal, are refused); if smooth is
  * set, it is 1 and each normal is finite and not zero-length. */
-rt_status rt_triangle_check(const rt_triangle *tri);
+RT_API rt_status rt_triangle_check(const rt_triangle *tri);
 
-rt_status rt_scene_add_triangle(struct rt_scene *scene, rt_triangle triangle);
-const rt_triangle *rt_scene_triangles(const struct rt_scene *scene, size_t *count);
+RT_API rt_status rt_scene_add_triangle(struct rt_scene *scene, rt_triangle triangle);
+RT_API const rt_triangle *rt_scene_triangles(const struct rt_scene *scene, size_t *count);
 
 #ifdef __cplusplus
 }

@@ -10,6 +10,8 @@
 #ifndef RAYTRACE_SHAPE_KINDS_H
 #define RAYTRACE_SHAPE_KINDS_H
 
+#include "api.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -24,7 +26,7 @@ typedef enum rt_shape_kind {
 } rt_shape_kind;
 
 /* The kind's name ("sphere"), or "unknown" for a value outside the list. */
-const char *rt_shape_kind_name(rt_shape_kind kind);
+RT_API const char *rt_shape_kind_name(rt_shape_kind kind);
 
 #ifdef __cplusplus
 }

@@ -6,6 +6,7 @@
 #define RAYTRACE_STATS_H
 
 #include <stdint.h>
+#include "api.h"
 #include "shape_kinds.h"
 
 #ifdef __cplusplus
@@ -26,7 +27,7 @@ typedef struct rt_render_stats {
 } rt_render_stats;
 
 /* Adds the counts of *add to *sum (deepest: the larger). */
-void rt_render_stats_add(rt_render_stats *sum, const rt_render_stats *add);
+RT_API void rt_render_stats_add(rt_render_stats *sum, const rt_render_stats *add);
 
 #ifdef __cplusplus
 }

@@ -6,6 +6,8 @@
 #ifndef RAYTRACE_STATUS_H
 #define RAYTRACE_STATUS_H
 
+#include "api.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -30,7 +32,7 @@ typedef enum rt_status {
 typedef int (*rt_cancel_fn)(void *ud);
 
 /* A short, static English description of st; never NULL. */
-const char *rt_status_string(rt_status st);
+RT_API const char *rt_status_string(rt_status st);
 
 /* Where a scene-file problem is and what it is. line and column count from 1
  * (0 when the problem belongs to the whole file, as with "no objects");

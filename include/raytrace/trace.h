@@ -18,6 +18,7 @@
 #ifndef RAYTRACE_TRACE_H
 #define RAYTRACE_TRACE_H
 
+#include "api.h"
 #include "render_options.h"
 #include "scene.h"
 #include "stats.h"
@@ -40,7 +41,7 @@ extern "C" {
  * RT_ERR_CANCELLED (and *out black) if opts->cancel asked to stop. The
  * recursion is at most max_depth + 1 calls deep, so the stack it needs is
  * bounded. */
-rt_status rt_trace(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,
+RT_API rt_status rt_trace(const rt_scene *scene, const rt_render_options *opts, rt_ray r, int depth,
                    rt_render_stats *stats, rt_vec3 *out);
 
 #ifdef __cplusplus

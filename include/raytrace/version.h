@@ -4,6 +4,8 @@
 #ifndef RAYTRACE_VERSION_H
 #define RAYTRACE_VERSION_H
 
+#include "api.h"
+
 #define RT_VERSION_MAJOR 0
 #define RT_VERSION_MINOR 1
 #define RT_VERSION_PATCH 0
@@ -25,8 +27,8 @@ extern "C" {
 /* The library's own RT_VERSION_STRING and RT_VERSION_NUMBER, those it was
  * built with: a program linked to another build than its headers' can tell
  * (rt_version_number() != RT_VERSION_NUMBER). */
-const char *rt_version(void);
-int rt_version_number(void);
+RT_API const char *rt_version(void);
+RT_API int rt_version_number(void);
 
 #ifdef __cplusplus
 }
