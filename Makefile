@@ -27,30 +27,41 @@ CROSS_TARGETS = s390x aarch64 i686
 CROSS_TRIPLE_s390x = s390x-linux-gnu
 CROSS_TRIPLE_aarch64 = aarch64-linux-gnu
 CROSS_TRIPLE_i686 = i686-linux-gnu
-CROSS_QEMU_s390x = qemu-s390x
-CROSS_QEMU_aarch64 = qemu-aarch64
-CROSS_QEMU_i686 = qemu-i386
 CROSS_CFLAGS_i686 = -msse2 -mfpmath=sse
 # (what to install for each, on Debian and Ubuntu)
 CROSS_PACKAGES_s390x = gcc-s390x-linux-gnu qemu-user
 CROSS_PACKAGES_aarch64 = gcc-aarch64-linux-gnu qemu-user
 CROSS_PACKAGES_i686 = gcc-i686-linux-gnu qemu-user
+CROSS_RUN_s390x = qemu-s390x -L /usr/s390x-linux-gnu
+CROSS_RUN_aarch64 = qemu-aarch64 -L /usr/aarch64-linux-gnu
+CROSS_RUN_i686 = qemu-i386 -L /usr/i686-linux-gnu
+# Windows (x86-64): the mingw-w64 cross compiler, its programs (.exe) run
+# under Wine (its own messages off). Not yet part of make cross: the
+# library and its test programs pass, the CLI's platform layer is to come.
+WINDOWS_TARGETS = mingw64
+CROSS_TRIPLE_mingw64 = x86_64-w64-mingw32
+CROSS_RUN_mingw64 = wine
+CROSS_PACKAGES_mingw64 = gcc-mingw-w64-x86-64 wine wine64
+EXE_mingw64 = .exe
 
 TARGET ?=
 ifneq ($(TARGET),)
 CROSS_TRIPLE = $(CROSS_TRIPLE_$(TARGET))
 ifeq ($(CROSS_TRIPLE),)
-$(error TARGET must be one of $(CROSS_TARGETS))
+$(error TARGET must be one of $(CROSS_TARGETS) $(WINDOWS_TARGETS))
 endif
 # override: a CC or RUN inherited from the command line of an outer make
 # (make CC=clang cross) must not replace the cross compiler.
 override CC := $(CROSS_TRIPLE)-gcc
 override AR := $(CROSS_TRIPLE)-ar
 override NM := $(CROSS_TRIPLE)-nm
-override RUN := $(CROSS_QEMU_$(TARGET)) -L /usr/$(CROSS_TRIPLE)
+override RUN := $(CROSS_RUN_$(TARGET))
+export WINEDEBUG = -all
 TARGET_CFLAGS = $(CROSS_CFLAGS_$(TARGET))
 BUILD ?= build/cross/$(TARGET)
 endif
+# The file name suffix of a program ("" but for Windows).
+EXE = $(EXE_$(TARGET))
 
 CC ?= cc
 BUILD ?= build
@@ -180,18 +191,18 @@ CONFIG_TEXT = CC=$(CC) TEST_CC=$(TEST_CC) AR=$(AR) TARGET=$(TARGET) REAL=$(REAL)
 shell_quote = '$(subst ','\'',$(1))'
 
 LIB = $(BUILD)/libraytrace.a
-CLI = $(BUILD)/raytrace-cli
+CLI = $(BUILD)/raytrace-cli$(EXE)
 SRCS = $(wildcard src/*.c)
 OBJS = $(SRCS:src/%.c=$(BUILD)/obj/%.o)
 HDRS = $(wildcard include/*.h include/raytrace/*.h src/*.h)
 TEST_SRCS = $(wildcard tests/test_*.c)
-TESTS = $(TEST_SRCS:tests/%.c=$(BUILD)/tests/%)
+TESTS = $(TEST_SRCS:tests/%.c=$(BUILD)/tests/%$(EXE))
 EXAMPLE_SRCS = $(wildcard examples/*.c)
-EXAMPLES = $(EXAMPLE_SRCS:examples/%.c=$(BUILD)/examples/%)
+EXAMPLES = $(EXAMPLE_SRCS:examples/%.c=$(BUILD)/examples/%$(EXE))
 CLI_SRCS = $(wildcard cli/*.c)
 
 .PHONY: all lib cli test examples install uninstall clean bench stress tools cross portable fuzz fuzz-build \
-        check-headers check-package package coverage check-structure run FORCE $(CROSS_RUNS)
+        check-headers check-package package coverage check-structure run test-programs FORCE $(CROSS_RUNS)
 all: $(LIB) $(SHARED_TARGETS) $(CLI)
 lib: $(LIB) $(SHARED_TARGETS)
 cli: $(CLI)
@@ -226,12 +237,12 @@ $(CLI): $(CLI_SRCS) $(wildcard cli/*.h) $(BUILD)/gen/seed_scene.h $(LIB) $(HDRS)
 	$(CC) $(CFLAGS_ALL) -I$(BUILD)/gen -o $@ $(CLI_SRCS) $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
 
 # Test programs are compiled with TEST_CC and linked by CC (see tcc above).
-$(BUILD)/tests/%: tests/%.c $(wildcard tests/*.h) $(LIB) $(HDRS) $(CONFIG)
+$(BUILD)/tests/%$(EXE): tests/%.c $(wildcard tests/*.h) $(LIB) $(HDRS) $(CONFIG)
 	@mkdir -p $(dir $@)
 	$(TEST_CC) $(TEST_CFLAGS_ALL) -c -o $@.o $<
 	$(CC) $(CFLAGS_ALL) -o $@ $@.o $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
 
-$(BUILD)/examples/%: examples/%.c $(LIB) $(HDRS) $(CONFIG)
+$(BUILD)/examples/%$(EXE): examples/%.c $(LIB) $(HDRS) $(CONFIG)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -o $@ $< $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
 
@@ -239,18 +250,18 @@ examples: $(EXAMPLES)
 
 # Programs that are not unit tests: the benchmark and the stress test (which
 # reports through tests/check.h).
-$(BUILD)/tools/%: tools/%.c tests/check.h $(LIB) $(HDRS) $(CONFIG)
+$(BUILD)/tools/%$(EXE): tools/%.c tests/check.h $(LIB) $(HDRS) $(CONFIG)
 	@mkdir -p $(dir $@)
 	$(TEST_CC) $(TEST_CFLAGS_ALL) -Itests -c -o $@.o $<
 	$(CC) $(CFLAGS_ALL) -o $@ $@.o $(LIB) $(LDFLAGS_ALL) $(LDLIBS_ALL)
 
-tools: $(BUILD)/tools/stress $(BUILD)/tools/bench
+tools: $(BUILD)/tools/stress$(EXE) $(BUILD)/tools/bench$(EXE)
 
 # Both precisions: the float library is built beside the double one.
-stress: $(BUILD)/tools/stress
-	$(MAKE) --no-print-directory REAL=float BUILD=$(BUILD)/float $(BUILD)/float/tools/stress
-	@status=0; $(RUN) $(BUILD)/tools/stress --full || status=1; \
-	$(RUN) $(BUILD)/float/tools/stress --full || status=1; exit $$status
+stress: $(BUILD)/tools/stress$(EXE)
+	$(MAKE) --no-print-directory REAL=float BUILD=$(BUILD)/float $(BUILD)/float/tools/stress$(EXE)
+	@status=0; $(RUN) $(BUILD)/tools/stress$(EXE) --full || status=1; \
+	$(RUN) $(BUILD)/float/tools/stress$(EXE) --full || status=1; exit $$status
 
 bench: $(BUILD)/tools/bench $(CLI)
 	$(MAKE) --no-print-directory REAL=float BUILD=$(BUILD)/float $(BUILD)/float/tools/bench
@@ -259,10 +270,15 @@ bench: $(BUILD)/tools/bench $(CLI)
 # Each test program (and the end-to-end script tests/test_cli.sh) prints
 # "N passed, M failed" (tests/check.h, tools/summary.sh); tests/run.sh adds
 # them up and fails if any program failed or crashed.
-test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress $(BUILD)/raytrace.pc $(SHARED_TARGETS)
+test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress$(EXE) $(BUILD)/raytrace.pc $(SHARED_TARGETS)
 	@BUILD="$(BUILD)" RUN="$(RUN)" CC="$(CC)" NM="$(NM)" CFLAGS_ALL="$(CFLAGS_ALL)" LDFLAGS_ALL="$(LDFLAGS_ALL)" \
-	    sh tests/run.sh tests/test_shared.sh $(TESTS) $(BUILD)/tools/stress tests/test_examples.sh \
+	    sh tests/run.sh tests/test_shared.sh $(TESTS) $(BUILD)/tools/stress$(EXE) tests/test_examples.sh \
 	    tests/test_cli.sh tests/test_split.sh tests/test_png.sh tests/test_docs.sh tests/test_structure.sh
+
+# The test programs alone, without the scripts that drive the CLI: what
+# the Windows target passes so far (make TARGET=mingw64 test-programs).
+test-programs: $(TESTS) $(BUILD)/tools/stress$(EXE)
+	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS) $(BUILD)/tools/stress$(EXE)
 
 # Every cross target, each in its own build directory; with -j2 two run at
 # once. Each target's output is kept in $(BUILD)/cross/<target>.log and shown
@@ -333,7 +349,7 @@ check-structure: $(LIB)
 
 # Every public header alone as C99 and as C++11, and examples/minimal.cpp
 # built as C++ and run (needs a C++ compiler, $(CXX); CI runs it).
-check-headers: $(LIB) $(BUILD)/examples/minimal
+check-headers: $(LIB) $(BUILD)/examples/minimal$(EXE)
 	@sh tools/check_headers.sh "$(CC)" "$(CXX)" "$(BUILD)"
 
 # What make install writes: raytrace.pc (tools/package.sh pc) and the CMake

@@ -13,7 +13,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <unistd.h>
 #include "raytrace.h"
 #include "seed_scene.h"
 #include "compare.h"
@@ -50,7 +49,8 @@ typedef struct render_run {
     char *path;      /* the current frame's output path */
     size_t path_size;
     struct stat scene_st;
-    int have_scene_st;
+    rt_cli_file_id scene_id;
+    int have_scene_id;
     rt_render_stats total;
     double seconds;
 } render_run;
@@ -96,7 +96,7 @@ static int check_scene(render_run *r)
         return 2;
     }
     fclose(f);
-    r->have_scene_st = 1;
+    r->have_scene_id = rt_cli_file_identify(path, &r->scene_id);
     return 0;
 }
 
@@ -114,7 +114,7 @@ static int check_output(render_run *r, int k)
 {
     char err[RT_CLI_PATH_MAX + 512];
     frame_path(r, k);
-    if (rt_cli_output_check(r->path, r->have_scene_st ? &r->scene_st : NULL, err, sizeof err) != 0)
+    if (rt_cli_output_check(r->path, r->have_scene_id ? &r->scene_id : NULL, err, sizeof err) != 0)
         return usage_error(err);
     return 0;
 }
@@ -305,7 +305,7 @@ static int render_frame(render_run *r, rt_real dt, int k)
     rt_cli_write_result wr;
     char err[RT_CLI_PATH_MAX + 512];
     double t0;
-    bool shown = !o->quiet && isatty(2);
+    bool shown = !o->quiet && rt_cli_is_terminal(2);
     memset(&fs, 0, sizeof fs);
     /* from the initial camera each time, so frames do not accumulate
      * rounding; frame 0 is the scene file's camera exactly */

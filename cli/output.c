@@ -1,89 +1,11 @@
-/* Frames through the library's rt_output, standard output, and the signal flag (see output.h). */
-#define _POSIX_C_SOURCE 200809L
-#define _FILE_OFFSET_BITS 64 /* 32-bit hosts: stat files with 64-bit inodes */
+/* Frames through the library's rt_output, and standard output (see output.h). */
 #include <errno.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/types.h>
-#include <unistd.h>
 #include "escape.h"
 #include "output.h"
-
-static volatile sig_atomic_t caught;
-/* The temporary file being written, for the second-signal handler, which may
- * only call async-signal-safe functions (unlink) on a ready-made path. */
-static char tmp_path[RT_OUTPUT_PATH_MAX + 1];
-static volatile sig_atomic_t tmp_active;
-
-static void on_signal(int sig)
-{
-    if (caught != 0) {
-        if (tmp_active)
-            (void)unlink(tmp_path);
-        (void)signal(sig, SIG_DFL);
-        (void)raise(sig);
-        return;
-    }
-    caught = sig;
-}
-
-void rt_cli_signals_install(void)
-{
-    static const int sigs[] = { SIGINT, SIGTERM, SIGHUP };
-    struct sigaction sa;
-    size_t i;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
-        sigaddset(&sa.sa_mask, sigs[i]);
-    /* no SA_RESTART: a call that waits (opening a FIFO nobody reads, writing
-     * to a full pipe) returns EINTR on a signal, so the signal stops it */
-    sa.sa_flags = 0;
-    for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
-        struct sigaction old;
-        /* nohup's ignored SIGHUP stays ignored: the render outlives the
-         * terminal, as asked */
-        if (sigs[i] == SIGHUP && sigaction(SIGHUP, NULL, &old) == 0 && old.sa_handler == SIG_IGN)
-            continue;
-        (void)sigaction(sigs[i], &sa, NULL);
-    }
-}
-
-int rt_cli_signal_pending(void)
-{
-    return (int)caught;
-}
-
-int rt_cli_cancel(void *ud)
-{
-    (void)ud;
-    return caught != 0;
-}
-
-const char *rt_cli_signal_name(int sig)
-{
-    switch (sig) {
-    case SIGINT: return "SIGINT";
-    case SIGTERM: return "SIGTERM";
-    case SIGHUP: return "SIGHUP";
-    }
-    return "a signal";
-}
-
-int rt_cli_signal_die(void)
-{
-    int sig = (int)caught;
-    if (sig == 0)
-        return 1;
-    fflush(NULL);
-    (void)signal(sig, SIG_DFL);
-    (void)raise(sig);
-    return 128 + sig;
-}
+#include "platform.h"
 
 /* "PATH: why (strerror)" for a path the library refused. */
 static void output_error(const char *path, const rt_output *o, rt_status st, char *err, size_t n)
@@ -97,10 +19,10 @@ static void output_error(const char *path, const rt_output *o, rt_status st, cha
         snprintf(err, n, "%s: %s", shown, why);
 }
 
-int rt_cli_output_check(const char *path, const struct stat *scene, char *err, size_t n)
+int rt_cli_output_check(const char *path, const rt_cli_file_id *scene, char *err, size_t n)
 {
     rt_output o;
-    struct stat st;
+    rt_cli_file_id id;
     rt_status rs;
     if (strcmp(path, "-") == 0)
         return 0;
@@ -112,8 +34,8 @@ int rt_cli_output_check(const char *path, const struct stat *scene, char *err, s
         output_error(path, &o, rs, err, n);
         return -1;
     }
-    if (scene && o.exists && stat(o.target, &st) == 0 && st.st_dev == scene->st_dev &&
-        st.st_ino == scene->st_ino) {
+    if (scene && o.exists && rt_cli_file_identify(o.target, &id) && id.volume == scene->volume &&
+        id.index == scene->index) {
         char shown[RT_CLI_PATH_SHOWN];
         snprintf(err, n, "refusing to write over the scene file: '%s' is the scene being read",
                  rt_cli_escape(path, shown, sizeof shown));
@@ -137,7 +59,7 @@ static rt_cli_write_result write_stdout(const rt_image *img, rt_cli_format fmt, 
                                                char *err, size_t n)
 {
     if (write_image(img, stdout, fmt, enc) != RT_OK || fflush(stdout) != 0 || ferror(stdout)) {
-        if (caught != 0)
+        if (rt_cli_signal_pending() != 0)
             return RT_CLI_WRITE_INTERRUPTED;
         snprintf(err, n, "writing to standard output: %s", strerror(errno));
         return RT_CLI_WRITE_FAILED;
@@ -152,33 +74,32 @@ rt_cli_write_result rt_cli_output_write(const rt_image *img, const char *path, r
     rt_status st;
     if (strcmp(path, "-") == 0)
         return write_stdout(img, fmt, enc, err, n);
-    tmp_active = 0;
+    rt_cli_signal_temp(NULL);
     /* an open interrupted by no signal of ours (an emulator's, one ignored)
      * is tried again; one interrupted by ours stops */
-    while ((st = rt_output_open(&o, path)) != RT_OK && o.sys_errno == EINTR && caught == 0)
+    while ((st = rt_output_open(&o, path)) != RT_OK && o.sys_errno == EINTR && rt_cli_signal_pending() == 0)
         ;
     if (st != RT_OK) {
-        if (caught != 0)
+        if (rt_cli_signal_pending() != 0)
             return RT_CLI_WRITE_INTERRUPTED;
         output_error(path, &o, st, err, n);
         return RT_CLI_WRITE_FAILED;
     }
-    memcpy(tmp_path, o.temp, sizeof o.temp);
-    tmp_active = o.temp[0] != '\0';
+    rt_cli_signal_temp(o.temp);
     st = write_image(img, o.file, fmt, enc);
-    if (st != RT_OK || caught != 0) {
+    if (st != RT_OK || rt_cli_signal_pending() != 0) {
         int saved = errno;
         rt_output_discard(&o);
-        tmp_active = 0;
-        if (caught != 0)
+        rt_cli_signal_temp(NULL);
+        if (rt_cli_signal_pending() != 0)
             return RT_CLI_WRITE_INTERRUPTED;
         char shown[RT_CLI_PATH_SHOWN];
         snprintf(err, n, "%s: cannot be written (%s)", rt_cli_escape(path, shown, sizeof shown), strerror(saved));
         return RT_CLI_WRITE_FAILED;
     }
     st = rt_output_commit(&o);
-    tmp_active = 0;
-    if (st != RT_OK && caught != 0)
+    rt_cli_signal_temp(NULL);
+    if (st != RT_OK && rt_cli_signal_pending() != 0)
         return RT_CLI_WRITE_INTERRUPTED;
     if (st != RT_OK) {
         output_error(path, &o, st, err, n);

@@ -1,20 +1,11 @@
 /* A one-line progress bar per frame:
  *   frame 2/3 [##########..........]  240/480 rows   3.1 Mrays/s    0:04 left */
-#define _POSIX_C_SOURCE 200809L
 #include <stdio.h>
-#include <time.h>
 #include "output.h"
+#include "platform.h"
 #include "progress.h"
 
 #define RT_CLI_BAR_WIDTH 20
-
-double rt_cli_now(void)
-{
-    struct timespec ts;
-    if (clock_gettime(CLOCK_MONOTONIC, &ts) != 0)
-        return 0;
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 void rt_cli_progress_begin(rt_cli_progress *p, int show, int frame, int frames, int width, int spp,
                            const rt_render_stats *stats)

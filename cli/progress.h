@@ -4,6 +4,7 @@
 #ifndef RT_CLI_PROGRESS_H
 #define RT_CLI_PROGRESS_H
 
+#include "platform.h"
 #include "raytrace.h"
 
 typedef struct rt_cli_progress {
@@ -14,9 +15,6 @@ typedef struct rt_cli_progress {
     double start, last_draw;      /* rt_cli_now() times */
     int drawn;                    /* something is on the line */
 } rt_cli_progress;
-
-/* Seconds on a monotonic clock. */
-double rt_cli_now(void);
 
 /* Starts the bar of one frame. */
 void rt_cli_progress_begin(rt_cli_progress *p, int show, int frame, int frames, int width, int spp,

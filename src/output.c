@@ -25,6 +25,10 @@
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
+#elif defined(_WIN32)
+#include <fcntl.h>
+#include <io.h>
+#include <windows.h>
 #endif
 
 /* Symlinks followed before giving up (Linux's own limit). */
@@ -39,10 +43,18 @@ static rt_status fail(rt_output *o, const char *why, int err)
     return RT_ERR_IO;
 }
 
-/* Length of the directory part of path, its final '/' included (0: none). */
+/* Length of the directory part of path, its final '/' included (0: none);
+ * on Windows '\\' and a drive's "C:" end it too. */
 static size_t dir_length(const char *path)
 {
     const char *slash = strrchr(path, '/');
+#ifdef _WIN32
+    const char *back = strrchr(path, '\\');
+    if (back && (!slash || back > slash))
+        slash = back;
+    if (!slash && path[0] && path[1] == ':')
+        slash = path + 1;
+#endif
     return slash ? (size_t)(slash - path) + 1 : 0;
 }
 
@@ -269,60 +281,148 @@ static int sync_file(FILE *f)
     return fsync(fileno(f));
 }
 
+static int replace_file(const char *from, const char *to)
+{
+    return rename(from, to);
+}
+
 static int remove_temp(const char *temp)
 {
     return unlink(temp);
 }
 
-#else /* plain C99 */
+#else /* plain C99, with a Windows branch */
 
-static rt_status check(rt_output *o, const char *path, long *name_max)
+#ifdef _WIN32
+/* Windows: paths are UTF-8, given to the wide-character calls; the
+ * temporary is created exclusively (CREATE_NEW), flushed to the disk and
+ * moved over the target in one step (MoveFileExW replaces an existing file,
+ * which rename() refuses there). */
+
+/* path as UTF-16 in w (RT_OUTPUT_PATH_MAX + 1 units); false if it is not
+ * UTF-8 or too long. */
+static bool wide(const char *path, wchar_t *w)
 {
-    FILE *f;
-    size_t len;
-    init(o);
-    *name_max = 255;
-    if (!path || !*path)
-        return RT_ERR_INVALID_ARGUMENT;
-    if ((len = strlen(path)) > RT_OUTPUT_PATH_MAX || dir_length(path) + 12 > RT_OUTPUT_PATH_MAX) {
-        o->why = "is too long a path";
-        return RT_ERR_TOO_LARGE;
-    }
-    memcpy(o->target, path, len + 1);
-    if (dir_length(path) == len)
-        return fail(o, "names a directory, not a file", 0);
-    if ((f = fopen(path, "rb")) != NULL) {
-        o->exists = true;
-        fclose(f);
-    }
-    return RT_OK;
+    return MultiByteToWideChar(CP_UTF8, MB_ERR_INVALID_CHARS, path, -1, w, RT_OUTPUT_PATH_MAX + 1) > 0;
 }
 
-rt_status rt_output_open(rt_output *o, const char *path)
+/* The errno closest to the last Windows error, for messages. */
+static int last_errno(void)
 {
-    long name_max;
-    rt_status st = check(o, path, &name_max);
-    uint32_t salt = rti_hash32((uint32_t)time(NULL)) ^ rti_hash32((uint32_t)(uintptr_t)o);
-    int attempt;
-    if (st != RT_OK)
-        return st;
-    /* C99 has no exclusive create: probe for a free name, then create it */
-    for (attempt = 0; attempt < MAX_TEMP_TRIES && !o->file; attempt++) {
-        FILE *probe;
-        temp_name(o, salt, attempt, name_max);
-        if ((probe = fopen(o->temp, "rb")) != NULL) {
-            fclose(probe);
-            continue;
-        }
-        o->file = fopen(o->temp, "wb");
-        if (!o->file)
-            break;
+    switch (GetLastError()) {
+    case ERROR_FILE_NOT_FOUND:
+    case ERROR_PATH_NOT_FOUND: return ENOENT;
+    case ERROR_ACCESS_DENIED:
+    case ERROR_SHARING_VIOLATION: return EACCES;
+    case ERROR_FILE_EXISTS:
+    case ERROR_ALREADY_EXISTS: return EEXIST;
+    case ERROR_FILENAME_EXCED_RANGE: return ENAMETOOLONG;
+    case ERROR_DISK_FULL: return ENOSPC;
     }
-    if (!o->file) {
-        o->temp[0] = '\0';
-        return fail(o, "cannot have a temporary file made beside it", errno);
+    return EIO;
+}
+
+/* 1: path names a file or directory (*dir says which, *ro whether it is
+ * read-only), 0: nothing, -1: it cannot be examined. */
+static int path_kind(const char *path, bool *dir, bool *ro)
+{
+    wchar_t w[RT_OUTPUT_PATH_MAX + 1];
+    DWORD a;
+    if (!wide(path, w))
+        return -1;
+    a = GetFileAttributesW(w);
+    if (a == INVALID_FILE_ATTRIBUTES)
+        return GetLastError() == ERROR_FILE_NOT_FOUND || GetLastError() == ERROR_PATH_NOT_FOUND ? 0 : -1;
+    *dir = (a & FILE_ATTRIBUTE_DIRECTORY) != 0;
+    *ro = (a & FILE_ATTRIBUTE_READONLY) != 0;
+    return 1;
+}
+
+/* A new file at path, opened for binary writing; NULL (errno set) if it
+ * exists or cannot be made. */
+static FILE *create_new(const char *path)
+{
+    wchar_t w[RT_OUTPUT_PATH_MAX + 1];
+    HANDLE h;
+    int fd;
+    FILE *f;
+    if (!wide(path, w)) {
+        errno = EINVAL;
+        return NULL;
     }
-    return RT_OK;
+    h = CreateFileW(w, GENERIC_WRITE, 0, NULL, CREATE_NEW, FILE_ATTRIBUTE_NORMAL, NULL);
+    if (h == INVALID_HANDLE_VALUE) {
+        errno = last_errno();
+        return NULL;
+    }
+    if ((fd = _open_osfhandle((intptr_t)h, _O_WRONLY | _O_BINARY)) < 0) {
+        CloseHandle(h);
+        DeleteFileW(w);
+        errno = EIO;
+        return NULL;
+    }
+    if ((f = _fdopen(fd, "wb")) == NULL) {
+        _close(fd);
+        DeleteFileW(w);
+        errno = EIO;
+    }
+    return f;
+}
+
+static int replace_file(const char *from, const char *to)
+{
+    wchar_t wf[RT_OUTPUT_PATH_MAX + 1], wt[RT_OUTPUT_PATH_MAX + 1];
+    if (!wide(from, wf) || !wide(to, wt)) {
+        errno = EINVAL;
+        return -1;
+    }
+    if (!MoveFileExW(wf, wt, MOVEFILE_REPLACE_EXISTING | MOVEFILE_WRITE_THROUGH)) {
+        errno = last_errno();
+        return -1;
+    }
+    return 0;
+}
+
+static int sync_file(FILE *f)
+{
+    return FlushFileBuffers((HANDLE)_get_osfhandle(_fileno(f))) ? 0 : (errno = last_errno(), -1);
+}
+
+static int remove_temp(const char *temp)
+{
+    wchar_t w[RT_OUTPUT_PATH_MAX + 1];
+    return wide(temp, w) && DeleteFileW(w) ? 0 : -1;
+}
+
+#else /* plain C99 */
+
+/* As above, with what C99 has: whether fopen can read it, ... */
+static int path_kind(const char *path, bool *dir, bool *ro)
+{
+    FILE *f = fopen(path, "rb");
+    *dir = *ro = false;
+    if (!f)
+        return 0;
+    fclose(f);
+    return 1;
+}
+
+/* C99 has no exclusive create: a name fopen cannot read is taken as free */
+static FILE *create_new(const char *path)
+{
+    FILE *probe = fopen(path, "rb");
+    if (probe) {
+        fclose(probe);
+        errno = EEXIST;
+        return NULL;
+    }
+    return fopen(path, "wb");
+}
+
+/* (where rename() replaces an existing file) */
+static int replace_file(const char *from, const char *to)
+{
+    return rename(from, to);
 }
 
 static int sync_file(FILE *f)
@@ -334,6 +434,57 @@ static int sync_file(FILE *f)
 static int remove_temp(const char *temp)
 {
     return remove(temp);
+}
+
+#endif
+
+static rt_status check(rt_output *o, const char *path, long *name_max)
+{
+    size_t len;
+    bool dir, ro;
+    int kind;
+    init(o);
+    *name_max = 255;
+    if (!path || !*path)
+        return RT_ERR_INVALID_ARGUMENT;
+    if ((len = strlen(path)) > RT_OUTPUT_PATH_MAX || dir_length(path) + 12 > RT_OUTPUT_PATH_MAX) {
+        o->why = "is too long a path";
+        return RT_ERR_TOO_LARGE;
+    }
+    memcpy(o->target, path, len + 1);
+    if (dir_length(path) == len)
+        return fail(o, "names a directory, not a file", 0);
+    kind = path_kind(path, &dir, &ro);
+    if (kind < 0)
+        return fail(o, "cannot be examined", errno);
+    if (kind > 0 && dir)
+        return fail(o, "is a directory", EISDIR);
+    if (kind > 0 && ro)
+        return fail(o, "is write-protected", EACCES);
+    o->exists = kind > 0;
+    return RT_OK;
+}
+
+rt_status rt_output_open(rt_output *o, const char *path)
+{
+    long name_max;
+    rt_status st = check(o, path, &name_max);
+    uint32_t salt = rti_hash32((uint32_t)time(NULL)) ^ rti_hash32((uint32_t)(uintptr_t)o);
+    int attempt;
+    if (st != RT_OK)
+        return st;
+    for (attempt = 0; attempt < MAX_TEMP_TRIES && !o->file; attempt++) {
+        temp_name(o, salt, attempt, name_max);
+        errno = 0;
+        o->file = create_new(o->temp);
+        if (!o->file && errno != EEXIST)
+            break;
+    }
+    if (!o->file) {
+        o->temp[0] = '\0';
+        return fail(o, "cannot have a temporary file made beside it", errno);
+    }
+    return RT_OK;
 }
 
 #endif
@@ -357,7 +508,7 @@ rt_status rt_output_commit(rt_output *o)
         st = fail(o, "cannot be written", errno);
     if (fclose(f) != 0 && st == RT_OK)
         st = fail(o, "cannot be written", errno);
-    if (st == RT_OK && o->kind == RT_OUTPUT_FILE && rename(o->temp, o->target) != 0)
+    if (st == RT_OK && o->kind == RT_OUTPUT_FILE && replace_file(o->temp, o->target) != 0)
         st = fail(o, "cannot have its temporary file renamed into place", errno);
     if (st != RT_OK && o->temp[0])
         (void)remove_temp(o->temp);

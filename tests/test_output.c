@@ -3,7 +3,8 @@
  * create is ever removed, and that two writers of one path always leave one
  * complete file. Work happens in $BUILD/test_output (or ./). The
  * POSIX file kinds (symlinks, FIFOs, modes, other users) need POSIX; where it
- * is missing only the portable checks run. */
+ * is missing only the portable checks at the end run (on Windows: replacing
+ * a file, which rename() cannot, and UTF-8 names). */
 #if defined(__unix__) || defined(__unix) || (defined(__APPLE__) && defined(__MACH__))
 #define _XOPEN_SOURCE 700
 #define _FILE_OFFSET_BITS 64 /* readdir and stat on 32-bit hosts */
@@ -16,6 +17,8 @@
 #include <string.h>
 #include "raytrace.h"
 #include "check.h"
+#define TEMP_FILE_PREFIX "test_output"
+#include "temp_files.h"
 #if HAVE_POSIX
 #include <dirent.h>
 #include <fcntl.h>
@@ -418,6 +421,98 @@ static void test_two_concurrent_processes_always_leave_one_complete_file(void)
 
 #endif /* HAVE_POSIX */
 
+/* ---- portable: what holds on every platform (Windows included) ---- */
+
+/* The first n bytes of the file at path (ASCII names) into buf; the count. */
+static size_t file_head(const char *path, char *buf, size_t n)
+{
+    FILE *f = fopen(path, "rb");
+    size_t got = 0;
+    if (f) {
+        got = fread(buf, 1, n, f);
+        fclose(f);
+    }
+    return got;
+}
+
+/* A file is at path (found as rt_output finds it: on Windows also a file
+ * that another handle holds open). */
+static bool present(const char *path)
+{
+    rt_output o;
+    return rt_output_check(path, &o) == RT_OK && o.exists;
+}
+
+static void test_an_existing_file_is_replaced_whole(void)
+{
+    const char *path = temp_path("replaced.ppm");
+    FILE *f = fopen(path, "wb");
+    rt_image img;
+    char head[32];
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fputs("the user's old text, longer than nothing\n", f);
+    fclose(f);
+    CHECK_STATUS(rt_image_create(&img, 2, 1, NULL), RT_OK);
+    if (!img.pixels)
+        return;
+    /* twice: a file the writer made itself is replaced too */
+    CHECK_STATUS(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR), RT_OK);
+    CHECK_STATUS(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR), RT_OK);
+    CHECK(file_head(path, head, sizeof head) == 11 + 6 && memcmp(head, "P6\n2 1\n255\n", 11) == 0);
+    remove(path);
+    rt_image_free(&img);
+}
+
+static void test_a_directory_is_refused_everywhere(void)
+{
+    const char *d = getenv("BUILD");
+    rt_output o;
+    CHECK_STATUS(rt_output_check(d && *d ? d : ".", &o), RT_ERR_IO);
+    CHECK(o.why != NULL);
+}
+
+static void test_discard_leaves_the_target_and_no_temporary(void)
+{
+    const char *path = temp_path("kept.txt");
+    char temp[RT_OUTPUT_PATH_MAX + 1], head[8];
+    rt_output o;
+    FILE *f = fopen(path, "wb");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fputs("kept", f);
+    fclose(f);
+    CHECK_STATUS(rt_output_open(&o, path), RT_OK);
+    if (!o.file)
+        return;
+    memcpy(temp, o.temp, sizeof temp);
+    fputs("new bytes", o.file);
+    CHECK(present(temp));
+    rt_output_discard(&o);
+    CHECK(!present(temp));
+    CHECK(file_head(path, head, sizeof head) == 4 && memcmp(head, "kept", 4) == 0);
+    remove(path);
+}
+
+/* A UTF-8 name is written, found and replaced as itself (on Windows through
+ * the wide-character calls). */
+static void test_a_utf8_name_is_written_and_replaced(void)
+{
+    const char *path = temp_path("\xc3\xbc" "nic\xc3\xb6" "de \xe2\x9c\x93.ppm");
+    rt_output o;
+    rt_image img;
+    CHECK_STATUS(rt_image_create(&img, 2, 1, NULL), RT_OK);
+    if (!img.pixels)
+        return;
+    CHECK_STATUS(rt_image_write_ppm(&img, path, RT_ENCODING_LINEAR), RT_OK);
+    CHECK_STATUS(rt_output_check(path, &o), RT_OK);
+    CHECK(o.exists);
+    CHECK_STATUS(rt_image_write_pfm(&img, path), RT_OK);
+    rt_image_free(&img);
+}
+
 int main(void)
 {
 #if HAVE_POSIX
@@ -439,5 +534,9 @@ int main(void)
     RUN(test_two_concurrent_processes_always_leave_one_complete_file);
     clean_dir();
 #endif
+    RUN(test_an_existing_file_is_replaced_whole);
+    RUN(test_a_directory_is_refused_everywhere);
+    RUN(test_discard_leaves_the_target_and_no_temporary);
+    RUN(test_a_utf8_name_is_written_and_replaced);
     return check_summary("test_output");
 }

@@ -206,25 +206,25 @@ mkdir -p "$N"
 for c in make sh sed grep cat printf cc; do
     p=$(command -v "$c") && ln -sf "$p" "$N/$c"
 done
-if PATH=$N make -s BUILD="$T/nope" CC=no-such-cc all >/dev/null 2>"$T/nocc.err"; then
-    fail "make CC=no-such-cc stops, naming the compiler" "it succeeded"
-elif grep -q 'CC=no-such-cc: no such compiler is installed' "$T/nocc.err"; then
-    pass "make CC=no-such-cc stops at once, naming the compiler"
-else fail "make CC=no-such-cc stops, naming the compiler" "$(head -n 2 "$T/nocc.err")"; fi
-if PATH=$N make -s BUILD="$T/nope" TARGET=aarch64 test >/dev/null 2>"$T/nocross.err"; then
-    fail "make TARGET=aarch64 without its toolchain stops" "it succeeded"
-elif grep -q 'aarch64-linux-gnu-gcc: no such compiler is installed (TARGET=aarch64: apt-get install gcc-aarch64-linux-gnu qemu-user)' \
-    "$T/nocross.err"; then
-    pass "make TARGET=aarch64 without its cross compiler names it and the packages to install"
-else fail "make TARGET=aarch64 without its toolchain names it" "$(head -n 2 "$T/nocross.err")"; fi
+# refused NAME PATTERN MAKE-ARGS...: make with the narrow PATH fails, and
+# says PATTERN
+refused() {
+    name_=$1 pattern_=$2
+    shift 2
+    if PATH=$N make -s BUILD="$T/nope" "$@" >/dev/null 2>"$T/refused.err"; then fail "$name_" "it succeeded"
+    elif grep -q -F "$pattern_" "$T/refused.err"; then pass "$name_"
+    else fail "$name_" "$(head -n 2 "$T/refused.err")"; fi
+}
+refused "make CC=no-such-cc stops at once, naming the compiler" \
+    'CC=no-such-cc: no such compiler is installed' CC=no-such-cc all
+refused "make TARGET=aarch64 without its cross compiler names it and the packages to install" \
+    'aarch64-linux-gnu-gcc: no such compiler is installed (TARGET=aarch64: apt-get install gcc-aarch64-linux-gnu qemu-user)' \
+    TARGET=aarch64 test
 if cross=$(command -v aarch64-linux-gnu-gcc); then
     ln -sf "$cross" "$N/aarch64-linux-gnu-gcc"
-    if PATH=$N make -s BUILD="$T/nope" TARGET=aarch64 test >/dev/null 2>"$T/noqemu.err"; then
-        fail "make TARGET=aarch64 without qemu stops" "it succeeded"
-    elif grep -q 'runs its programs under qemu-aarch64, which is not installed (apt-get install gcc-aarch64-linux-gnu qemu-user)' \
-        "$T/noqemu.err"; then
-        pass "make TARGET=aarch64 without qemu-aarch64 names the emulator and the packages to install"
-    else fail "make TARGET=aarch64 without qemu names it" "$(head -n 2 "$T/noqemu.err")"; fi
+    refused "make TARGET=aarch64 without qemu-aarch64 names the emulator and the packages to install" \
+        'runs its programs under qemu-aarch64, which is not installed (apt-get install gcc-aarch64-linux-gnu qemu-user)' \
+        TARGET=aarch64 test
 else
     missing "make TARGET=aarch64 without qemu names it" aarch64-linux-gnu-gcc
 fi

@@ -6,8 +6,9 @@
 #
 # Scenes: the embedded seed scene at 160x120 and every other
 # examples/scenes/*.scene at 80x60. Variants: native gcc and clang at -O0
-# and -O2, tcc, and the s390x (big-endian), aarch64 and i686 (SSE2) cross
-# builds run under qemu (in $BUILD/cross/<target>, shared with `make cross`).
+# and -O2, tcc, the s390x (big-endian), aarch64 and i686 (SSE2) cross
+# builds run under qemu (in $BUILD/cross/<target>, shared with `make cross`),
+# and the Windows build (mingw-w64, x86-64) run under Wine.
 # The reference is native gcc -O2; every other variant is compared with it.
 #
 # The tolerance: libm's pow, sin and cos may differ by an ulp between
@@ -39,10 +40,10 @@ variant() {
     clang-O0) echo CC=clang OPT=-O0 ;;
     clang-O2) echo CC=clang OPT=-O2 ;;
     tcc) echo CC=tcc OPT=-O2 ;;
-    s390x | aarch64 | i686) echo TARGET="$1" OPT=-O2 ;;
+    s390x | aarch64 | i686 | mingw64) echo TARGET="$1" OPT=-O2 ;;
     esac
 }
-VARIANTS="gcc-O2 gcc-O0 clang-O0 clang-O2 tcc s390x aarch64 i686"
+VARIANTS="gcc-O2 gcc-O0 clang-O0 clang-O2 tcc s390x aarch64 i686 mingw64"
 
 SCENES=seed
 for f in examples/scenes/*.scene; do
@@ -58,7 +59,7 @@ for v in $VARIANTS; do
     # the cross builds are those of `make cross` (same flags), so after it
     # only the renders are left to do
     case $v in
-    s390x | aarch64 | i686) dir=$BUILD/cross/$v ;;
+    s390x | aarch64 | i686 | mingw64) dir=$BUILD/cross/$v ;;
     *) dir=$base/$v ;;
     esac
     rm -rf "$dir/render"
@@ -96,7 +97,7 @@ cmpout=$base/cmp.out
 for v in $built; do
     [ "$v" = "$REF" ] && continue
     case $v in
-    s390x | aarch64 | i686) out=$BUILD/cross/$v/render ;;
+    s390x | aarch64 | i686 | mingw64) out=$BUILD/cross/$v/render ;;
     *) out=$base/$v/render ;;
     esac
     for n in $SCENES; do

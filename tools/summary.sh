@@ -19,8 +19,9 @@ summary_print() {
     echo "$1 passed, $2 failed"
 }
 
-summary_last() {
-    grep -E '^[0-9]+ passed, [0-9]+ failed$' "${1:--}" | tail -n 1
+summary_last() { # (a Windows program's lines end in CR LF: the CR goes)
+    if [ $# -gt 0 ]; then tr -d '\r' <"$1"; else tr -d '\r'; fi |
+        grep -E '^[0-9]+ passed, [0-9]+ failed$' | tail -n 1
 }
 
 summary_add() {

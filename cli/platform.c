@@ -1,0 +1,196 @@
+/* The CLI's operating-system layer (see platform.h): the POSIX side, and
+ * the Windows side (mingw-w64, MSVC), chosen by _WIN32. */
+#ifndef _WIN32
+#define _POSIX_C_SOURCE 200809L
+#define _FILE_OFFSET_BITS 64 /* 32-bit hosts: stat files with 64-bit inodes */
+#endif
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include "platform.h"
+#include "raytrace/output.h"
+#ifdef _WIN32
+#include <io.h>
+#include <windows.h>
+#else
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <unistd.h>
+#endif
+
+static volatile sig_atomic_t caught;
+/* The temporary file being written, for the second-signal handler, which may
+ * only call async-signal-safe functions (unlink) on a ready-made path. */
+static char tmp_path[RT_OUTPUT_PATH_MAX + 1];
+static volatile sig_atomic_t tmp_active;
+
+#ifdef _WIN32
+static const int sigs[] = { SIGINT, SIGBREAK, SIGTERM };
+#else
+static const int sigs[] = { SIGINT, SIGTERM, SIGHUP };
+#endif
+
+static void temp_remove(void)
+{
+    if (!tmp_active)
+        return;
+#ifdef _WIN32
+    (void)remove(tmp_path);
+#else
+    (void)unlink(tmp_path);
+#endif
+}
+
+static void on_signal(int sig)
+{
+    if (caught != 0) {
+        temp_remove();
+        (void)signal(sig, SIG_DFL);
+        (void)raise(sig);
+        return;
+    }
+#ifdef _WIN32
+    /* a handler set by signal() is reset to the default before it runs */
+    (void)signal(sig, on_signal);
+#endif
+    caught = sig;
+}
+
+void rt_cli_signal_temp(const char *path)
+{
+    tmp_active = 0;
+    if (path && path[0] && strlen(path) < sizeof tmp_path) {
+        memcpy(tmp_path, path, strlen(path) + 1);
+        tmp_active = 1;
+    }
+}
+
+#ifdef _WIN32
+
+void rt_cli_signals_install(void)
+{
+    size_t i;
+    for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+        (void)signal(sigs[i], on_signal);
+}
+
+bool rt_cli_is_terminal(int fd)
+{
+    return _isatty(fd) != 0;
+}
+
+double rt_cli_now(void)
+{
+    LARGE_INTEGER t, f;
+    if (!QueryPerformanceCounter(&t) || !QueryPerformanceFrequency(&f) || f.QuadPart == 0)
+        return 0;
+    return (double)t.QuadPart / (double)f.QuadPart;
+}
+
+bool rt_cli_file_identify(const char *path, rt_cli_file_id *id)
+{
+    wchar_t w[RT_OUTPUT_PATH_MAX + 1];
+    BY_HANDLE_FILE_INFORMATION info;
+    HANDLE h;
+    bool ok;
+    if (MultiByteToWideChar(CP_UTF8, MB_ERR_INVALID_CHARS, path, -1, w, RT_OUTPUT_PATH_MAX + 1) <= 0)
+        return false;
+    /* no access asked, every sharing allowed: only the file's identity */
+    h = CreateFileW(w, 0, FILE_SHARE_READ | FILE_SHARE_WRITE | FILE_SHARE_DELETE, NULL, OPEN_EXISTING,
+                    FILE_FLAG_BACKUP_SEMANTICS, NULL);
+    if (h == INVALID_HANDLE_VALUE)
+        return false;
+    ok = GetFileInformationByHandle(h, &info) != 0;
+    CloseHandle(h);
+    if (ok) {
+        id->volume = info.dwVolumeSerialNumber;
+        id->index = (unsigned long long)info.nFileIndexHigh << 32 | info.nFileIndexLow;
+    }
+    return ok;
+}
+
+#else
+
+void rt_cli_signals_install(void)
+{
+    struct sigaction sa;
+    size_t i;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+        sigaddset(&sa.sa_mask, sigs[i]);
+    /* no SA_RESTART: a call that waits (opening a FIFO nobody reads, writing
+     * to a full pipe) returns EINTR on a signal, so the signal stops it */
+    sa.sa_flags = 0;
+    for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
+        struct sigaction old;
+        /* nohup's ignored SIGHUP stays ignored: the render outlives the
+         * terminal, as asked */
+        if (sigs[i] == SIGHUP && sigaction(SIGHUP, NULL, &old) == 0 && old.sa_handler == SIG_IGN)
+            continue;
+        (void)sigaction(sigs[i], &sa, NULL);
+    }
+}
+
+bool rt_cli_is_terminal(int fd)
+{
+    return isatty(fd) != 0;
+}
+
+double rt_cli_now(void)
+{
+    struct timespec ts;
+    if (clock_gettime(CLOCK_MONOTONIC, &ts) != 0)
+        return 0;
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+bool rt_cli_file_identify(const char *path, rt_cli_file_id *id)
+{
+    struct stat st;
+    if (stat(path, &st) != 0)
+        return false;
+    id->volume = (unsigned long long)st.st_dev;
+    id->index = (unsigned long long)st.st_ino;
+    return true;
+}
+
+#endif
+
+int rt_cli_signal_pending(void)
+{
+    return (int)caught;
+}
+
+int rt_cli_cancel(void *ud)
+{
+    (void)ud;
+    return caught != 0;
+}
+
+const char *rt_cli_signal_name(int sig)
+{
+    switch (sig) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+#ifdef _WIN32
+    case SIGBREAK: return "SIGBREAK";
+#else
+    case SIGHUP: return "SIGHUP";
+#endif
+    }
+    return "a signal";
+}
+
+int rt_cli_signal_die(void)
+{
+    int sig = (int)caught;
+    if (sig == 0)
+        return 1;
+    fflush(NULL);
+    (void)signal(sig, SIG_DFL);
+    (void)raise(sig);
+    return 128 + sig;
+}
