@@ -32,6 +32,10 @@ CROSS_CFLAGS_i686 = -msse2 -mfpmath=sse
 CROSS_PACKAGES_s390x = gcc-s390x-linux-gnu qemu-user
 CROSS_PACKAGES_aarch64 = gcc-aarch64-linux-gnu qemu-user
 CROSS_PACKAGES_i686 = gcc-i686-linux-gnu qemu-user
+CROSS_EMULATOR_s390x = qemu-s390x
+CROSS_EMULATOR_aarch64 = qemu-aarch64
+CROSS_EMULATOR_i686 = qemu-i386
+CROSS_EMULATOR_mingw64 = wine
 CROSS_RUN_s390x = qemu-s390x -L /usr/s390x-linux-gnu
 CROSS_RUN_aarch64 = qemu-aarch64 -L /usr/aarch64-linux-gnu
 CROSS_RUN_i686 = qemu-i386 -L /usr/i686-linux-gnu
@@ -40,7 +44,9 @@ CROSS_RUN_i686 = qemu-i386 -L /usr/i686-linux-gnu
 # library and its test programs pass, the CLI's platform layer is to come.
 WINDOWS_TARGETS = mingw64
 CROSS_TRIPLE_mingw64 = x86_64-w64-mingw32
-CROSS_RUN_mingw64 = wine
+# (Wine names files in the Unix locale's encoding: under LC_ALL=C, as CI
+# sets it, a UTF-8 name could not be made, so the runs use C.UTF-8)
+CROSS_RUN_mingw64 = env LC_ALL=C.UTF-8 wine
 CROSS_PACKAGES_mingw64 = gcc-mingw-w64-x86-64 wine wine64
 EXE_mingw64 = .exe
 
@@ -87,8 +93,8 @@ ifeq ($(shell command -v $(firstword $(CC)) 2>/dev/null),)
 $(error CC=$(CC): no such compiler is installed$(if $(TARGET), (TARGET=$(TARGET): apt-get install $(CROSS_PACKAGES_$(TARGET)))))
 endif
 ifneq ($(TARGET),)
-ifeq ($(shell command -v $(firstword $(RUN)) 2>/dev/null),)
-$(error TARGET=$(TARGET) runs its programs under $(firstword $(RUN)), which is not installed (apt-get install $(CROSS_PACKAGES_$(TARGET))))
+ifeq ($(shell command -v $(CROSS_EMULATOR_$(TARGET)) 2>/dev/null),)
+$(error TARGET=$(TARGET) runs its programs under $(CROSS_EMULATOR_$(TARGET)), which is not installed (apt-get install $(CROSS_PACKAGES_$(TARGET))))
 endif
 endif
 endif

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "alloc_internal.h"
+#include "file_internal.h"
 #include "image_internal.h"
 #include "raytrace/image.h"
 #include "raytrace/output.h"
@@ -647,7 +648,7 @@ rt_status rt_image_read_limited(const char *path, rt_image *out, const rt_alloca
                                 size_t max_bytes)
 {
     rt_allocator a = rti_allocator_resolve(alloc);
-    FILE *f = fopen(path, "rb");
+    FILE *f = rti_file_open(path, "rb");
     unsigned char *buf = NULL;
     size_t len = 0, cap = 0;
     rt_status st;

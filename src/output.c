@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
+#include "file_internal.h"
 #include "hash_internal.h"
 #include "raytrace/output.h"
 
@@ -303,7 +304,7 @@ static int remove_temp(const char *temp)
  * UTF-8 or too long. */
 static bool wide(const char *path, wchar_t *w)
 {
-    return MultiByteToWideChar(CP_UTF8, MB_ERR_INVALID_CHARS, path, -1, w, RT_OUTPUT_PATH_MAX + 1) > 0;
+    return rti_path_wide(path, w, RT_OUTPUT_PATH_MAX + 1);
 }
 
 /* The errno closest to the last Windows error, for messages. */

@@ -496,8 +496,8 @@ static void test_discard_leaves_the_target_and_no_temporary(void)
     remove(path);
 }
 
-/* A UTF-8 name is written, found and replaced as itself (on Windows through
- * the wide-character calls). */
+/* A UTF-8 name is written, found, replaced and read as itself (on Windows
+ * through the wide-character calls). */
 static void test_a_utf8_name_is_written_and_replaced(void)
 {
     const char *path = temp_path("\xc3\xbc" "nic\xc3\xb6" "de \xe2\x9c\x93.ppm");
@@ -510,6 +510,10 @@ static void test_a_utf8_name_is_written_and_replaced(void)
     CHECK_STATUS(rt_output_check(path, &o), RT_OK);
     CHECK(o.exists);
     CHECK_STATUS(rt_image_write_pfm(&img, path), RT_OK);
+    rt_image_free(&img);
+    /* and read back by the same name (the readers open it as the writer) */
+    CHECK_STATUS(rt_image_read(path, &img, NULL), RT_OK);
+    CHECK(img.pixels && img.width == 2 && img.height == 1);
     rt_image_free(&img);
 }
 
