@@ -6,6 +6,7 @@
 #   make bench           run time against error: tables, CSV and SVG (tools/bench.c)
 #   make stress          numerical stability, full size (tools/stress.c)
 #   make TARGET=s390x test   cross build (s390x, aarch64, i686), run under qemu
+#   make TARGET=mingw64 test Windows build (mingw-w64), run under Wine
 #   make cross           make test for every cross target, in $(BUILD)/cross/<target>
 #   make portable        the seed scene gives the same bytes everywhere (tests/test_portable.sh)
 #   make fuzz            libFuzzer targets, FUZZ_SECONDS each (tests/fuzz/run.sh)
@@ -40,8 +41,8 @@ CROSS_RUN_s390x = qemu-s390x -L /usr/s390x-linux-gnu
 CROSS_RUN_aarch64 = qemu-aarch64 -L /usr/aarch64-linux-gnu
 CROSS_RUN_i686 = qemu-i386 -L /usr/i686-linux-gnu
 # Windows (x86-64): the mingw-w64 cross compiler, its programs (.exe) run
-# under Wine (its own messages off). Not yet part of make cross: the
-# library and its test programs pass, the CLI's platform layer is to come.
+# under Wine (its own messages off); make TARGET=mingw64 test is the whole
+# suite. Not part of make cross (CI runs it as a suite of its own).
 WINDOWS_TARGETS = mingw64
 CROSS_TRIPLE_mingw64 = x86_64-w64-mingw32
 # (Wine names files in the Unix locale's encoding: under LC_ALL=C, as CI
@@ -208,7 +209,7 @@ EXAMPLES = $(EXAMPLE_SRCS:examples/%.c=$(BUILD)/examples/%$(EXE))
 CLI_SRCS = $(wildcard cli/*.c)
 
 .PHONY: all lib cli test examples install uninstall clean bench stress tools cross portable fuzz fuzz-build \
-        check-headers check-package package coverage check-structure run test-programs FORCE $(CROSS_RUNS)
+        check-headers check-package package coverage check-structure run FORCE $(CROSS_RUNS)
 all: $(LIB) $(SHARED_TARGETS) $(CLI)
 lib: $(LIB) $(SHARED_TARGETS)
 cli: $(CLI)
@@ -277,14 +278,9 @@ bench: $(BUILD)/tools/bench $(CLI)
 # "N passed, M failed" (tests/check.h, tools/summary.sh); tests/run.sh adds
 # them up and fails if any program failed or crashed.
 test: $(TESTS) $(EXAMPLES) $(CLI) $(BUILD)/tools/stress$(EXE) $(BUILD)/raytrace.pc $(SHARED_TARGETS)
-	@BUILD="$(BUILD)" RUN="$(RUN)" CC="$(CC)" NM="$(NM)" CFLAGS_ALL="$(CFLAGS_ALL)" LDFLAGS_ALL="$(LDFLAGS_ALL)" \
+	@BUILD="$(BUILD)" RUN="$(RUN)" EXE="$(EXE)" CC="$(CC)" NM="$(NM)" CFLAGS_ALL="$(CFLAGS_ALL)" LDFLAGS_ALL="$(LDFLAGS_ALL)" \
 	    sh tests/run.sh tests/test_shared.sh $(TESTS) $(BUILD)/tools/stress$(EXE) tests/test_examples.sh \
 	    tests/test_cli.sh tests/test_split.sh tests/test_png.sh tests/test_docs.sh tests/test_structure.sh
-
-# The test programs alone, without the scripts that drive the CLI: what
-# the Windows target passes so far (make TARGET=mingw64 test-programs).
-test-programs: $(TESTS) $(BUILD)/tools/stress$(EXE)
-	@BUILD="$(BUILD)" RUN="$(RUN)" sh tests/run.sh $(TESTS) $(BUILD)/tools/stress$(EXE)
 
 # Every cross target, each in its own build directory; with -j2 two run at
 # once. Each target's output is kept in $(BUILD)/cross/<target>.log and shown

@@ -5,14 +5,11 @@
  * Exit status: 0 success, 1 runtime failure (I/O, memory), 2 usage error or
  * scene error. Everything is checked (arguments, scene, output paths) before
  * the first frame is rendered, so those errors never leave a file behind. */
-#define _POSIX_C_SOURCE 200809L
-#define _FILE_OFFSET_BITS 64 /* 32-bit hosts: stat files with 64-bit inodes */
 #include <errno.h>
 #include <inttypes.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include "raytrace.h"
 #include "seed_scene.h"
 #include "compare.h"
@@ -48,7 +45,6 @@ typedef struct render_run {
     rt_render_job job; /* the scene file's, then the command line's on top */
     char *path;      /* the current frame's output path */
     size_t path_size;
-    struct stat scene_st;
     rt_cli_file_id scene_id;
     int have_scene_id;
     rt_render_stats total;
@@ -83,15 +79,11 @@ static int check_scene(render_run *r)
     if (!path || scene_is_stdin(r))
         return 0;
     rt_cli_escape(path, shown, sizeof shown);
-    if (stat(path, &r->scene_st) != 0) {
-        fprintf(stderr, "raytrace-cli: %s: %s\n", shown, strerror(errno));
-        return 2;
-    }
-    if (S_ISDIR(r->scene_st.st_mode)) {
+    if (rt_cli_is_directory(path)) {
         fprintf(stderr, "raytrace-cli: %s: is a directory, not a scene file\n", shown);
         return 2;
     }
-    if ((f = fopen(path, "rb")) == NULL) {
+    if ((f = rt_file_open(path, "rb")) == NULL) {
         fprintf(stderr, "raytrace-cli: %s: %s\n", shown, strerror(errno));
         return 2;
     }
@@ -380,6 +372,11 @@ int main(int argc, char **argv)
 {
     rt_cli_options o;
     char err[512];
+    rt_cli_binary_stdio();
+    if (!rt_cli_utf8_args(&argc, &argv)) {
+        fputs("raytrace-cli: cannot read the command line as UTF-8\n", stderr);
+        return 2;
+    }
     if (rt_cli_parse_args(argc, argv, &o, err, sizeof err) != 0)
         return usage_error(err);
     switch (o.mode) {

@@ -6,13 +6,16 @@
 #endif
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include "platform.h"
 #include "raytrace/output.h"
 #ifdef _WIN32
+#include <fcntl.h>
 #include <io.h>
 #include <windows.h>
+#include <shellapi.h> /* CommandLineToArgvW */
 #else
 #include <sys/stat.h>
 #include <sys/types.h>
@@ -26,6 +29,11 @@ static char tmp_path[RT_OUTPUT_PATH_MAX + 1];
 static volatile sig_atomic_t tmp_active;
 
 #ifdef _WIN32
+/* The main thread, and how long the handler's thread waits for it to end. */
+static HANDLE main_thread;
+#define STOP_WAIT_MS 500
+/* What the C runtime's default action for a signal exits with. */
+#define WINDOWS_SIGNAL_STATUS 3
 static const int sigs[] = { SIGINT, SIGBREAK, SIGTERM };
 #else
 static const int sigs[] = { SIGINT, SIGTERM, SIGHUP };
@@ -55,6 +63,19 @@ static void on_signal(int sig)
     (void)signal(sig, on_signal);
 #endif
     caught = sig;
+#ifdef _WIN32
+    /* Ctrl-C is handled in a thread of its own, while the main thread may
+     * wait in a read or write (a silent pipe): that is cancelled; if the
+     * main thread has still not ended after STOP_WAIT_MS, this one ends
+     * the process, removing the temporary being written */
+    if (main_thread) {
+        (void)CancelSynchronousIo(main_thread);
+        if (WaitForSingleObject(main_thread, STOP_WAIT_MS) == WAIT_TIMEOUT) {
+            temp_remove();
+            _exit(WINDOWS_SIGNAL_STATUS);
+        }
+    }
+#endif
 }
 
 void rt_cli_signal_temp(const char *path)
@@ -68,9 +89,53 @@ void rt_cli_signal_temp(const char *path)
 
 #ifdef _WIN32
 
+void rt_cli_binary_stdio(void)
+{
+    (void)_setmode(_fileno(stdin), _O_BINARY);
+    (void)_setmode(_fileno(stdout), _O_BINARY);
+    (void)_setmode(_fileno(stderr), _O_BINARY);
+}
+
+bool rt_cli_utf8_args(int *argc, char ***argv)
+{
+    int n, i;
+    size_t bytes = 0, at, end;
+    wchar_t **w = CommandLineToArgvW(GetCommandLineW(), &n);
+    char **args = NULL;
+    if (!w)
+        return false;
+    for (i = 0; i < n; i++) {
+        int len = WideCharToMultiByte(CP_UTF8, 0, w[i], -1, NULL, 0, NULL, NULL);
+        if (len <= 0)
+            break;
+        bytes += (size_t)len;
+    }
+    /* the pointers (and argv[argc] = NULL), then the strings */
+    if (i == n)
+        args = malloc(((size_t)n + 1) * sizeof *args + bytes);
+    if (!args) {
+        LocalFree(w);
+        return false;
+    }
+    at = ((size_t)n + 1) * sizeof *args;
+    end = at + bytes;
+    for (i = 0; i < n; i++) {
+        args[i] = (char *)args + at;
+        at += (size_t)WideCharToMultiByte(CP_UTF8, 0, w[i], -1, args[i], (int)(end - at), NULL, NULL);
+    }
+    args[n] = NULL;
+    LocalFree(w);
+    *argc = n;
+    *argv = args;
+    return true;
+}
+
 void rt_cli_signals_install(void)
 {
     size_t i;
+    if (!DuplicateHandle(GetCurrentProcess(), GetCurrentThread(), GetCurrentProcess(), &main_thread, 0, FALSE,
+                         DUPLICATE_SAME_ACCESS))
+        main_thread = NULL;
     for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
         (void)signal(sigs[i], on_signal);
 }
@@ -88,13 +153,30 @@ double rt_cli_now(void)
     return (double)t.QuadPart / (double)f.QuadPart;
 }
 
+/* path (UTF-8) as UTF-16 in w (RT_OUTPUT_PATH_MAX + 1 units); false if it
+ * is not UTF-8 or too long. */
+static bool wide(const char *path, wchar_t *w)
+{
+    return MultiByteToWideChar(CP_UTF8, MB_ERR_INVALID_CHARS, path, -1, w, RT_OUTPUT_PATH_MAX + 1) > 0;
+}
+
+bool rt_cli_is_directory(const char *path)
+{
+    wchar_t w[RT_OUTPUT_PATH_MAX + 1];
+    DWORD a;
+    if (!wide(path, w))
+        return false;
+    a = GetFileAttributesW(w);
+    return a != INVALID_FILE_ATTRIBUTES && (a & FILE_ATTRIBUTE_DIRECTORY);
+}
+
 bool rt_cli_file_identify(const char *path, rt_cli_file_id *id)
 {
     wchar_t w[RT_OUTPUT_PATH_MAX + 1];
     BY_HANDLE_FILE_INFORMATION info;
     HANDLE h;
     bool ok;
-    if (MultiByteToWideChar(CP_UTF8, MB_ERR_INVALID_CHARS, path, -1, w, RT_OUTPUT_PATH_MAX + 1) <= 0)
+    if (!wide(path, w))
         return false;
     /* no access asked, every sharing allowed: only the file's identity */
     h = CreateFileW(w, 0, FILE_SHARE_READ | FILE_SHARE_WRITE | FILE_SHARE_DELETE, NULL, OPEN_EXISTING,
@@ -111,6 +193,17 @@ bool rt_cli_file_identify(const char *path, rt_cli_file_id *id)
 }
 
 #else
+
+void rt_cli_binary_stdio(void)
+{
+}
+
+bool rt_cli_utf8_args(int *argc, char ***argv)
+{
+    (void)argc;
+    (void)argv;
+    return true;
+}
 
 void rt_cli_signals_install(void)
 {
@@ -145,6 +238,12 @@ double rt_cli_now(void)
     if (clock_gettime(CLOCK_MONOTONIC, &ts) != 0)
         return 0;
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+bool rt_cli_is_directory(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
 bool rt_cli_file_identify(const char *path, rt_cli_file_id *id)

@@ -13,11 +13,29 @@
  * handled removes the temporary file being written (rt_cli_signal_temp) and
  * kills the process at once. A SIGHUP that the parent left ignored (nohup)
  * stays ignored. POSIX handlers do not restart interrupted calls, so a call
- * that waits (opening a FIFO nobody reads, reading a silent pipe) stops. */
+ * that waits (opening a FIFO nobody reads, reading a silent pipe) stops.
+ * On Windows the handler runs in a thread of its own: it cancels a read or
+ * write the main thread waits in, and if the main thread has not ended
+ * within half a second, removes the temporary and ends the process itself.
+ * The default action of a signal there exits with status 3. */
 #ifndef RT_CLI_PLATFORM_H
 #define RT_CLI_PLATFORM_H
 
 #include <stdbool.h>
+
+/* Windows: puts standard input, output and error in binary mode, so an
+ * image written to stdout or a scene read from stdin is not changed by
+ * the C runtime's text mode (LF to CR LF, Ctrl-Z as the end), and the CLI
+ * prints the same bytes as on every other system (lines end in LF).
+ * POSIX: nothing to do. */
+void rt_cli_binary_stdio(void);
+
+/* Windows: replaces *argv by the command line's arguments in UTF-8 (the C
+ * runtime's argv is in the ANSI code page, which cannot hold every file
+ * name), in one block that lives as long as the process; false, with
+ * *argc and *argv untouched, if that fails. POSIX: true, nothing done (the
+ * arguments are the bytes given). */
+bool rt_cli_utf8_args(int *argc, char ***argv);
 
 /* Installs the handlers (SIGINT and SIGTERM even where the parent left them
  * ignored, as a shell does for background jobs). */
@@ -44,6 +62,9 @@ double rt_cli_now(void);
 
 /* True if file descriptor fd (2: standard error) is a terminal. */
 bool rt_cli_is_terminal(int fd);
+
+/* True if path (UTF-8) names a directory. */
+bool rt_cli_is_directory(const char *path);
 
 /* A file's identity: two paths name one file when their ids are equal
  * (POSIX: device and inode; Windows: volume serial number and file

@@ -14,7 +14,7 @@ int rt_cli_read_image(const char *cmd, const char *path, size_t max_bytes, rt_im
     if (st == RT_OK)
         return 0;
     rt_cli_escape(path, shown, sizeof shown);
-    if (st == RT_ERR_IO && (f = fopen(path, "rb")) == NULL) {
+    if (st == RT_ERR_IO && (f = rt_file_open(path, "rb")) == NULL) {
         fprintf(stderr, "raytrace-cli: %s: %s: %s\n", cmd, shown, strerror(errno));
         return 2;
     }

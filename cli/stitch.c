@@ -30,7 +30,7 @@ static int stitch_fail(const char *path, const char *fmt, const char *a, const c
 static rt_cli_format format_of(const char *path)
 {
     unsigned char magic[2] = {0, 0};
-    FILE *f = fopen(path, "rb");
+    FILE *f = rt_file_open(path, "rb");
     if (f) {
         if (fread(magic, 1, 2, f) != 2)
             magic[1] = 0;

@@ -19,6 +19,7 @@
 #include "raytrace/scene.h"
 #include "raytrace/image.h"
 #include "raytrace/png.h"
+#include "raytrace/file.h"
 #include "raytrace/output.h"
 #include "raytrace/stats.h"
 #include "raytrace/render_options.h"

@@ -1,4 +1,4 @@
-/* Opening files by UTF-8 name (file_internal.h). */
+/* Opening files by UTF-8 name (raytrace/file.h, file_internal.h). */
 #include <errno.h>
 #include "file_internal.h"
 #ifdef _WIN32
@@ -12,7 +12,7 @@ bool rti_path_wide(const char *path, wchar_t *w, size_t n)
     return n <= 0x7fffffff && MultiByteToWideChar(CP_UTF8, MB_ERR_INVALID_CHARS, path, -1, w, (int)n) > 0;
 }
 
-FILE *rti_file_open(const char *path, const char *mode)
+FILE *rt_file_open(const char *path, const char *mode)
 {
     wchar_t wpath[4096], wmode[8];
     size_t i;
@@ -28,7 +28,7 @@ FILE *rti_file_open(const char *path, const char *mode)
 
 #else
 
-FILE *rti_file_open(const char *path, const char *mode)
+FILE *rt_file_open(const char *path, const char *mode)
 {
     return fopen(path, mode);
 }

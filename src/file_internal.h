@@ -1,7 +1,5 @@
-/* Opening a file by its UTF-8 name: fopen, or on Windows _wfopen of the
- * name in UTF-16 (the C runtime's fopen takes names in the ANSI code page,
- * so a name outside it would not open). Used by every reader and writer of
- * a named file. */
+/* File names in UTF-8: rt_file_open (raytrace/file.h), used by every reader
+ * and writer of a named file, and on Windows the name's UTF-16 form. */
 #ifndef RTI_FILE_INTERNAL_H
 #define RTI_FILE_INTERNAL_H
 
@@ -9,12 +7,9 @@
 #include <stddef.h>
 #include <stdio.h>
 #include "hidden_internal.h"
+#include "raytrace/file.h"
 
 RTI_HIDDEN_BEGIN
-
-/* fopen(path, mode), by UTF-8 name; NULL with errno set on failure (EINVAL
- * for a name that is not UTF-8 on Windows). */
-FILE *rti_file_open(const char *path, const char *mode);
 
 #ifdef _WIN32
 #include <wchar.h>

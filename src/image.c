@@ -648,7 +648,7 @@ rt_status rt_image_read_limited(const char *path, rt_image *out, const rt_alloca
                                 size_t max_bytes)
 {
     rt_allocator a = rti_allocator_resolve(alloc);
-    FILE *f = rti_file_open(path, "rb");
+    FILE *f = rt_file_open(path, "rb");
     unsigned char *buf = NULL;
     size_t len = 0, cap = 0;
     rt_status st;

@@ -36,6 +36,11 @@
 #define MAX_LINK_HOPS 40
 /* Unique names tried for the temporary before giving up. */
 #define MAX_TEMP_TRIES 100
+/* Windows: a name's limit in UTF-16 units, and the retries of a
+ * replacement another process holds up (REPLACE_TRIES x REPLACE_WAIT_MS). */
+#define WINDOWS_NAME_MAX 255
+#define REPLACE_TRIES 50
+#define REPLACE_WAIT_MS 20
 
 static rt_status fail(rt_output *o, const char *why, int err)
 {
@@ -79,6 +84,9 @@ static void temp_name(rt_output *o, uint32_t salt, int attempt, long name_max)
     room = name_max > 12 ? (size_t)name_max - 12 : 1; /* "." ".tmp." and six */
     if (blen > room)
         blen = room;
+    /* a shortened name ends on a whole UTF-8 character (Windows needs it) */
+    while (blen > 0 && blen < strlen(o->target + dlen) && ((unsigned char)o->target[dlen + blen] & 0xC0) == 0x80)
+        blen--;
     if (dlen + blen + 12 > RT_OUTPUT_PATH_MAX)
         blen = 0; /* rt_output_check keeps dlen + 12 within the limit */
     sprintf(o->temp, "%.*s.%.*s.tmp.%s", (int)dlen, o->target, (int)blen, o->target + dlen, suffix);
@@ -318,24 +326,49 @@ static int last_errno(void)
     case ERROR_FILE_EXISTS:
     case ERROR_ALREADY_EXISTS: return EEXIST;
     case ERROR_FILENAME_EXCED_RANGE: return ENAMETOOLONG;
+    case ERROR_INVALID_NAME: return EINVAL;
     case ERROR_DISK_FULL: return ENOSPC;
     }
     return EIO;
 }
 
 /* 1: path names a file or directory (*dir says which, *ro whether it is
- * read-only), 0: nothing, -1: it cannot be examined. */
+ * read-only), 2: a device or pipe (NUL, CON, \\.\pipe\NAME), written where
+ * it is, 0: nothing, -1: it cannot be examined (errno set). */
 static int path_kind(const char *path, bool *dir, bool *ro)
 {
     wchar_t w[RT_OUTPUT_PATH_MAX + 1];
-    DWORD a;
-    if (!wide(path, w))
+    BY_HANDLE_FILE_INFORMATION info;
+    HANDLE h;
+    DWORD type;
+    bool ok;
+    *dir = *ro = false;
+    if (!wide(path, w)) {
+        errno = EINVAL;
         return -1;
-    a = GetFileAttributesW(w);
-    if (a == INVALID_FILE_ATTRIBUTES)
-        return GetLastError() == ERROR_FILE_NOT_FOUND || GetLastError() == ERROR_PATH_NOT_FOUND ? 0 : -1;
-    *dir = (a & FILE_ATTRIBUTE_DIRECTORY) != 0;
-    *ro = (a & FILE_ATTRIBUTE_READONLY) != 0;
+    }
+    /* opening a pipe would take one of its instances: not probed */
+    if (wcsncmp(w, L"\\\\.\\pipe\\", 9) == 0)
+        return 2;
+    /* no access asked, every sharing allowed: only what the path names */
+    h = CreateFileW(w, 0, FILE_SHARE_READ | FILE_SHARE_WRITE | FILE_SHARE_DELETE, NULL, OPEN_EXISTING,
+                    FILE_FLAG_BACKUP_SEMANTICS, NULL);
+    if (h == INVALID_HANDLE_VALUE) {
+        DWORD e = GetLastError();
+        errno = last_errno();
+        return e == ERROR_FILE_NOT_FOUND || e == ERROR_PATH_NOT_FOUND ? 0 : -1;
+    }
+    type = GetFileType(h);
+    ok = type != FILE_TYPE_DISK || GetFileInformationByHandle(h, &info);
+    if (!ok)
+        errno = last_errno();
+    CloseHandle(h);
+    if (!ok)
+        return -1;
+    if (type != FILE_TYPE_DISK)
+        return 2;
+    *dir = (info.dwFileAttributes & FILE_ATTRIBUTE_DIRECTORY) != 0;
+    *ro = (info.dwFileAttributes & FILE_ATTRIBUTE_READONLY) != 0;
     return 1;
 }
 
@@ -370,18 +403,53 @@ static FILE *create_new(const char *path)
     return f;
 }
 
+/* Moves the temporary over the target. While another process has the
+ * target open, or is itself replacing it, Windows refuses with "access
+ * denied" or "sharing violation": that is retried for up to a second. */
 static int replace_file(const char *from, const char *to)
 {
     wchar_t wf[RT_OUTPUT_PATH_MAX + 1], wt[RT_OUTPUT_PATH_MAX + 1];
+    int tries;
     if (!wide(from, wf) || !wide(to, wt)) {
         errno = EINVAL;
         return -1;
     }
-    if (!MoveFileExW(wf, wt, MOVEFILE_REPLACE_EXISTING | MOVEFILE_WRITE_THROUGH)) {
-        errno = last_errno();
-        return -1;
+    for (tries = 0; !MoveFileExW(wf, wt, MOVEFILE_REPLACE_EXISTING | MOVEFILE_WRITE_THROUGH); tries++) {
+        DWORD e = GetLastError();
+        if ((e != ERROR_ACCESS_DENIED && e != ERROR_SHARING_VIOLATION) || tries == REPLACE_TRIES) {
+            errno = last_errno();
+            return -1;
+        }
+        Sleep(REPLACE_WAIT_MS);
     }
     return 0;
+}
+
+/* The checks of the target's directory: it exists and is a directory, and
+ * the name fits its limit of 255 UTF-16 units. */
+static rt_status check_dir(rt_output *o)
+{
+    char dir[RT_OUTPUT_PATH_MAX + 1];
+    size_t dlen = dir_length(o->target);
+    const char *base = o->target + dlen;
+    bool is_dir, ro;
+    int kind, units;
+    if (dlen > 0) {
+        /* without its final separator, unless that is the root ("\\", "C:\\") */
+        memcpy(dir, o->target, dlen);
+        dir[dlen > 1 && dir[dlen - 2] != ':' && dir[dlen - 1] != ':' ? dlen - 1 : dlen] = '\0';
+        if ((kind = path_kind(dir, &is_dir, &ro)) <= 0)
+            return fail(o, kind == 0 ? "is in a directory that does not exist" : "is in a directory that cannot be examined",
+                        kind == 0 ? ENOENT : errno);
+        if (!is_dir)
+            return fail(o, "is in a path whose directory part is not a directory", ENOTDIR);
+    }
+    units = MultiByteToWideChar(CP_UTF8, MB_ERR_INVALID_CHARS, base, -1, NULL, 0);
+    if (units <= 0)
+        return fail(o, "is not a UTF-8 name", EINVAL);
+    if (units - 1 > WINDOWS_NAME_MAX)
+        return fail(o, "has a name too long for its directory", ENAMETOOLONG);
+    return RT_OK;
 }
 
 static int sync_file(FILE *f)
@@ -426,6 +494,13 @@ static int replace_file(const char *from, const char *to)
     return rename(from, to);
 }
 
+/* (C99 cannot tell a directory from a file) */
+static rt_status check_dir(rt_output *o)
+{
+    (void)o;
+    return RT_OK;
+}
+
 static int sync_file(FILE *f)
 {
     (void)f;
@@ -458,12 +533,17 @@ static rt_status check(rt_output *o, const char *path, long *name_max)
     kind = path_kind(path, &dir, &ro);
     if (kind < 0)
         return fail(o, "cannot be examined", errno);
+    if (kind == 2) {
+        o->kind = RT_OUTPUT_STREAM;
+        o->exists = true;
+        return RT_OK;
+    }
     if (kind > 0 && dir)
         return fail(o, "is a directory", EISDIR);
     if (kind > 0 && ro)
         return fail(o, "is write-protected", EACCES);
     o->exists = kind > 0;
-    return RT_OK;
+    return check_dir(o);
 }
 
 rt_status rt_output_open(rt_output *o, const char *path)
@@ -474,6 +554,10 @@ rt_status rt_output_open(rt_output *o, const char *path)
     int attempt;
     if (st != RT_OK)
         return st;
+    if (o->kind == RT_OUTPUT_STREAM) {
+        o->file = rt_file_open(o->target, "wb");
+        return o->file ? RT_OK : fail(o, "cannot be opened", errno);
+    }
     for (attempt = 0; attempt < MAX_TEMP_TRIES && !o->file; attempt++) {
         temp_name(o, salt, attempt, name_max);
         errno = 0;

@@ -202,7 +202,7 @@ rt_status rti_file_read(const char *path, const rti_file_limits *lim, const rt_a
     *data = NULL;
     *len = *cap = 0;
     errno = 0;
-    f = rti_file_open(path, "rb");
+    f = rt_file_open(path, "rb");
     if (!f)
         return rti_error_at(err, 0, 0, RT_ERR_IO, "cannot open: %s", errno ? strerror(errno) : "unknown error");
     st = rti_stream_read(f, lim, a, what, data, len, cap, err);

@@ -1,9 +1,10 @@
 #!/bin/sh
 # run.sh TEST... : runs each test program (through $RUN, an emulator prefix for
 # cross builds; a TEST ending in .sh is a script, run with sh, which uses
-# $BUILD and $RUN itself), adds up their "N passed, M failed" lines
-# (tools/summary.sh) and prints the total last. Exits non-zero if any test
-# failed, or a program crashed or printed no summary.
+# $BUILD, $RUN and $EXE, the programs' suffix, itself), adds up their
+# "N passed, M failed" lines (tools/summary.sh) and prints the total last.
+# Exits non-zero if any test failed, or a program crashed or printed no
+# summary.
 # shellcheck source=tools/summary.sh
 . "$(dirname "$0")/../tools/summary.sh"
 status=0

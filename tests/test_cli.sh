@@ -1,7 +1,8 @@
 #!/bin/sh
 # test_cli.sh: end-to-end tests of raytrace-cli (POSIX sh and coreutils).
 # Run by `make test` through tests/run.sh, which sets BUILD (the build
-# directory) and RUN (an emulator prefix for cross builds, may be empty).
+# directory), RUN (an emulator prefix for cross builds, may be empty) and
+# EXE (the programs' suffix: ".exe" on Windows).
 # Works in $BUILD/cli-test; prints one line per check and ends with
 # "N passed, M failed"; exits non-zero if any check failed.
 
@@ -9,11 +10,23 @@ cd "$(dirname "$0")/.." || exit 1
 # shellcheck source=tests/checks.sh
 . tests/checks.sh
 BUILD=${BUILD:-build}
-CLI=$BUILD/raytrace-cli
+CLI=$BUILD/raytrace-cli$EXE
 T=$BUILD/cli-test
 rm -rf "$T" && mkdir -p "$T" || exit 1
-CLI_ABS=$(cd "$BUILD" && pwd)/raytrace-cli
+CLI_ABS=$(cd "$BUILD" && pwd)/raytrace-cli$EXE
 umask 022
+# Windows (EXE=.exe, run under Wine): the checks of what only POSIX has
+# (FIFOs, device files, symbolic links, permission bits, users, SIGTERM and
+# SIGHUP from another process) are skipped, saying so; a signal's default
+# action there exits with status 3, and file names are case-insensitive and
+# cannot hold control characters or invalid UTF-8.
+windows=
+[ "$EXE" = .exe ] && windows=1
+# posix_only NAME WHAT: true, after a skip line, on Windows
+posix_only() {
+    [ -n "$windows" ] || return 1
+    skip "$1" "POSIX only: $2"
+}
 
 # run ARGS...: runs the CLI with stdout and stderr in $T/out, $T/err; rc = status
 run() {
@@ -188,9 +201,9 @@ fresh png
 run -W 64 -H 48 -o "$d/x.png"
 if [ $rc -eq 0 ] && is_png "$d/x.png" 64 48 8; then pass "-o x.png writes an 8-bit RGB PNG (from the extension)"
 else fail "-o x.png writes an 8-bit RGB PNG (from the extension)" "status $rc, $(head -n 1 "$T/err")"; fi
-run -W 64 -H 48 -o "$d/X.PnG" && run -W 64 -H 48 --format png -o "$d/y.img" && run -W 64 -H 48 --format png -o - &&
+run -W 64 -H 48 -o "$d/U.PnG" && run -W 64 -H 48 --format png -o "$d/y.img" && run -W 64 -H 48 --format png -o - &&
     cp "$T/out" "$d/o.png"
-if [ $rc -eq 0 ] && cmp -s "$d/x.png" "$d/X.PnG" && cmp -s "$d/x.png" "$d/y.img" && cmp -s "$d/x.png" "$d/o.png"; then
+if [ $rc -eq 0 ] && cmp -s "$d/x.png" "$d/U.PnG" && cmp -s "$d/x.png" "$d/y.img" && cmp -s "$d/x.png" "$d/o.png"; then
     pass ".PnG (any case), --format png and --format png -o - write the same PNG"
 else fail ".PnG (any case), --format png and --format png -o - write the same PNG" "status $rc"; fi
 # the seed scene is linear: --linear changes nothing, --srgb the codes
@@ -214,7 +227,7 @@ run -W 20 -H 10 --crop 3,2,5,4 -o "$d/t.png"
 if [ $rc -eq 0 ] && is_png "$d/t.png" 5 4 8 && tr '\000' = <"$d/t.png" | grep -q 'tEXtraytrace=crop 3 2 of 20 10'; then
     pass "a --crop tile's PNG records its place: tEXt raytrace, crop 3 2 of 20 10"
 else fail "a --crop tile's PNG records its place: tEXt raytrace, crop 3 2 of 20 10" "status $rc"; fi
-if only_files "$d" x.png X.PnG y.img o.png l.png s.png d.png e.png dl.png ds.png f000.png f001.png f002.png \
+if only_files "$d" x.png U.PnG y.img o.png l.png s.png d.png e.png dl.png ds.png f000.png f001.png f002.png \
     f000.ppm f001.ppm f002.ppm t.png; then
     pass "no temporary files are left by the PNG writes"
 else fail "no temporary files are left by the PNG writes" "$(ls -A "$d" | tr '\n' ' ')"; fi
@@ -294,6 +307,7 @@ else fail "finite images compare as before" "status $rc"; fi
 # --- input limits --------------------------------------------------------------
 
 if command -v timeout >/dev/null 2>&1; then limit() { timeout 20 "$@"; }; else limit() { "$@"; }; fi
+if posix_only "compare against /dev/zero and /dev/stdin" "device files"; then :; else
 limit $RUN "$CLI" compare "$d/one.pfm" /dev/zero >"$T/out" 2>"$T/err"
 rc=$?
 if [ $rc -eq 2 ] && grep -q "/dev/zero" "$T/err"; then pass "compare against /dev/zero exits 2 at once"
@@ -305,6 +319,7 @@ rc=$?
 if [ $rc -eq 2 ] && grep -q "/dev/stdin: larger than the input limit of 1048576 bytes (--max-input)" "$T/err"; then
     pass "an endless P3 stream stops at --max-input 1M with exit 2"
 else fail "an endless P3 stream stops at --max-input 1M with exit 2" "status $rc, $(head -n 1 "$T/err")"; fi
+fi
 size=$(wc -c <"$d/one.pfm" | tr -d ' ')
 run compare --max-input "$size" "$d/one.pfm" "$d/one.pfm"
 run2=$rc
@@ -320,24 +335,30 @@ else fail "--max-input takes K and G suffixes" "status $run2, $rc"; fi
 
 # a scene file without end stops at the limit, leaving no output
 rm -f "$T/endless.ppm"
+if posix_only "a scene of /dev/zero stops at --max-input 1M" "device files"; then :; else
 limit $RUN "$CLI" --max-input 1M -o "$T/endless.ppm" /dev/zero >"$T/out" 2>"$T/err"
 rc=$?
 if [ $rc -eq 2 ] && grep -q "/dev/zero: larger than the input limit of 1048576 bytes (--max-input)" "$T/err" &&
     [ ! -e "$T/endless.ppm" ]; then
     pass "a scene of /dev/zero stops at --max-input 1M with exit 2 and no output"
 else fail "a scene of /dev/zero stops at --max-input 1M with exit 2 and no output" "status $rc, $(head -n 1 "$T/err")"; fi
+fi
 
 # --- messages escape what they echo ------------------------------------------------
 
 ESC=$(printf '\033')
-run -W "$(printf 'a\033[31mb\377c')"
-if [ $rc -eq 2 ] && grep -qF "found 'a\\x1B[31mb\\xFFc'" "$T/err" && ! grep -q "$ESC" "$T/err"; then
+# an invalid UTF-8 byte and how it is shown; a Windows command line is
+# UTF-16, which cannot hold one (Wine passes U+FFFD)
+if [ -n "$windows" ]; then XFF= XFF_SHOWN=; else XFF=$(printf '\377') XFF_SHOWN='\xFF'; fi
+run -W "$(printf 'a\033[31mb')${XFF}c"
+if [ $rc -eq 2 ] && grep -qF "found 'a\\x1B[31mb${XFF_SHOWN}c'" "$T/err" && ! grep -q "$ESC" "$T/err"; then
     pass "an option value's ESC and invalid UTF-8 byte are shown as \\xHH"
 else fail "an option value's ESC and invalid UTF-8 byte are shown as \\xHH" "$(od -c "$T/err" | head -n 3)"; fi
-run "$T/$(printf 'x\033]0;y\377')"
-if [ $rc -eq 2 ] && grep -qF "x\\x1B]0;y\\xFF: " "$T/err" && ! grep -q "$ESC" "$T/err"; then
+run "$T/$(printf 'x\033]0;y')$XFF"
+if [ $rc -eq 2 ] && grep -qF "x\\x1B]0;y${XFF_SHOWN}: " "$T/err" && ! grep -q "$ESC" "$T/err"; then
     pass "a scene path's control and invalid bytes are escaped in its error"
 else fail "a scene path's control and invalid bytes are escaped in its error" "$(od -c "$T/err" | head -n 3)"; fi
+if posix_only "a scene error names the file with its ESC escaped" "a control character in a file name"; then :; else
 bad=$d/$(printf 'bad\033[1mx.scene')
 cp tests/scenes/bad/radius_zero.scene "$bad"
 run "$bad" -o "$d/out.ppm"
@@ -345,6 +366,7 @@ if [ $rc -eq 2 ] && grep -qF "bad\x1B[1mx.scene:5:31: radius must be > 0" "$T/er
     pass "a scene error names the file with its ESC escaped"
 else fail "a scene error names the file with its ESC escaped" "$(od -c "$T/err" | head -n 3)"; fi
 rm -f "$bad"
+fi
 run compare "$d/$(printf '\033[2J\303\251')" "$d/one.pfm"
 if [ $rc -eq 2 ] && grep -qF "\\x1B[2J$(printf '\303\251'): " "$T/err" && ! grep -q "$ESC" "$T/err"; then
     pass "compare escapes a path's ESC and keeps its valid UTF-8"
@@ -530,8 +552,14 @@ $1 $2
 "; echo $((${#hdr} + $1 * $2 * 3)); }
 
 fresh outpath
-# a character device is written, never replaced (a private one: never /dev/null)
-if mknod "$d/nul" c 1 3 2>/dev/null; then
+# a character device is written, never replaced (a private one: never /dev/null);
+# on Windows, the null device NUL
+if [ -n "$windows" ]; then
+    run -W 8 -H 6 --stats -o NUL
+    if [ $rc -eq 0 ] && has_line primary_rays 48 && is_empty_dir "$d"; then
+        pass "-o NUL writes to the null device, no file made"
+    else fail "-o NUL writes to the null device, no file made" "status $rc, $(head -n 1 "$T/err")"; fi
+elif mknod "$d/nul" c 1 3 2>/dev/null; then
     run -W 8 -H 6 --stats -o "$d/nul"
     if [ $rc -eq 0 ] && [ -c "$d/nul" ] && only_files "$d" nul; then
         pass "-o a character device writes to it and leaves it a device"
@@ -540,7 +568,8 @@ if mknod "$d/nul" c 1 3 2>/dev/null; then
 else skip "-o a character device writes to it and leaves it a device" "mknod not permitted"; fi
 
 # a FIFO is written, never replaced: its reader gets the whole image
-if mkfifo "$d/f.ppm" 2>/dev/null; then
+if posix_only "-o a FIFO writes the image to its reader" "FIFOs"; then :
+elif mkfifo "$d/f.ppm" 2>/dev/null; then
     cat "$d/f.ppm" >"$T/fifo.got" &
     reader=$!
     run -W 8 -H 6 -o "$d/f.ppm"
@@ -567,7 +596,8 @@ if [ $rc -eq 0 ] && [ "$(wc -c <"$T/stdout3.ppm" | tr -d ' ')" -eq $((3 * one)) 
 else fail "--frames 3 -o - writes three PPMs one after another to standard output" "status $rc"; fi
 
 # -o /dev/stdout into a pipe writes the pipe and leaves the link alone
-if [ -L /dev/stdout ]; then
+if posix_only "-o /dev/stdout into a pipe writes the image" "device files"; then :
+elif [ -L /dev/stdout ]; then
     { $RUN "$CLI" -W 8 -H 6 -o /dev/stdout 2>"$T/err"; echo $? >"$T/devstdout.rc"; } | cat >"$T/devstdout.ppm"
     if [ "$(cat "$T/devstdout.rc")" -eq 0 ] && is_p6 "$T/devstdout.ppm" 8 6 && [ -L /dev/stdout ]; then
         pass "-o /dev/stdout into a pipe writes the image and leaves /dev/stdout a symlink"
@@ -576,6 +606,7 @@ else skip "-o /dev/stdout into a pipe writes the image" "/dev/stdout is not a sy
 
 # a symlink is followed: the file it names is replaced, the link stays a link
 fresh symlink
+if posix_only "-o a symlink replaces the file it names and keeps the link" "symbolic links"; then :; else
 mkdir "$d/real"
 printf 'old\n' >"$d/real/img.ppm"
 ln -s real/img.ppm "$d/link.ppm"
@@ -589,9 +620,11 @@ run -W 8 -H 6 -o "$d/dangling.ppm"
 if [ $rc -eq 0 ] && [ -L "$d/dangling.ppm" ] && is_p6 "$d/real/new.ppm" 8 6; then
     pass "-o a dangling symlink creates the file it names and keeps the link"
 else fail "-o a dangling symlink creates the file it names and keeps the link" "status $rc"; fi
+fi
 
 # permission bits are kept; a write-protected file is refused before rendering
 fresh perms
+if posix_only "an existing output keeps its permission bits" "permission bits"; then :; else
 printf 'old\n' >"$d/private.ppm" && chmod 600 "$d/private.ppm"
 printf 'old\n' >"$d/shared.ppm" && chmod 640 "$d/shared.ppm"
 run -W 8 -H 6 -o "$d/private.ppm" && run -W 8 -H 6 -o "$d/shared.ppm"
@@ -599,12 +632,29 @@ if [ $rc -eq 0 ] && [ "$(stat -c %a "$d/private.ppm")" = 600 ] && [ "$(stat -c %
     is_p6 "$d/private.ppm" 8 6; then
     pass "an existing output keeps its permission bits (0600 and 0640)"
 else fail "an existing output keeps its permission bits (0600 and 0640)" "$(stat -c %a "$d/private.ppm" "$d/shared.ppm" | tr '\n' ' ')"; fi
+rm -f "$d/private.ppm" "$d/shared.ppm"
+fi
+# (on Windows, a file without write permission is a read-only file)
 printf 'keep\n' >"$d/ro.ppm" && chmod 444 "$d/ro.ppm"
 run -W 4000 -H 4000 -o "$d/ro.ppm"
 if [ $rc -eq 2 ] && [ "$(cat "$d/ro.ppm")" = keep ] && [ "$(stat -c %a "$d/ro.ppm")" = 444 ] &&
-    grep -q 'write-protected' "$T/err" && only_files "$d" private.ppm shared.ppm ro.ppm; then
+    grep -q 'write-protected' "$T/err" && only_files "$d" ro.ppm; then
     pass "a 0444 output is refused (exit 2) before rendering, and left as it was"
 else fail "a 0444 output is refused (exit 2) before rendering, and left as it was" "status $rc, $(cat "$T/err")"; fi
+
+# a UTF-8 name from the command line is the file's name, for the scene and
+# the output (on Windows, where the C runtime's arguments are in the ANSI
+# code page, the CLI reads its command line as UTF-16)
+fresh utf8
+uname=$(printf '\303\274nic\303\266de \342\234\223')
+cp examples/scenes/seed.scene "$d/$uname.scene"
+run "$d/$uname.scene" -W 8 -H 6 -o "$d/$uname.ppm"
+run2=$rc
+run examples/scenes/seed.scene -W 8 -H 6 -o "$d/plain.ppm"
+if [ $run2 -eq 0 ] && [ $rc -eq 0 ] && cmp -s "$d/$uname.ppm" "$d/plain.ppm" &&
+    only_files "$d" "$uname.scene" "$uname.ppm" plain.ppm; then
+    pass "a UTF-8 scene name and output name are the files' names"
+else fail "a UTF-8 scene name and output name are the files' names" "status $run2, $(head -n 1 "$T/err"), $(ls -A "$d" | tr '\n' ' ')"; fi
 
 # a name too long for its directory is refused before rendering
 long=$(printf '%0256d' 0)
@@ -612,15 +662,18 @@ run -W 4000 -H 4000 -o "$d/$long.ppm"
 if [ $rc -eq 2 ] && grep -q 'too long' "$T/err"; then pass "a 256-byte file name is refused (exit 2) before rendering"
 else fail "a 256-byte file name is refused (exit 2) before rendering" "status $rc, $(cat "$T/err")"; fi
 
-# an output path is shown escaped in its error message
-run -W 8 -H 6 -o "$(printf '%s/no-such-\033[31m\377/x.ppm' "$d")"
-if [ $rc -eq 2 ] && grep -q 'no-such-\\x1B\[31m\\xFF/x.ppm: is in a directory that does not exist' "$T/err" &&
+# an output path is shown escaped in its error message (on Windows a control
+# character makes it a name that cannot be)
+run -W 8 -H 6 -o "$(printf '%s/no-such-\033[31m' "$d")$XFF/x.ppm"
+if [ -n "$windows" ]; then why='cannot be examined'; else why='is in a directory that does not exist'; fi
+if [ $rc -eq 2 ] && grep -qF "no-such-\\x1B[31m$XFF_SHOWN/x.ppm: $why" "$T/err" &&
     ! grep -q "$(printf '\033')" "$T/err"; then
     pass "an output path with an escape sequence and invalid UTF-8 is shown escaped"
 else fail "an output path with an escape sequence and invalid UTF-8 is shown escaped" "$(cat "$T/err")"; fi
 
 # another user's file in a sticky directory cannot be replaced: refused first
-if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1; then
+if posix_only "another user's file in a sticky directory is refused" "users"; then :
+elif [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null 2>&1; then
     fresh sticky
     chmod 1777 "$d"
     printf 'root\n' >"$d/theirs.ppm" && chmod 666 "$d/theirs.ppm"
@@ -655,8 +708,13 @@ else fail "30 pairs of concurrent writers of one path each leave one complete im
 # now_ms: milliseconds since the epoch (GNU date)
 now_ms() { echo $(($(date +%s%N) / 1000000)); }
 
+# settle: seconds a run is given to start before it is sent a signal (Wine
+# takes a while to start a program; a signal before the program's handlers
+# are in place would end it with Wine's own status)
+if [ -n "$windows" ]; then settle=3; else settle=0.5; fi
+
 # stops SIG STATUS MS NAME ARGS...: a run of ARGS (writing into $d), sent SIG
-# after 0.5 s, dies of it (shell status STATUS) within MS milliseconds of the
+# after $settle s, dies of it (shell status STATUS) within MS milliseconds of the
 # signal, and leaves in $d only complete 64x48 frames (none for a single
 # frame) and no temporary file; a watchdog kills it after 30 s
 stops() {
@@ -665,7 +723,7 @@ stops() {
     rm -rf "$d" && mkdir -p "$d"
     $RUN "$CLI" "$@" >/dev/null 2>"$T/stop.err" &
     pid=$!
-    sleep 0.5
+    sleep $settle
     t0=$(now_ms)
     kill -"$sig" $pid
     (i=0
@@ -684,13 +742,21 @@ stops() {
     else fail "SIG$sig stops $name within ${limit} ms" "status $rc after $ms ms, $partial partial: $(ls -A "$d" | head -c 200)"; fi
 }
 
+# Windows: SIGINT is Ctrl-C (Wine turns the signal into it), whose default
+# action exits with status 3; another process cannot send a SIGTERM there
 fresh stop
-stops INT 130 1000 "a 2000 x 2000 render at 16 spp" -W 2000 -H 2000 --spp 16 -o "$d/big.ppm"
-stops TERM 143 1000 "a 2000 x 2000 render at 16 spp" -W 2000 -H 2000 --spp 16 -o "$d/big.ppm"
-stops INT 130 1000 "a 65536 x 2 image at 65536 spp" -W 65536 -H 2 --spp 65536 -o "$d/wide.ppm"
-stops TERM 143 1000 "a billion frames" -W 64 -H 48 --frames 1000000000 -o "$d/f%d.ppm"
+if [ -n "$windows" ]; then int_status=3; else int_status=130; fi
+# term ARGS...: stops TERM ARGS..., or a skip line on Windows
+term() {
+    posix_only "SIGTERM stops $3" "SIGTERM from another process" || stops TERM "$@"
+}
+stops INT $int_status 1000 "a 2000 x 2000 render at 16 spp" -W 2000 -H 2000 --spp 16 -o "$d/big.ppm"
+term 143 1000 "a 2000 x 2000 render at 16 spp" -W 2000 -H 2000 --spp 16 -o "$d/big.ppm"
+stops INT $int_status 1000 "a 65536 x 2 image at 65536 spp" -W 65536 -H 2 --spp 65536 -o "$d/wide.ppm"
+term 143 1000 "a billion frames" -W 64 -H 48 --frames 1000000000 -o "$d/f%d.ppm"
 rm -f "$T/unread.ppm"
-if mkfifo "$T/unread.ppm" 2>/dev/null; then
+if posix_only "SIGINT stops a run waiting for a reader of its FIFO" "FIFOs"; then :
+elif mkfifo "$T/unread.ppm" 2>/dev/null; then
     stops INT 130 1000 "a run waiting for a reader of its FIFO" -W 8 -H 6 -o "$T/unread.ppm"
     rm -f "$T/unread.ppm"
 fi
@@ -702,13 +768,13 @@ nested=$T/nested.scene
     i=1
     while [ $i -le 40 ]; do echo "sphere center 0 0 0 radius $i material glass"; i=$((i + 1)); done
 } >"$nested"
-stops TERM 143 1000 "40 nested glass spheres at --cutoff 0 --depth 64 (2^64 branches a pixel)" \
+term 143 1000 "40 nested glass spheres at --cutoff 0 --depth 64 (2^64 branches a pixel)" \
     "$nested" -W 1 -H 1 --cutoff 0 --depth 64 -o "$d/nested.ppm"
 big=$T/big.scene
 awk 'BEGIN { print "camera eye 0 0 -5 lookat 0 0 0 up 0 1 0 fov 60";
              print "material m rough kd 0.5 0.5 0.5 ks 0 0 0 shininess 1";
              for (i = 0; i < 600000; i++) printf "sphere center %d %d %d radius 0.4 material m\n", i % 100, int(i / 100) % 100, int(i / 10000) }' >"$big"
-stops TERM 143 1000 "reading and committing 600000 spheres" "$big" -W 8 -H 6 -o "$d/big.ppm"
+term 143 1000 "reading and committing 600000 spheres" "$big" -W 8 -H 6 -o "$d/big.ppm"
 
 # a scene read from a pipe that stays open and silent: the read is
 # interrupted, not restarted
@@ -717,7 +783,7 @@ rm -rf "$d" && mkdir -p "$d" && mkfifo "$d/scene.fifo"
 holder=$!
 $RUN "$CLI" -q -o "$d/x.ppm" - <"$d/scene.fifo" >/dev/null 2>"$T/stop.err" &
 pid=$!
-sleep 0.5
+sleep $settle
 t0=$(now_ms)
 kill -INT $pid
 { wait $pid; } 2>/dev/null
@@ -725,7 +791,7 @@ rc=$?
 ms=$(($(now_ms) - t0))
 kill $holder 2>/dev/null
 wait $holder 2>/dev/null
-if [ $rc -eq 130 ] && [ $ms -le 1000 ] && [ ! -e "$d/x.ppm" ]; then
+if [ $rc -eq $int_status ] && [ $ms -le 1000 ] && [ ! -e "$d/x.ppm" ]; then
     pass "SIGINT stops a run reading its scene from a silent pipe within 1000 ms (status $rc after $ms ms)"
 else fail "SIGINT stops a run reading its scene from a silent pipe within 1000 ms" "status $rc after $ms ms, $(cat "$T/stop.err")"; fi
 rm -f "$big"
@@ -734,7 +800,8 @@ rm -f "$big"
 # a FIFO with no reader yet, so the CLI is surely still running (waiting to
 # open it) when the SIGHUP comes; then a reader takes the image.
 fresh nohup
-if mkfifo "$d/n.ppm" 2>/dev/null; then
+if posix_only "an ignored SIGHUP (nohup) stays ignored" "SIGHUP"; then :
+elif mkfifo "$d/n.ppm" 2>/dev/null; then
     (trap '' HUP; exec $RUN "$CLI_ABS" -W 8 -H 6 -o "$d/n.ppm" >/dev/null 2>&1) &
     pid=$!
     sleep 0.5

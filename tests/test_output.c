@@ -4,7 +4,8 @@
  * complete file. Work happens in $BUILD/test_output (or ./). The
  * POSIX file kinds (symlinks, FIFOs, modes, other users) need POSIX; where it
  * is missing only the portable checks at the end run (on Windows: replacing
- * a file, which rename() cannot, and UTF-8 names). */
+ * a file, which rename() cannot, UTF-8 names, the directory part and the
+ * name's length, and the device NUL). */
 #if defined(__unix__) || defined(__unix) || (defined(__APPLE__) && defined(__MACH__))
 #define _XOPEN_SOURCE 700
 #define _FILE_OFFSET_BITS 64 /* readdir and stat on 32-bit hosts */
@@ -239,23 +240,6 @@ static void test_a_write_protected_file_is_refused_and_untouched(void)
     rt_image_free(&img);
 }
 
-static void test_a_name_too_long_for_its_directory_is_refused_before_writing(void)
-{
-    char name[300];
-    rt_output o;
-    clean_dir();
-    memset(name, 'n', 256);
-    strcpy(name + 256, ".ppm");
-    CHECK_STATUS(rt_output_check(at(name), &o), RT_ERR_IO);
-    CHECK(o.sys_errno == ENAMETOOLONG);
-    /* a name at the limit works, its temporary shortened to fit */
-    memset(name, 'n', 255);
-    name[255] = '\0';
-    CHECK_STATUS(rt_output_open(&o, at(name)), RT_OK);
-    CHECK_STATUS(fputs("x", o.file) >= 0 && rt_output_commit(&o), RT_OK);
-    CHECK(has_text(at(name), "x") && entries() == 1);
-}
-
 static void test_a_fifo_is_written_in_place_and_kept(void)
 {
     rt_image img = picture(3, 2, 0.125f);
@@ -312,18 +296,6 @@ static void test_discard_removes_the_temporary_and_keeps_the_target(void)
     CHECK(entries() == 1 && has_text(at("t.ppm"), "old"));
     rt_output_discard(&o); /* twice is harmless */
     CHECK_STATUS(rt_output_commit(&o), RT_ERR_INVALID_ARGUMENT);
-}
-
-static void test_a_missing_directory_and_empty_paths_are_refused(void)
-{
-    rt_output o;
-    clean_dir();
-    CHECK_STATUS(rt_output_check(at("no/such/x.ppm"), &o), RT_ERR_IO);
-    CHECK(o.sys_errno == ENOENT);
-    CHECK_STATUS(rt_output_check("", &o), RT_ERR_INVALID_ARGUMENT);
-    CHECK_STATUS(rt_output_check(NULL, &o), RT_ERR_INVALID_ARGUMENT);
-    CHECK_STATUS(rt_output_check(at("x/"), &o), RT_ERR_IO);
-    CHECK(entries() == 0);
 }
 
 /* Another user's file in a sticky directory cannot be renamed over: checked
@@ -517,6 +489,108 @@ static void test_a_utf8_name_is_written_and_replaced(void)
     rt_image_free(&img);
 }
 
+/* The scratch file name in buf, for names temp_path would shorten. */
+static const char *scratch(char *buf, size_t size, const char *name)
+{
+    const char *d = getenv("BUILD");
+    snprintf(buf, size, "%s/%s", d && *d ? d : ".", name);
+    return buf;
+}
+
+/* True if every lead byte of s has its continuation bytes, and no
+ * continuation byte stands alone (enough to find a character cut in two). */
+static bool whole_utf8(const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    while (*p) {
+        int n = *p < 0x80 ? 0 : *p >= 0xF0 ? 3 : *p >= 0xE0 ? 2 : *p >= 0xC0 ? 1 : -1;
+        if (n < 0)
+            return false;
+        for (p++; n > 0; n--, p++)
+            if ((*p & 0xC0) != 0x80)
+                return false;
+    }
+    return true;
+}
+
+static void test_a_missing_directory_and_empty_paths_are_refused(void)
+{
+    const char *file = temp_path("plain.txt");
+    char path[600];
+    rt_output o;
+    FILE *f;
+    CHECK_STATUS(rt_output_check(temp_path("no-such-dir/x.ppm"), &o), RT_ERR_IO);
+    CHECK(o.sys_errno == ENOENT && o.why && strstr(o.why, "does not exist"));
+    CHECK_STATUS(rt_output_check("", &o), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_output_check(NULL, &o), RT_ERR_INVALID_ARGUMENT);
+    CHECK_STATUS(rt_output_check(temp_path("x/"), &o), RT_ERR_IO);
+    /* a file as the directory part */
+    f = fopen(file, "wb");
+    CHECK(f != NULL);
+    if (f)
+        fclose(f);
+    snprintf(path, sizeof path, "%s/x.ppm", file);
+    CHECK_STATUS(rt_output_check(path, &o), RT_ERR_IO);
+    CHECK(o.sys_errno == ENOTDIR);
+    CHECK(!present(temp_path("no-such-dir")) && !present(temp_path("x")));
+    remove(file);
+}
+
+static void test_a_name_too_long_for_its_directory_is_refused_before_writing(void)
+{
+    char name[300], path[800], temp[RT_OUTPUT_PATH_MAX + 1];
+    rt_output o;
+    memset(name, 'n', 256);
+    strcpy(name + 256, ".ppm");
+    CHECK_STATUS(rt_output_check(scratch(path, sizeof path, name), &o), RT_ERR_IO);
+    CHECK(o.sys_errno == ENAMETOOLONG);
+    CHECK(!present(path));
+    /* a name at the limit works, its temporary shortened to fit */
+    memset(name, 'n', 255);
+    name[255] = '\0';
+    CHECK_STATUS(rt_output_open(&o, scratch(path, sizeof path, name)), RT_OK);
+    if (!o.file)
+        return;
+    memcpy(temp, o.temp, sizeof temp);
+    CHECK_STATUS(fputs("x", o.file) >= 0 && rt_output_commit(&o), RT_OK);
+    CHECK(present(path) && !present(temp));
+    remove(path);
+}
+
+/* A shortened temporary name ends on a whole UTF-8 character: 122 u-umlauts
+ * (two bytes each) and ".ppm" are 248 bytes, whose temporary keeps 243
+ * bytes of the name, which would end in half of the 122nd. */
+static void test_a_shortened_temporary_name_is_whole_utf8(void)
+{
+    char name[300], path[800];
+    rt_output o;
+    int i;
+    for (i = 0; i < 122; i++)
+        memcpy(name + 2 * i, "\xc3\xbc", 2);
+    strcpy(name + 244, ".ppm");
+    CHECK_STATUS(rt_output_open(&o, scratch(path, sizeof path, name)), RT_OK);
+    if (!o.file)
+        return;
+    CHECK(whole_utf8(o.temp));
+    CHECK_STATUS(fputs("x", o.file) >= 0 && rt_output_commit(&o), RT_OK);
+    CHECK(present(path));
+    remove(path);
+}
+
+#ifdef _WIN32
+/* Windows: the null device NUL is written where it is, not replaced. */
+static void test_nul_is_written_in_place(void)
+{
+    rt_output o;
+    CHECK_STATUS(rt_output_open(&o, "NUL"), RT_OK);
+    CHECK(o.kind == RT_OUTPUT_STREAM && o.temp[0] == '\0');
+    if (!o.file)
+        return;
+    CHECK(fputs("discarded", o.file) >= 0);
+    CHECK_STATUS(rt_output_commit(&o), RT_OK);
+}
+#endif
+
 int main(void)
 {
 #if HAVE_POSIX
@@ -528,11 +602,9 @@ int main(void)
     RUN(test_a_symlink_is_followed_and_stays_a_link);
     RUN(test_an_existing_file_keeps_its_permission_bits);
     RUN(test_a_write_protected_file_is_refused_and_untouched);
-    RUN(test_a_name_too_long_for_its_directory_is_refused_before_writing);
     RUN(test_a_fifo_is_written_in_place_and_kept);
     RUN(test_a_full_device_fails_as_io_and_stays_a_device);
     RUN(test_discard_removes_the_temporary_and_keeps_the_target);
-    RUN(test_a_missing_directory_and_empty_paths_are_refused);
     RUN(test_another_users_file_in_a_sticky_directory_is_refused);
     RUN(test_two_interleaved_writers_always_leave_one_complete_file);
     RUN(test_two_concurrent_processes_always_leave_one_complete_file);
@@ -542,5 +614,11 @@ int main(void)
     RUN(test_a_directory_is_refused_everywhere);
     RUN(test_discard_leaves_the_target_and_no_temporary);
     RUN(test_a_utf8_name_is_written_and_replaced);
+    RUN(test_a_missing_directory_and_empty_paths_are_refused);
+    RUN(test_a_name_too_long_for_its_directory_is_refused_before_writing);
+    RUN(test_a_shortened_temporary_name_is_whole_utf8);
+#ifdef _WIN32
+    RUN(test_nul_is_written_in_place);
+#endif
     return check_summary("test_output");
 }

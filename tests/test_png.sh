@@ -22,7 +22,7 @@ cd "$(dirname "$0")/.." || exit 1
 # shellcheck source=tests/checks.sh
 . tests/checks.sh
 BUILD=${BUILD:-build}
-CLI=$BUILD/raytrace-cli
+CLI=$BUILD/raytrace-cli$EXE
 T=$BUILD/png-test
 rm -rf "$T" && mkdir -p "$T" || exit 1
 

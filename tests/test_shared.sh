@@ -45,7 +45,7 @@ done
 # (comments and static inline functions aside)
 api_decls() {
     sed -e 's:/\*.*\*/::g' include/raytrace/*.h |
-        grep -E '^(RT_API )?[a-z_][A-Za-z0-9_ ]*[ *]rt_[a-z0-9_]+\(' | grep -v -E '^(static|typedef) '
+        grep -E '^(RT_API )?[A-Za-z_][A-Za-z0-9_ ]*[ *]rt_[a-z0-9_]+\(' | grep -v -E '^(static|typedef) '
 }
 api_decls | grep -v '^RT_API ' > "$T/unmarked"
 if [ -s "$T/unmarked" ]; then fail "every public function is RT_API" "$(tr '\n' ' ' < "$T/unmarked")"

@@ -24,10 +24,20 @@
  * write removes its own temporary file and leaves the target as it was.
  *
  * Where POSIX is available (unistd.h: Linux, the BSDs, macOS, Cygwin) all of
- * the above holds. Elsewhere (plain C99) the temporary is made by probing
- * names with fopen, which cannot be exclusive, symlinks are not recognised
- * and an existing target is replaced only where rename() allows it (never by
- * removing it first); special files are not recognised either. */
+ * the above holds. On Windows paths are UTF-8 (given to the wide-character
+ * calls), and '\\' and a drive's "C:" end a directory as '/' does; the
+ * temporary is created exclusively (CREATE_NEW), flushed to the disk and
+ * moved over the target in one step (MoveFileExW, MOVEFILE_REPLACE_EXISTING
+ * | MOVEFILE_WRITE_THROUGH), retried for up to a second while another
+ * process holds the target open; a device or pipe (NUL, CON,
+ * \\.\pipe\NAME) is written in place; a directory, a read-only file, a
+ * directory part that is missing or not a directory, and a name longer than
+ * 255 UTF-16 units are refused first. Windows has no permission bits or
+ * owners to keep, and a symbolic link there is replaced itself, not followed.
+ * Elsewhere (plain C99) the temporary is made by probing names with fopen,
+ * which cannot be exclusive, symlinks are not recognised and an existing
+ * target is replaced only where rename() allows it (never by removing it
+ * first); special files are not recognised either. */
 #ifndef RAYTRACE_OUTPUT_H
 #define RAYTRACE_OUTPUT_H
 
@@ -45,7 +55,8 @@ extern "C" {
 
 typedef enum rt_output_kind {
     RT_OUTPUT_FILE,  /* a regular file (or a new one): temporary + rename */
-    RT_OUTPUT_STREAM /* a FIFO, character device or terminal: written in place */
+    RT_OUTPUT_STREAM /* a FIFO, character device or terminal (Windows: a
+                        device or pipe): written in place */
 } rt_output_kind;
 
 /* An output being checked or written. Zero it (or let rt_output_check or
