@@ -355,6 +355,14 @@ static int path_kind(const char *path, bool *dir, bool *ro)
                     FILE_FLAG_BACKUP_SEMANTICS, NULL);
     if (h == INVALID_HANDLE_VALUE) {
         DWORD e = GetLastError();
+        /* a file another process holds without sharing: its attributes */
+        DWORD a = e == ERROR_SHARING_VIOLATION ? GetFileAttributesW(w) : INVALID_FILE_ATTRIBUTES;
+        if (a != INVALID_FILE_ATTRIBUTES) {
+            *dir = (a & FILE_ATTRIBUTE_DIRECTORY) != 0;
+            *ro = (a & FILE_ATTRIBUTE_READONLY) != 0;
+            return 1;
+        }
+        SetLastError(e);
         errno = last_errno();
         return e == ERROR_FILE_NOT_FOUND || e == ERROR_PATH_NOT_FOUND ? 0 : -1;
     }

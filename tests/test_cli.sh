@@ -16,10 +16,10 @@ rm -rf "$T" && mkdir -p "$T" || exit 1
 CLI_ABS=$(cd "$BUILD" && pwd)/raytrace-cli$EXE
 umask 022
 # Windows (EXE=.exe, run under Wine): the checks of what only POSIX has
-# (FIFOs, device files, symbolic links, permission bits, users, SIGTERM and
-# SIGHUP from another process) are skipped, saying so; a signal's default
-# action there exits with status 3, and file names are case-insensitive and
-# cannot hold control characters or invalid UTF-8.
+# (FIFOs, device files, symbolic links, permission bits, users, SIGHUP) are
+# skipped, saying so, and the runs SIGTERM stops are stopped by Ctrl-C; a
+# signal's default action there exits with status 3, and file names are
+# case-insensitive and cannot hold control characters or invalid UTF-8.
 windows=
 [ "$EXE" = .exe ] && windows=1
 # posix_only NAME WHAT: true, after a skip line, on Windows
@@ -524,7 +524,7 @@ for out in $outs; do
     if [ $rc -eq 2 ] && cmp -s "$d/s.scene" examples/scenes/seed.scene && grep -q "scene" "$T/err" &&
         [ "$(ls -A "$d" | grep -c tmp)" -eq 0 ]; then
         pass "refuses to write over the scene file it reads: -o $out"
-    else fail "refuses to write over the scene file it reads: -o $out" "status $rc"; fi
+    else fail "refuses to write over the scene file it reads: -o $out" "status $rc, $(head -n 1 "$T/err")"; fi
 done
 
 # --- help and version -----------------------------------------------------------
@@ -711,7 +711,7 @@ now_ms() { echo $(($(date +%s%N) / 1000000)); }
 # settle: seconds a run is given to start before it is sent a signal (Wine
 # takes a while to start a program; a signal before the program's handlers
 # are in place would end it with Wine's own status)
-if [ -n "$windows" ]; then settle=3; else settle=0.5; fi
+if [ -n "$windows" ]; then settle=1.5; else settle=0.5; fi
 
 # stops SIG STATUS MS NAME ARGS...: a run of ARGS (writing into $d), sent SIG
 # after $settle s, dies of it (shell status STATUS) within MS milliseconds of the
@@ -743,12 +743,16 @@ stops() {
 }
 
 # Windows: SIGINT is Ctrl-C (Wine turns the signal into it), whose default
-# action exits with status 3; another process cannot send a SIGTERM there
+# action exits with status 3; another process cannot send a SIGTERM there,
+# so those runs are stopped with Ctrl-C instead
 fresh stop
 if [ -n "$windows" ]; then int_status=3; else int_status=130; fi
-# term ARGS...: stops TERM ARGS..., or a skip line on Windows
+# term STATUS ARGS...: stops TERM STATUS ARGS..., on Windows stops INT 3 ARGS...
 term() {
-    posix_only "SIGTERM stops $3" "SIGTERM from another process" || stops TERM "$@"
+    if [ -n "$windows" ]; then
+        shift
+        stops INT $int_status "$@"
+    else stops TERM "$@"; fi
 }
 stops INT $int_status 1000 "a 2000 x 2000 render at 16 spp" -W 2000 -H 2000 --spp 16 -o "$d/big.ppm"
 term 143 1000 "a 2000 x 2000 render at 16 spp" -W 2000 -H 2000 --spp 16 -o "$d/big.ppm"
@@ -770,11 +774,13 @@ nested=$T/nested.scene
 } >"$nested"
 term 143 1000 "40 nested glass spheres at --cutoff 0 --depth 64 (2^64 branches a pixel)" \
     "$nested" -W 1 -H 1 --cutoff 0 --depth 64 -o "$d/nested.ppm"
+# (under Wine, which reads more slowly, still loading after $settle s)
 big=$T/big.scene
-awk 'BEGIN { print "camera eye 0 0 -5 lookat 0 0 0 up 0 1 0 fov 60";
+if [ -n "$windows" ]; then nbig=2000000; else nbig=600000; fi
+awk -v n=$nbig 'BEGIN { print "camera eye 0 0 -5 lookat 0 0 0 up 0 1 0 fov 60";
              print "material m rough kd 0.5 0.5 0.5 ks 0 0 0 shininess 1";
-             for (i = 0; i < 600000; i++) printf "sphere center %d %d %d radius 0.4 material m\n", i % 100, int(i / 100) % 100, int(i / 10000) }' >"$big"
-term 143 1000 "reading and committing 600000 spheres" "$big" -W 8 -H 6 -o "$d/big.ppm"
+             for (i = 0; i < n; i++) printf "sphere center %d %d %d radius 0.4 material m\n", i % 100, int(i / 100) % 100, int(i / 10000) }' >"$big"
+term 143 1000 "reading and committing $nbig spheres" "$big" -W 8 -H 6 -o "$d/big.ppm"
 
 # a scene read from a pipe that stays open and silent: the read is
 # interrupted, not restarted
