@@ -421,6 +421,10 @@ static rt_status body(reader *r)
         seen_vertex |= vertex;
         if (vertex)
             normals = el->nx >= 0 && el->ny >= 0 && el->nz >= 0;
+        /* an element without properties holds no data, whatever its count
+         * (up to 2^32 - 2 items of nothing would be read one by one) */
+        if (el->n == 0)
+            continue;
         for (j = 0; j < el->count; j++)
             if ((st = item(r, el, vertex, face, normals && (vertex || r->m->n_normals == r->m->n_vertices))) != RT_OK)
                 return st;

@@ -502,6 +502,24 @@ static void test_ply_example_icosphere_is_a_closed_outward_sphere(void)
     rt_mesh_free(&m);
 }
 
+/* An element without properties holds nothing, whatever its count: a
+ * count of 4294967294 of them (the largest) is passed over at once, and the
+ * vertices and the face after it are read as they are. */
+static void test_ply_element_without_properties_holds_nothing(void)
+{
+    static const char ply[] = "ply\nformat ascii 1.0\nelement nothing 4294967294\n"
+                              "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                              "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                              "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    rt_mesh m;
+    rt_error e;
+    CHECK_STATUS(rt_mesh_parse_ply(ply, sizeof ply - 1, "t.ply", NULL, &m, &e), RT_OK);
+    CHECK(m.n_vertices == 3 && m.n_faces == 1);
+    if (m.n_vertices == 3)
+        CHECK(m.vertices[1].x == 1 && m.vertices[2].y == 1);
+    rt_mesh_free(&m);
+}
+
 /* ---- transforms and the scene ---- */
 
 /* Scale, then rotate, then translate: (1, 0, 0) scaled by 2 is (2, 0, 0),
@@ -637,6 +655,7 @@ int main(void)
     RUN(test_ply_text_and_both_byte_orders_read_the_same_mesh);
     RUN(test_ply_errors_name_the_line_column_or_byte);
     RUN(test_ply_example_icosphere_is_a_closed_outward_sphere);
+    RUN(test_ply_element_without_properties_holds_nothing);
     RUN(test_transform_scales_then_rotates_then_translates);
     RUN(test_scene_add_mesh_drops_faces_with_no_area_and_keeps_outward_sides);
     RUN(test_scene_file_mesh_statement_places_the_model);
