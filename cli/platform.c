@@ -67,12 +67,15 @@ static void on_signal(int sig)
     /* Ctrl-C is handled in a thread of its own, while the main thread may
      * wait in a read or write (a silent pipe): that is cancelled; if the
      * main thread has still not ended after STOP_WAIT_MS, this one ends
-     * the process, removing the temporary being written */
+     * the process, removing the temporary being written. TerminateProcess
+     * hands the status over in one step, where _exit first shuts the
+     * process down from this thread (under Wine that once ended with
+     * status 0). */
     if (main_thread) {
         (void)CancelSynchronousIo(main_thread);
         if (WaitForSingleObject(main_thread, STOP_WAIT_MS) == WAIT_TIMEOUT) {
             temp_remove();
-            _exit(WINDOWS_SIGNAL_STATUS);
+            (void)TerminateProcess(GetCurrentProcess(), WINDOWS_SIGNAL_STATUS);
         }
     }
 #endif
